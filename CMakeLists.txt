@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.18)
+project(platebif VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+set(PLATEBIF_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+# One library for the three layers; the folders keep the dependency direction
+# (core <- continuation <- problems <- cli).
+file(GLOB PLATEBIF_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/core/*.cc
+  ${CMAKE_SOURCE_DIR}/continuation/*.cc
+  ${CMAKE_SOURCE_DIR}/problems/*.cc)
+add_library(platebif_lib STATIC ${PLATEBIF_SOURCES})
+target_include_directories(platebif_lib PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_options(platebif_lib PRIVATE ${PLATEBIF_WARNINGS})
+target_link_libraries(platebif_lib PUBLIC Eigen3::Eigen
+  SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
+  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+  Boost::program_options)
+
+file(GLOB PLATEBIF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cc)
+add_executable(platebif ${PLATEBIF_CLI_SOURCES})
+target_compile_options(platebif PRIVATE ${PLATEBIF_WARNINGS})
+target_link_libraries(platebif PRIVATE platebif_lib)
+
+enable_testing()
+file(GLOB_RECURSE PLATEBIF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cc)
+add_executable(platebif_tests ${PLATEBIF_TEST_SOURCES})
+target_compile_options(platebif_tests PRIVATE ${PLATEBIF_WARNINGS})
+target_compile_definitions(platebif_tests PRIVATE
+  PLATEBIF_EXECUTABLE="$<TARGET_FILE:platebif>"
+  PLATEBIF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(platebif_tests PRIVATE platebif_lib GTest::gtest GTest::gtest_main)
+add_dependencies(platebif_tests platebif)
+include(GoogleTest)
+gtest_discover_tests(platebif_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+file(GLOB PLATEBIF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_benchmark.cc)
+if(PLATEBIF_BENCH_SOURCES)
+  add_executable(platebif_bench ${PLATEBIF_BENCH_SOURCES})
+  target_compile_options(platebif_bench PRIVATE ${PLATEBIF_WARNINGS})
+  target_link_libraries(platebif_bench PRIVATE platebif_lib benchmark::benchmark benchmark::benchmark_main)
+endif()

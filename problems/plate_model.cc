@@ -1,0 +1,153 @@
+#include "problems/plate_model.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace platebif {
+namespace {
+
+std::string Describe(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+double One(double) { return 1.0; }
+
+}  // namespace
+
+bool PlateModelParameters::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (!(std::isfinite(aspect_ratio) && aspect_ratio > 0.0)) {
+    return fail("PlateModelParameters::aspect_ratio = " + Describe(aspect_ratio) +
+                ". Violated: 0 < c < infinity");
+  }
+  if (!(std::isfinite(poisson_ratio) && poisson_ratio > -1.0 && poisson_ratio < 0.5)) {
+    return fail("PlateModelParameters::poisson_ratio = " + Describe(poisson_ratio) +
+                ". Violated: -1 < nu < 0.5");
+  }
+  if (!std::isfinite(hub_radius_ratio)) {
+    return fail("PlateModelParameters::hub_radius_ratio = " + Describe(hub_radius_ratio) +
+                ". Violated: r finite");
+  }
+  return true;
+}
+
+PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis)
+    : parameters_(parameters), basis_(std::move(basis)) {
+  std::string error;
+  if (!parameters_.IsValid(&error)) throw std::invalid_argument(error);
+  const RitzFamily1D& fx = basis_.x_family();
+  const RitzFamily1D& fy = basis_.y_family();
+  const double c = parameters_.aspect_ratio, nu = parameters_.poisson_ratio;
+  const double c2 = c * c;
+
+  const Eigen::MatrixXd x00 = GramMatrix(fx, 0, 0, One, 0), x11 = GramMatrix(fx, 1, 1, One, 0);
+  const Eigen::MatrixXd x22 = GramMatrix(fx, 2, 2, One, 0), x20 = GramMatrix(fx, 2, 0, One, 0);
+  const Eigen::MatrixXd y00 = GramMatrix(fy, 0, 0, One, 0), y11 = GramMatrix(fy, 1, 1, One, 0);
+  const Eigen::MatrixXd y22 = GramMatrix(fy, 2, 2, One, 0), y20 = GramMatrix(fy, 2, 0, One, 0);
+
+  // MODEL.md 3, B[W] expanded: W_xx^2 + 2 nu/c^2 W_xx W_yy + W_yy^2/c^4 + 2 (1 - nu)/c^2 W_xy^2.
+  bending_matrix_ = basis_.Kronecker(x22, y00) +
+                    (nu / c2) * (basis_.Kronecker(x20, y20.transpose()) +
+                                 basis_.Kronecker(x20.transpose(), y20)) +
+                    (1.0 / (c2 * c2)) * basis_.Kronecker(x00, y22) +
+                    (2.0 * (1.0 - nu) / c2) * basis_.Kronecker(x11, y11);
+  mass_matrix_ = basis_.Kronecker(x00, y00);
+
+  switch (parameters_.kind) {
+    case SceneKind::kRest:
+      load_matrix_ = Eigen::MatrixXd::Zero(Size(), Size());
+      break;
+    case SceneKind::kTranslation:
+      // MODEL.md 3: G[W] = int (xi - 1) W_xi^2 (axial prestress of the accelerated plate).
+      load_matrix_ = basis_.Kronecker(GramMatrix(fx, 1, 1, [](double x) { return x - 1.0; }, 1), y00);
+      break;
+    case SceneKind::kRotation: {
+      // MODEL.md 3: G[W] = int [(1 - xi^2)/2 + r (1 - xi)] W_xi^2 - W^2 (centrifugal
+      // prestress minus the centrifugal softening of the in-plane deflection).
+      const double r = parameters_.hub_radius_ratio;
+      const Eigen::MatrixXd prestress = GramMatrix(
+          fx, 1, 1, [r](double x) { return 0.5 * (1.0 - x * x) + r * (1.0 - x); }, 2);
+      load_matrix_ = basis_.Kronecker(prestress, y00) - mass_matrix_;
+      break;
+    }
+  }
+  // Symmetrize against rounding so every consumer sees exactly symmetric matrices.
+  bending_matrix_ = 0.5 * (bending_matrix_ + bending_matrix_.transpose()).eval();
+  load_matrix_ = 0.5 * (load_matrix_ + load_matrix_.transpose()).eval();
+  mass_matrix_ = 0.5 * (mass_matrix_ + mass_matrix_.transpose()).eval();
+
+  tip_functional_ = basis_.PointFunctional(1.0, 0.5, 0, 0);
+  grid_ = basis_.Tabulate(fx.ExactRule(4, 0), fy.ExactRule(4, 0));
+}
+
+void PlateModel::MembraneFields(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd* w_xi,
+                                Eigen::VectorXd* w_eta, Eigen::VectorXd* a) const {
+  const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
+  w_xi->noalias() = grid_.d_x * q;
+  w_eta->noalias() = grid_.d_y * q;
+  *a = w_xi->array().square() + inverse_c2 * w_eta->array().square();
+}
+
+double PlateModel::Energy(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const {
+  Eigen::VectorXd w_xi, w_eta, a;
+  MembraneFields(q, &w_xi, &w_eta, &a);
+  return 0.5 * q.dot(bending_matrix_ * q) + 0.5 * lambda * q.dot(load_matrix_ * q) +
+         1.5 * grid_.weights.dot(a.cwiseProduct(a));
+}
+
+Eigen::VectorXd PlateModel::Gradient(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const {
+  Eigen::VectorXd gradient = bending_matrix_ * q + lambda * (load_matrix_ * q);
+  Eigen::VectorXd w_xi, w_eta, a;
+  MembraneFields(q, &w_xi, &w_eta, &a);
+  const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
+  // d(3/2 Q)/dq = 6 int a (W_xi dN/dxi + W_eta dN/deta / c^2).
+  const Eigen::VectorXd weighted_a = 6.0 * grid_.weights.cwiseProduct(a);
+  gradient.noalias() += grid_.d_x.transpose() * weighted_a.cwiseProduct(w_xi);
+  gradient.noalias() += grid_.d_y.transpose() * (inverse_c2 * weighted_a.cwiseProduct(w_eta));
+  return gradient;
+}
+
+Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const {
+  Eigen::MatrixXd hessian = bending_matrix_ + lambda * load_matrix_;
+  // The quartic's Hessian vanishes at W = 0: the trivial branch pays only O(n^2).
+  if (q.cwiseAbs().maxCoeff() == 0.0) return hessian;
+  Eigen::VectorXd w_xi, w_eta, a;
+  MembraneFields(q, &w_xi, &w_eta, &a);
+  const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
+  // d^2(3/2 Q)/dq^2 = 12 int g g^T + 6 int a (N_xi N_xi^T + N_eta N_eta^T / c^2),
+  // g = W_xi N_xi + W_eta N_eta / c^2 (half the gradient of a).
+  const Eigen::VectorXd sqrt_w = grid_.weights.cwiseSqrt();
+  Eigen::MatrixXd g = (std::sqrt(12.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid_.d_x;
+  g.noalias() += (std::sqrt(12.0) * inverse_c2 * sqrt_w.cwiseProduct(w_eta)).asDiagonal() * grid_.d_y;
+  hessian.noalias() += g.transpose() * g;
+  const Eigen::VectorXd root_a = (6.0 * a).cwiseSqrt().cwiseProduct(sqrt_w);
+  const Eigen::MatrixXd scaled_x = root_a.asDiagonal() * grid_.d_x;
+  const Eigen::MatrixXd scaled_y = (std::sqrt(inverse_c2) * root_a).asDiagonal() * grid_.d_y;
+  hessian.noalias() += scaled_x.transpose() * scaled_x;
+  hessian.noalias() += scaled_y.transpose() * scaled_y;
+  return hessian;
+}
+
+Eigen::VectorXd PlateModel::LoadDerivative(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  return load_matrix_ * q;
+}
+
+Eigen::VectorXd PlateModel::EtaReflectionSigns() const {
+  Eigen::VectorXd signs(Size());
+  for (int k = 0; k < Size(); ++k) {
+    const int parity = basis_.YParity(k);
+    if (parity == 0) return Eigen::VectorXd::Zero(Size());
+    signs(k) = parity;
+  }
+  return signs;
+}
+
+}  // namespace platebif

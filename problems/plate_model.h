@@ -1,0 +1,82 @@
+#ifndef PLATEBIF_PROBLEMS_PLATE_MODEL_H_
+#define PLATEBIF_PROBLEMS_PLATE_MODEL_H_
+
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "core/tensor_product_basis.h"
+#include "problems/scene_kind.h"
+
+namespace platebif {
+
+// Dimensionless plate and motion of MODEL.md 3.
+struct PlateModelParameters {
+  SceneKind kind = SceneKind::kTranslation;
+  double aspect_ratio = 1.0;      // c = b / a, > 0
+  double poisson_ratio = 0.3;     // nu, -1 < nu < 1/2
+  double hub_radius_ratio = 0.0;  // r = R / a (rotation only), finite
+  // Returns false and says why (field, value, rule) when a value is out of range.
+  bool IsValid(std::string* error) const;
+};
+
+// Ritz discretization of PiBar[W] = 1/2 B[W] + 1/2 lambda G[W] + 3/2 Q[W]
+// (MODEL.md 3) with W = sum_k q_k N_k(xi, eta). lambda is p (translation) or
+// gamma^2 (rotation); the rest scene has G = 0.
+//
+// Quadrature: the linear terms B, G, M are Kronecker products of 1D Gram
+// matrices, each integrated by Gauss-Legendre exact for its polynomial degree;
+// the quartic Q is evaluated pointwise on a tensor Gauss grid exact for degree
+// 4 * max degree in each direction (its integrand, and that of its first and
+// second derivatives, are polynomials of at most that degree), so residual and
+// Jacobian are exact up to rounding. A residual costs O(n nq), a Jacobian
+// O(n^2 nq); no n^4 tensor is formed. Immutable after construction.
+class PlateModel {
+ public:
+  PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis);
+
+  int Size() const { return basis_.Size(); }
+  const PlateModelParameters& parameters() const { return parameters_; }
+  const TensorProductBasis& basis() const { return basis_; }
+
+  // PiBar(q, lambda).
+  double Energy(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const;
+  // F = dPiBar/dq.
+  Eigen::VectorXd Gradient(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const;
+  // K_T = d^2 PiBar / dq^2 (symmetric).
+  Eigen::MatrixXd Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const;
+  // dF/dlambda = G q.
+  Eigen::VectorXd LoadDerivative(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+  // K_b: Hessian of 1/2 B (MODEL.md 3), symmetric positive definite.
+  const Eigen::MatrixXd& BendingMatrix() const { return bending_matrix_; }
+  // G: Hessian of 1/2 G[W]; dK_T/dlambda.
+  const Eigen::MatrixXd& LoadMatrix() const { return load_matrix_; }
+  // M: Gram matrix of int W^2 (Leissa's frequency form, MODEL.md 3).
+  const Eigen::MatrixXd& MassMatrix() const { return mass_matrix_; }
+
+  // W(1, 1/2): tip deflection in thicknesses at the middle of the free edge.
+  double TipDeflection(const Eigen::Ref<const Eigen::VectorXd>& q) const { return tip_functional_.dot(q); }
+  const Eigen::VectorXd& TipFunctional() const { return tip_functional_; }
+
+  // Sign of each coefficient under eta -> 1 - eta (all +1 for a symmetric
+  // subspace); the zero vector if some basis function has no parity.
+  Eigen::VectorXd EtaReflectionSigns() const;
+
+ private:
+  // Pointwise membrane quantities: W_xi, W_eta / c^2 and a = W_xi^2 + W_eta^2 / c^2.
+  void MembraneFields(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd* w_xi,
+                      Eigen::VectorXd* w_eta, Eigen::VectorXd* a) const;
+
+  PlateModelParameters parameters_;
+  TensorProductBasis basis_;
+  Eigen::MatrixXd bending_matrix_;
+  Eigen::MatrixXd load_matrix_;
+  Eigen::MatrixXd mass_matrix_;
+  Eigen::VectorXd tip_functional_;
+  TensorGridTables grid_;
+};
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_PROBLEMS_PLATE_MODEL_H_

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs every Debian package platebif needs to build, test and plot.
+# Skips apt entirely when everything is already present, so repeated runs are fast.
+set -euo pipefail
+packages=(build-essential cmake pkg-config libeigen3-dev libsundials-dev
+          libboost-program-options-dev libgtest-dev libbenchmark-dev gnuplot-nox)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update
+  $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi
