@@ -1,0 +1,91 @@
+#include "continuation/arclength_corrector.h"
+
+#include <cmath>
+
+#include "core/nonlinear_system.h"
+
+namespace platebif {
+namespace {
+
+class BorderedSystem final : public NonlinearSystem {
+ public:
+  BorderedSystem(const ParameterizedSystem& system, const Eigen::VectorXd& row,
+                 const Eigen::VectorXd& anchor)
+      : system_(system), row_(row), anchor_(anchor), n_(system.Dimension()) {}
+
+  int Size() const override { return n_ + 1; }
+
+  void Residual(const Eigen::Ref<const Eigen::VectorXd>& y,
+                Eigen::Ref<Eigen::VectorXd> residual) const override {
+    system_.Residual(y.head(n_), y(n_), residual.head(n_));
+    residual(n_) = row_.dot(y - anchor_);
+  }
+
+  void Jacobian(const Eigen::Ref<const Eigen::VectorXd>& y,
+                Eigen::Ref<Eigen::MatrixXd> jacobian) const override {
+    system_.Jacobian(y.head(n_), y(n_), jacobian.topLeftCorner(n_, n_));
+    system_.ParameterDerivative(y.head(n_), y(n_), jacobian.col(n_).head(n_));
+    jacobian.row(n_) = row_.transpose();
+  }
+
+ private:
+  const ParameterizedSystem& system_;
+  const Eigen::VectorXd& row_;
+  const Eigen::VectorXd& anchor_;
+  const int n_;
+};
+
+}  // namespace
+
+ArclengthCorrector::ArclengthCorrector(const ParameterizedSystem& system,
+                                       const KinsolNewton::Options& newton_options)
+    : system_(system), newton_(system.Dimension() + 1, newton_options) {}
+
+KinsolNewton::Summary ArclengthCorrector::Correct(const Eigen::VectorXd& constraint_row,
+                                                  const Eigen::VectorXd& anchor,
+                                                  Eigen::VectorXd* y) {
+  const BorderedSystem bordered(system_, constraint_row, anchor);
+  return newton_.Solve(bordered, y);
+}
+
+KinsolNewton::Summary ArclengthCorrector::CorrectAtParameter(double lambda, Eigen::VectorXd* y) {
+  const int n = system_.Dimension();
+  Eigen::VectorXd row = Eigen::VectorXd::Zero(n + 1);
+  row(n) = 1.0;
+  Eigen::VectorXd anchor = Eigen::VectorXd::Zero(n + 1);
+  anchor(n) = lambda;
+  (*y)(n) = lambda;
+  return Correct(row, anchor, y);
+}
+
+bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd& orientation,
+                                 Eigen::VectorXd* tangent) const {
+  const int n = system_.Dimension();
+  Eigen::MatrixXd bordered(n + 1, n + 1);
+  system_.Jacobian(y.head(n), y(n), bordered.topLeftCorner(n, n));
+  Eigen::VectorXd derivative(n);
+  system_.ParameterDerivative(y.head(n), y(n), derivative);
+  bordered.col(n).head(n) = derivative;
+  bordered.row(n) = orientation.transpose();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
+  rhs(n) = 1.0;
+  // Partial pivoting suffices: the bordered matrix is regular on a smooth
+  // branch, and a singular one shows up as a non-finite solution.
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(bordered);
+  Eigen::VectorXd t = lu.solve(rhs);
+  const double norm = t.norm();
+  if (!std::isfinite(norm) || norm == 0.0) return false;
+  t /= norm;
+  if (t.dot(orientation) < 0.0) t = -t;
+  *tangent = t;
+  return true;
+}
+
+double ArclengthCorrector::ResidualNorm(const Eigen::VectorXd& y) const {
+  const int n = system_.Dimension();
+  Eigen::VectorXd residual(n);
+  system_.Residual(y.head(n), y(n), residual);
+  return residual.cwiseAbs().maxCoeff();
+}
+
+}  // namespace platebif

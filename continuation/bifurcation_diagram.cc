@@ -1,0 +1,344 @@
+#include "continuation/bifurcation_diagram.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace platebif {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string Text(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+
+// Reverses a traced direction so that it runs towards its start.
+std::vector<BranchPoint> Reversed(const std::vector<BranchPoint>& points) {
+  std::vector<BranchPoint> reversed(points.rbegin(), points.rend());
+  for (BranchPoint& point : reversed) point.tangent = -point.tangent;
+  return reversed;
+}
+
+void RecomputeArclength(std::vector<BranchPoint>* points) {
+  double s = 0.0;
+  for (size_t i = 0; i < points->size(); ++i) {
+    if (i > 0) {
+      const double chord = (StackedState((*points)[i]) - StackedState((*points)[i - 1])).norm();
+      s += chord;
+      (*points)[i].step = chord;
+    }
+    (*points)[i].arclength = s;
+  }
+}
+
+bool RegularEnd(BranchEnd end) {
+  return end == BranchEnd::kParameterBound || end == BranchEnd::kStateNormBound ||
+         end == BranchEnd::kNotRun;
+}
+
+}  // namespace
+
+std::string BifurcationDiagramBuilder::ToString(Summary::Status status) {
+  switch (status) {
+    case Summary::Status::kNotRun: return "not_run";
+    case Summary::Status::kCompleted: return "completed";
+    case Summary::Status::kIncomplete: return "incomplete";
+    case Summary::Status::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+std::string BifurcationDiagramBuilder::Summary::BriefReport() const {
+  std::ostringstream out;
+  out << BifurcationDiagramBuilder::ToString(status) << ": " << branches << " branches, " << points
+      << " points, " << special_points << " special points in " << Text(seconds_total) << " s";
+  return out.str();
+}
+
+std::string BifurcationDiagramBuilder::Summary::FullReport() const {
+  std::ostringstream out;
+  out << "status: " << BifurcationDiagramBuilder::ToString(status) << "\n"
+      << "message: " << message << "\n"
+      << "branches: " << branches << "\npoints: " << points << "\nspecial points: " << special_points
+      << "\ncorrector iterations: " << corrector_iterations << "\nrejected steps: " << rejected_steps
+      << "\nlocation eigensolves: " << location_eigensolves << "\ntime [s]: total " << Text(seconds_total)
+      << ", continuation " << Text(seconds_continuation) << ", location " << Text(seconds_location)
+      << ", switching " << Text(seconds_switching) << "\n";
+  return out.str();
+}
+
+bool BifurcationDiagramBuilder::Options::IsValid(std::string* error) const {
+  if (!continuation.IsValid(error) || !location.IsValid(error)) return false;
+  if (!(switch_amplitude > 0.0 && std::isfinite(switch_amplitude))) {
+    if (error) *error = "BifurcationDiagramBuilder::Options::switch_amplitude = " + Text(switch_amplitude) +
+                        ". Violated: switch_amplitude > 0";
+    return false;
+  }
+  if (max_depth < 0) {
+    if (error) *error = "BifurcationDiagramBuilder::Options::max_depth = " + std::to_string(max_depth) +
+                        ". Violated: max_depth >= 0";
+    return false;
+  }
+  return true;
+}
+
+BifurcationDiagramBuilder::BifurcationDiagramBuilder(const ParameterizedSystem& system,
+                                                     const Options& options)
+    : system_(system),
+      options_(options),
+      continuation_(system, options.continuation),
+      locator_(&continuation_.corrector(), options.location) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+}
+
+BifurcationDiagramBuilder::Summary BifurcationDiagramBuilder::Build(const Eigen::VectorXd& x0,
+                                                                    double lambda0,
+                                                                    BifurcationDiagram* diagram) {
+  const Clock::time_point start_time = Clock::now();
+  Summary summary;
+  *diagram = BifurcationDiagram();
+  std::vector<std::string> problems;
+
+  BranchPoint start;
+  std::string message;
+  Clock::time_point phase = Clock::now();
+  if (!continuation_.MakeStartPoint(x0, lambda0, +1.0, &start, &message)) {
+    summary.status = Summary::Status::kFailed;
+    summary.message = message;
+    summary.seconds_total = SecondsSince(start_time);
+    return summary;
+  }
+  const PseudoArclength::Result forward = continuation_.Trace(start);
+  BranchPoint backward_start = start;
+  backward_start.tangent = -start.tangent;
+  const PseudoArclength::Result backward = continuation_.Trace(backward_start);
+  summary.seconds_continuation += SecondsSince(phase);
+
+  Branch primary;
+  primary.id = 0;
+  primary.label = "primary";
+  primary.points = Reversed(std::vector<BranchPoint>(backward.points.begin() + 1, backward.points.end()));
+  primary.points.insert(primary.points.end(), forward.points.begin(), forward.points.end());
+  RecomputeArclength(&primary.points);
+  primary.end_forward = forward.end;
+  primary.end_backward = backward.end;
+  primary.end_message = "forward: " + forward.message + "; backward: " + backward.message;
+  summary.corrector_iterations += forward.corrector_iterations + backward.corrector_iterations;
+  summary.rejected_steps += forward.rejected_steps + backward.rejected_steps;
+  if (!RegularEnd(forward.end) || !RegularEnd(backward.end)) problems.push_back("primary: " + primary.end_message);
+  diagram->branches.push_back(std::move(primary));
+
+  // Breadth first: events of each branch, then switches at its pitchforks.
+  for (size_t branch = 0; branch < diagram->branches.size(); ++branch) {
+    if (diagram->branches[branch].mirrored) continue;
+    const size_t first_new = diagram->special_points.size();
+    phase = Clock::now();
+    LocateEvents(static_cast<int>(branch), diagram, &summary, &problems);
+    summary.seconds_location += SecondsSince(phase);
+    if (diagram->branches[branch].depth >= options_.max_depth) continue;
+    const size_t last_new = diagram->special_points.size();
+    for (size_t special = first_new; special < last_new; ++special) {
+      if (diagram->special_points[special].type != SpecialPointType::kPitchfork) continue;
+      phase = Clock::now();
+      SwitchAt(static_cast<int>(special), diagram, &summary, &problems);
+      summary.seconds_switching += SecondsSince(phase);
+    }
+  }
+
+  summary.branches = static_cast<int>(diagram->branches.size());
+  for (const Branch& branch : diagram->branches) summary.points += static_cast<int>(branch.points.size());
+  summary.special_points = static_cast<int>(diagram->special_points.size());
+  summary.status = problems.empty() ? Summary::Status::kCompleted : Summary::Status::kIncomplete;
+  if (problems.empty()) {
+    summary.message = "every branch reached the end of the parameter range";
+  } else {
+    summary.message.clear();
+    for (const std::string& problem : problems) summary.message += (summary.message.empty() ? "" : "; ") + problem;
+  }
+  summary.seconds_total = SecondsSince(start_time);
+  return summary;
+}
+
+void BifurcationDiagramBuilder::LocateEvents(int branch_index, BifurcationDiagram* diagram,
+                                             Summary* summary, std::vector<std::string>* problems) {
+  const Branch& branch = diagram->branches[branch_index];
+  for (size_t i = 1; i < branch.points.size(); ++i) {
+    const BranchPoint& before = branch.points[i - 1];
+    const BranchPoint& after = branch.points[i];
+    if (before.morse_index == after.morse_index) continue;
+    SpecialPoint point = locator_.Locate(before, after);
+    point.branch = branch_index;
+    point.point_before = static_cast<int>(i - 1);
+    summary->location_eigensolves += point.evaluations;
+    if (!point.converged) {
+      problems->push_back(branch.label + ": " + platebif::ToString(point.type) + " near lambda = " +
+                          Text(point.parameter) + " not converged: " + point.status);
+    }
+    if (point.type == SpecialPointType::kPitchfork && point.null_vector.size() > 0) {
+      const Eigen::VectorXd tangent = (before.tangent + after.tangent).normalized();
+      const BranchPointNormalForm form = locator_.NormalFormAt(point, tangent);
+      if (form.success) {
+        const double observable = system_.Observable(point.null_vector);
+        const bool by_observable = std::abs(observable) > 1e-8;
+        point.kappa = by_observable ? form.kappa / (observable * observable) : form.kappa;
+        point.kappa_normalization = by_observable ? "observable" : "norm";
+        // Supercritical: the new branches lie on the side where the primary
+        // branch has gained the negative eigenvalue.
+        const double unstable_side =
+            (after.morse_index - before.morse_index) * (after.parameter - before.parameter);
+        point.criticality = form.kappa == 0.0 ? "degenerate"
+                            : form.kappa * unstable_side > 0.0 ? "supercritical"
+                                                               : "subcritical";
+      }
+    }
+    diagram->special_points.push_back(std::move(point));
+  }
+}
+
+bool BifurcationDiagramBuilder::StartOnBifurcatingBranch(const SpecialPoint& point,
+                                                         const BranchPointNormalForm& form,
+                                                         double sign, BranchPoint* start,
+                                                         std::string* message) {
+  const int n = system_.Dimension();
+  const Eigen::VectorXd& v = point.null_vector;
+  const Eigen::VectorXd& w = form.second_order;
+  ArclengthCorrector& corrector = continuation_.corrector();
+  double amplitude = options_.switch_amplitude;
+  for (int attempt = 0; attempt < 6; ++attempt, amplitude *= 0.5) {
+    const double eps = sign * amplitude;
+    // Normal-form predictor: x_c + eps v + eps^2 w, lambda_c + kappa eps^2.
+    Eigen::VectorXd predicted(n + 1);
+    predicted << point.state + eps * v + eps * eps * w, point.parameter + form.kappa * eps * eps;
+    Eigen::VectorXd direction(n + 1);
+    direction << v + 2.0 * eps * w, 2.0 * form.kappa * eps;
+    direction *= sign / direction.norm();
+    Eigen::VectorXd y = predicted;
+    const KinsolNewton::Summary summary = corrector.Correct(direction, predicted, &y);
+    if (!summary.IsUsable()) {
+      *message = "corrector failed on the bifurcating branch at eps = " + Text(eps) + ": " + summary.message;
+      continue;
+    }
+    // It must not have fallen back onto the primary branch.
+    if (sign * v.dot(y.head(n) - point.state) < 0.5 * amplitude) {
+      *message = "the corrected point fell back onto the primary branch at eps = " + Text(eps);
+      continue;
+    }
+    Eigen::VectorXd tangent;
+    if (!corrector.Tangent(y, direction, &tangent)) {
+      *message = "singular tangent on the bifurcating branch at eps = " + Text(eps);
+      continue;
+    }
+    start->state = y.head(n);
+    start->parameter = y(n);
+    start->tangent = tangent;
+    start->iterations = summary.iterations;
+    continuation_.Analyze(y, start);
+    return true;
+  }
+  return false;
+}
+
+bool BifurcationDiagramBuilder::Mirror(const Branch& source, const Symmetry& symmetry,
+                                       Branch* mirror) const {
+  const int n = system_.Dimension();
+  *mirror = source;
+  mirror->mirrored = true;
+  mirror->mirror_of = source.id;
+  mirror->mirror_symmetry = symmetry.name;
+  double largest = 0.0;
+  Eigen::VectorXd residual(n);
+  for (BranchPoint& point : mirror->points) {
+    point.state = symmetry.signs.cwiseProduct(point.state);
+    point.tangent.head(n) = symmetry.signs.cwiseProduct(point.tangent.head(n));
+    system_.Residual(point.state, point.parameter, residual);
+    point.residual_norm = residual.cwiseAbs().maxCoeff();
+    largest = std::max(largest, point.residual_norm);
+  }
+  mirror->mirror_max_residual = largest;
+  // The image of a converged point converges to the same tolerance.
+  return largest <= 10.0 * options_.continuation.newton.residual_tolerance;
+}
+
+void BifurcationDiagramBuilder::SwitchAt(int special_index, BifurcationDiagram* diagram,
+                                         Summary* summary, std::vector<std::string>* problems) {
+  const SpecialPoint point = diagram->special_points[special_index];
+  const Branch& parent = diagram->branches[point.branch];
+  const int parent_id = parent.id, depth = parent.depth + 1;
+  const std::string base = (parent.depth == 0 ? std::string("bif") : parent.label + ".") +
+                           std::to_string(special_index + 1);
+  const BranchPoint& before = parent.points[point.point_before];
+  const BranchPoint& after = parent.points[point.point_before + 1];
+  const Eigen::VectorXd tangent = (before.tangent + after.tangent).normalized();
+  const BranchPointNormalForm form = locator_.NormalFormAt(point, tangent);
+  if (!form.success) {
+    problems->push_back("no branch switch at lambda = " + Text(point.parameter) + ": " + form.message);
+    return;
+  }
+  // The bifurcation point itself opens each half.
+  BranchPoint origin;
+  origin.state = point.state;
+  origin.parameter = point.parameter;
+  continuation_.Analyze(StackedState(origin), &origin);
+
+  int traced_half = -1;
+  for (const double sign : {+1.0, -1.0}) {
+    Branch half;
+    half.id = static_cast<int>(diagram->branches.size());
+    half.label = base + (sign > 0 ? "+" : "-");
+    half.parent_branch = parent_id;
+    half.origin_special_point = special_index;
+    half.depth = depth;
+    if (sign < 0 && traced_half >= 0 && options_.mirror_symmetric_halves && !point.broken_symmetry.empty()) {
+      for (const Symmetry& symmetry : system_.Symmetries()) {
+        if (symmetry.name != point.broken_symmetry) continue;
+        Branch mirror;
+        if (Mirror(diagram->branches[traced_half], symmetry, &mirror)) {
+          mirror.id = half.id;
+          mirror.label = half.label;
+          // Mirror the special points found on the source as well.
+          diagram->branches.push_back(std::move(mirror));
+          diagram->special_points[special_index].child_branches.push_back(half.id);
+          return;
+        }
+      }
+    }
+    BranchPoint start;
+    std::string message;
+    if (!StartOnBifurcatingBranch(point, form, sign, &start, &message)) {
+      problems->push_back("branch " + half.label + " not started: " + message);
+      continue;
+    }
+    origin.tangent = start.tangent;
+    // J is singular at the origin, so its count is decided by rounding: take
+    // the branch's own, so that the origin raises no event of its own.
+    origin.morse_index = start.morse_index;
+    const Clock::time_point trace_start = Clock::now();
+    const PseudoArclength::Result traced = continuation_.Trace(start);
+    summary->seconds_continuation += SecondsSince(trace_start);
+    summary->seconds_switching -= SecondsSince(trace_start);
+    summary->corrector_iterations += traced.corrector_iterations;
+    summary->rejected_steps += traced.rejected_steps;
+    half.points.push_back(origin);
+    half.points.insert(half.points.end(), traced.points.begin(), traced.points.end());
+    RecomputeArclength(&half.points);
+    half.end_forward = traced.end;
+    half.end_message = traced.message;
+    if (!RegularEnd(traced.end)) problems->push_back(half.label + ": " + traced.message);
+    traced_half = half.id;
+    diagram->special_points[special_index].child_branches.push_back(half.id);
+    diagram->branches.push_back(std::move(half));
+  }
+}
+
+}  // namespace platebif

@@ -1,0 +1,93 @@
+#ifndef PLATEBIF_CONTINUATION_BIFURCATION_DIAGRAM_H_
+#define PLATEBIF_CONTINUATION_BIFURCATION_DIAGRAM_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "continuation/bifurcation_locator.h"
+#include "continuation/branch.h"
+#include "continuation/parameterized_system.h"
+#include "continuation/pseudo_arclength.h"
+#include "continuation/special_point.h"
+
+namespace platebif {
+
+// All branches and special points found from one start.
+struct BifurcationDiagram {
+  std::vector<Branch> branches;              // branches[0] is the primary branch
+  std::vector<SpecialPoint> special_points;  // in order of discovery
+};
+
+// Traces the primary branch through a start point in both directions,
+// locates every change of the Jacobian's negative eigenvalue count, classifies
+// it, switches onto both halves of each pitchfork (recursively up to
+// max_depth) and follows them to the end of the parameter range.
+class BifurcationDiagramBuilder {
+ public:
+  struct Options {
+    PseudoArclength::Options continuation;
+    BifurcationLocator::Options location;
+    // |eps| of the first predicted point x_c + eps v + eps^2 w on a bifurcating
+    // branch, with ||v||_2 = 1. > 0. Halved (up to 5 times) if the corrector fails.
+    double switch_amplitude = 0.05;
+    // Pitchfork generations to switch onto: 0 primary only, 1 the primary's
+    // pitchforks, 2 also pitchforks on those branches, ... >= 0.
+    int max_depth = 1;
+    // Produce the second half of a symmetry-breaking pitchfork as the mirror
+    // image S x of the first, with every point's residual verified, instead of
+    // tracing it (half the cost). A mirror that fails verification is traced.
+    bool mirror_symmetric_halves = true;
+    bool IsValid(std::string* error) const;
+  };
+
+  struct Summary {
+    enum class Status {
+      kNotRun,
+      kCompleted,   // every branch reached a regular end, every special point converged
+      kIncomplete,  // a diagram exists, but something ended early (see message)
+      kFailed,      // no diagram: the start point could not be computed
+    };
+    Status status = Status::kNotRun;
+    std::string message = "not run";
+    int branches = 0;
+    int points = 0;
+    int special_points = 0;
+    int corrector_iterations = 0;
+    int rejected_steps = 0;
+    int location_eigensolves = 0;
+    double seconds_total = 0.0;
+    double seconds_continuation = 0.0;   // tracing (predictor, corrector, per-point analysis)
+    double seconds_location = 0.0;       // refining events
+    double seconds_switching = 0.0;      // normal forms, branch switching, mirroring
+    // A diagram that exists is usable for plotting; only kCompleted is complete.
+    bool IsUsable() const { return status == Status::kCompleted || status == Status::kIncomplete; }
+    std::string BriefReport() const;
+    std::string FullReport() const;
+  };
+  static std::string ToString(Summary::Status status);
+
+  // Throws std::invalid_argument for invalid options.
+  BifurcationDiagramBuilder(const ParameterizedSystem& system, const Options& options);
+
+  Summary Build(const Eigen::VectorXd& x0, double lambda0, BifurcationDiagram* diagram);
+
+ private:
+  void LocateEvents(int branch_index, BifurcationDiagram* diagram, Summary* summary,
+                    std::vector<std::string>* problems);
+  void SwitchAt(int special_index, BifurcationDiagram* diagram, Summary* summary,
+                std::vector<std::string>* problems);
+  bool StartOnBifurcatingBranch(const SpecialPoint& point, const BranchPointNormalForm& form,
+                                double sign, BranchPoint* start, std::string* message);
+  bool Mirror(const Branch& source, const Symmetry& symmetry, Branch* mirror) const;
+
+  const ParameterizedSystem& system_;
+  Options options_;
+  PseudoArclength continuation_;
+  BifurcationLocator locator_;
+};
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CONTINUATION_BIFURCATION_DIAGRAM_H_

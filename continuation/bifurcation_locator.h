@@ -1,0 +1,56 @@
+#ifndef PLATEBIF_CONTINUATION_BIFURCATION_LOCATOR_H_
+#define PLATEBIF_CONTINUATION_BIFURCATION_LOCATOR_H_
+
+#include <string>
+
+#include "continuation/arclength_corrector.h"
+#include "continuation/branch.h"
+#include "continuation/normal_form.h"
+#include "continuation/special_point.h"
+
+namespace platebif {
+
+// Locates the point between two accepted branch points where the negative
+// eigenvalue count changes, and classifies it.
+//
+// Location: Brent's method (inverse quadratic interpolation safeguarded by
+// bisection, superlinear on a simple root) on g(s) = mu_m(s), the m-th
+// smallest eigenvalue of (J, M) at the branch point a pseudo-arclength s
+// past `before` along its tangent, m = the smaller of the two counts. The
+// ordered eigenvalue is continuous and changes sign across the bracket. It
+// stops when the lambda bracket is below tolerance * |lambda|.
+//
+// Classification: a fold if the tangent's lambda component changes sign
+// across the bracket; otherwise a branch point: a pitchfork if the state is
+// invariant under a system symmetry whose null vector is odd, or if the
+// quadratic normal-form coefficient a2 vanishes; else transcritical; and
+// `multiple` if two eigenvalues change sign in the bracket.
+class BifurcationLocator {
+ public:
+  struct Options {
+    double tolerance = 1e-12;   // relative bracket in lambda, in (0, 1e-2]
+    int max_iterations = 60;    // eigen solves per event, >= 4
+    double derivative_step = 0.1;  // h of the normal-form differences (||v|| = 1), > 0
+    // |a2| relative to the normal form's scale below which a branch point
+    // without a symmetry is a pitchfork.
+    double pitchfork_a2_tolerance = 1e-7;
+    bool IsValid(std::string* error) const;
+  };
+
+  BifurcationLocator(ArclengthCorrector* corrector, const Options& options);
+
+  // `before` and `after` are consecutive points of one branch with different
+  // counts. The result has branch = -1 and point_before = -1; the caller fills them.
+  SpecialPoint Locate(const BranchPoint& before, const BranchPoint& after);
+
+  // Normal form at a located branch point (recomputed from its null vector).
+  BranchPointNormalForm NormalFormAt(const SpecialPoint& point, const Eigen::VectorXd& tangent) const;
+
+ private:
+  ArclengthCorrector* corrector_;
+  Options options_;
+};
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CONTINUATION_BIFURCATION_LOCATOR_H_

@@ -1,0 +1,219 @@
+#include "continuation/pseudo_arclength.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "continuation/spectral_analysis.h"
+
+namespace platebif {
+namespace {
+
+std::string Text(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+Eigen::VectorXd StackedState(const BranchPoint& point) {
+  Eigen::VectorXd y(point.state.size() + 1);
+  y << point.state, point.parameter;
+  return y;
+}
+
+bool PseudoArclength::Options::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& field, double value, const std::string& rule) {
+    if (error) *error = "PseudoArclength::Options::" + field + " = " + Text(value) + ". Violated: " + rule;
+    return false;
+  };
+  if (!(ds_min > 0.0 && std::isfinite(ds_min))) return fail("ds_min", ds_min, "ds_min > 0");
+  if (!(ds_max >= ds_min && std::isfinite(ds_max))) return fail("ds_max", ds_max, "ds_max >= ds_min");
+  if (!(ds_initial >= ds_min && ds_initial <= ds_max)) {
+    return fail("ds_initial", ds_initial, "ds_min <= ds_initial <= ds_max");
+  }
+  if (!(step_growth > 1.0 && std::isfinite(step_growth))) return fail("step_growth", step_growth, "step_growth > 1");
+  if (easy_iterations < 0) return fail("easy_iterations", easy_iterations, "easy_iterations >= 0");
+  if (hard_iterations <= easy_iterations) {
+    return fail("hard_iterations", hard_iterations, "hard_iterations > easy_iterations");
+  }
+  if (!(max_tangent_angle > 0.0 && max_tangent_angle <= M_PI / 2)) {
+    return fail("max_tangent_angle", max_tangent_angle, "0 < max_tangent_angle <= pi/2");
+  }
+  if (max_points < 2) return fail("max_points", max_points, "max_points >= 2");
+  if (!(max_state_norm > 0.0)) return fail("max_state_norm", max_state_norm, "max_state_norm > 0");
+  if (!(parameter_min < parameter_max)) {
+    return fail("parameter_max", parameter_max, "parameter_min < parameter_max");
+  }
+  if (eigenvalue_count < 0) return fail("eigenvalue_count", eigenvalue_count, "eigenvalue_count >= 0");
+  return newton.IsValid(error);
+}
+
+PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Options& options)
+    : system_(system), options_(options), corrector_(system, options.newton) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+}
+
+void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point) const {
+  const int n = system_.Dimension();
+  Eigen::MatrixXd jacobian(n, n);
+  system_.Jacobian(y.head(n), y(n), jacobian);
+  point->residual_norm = corrector_.ResidualNorm(y);
+  if (options_.eigenvalue_count == 0) {
+    point->morse_index = NegativeEigenvalueCount(system_, jacobian);
+    point->eigenvalues.resize(0);
+    return;
+  }
+  const SpectralAnalysis spectrum = AnalyzeSpectrum(system_, jacobian, false);
+  if (!spectrum.success) {
+    point->morse_index = NegativeEigenvalueCount(system_, jacobian);
+    point->eigenvalues.resize(0);
+    return;
+  }
+  point->morse_index = spectrum.negative_count;
+  const int kept = std::min<int>(n, std::max(options_.eigenvalue_count, spectrum.negative_count + 2));
+  point->eigenvalues = spectrum.eigenvalues.head(kept);
+}
+
+bool PseudoArclength::MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, double direction,
+                                     BranchPoint* start, std::string* message) {
+  const int n = system_.Dimension();
+  if (x0.size() != n) throw std::invalid_argument("PseudoArclength::MakeStartPoint: x0 has the wrong size");
+  Eigen::VectorXd y(n + 1);
+  y << x0, lambda0;
+  const KinsolNewton::Summary summary = corrector_.CorrectAtParameter(lambda0, &y);
+  if (!summary.IsUsable()) {
+    if (message) *message = "no solution at lambda = " + Text(lambda0) + " from the given start: " + summary.message;
+    return false;
+  }
+  Eigen::VectorXd orientation = Eigen::VectorXd::Zero(n + 1);
+  orientation(n) = direction >= 0.0 ? 1.0 : -1.0;
+  Eigen::VectorXd tangent;
+  if (!corrector_.Tangent(y, orientation, &tangent)) {
+    if (message) *message = "the start point at lambda = " + Text(lambda0) + " is singular (no unique tangent)";
+    return false;
+  }
+  start->state = y.head(n);
+  start->parameter = y(n);
+  start->tangent = tangent;
+  start->arclength = 0.0;
+  start->iterations = summary.iterations;
+  start->step = 0.0;
+  Analyze(y, start);
+  return true;
+}
+
+PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start) {
+  const int n = system_.Dimension();
+  Result result;
+  result.points.push_back(start);
+  double ds = options_.ds_initial;
+  while (true) {
+    if (static_cast<int>(result.points.size()) >= options_.max_points) {
+      result.end = BranchEnd::kMaxPoints;
+      result.message = "reached max_points = " + std::to_string(options_.max_points);
+      return result;
+    }
+    const BranchPoint& current = result.points.back();
+    const Eigen::VectorXd y_current = StackedState(current);
+    const Eigen::VectorXd& t = current.tangent;
+    const double lambda = current.parameter;
+    if ((lambda >= options_.parameter_max && t(n) > 0.0) ||
+        (lambda <= options_.parameter_min && t(n) < 0.0)) {
+      result.end = BranchEnd::kParameterBound;
+      result.message = "reached lambda = " + Text(lambda);
+      return result;
+    }
+    const auto reject = [&](const std::string& why) {
+      ++result.rejected_steps;
+      ds *= 0.5;
+      if (ds < options_.ds_min) {
+        result.end = BranchEnd::kStepTooSmall;
+        result.message = "step below ds_min = " + Text(options_.ds_min) + " at lambda = " + Text(lambda) +
+                         ": " + why;
+        return true;
+      }
+      return false;
+    };
+
+    Eigen::VectorXd y = y_current + ds * t;
+    const Eigen::VectorXd anchor = y;
+    KinsolNewton::Summary summary = corrector_.Correct(t, anchor, &y);
+    result.corrector_iterations += summary.iterations;
+    if (!summary.IsUsable()) {
+      if (reject("corrector: " + summary.message)) return result;
+      continue;
+    }
+    bool at_bound = false;
+    const double bound = y(n) > options_.parameter_max ? options_.parameter_max
+                         : y(n) < options_.parameter_min ? options_.parameter_min
+                                                          : y(n);
+    if (bound != y(n)) {
+      // End exactly on the bound: lambda fixed, from the chord's interpolant.
+      const double fraction = (bound - lambda) / (y(n) - lambda);
+      Eigen::VectorXd y_bound = y_current + fraction * (y - y_current);
+      const KinsolNewton::Summary bound_summary = corrector_.CorrectAtParameter(bound, &y_bound);
+      result.corrector_iterations += bound_summary.iterations;
+      if (!bound_summary.IsUsable()) {
+        if (reject("corrector at the parameter bound: " + bound_summary.message)) return result;
+        continue;
+      }
+      y = y_bound;
+      summary = bound_summary;
+      at_bound = true;
+    }
+    Eigen::VectorXd tangent;
+    if (!corrector_.Tangent(y, t, &tangent)) {
+      if (reject("singular tangent system")) return result;
+      continue;
+    }
+    const double angle = std::acos(std::clamp(tangent.dot(t), -1.0, 1.0));
+    const double chord = (y - y_current).norm();
+    if (angle > options_.max_tangent_angle && ds > 2.0 * options_.ds_min) {
+      ++result.rejected_steps;
+      ds = std::max(0.5 * std::min(ds, chord), options_.ds_min);
+      continue;
+    }
+    BranchPoint point;
+    point.state = y.head(n);
+    point.parameter = y(n);
+    point.tangent = tangent;
+    point.iterations = summary.iterations;
+    point.step = chord;
+    point.arclength = current.arclength + chord;
+    Analyze(y, &point);
+    // Never step over two crossings at once: refine until one, or ds_min.
+    if (std::abs(point.morse_index - current.morse_index) > 1 && chord > 2.0 * options_.ds_min) {
+      ++result.rejected_steps;
+      ds = std::max(0.5 * std::min(ds, chord), options_.ds_min);
+      continue;
+    }
+    result.points.push_back(point);
+    const int index = static_cast<int>(result.points.size()) - 1;
+    if (result.points[index].morse_index != result.points[index - 1].morse_index) {
+      result.events.push_back(index);
+    }
+    if (at_bound) {
+      result.end = BranchEnd::kParameterBound;
+      result.message = "reached lambda = " + Text(bound);
+      return result;
+    }
+    if (point.state.norm() > options_.max_state_norm) {
+      result.end = BranchEnd::kStateNormBound;
+      result.message = "||x|| = " + Text(point.state.norm()) + " exceeds max_state_norm = " +
+                       Text(options_.max_state_norm);
+      return result;
+    }
+    if (summary.iterations <= options_.easy_iterations) {
+      ds = std::min(ds * options_.step_growth, options_.ds_max);
+    } else if (summary.iterations >= options_.hard_iterations) {
+      ds = std::max(ds / options_.step_growth, options_.ds_min);
+    }
+  }
+}
+
+}  // namespace platebif

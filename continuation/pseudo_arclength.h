@@ -1,0 +1,89 @@
+#ifndef PLATEBIF_CONTINUATION_PSEUDO_ARCLENGTH_H_
+#define PLATEBIF_CONTINUATION_PSEUDO_ARCLENGTH_H_
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "continuation/arclength_corrector.h"
+#include "continuation/branch.h"
+#include "continuation/parameterized_system.h"
+#include "core/kinsol_newton.h"
+
+namespace platebif {
+
+// Tangent-predictor / KINSOL-corrector pseudo-arclength continuation of one
+// branch in one direction, with step control and monitoring of the Jacobian's
+// negative eigenvalue count at every accepted point.
+class PseudoArclength {
+ public:
+  struct Options {
+    static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    // Steps ds in the arclength of y = (x, lambda), ||dy||_2.
+    double ds_initial = 0.1;   // first step; ds_min <= ds_initial <= ds_max
+    double ds_min = 1e-8;      // > 0; a step that fails at ds_min ends the branch
+    double ds_max = 1.0;       // >= ds_initial
+    // ds *= step_growth after a step with <= easy_iterations corrector
+    // iterations, ds /= step_growth after one with >= hard_iterations. > 1.
+    double step_growth = 1.5;
+    int easy_iterations = 3;   // >= 0
+    int hard_iterations = 6;   // > easy_iterations
+    // Largest angle between successive unit tangents [rad]; a larger one halves
+    // the step (curvature control). In (0, pi/2].
+    double max_tangent_angle = 0.3;
+    int max_points = 5000;     // accepted points per traced direction, >= 2
+    double max_state_norm = kInfinity;  // stop once ||x||_2 exceeds it, > 0
+    double parameter_min = -kInfinity;  // the branch ends exactly on these bounds
+    double parameter_max = kInfinity;   // parameter_min < parameter_max
+    // Eigenvalues of (J, M) stored per point (the lowest ones; at least
+    // morse + 2 are kept so events can be refined). 0: only the count, by
+    // Bunch-Kaufman inertia (n^3/3 flops instead of an eigensolve).
+    int eigenvalue_count = 5;  // >= 0
+    KinsolNewton::Options newton;  // corrector (defaults: residual 1e-10, 10 iterations)
+    // Messages name the field, the value and the rule.
+    bool IsValid(std::string* error) const;
+  };
+
+  struct Result {
+    std::vector<BranchPoint> points;  // points[0] is the start
+    // Indices i >= 1 with points[i].morse_index != points[i - 1].morse_index.
+    std::vector<int> events;
+    BranchEnd end = BranchEnd::kNotRun;
+    std::string message;
+    int rejected_steps = 0;
+    int corrector_iterations = 0;
+  };
+
+  // Throws std::invalid_argument for invalid options.
+  PseudoArclength(const ParameterizedSystem& system, const Options& options);
+
+  // Solves F(x, lambda0) = 0 from x0 and orients the tangent towards
+  // increasing (direction > 0) or decreasing lambda. False (with the reason)
+  // if the corrector fails.
+  bool MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, double direction,
+                      BranchPoint* start, std::string* message);
+
+  // Continues from a corrected start point along its tangent until an end
+  // condition. The start is copied as points[0].
+  Result Trace(const BranchPoint& start);
+
+  // Fills morse_index, eigenvalues and residual_norm of a point at y.
+  void Analyze(const Eigen::VectorXd& y, BranchPoint* point) const;
+
+  ArclengthCorrector& corrector() { return corrector_; }
+  const Options& options() const { return options_; }
+
+ private:
+  const ParameterizedSystem& system_;
+  Options options_;
+  ArclengthCorrector corrector_;
+};
+
+// y = (x, lambda) of a point.
+Eigen::VectorXd StackedState(const BranchPoint& point);
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CONTINUATION_PSEUDO_ARCLENGTH_H_

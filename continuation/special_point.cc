@@ -1,0 +1,29 @@
+#include "continuation/special_point.h"
+
+namespace platebif {
+
+std::string ToString(SpecialPointType type) {
+  switch (type) {
+    case SpecialPointType::kPitchfork: return "pitchfork";
+    case SpecialPointType::kTranscritical: return "transcritical";
+    case SpecialPointType::kFold: return "fold";
+    case SpecialPointType::kMultiple: return "multiple";
+  }
+  return "unknown";
+}
+
+bool FromString(const std::string& name, SpecialPointType* type) {
+  for (const SpecialPointType candidate :
+       {SpecialPointType::kPitchfork, SpecialPointType::kTranscritical, SpecialPointType::kFold,
+        SpecialPointType::kMultiple}) {
+    if (name == ToString(candidate)) {
+      *type = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+int AutoTypeCode(SpecialPointType type) { return type == SpecialPointType::kFold ? 2 : 1; }
+
+}  // namespace platebif

@@ -1,0 +1,29 @@
+#include "problems/plate_system.h"
+
+namespace platebif {
+
+PlateSystem::PlateSystem(const PlateModel& model) : model_(model) {
+  symmetries_.push_back({"w->-w", -Eigen::VectorXd::Ones(model_.Size())});
+  const Eigen::VectorXd eta_signs = model_.EtaReflectionSigns();
+  // Only a basis with both parities has a non-trivial eta reflection.
+  if (eta_signs.size() > 0 && eta_signs.cwiseAbs().minCoeff() > 0.0 && (eta_signs.array() < 0.0).any()) {
+    symmetries_.push_back({"eta->1-eta", eta_signs});
+  }
+}
+
+void PlateSystem::Residual(const Eigen::Ref<const Eigen::VectorXd>& x, double lambda,
+                           Eigen::Ref<Eigen::VectorXd> residual) const {
+  residual = model_.Gradient(x, lambda);
+}
+
+void PlateSystem::Jacobian(const Eigen::Ref<const Eigen::VectorXd>& x, double lambda,
+                           Eigen::Ref<Eigen::MatrixXd> jacobian) const {
+  jacobian = model_.Hessian(x, lambda);
+}
+
+void PlateSystem::ParameterDerivative(const Eigen::Ref<const Eigen::VectorXd>& x, double /*lambda*/,
+                                      Eigen::Ref<Eigen::VectorXd> derivative) const {
+  derivative = model_.LoadDerivative(x);
+}
+
+}  // namespace platebif
