@@ -42,6 +42,7 @@ target_compile_options(platebif_tests PRIVATE ${PLATEBIF_WARNINGS})
 target_compile_definitions(platebif_tests PRIVATE
   PLATEBIF_EXECUTABLE="$<TARGET_FILE:platebif>"
   PLATEBIF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(platebif_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(platebif_tests PRIVATE platebif_lib GTest::gtest GTest::gtest_main)
 add_dependencies(platebif_tests platebif)
 include(GoogleTest)

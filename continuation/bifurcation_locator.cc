@@ -63,6 +63,7 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
   point.morse_before = before.morse_index;
   point.morse_after = after.morse_index;
   int evaluations = 0;
+  std::string last_corrector_message;
 
   Eigen::MatrixXd jacobian(n, n);
   auto spectrum_at = [&](const Eigen::VectorXd& y, bool vectors) {
@@ -84,7 +85,10 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
     sample.y = y_a + (s / s_b) * (y_b - y_a);
     const Eigen::VectorXd anchor = y_a + s * t_a;
     const KinsolNewton::Summary summary = corrector_->Correct(t_a, anchor, &sample.y);
-    if (!summary.IsUsable()) return sample;
+    if (!summary.IsUsable()) {
+      last_corrector_message = summary.message;
+      return sample;
+    }
     fill(&sample);
     return sample;
   };
@@ -176,8 +180,13 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
     a = b;
     const double s_next = b.s + (std::abs(d) > s_tolerance ? d : std::copysign(s_tolerance, half));
     b = sample_at(s_next);
+    // A probe exactly on the branch point makes the bordered Jacobian singular
+    // (secant steps land there on problems linear in s): nudge it into the bracket.
+    for (int nudge = 1; !b.ok && nudge <= 3; ++nudge) {
+      b = sample_at(s_next + std::pow(1e-3, 4 - nudge) * (c.s - s_next));
+    }
     if (!b.ok) {
-      failure = "corrector or eigensolver failed at s = " + Text(s_next);
+      failure = "corrector or eigensolver failed at s = " + Text(s_next) + ": " + last_corrector_message;
       b = a;
       break;
     }

@@ -1,0 +1,242 @@
+#include "continuation/diagram_writer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+#include "core/atomic_file.h"
+
+namespace platebif {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Number(double value) {
+  if (!std::isfinite(value)) return "nan";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+std::string AutoNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%15.7E", std::isfinite(value) ? value : 0.0);
+  return buffer;
+}
+
+std::string SafeLabel(const std::string& label) {
+  std::string safe;
+  for (const char c : label) {
+    safe += (c == '+') ? 'p' : (c == '-') ? 'm' : (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  }
+  return safe;
+}
+
+}  // namespace
+
+double SignedSquareRoot(double squared) {
+  return squared >= 0.0 ? std::sqrt(squared) : -std::sqrt(-squared);
+}
+
+DiagramWriter::DiagramWriter(const ParameterizedSystem& system, DiagramPresentation presentation)
+    : system_(system), presentation_(std::move(presentation)) {}
+
+double DiagramWriter::Physical(double lambda) const {
+  return presentation_.physical_parameter ? presentation_.physical_parameter(lambda) : kNaN;
+}
+
+DiagramFileNames DiagramWriter::FileNames(const BifurcationDiagram& diagram) {
+  DiagramFileNames names;
+  for (const Branch& branch : diagram.branches) {
+    names.branch_files.push_back("branch_" + std::to_string(branch.id) + "_" + SafeLabel(branch.label) + ".csv");
+  }
+  return names;
+}
+
+std::string DiagramWriter::BranchCsv(const Branch& branch) const {
+  std::ostringstream out;
+  const int k = presentation_.frequency_count;
+  out << "point,arclength,lambda,lambda_physical," << presentation_.observable_column << ","
+      << presentation_.physical_observable_column << ",norm,morse_index,stable";
+  for (int i = 1; i <= k; ++i) out << ",varpi_" << i;
+  for (int i = 1; i <= k; ++i) out << ",hz_" << i;
+  out << ",iterations,ds,residual\n";
+  for (size_t p = 0; p < branch.points.size(); ++p) {
+    const BranchPoint& point = branch.points[p];
+    const double observable = system_.Observable(point.state);
+    out << p << "," << Number(point.arclength) << "," << Number(point.parameter) << ","
+        << Number(Physical(point.parameter)) << "," << Number(observable) << ","
+        << Number(presentation_.physical_observable ? presentation_.physical_observable(observable) : kNaN)
+        << "," << Number(point.state.norm()) << "," << point.morse_index << ","
+        << (point.IsStable() ? 1 : 0);
+    for (int i = 0; i < k; ++i) {
+      out << "," << Number(i < point.eigenvalues.size() ? SignedSquareRoot(point.eigenvalues(i)) : kNaN);
+    }
+    for (int i = 0; i < k; ++i) {
+      const double varpi = i < point.eigenvalues.size() ? SignedSquareRoot(point.eigenvalues(i)) : kNaN;
+      out << "," << Number(presentation_.frequency_hz && std::isfinite(varpi) ? presentation_.frequency_hz(varpi) : kNaN);
+    }
+    out << "," << point.iterations << "," << Number(point.step) << "," << Number(point.residual_norm) << "\n";
+  }
+  return out.str();
+}
+
+std::string DiagramWriter::AutoTable(const BifurcationDiagram& diagram) const {
+  std::ostringstream out;
+  int label = 0;
+  for (const Branch& branch : diagram.branches) {
+    char header[160];
+    std::snprintf(header, sizeof(header), "%4d%6s%4s%5s%15s%15s%15s\n", 0, "PT", "TY", "LAB", "PAR(0)",
+                  "L2-NORM", "U(0)");
+    out << header;
+    // Special points on this branch, by the point they follow.
+    std::vector<const SpecialPoint*> specials;
+    for (const SpecialPoint& point : diagram.special_points) {
+      if (point.branch == branch.id) specials.push_back(&point);
+    }
+    int number = 0;
+    auto row = [&](int type, const Eigen::VectorXd& state, double lambda, bool stable, bool labelled) {
+      ++number;
+      char line[160];
+      std::snprintf(line, sizeof(line), "%4d%6d%4d%5d%s%s%s\n", branch.id + 1, stable ? -number : number, type,
+                    labelled ? ++label : 0, AutoNumber(lambda).c_str(), AutoNumber(state.norm()).c_str(),
+                    AutoNumber(system_.Observable(state)).c_str());
+      out << line;
+    };
+    for (size_t p = 0; p < branch.points.size(); ++p) {
+      const BranchPoint& point = branch.points[p];
+      const bool end = p == 0 || p + 1 == branch.points.size();
+      row(end ? 9 : 0, point.state, point.parameter, point.IsStable(), end);
+      for (const SpecialPoint* special : specials) {
+        if (special->point_before == static_cast<int>(p)) {
+          row(AutoTypeCode(special->type), special->state, special->parameter, false, true);
+        }
+      }
+    }
+  }
+  return out.str();
+}
+
+std::string DiagramWriter::SummaryJson(const BifurcationDiagram& diagram,
+                                       const BifurcationDiagramBuilder::Summary& summary,
+                                       const std::function<void(JsonWriter*)>& header) const {
+  std::ostringstream out;
+  JsonWriter json(&out);
+  json.BeginObject();
+  if (header) header(&json);
+  json.Field("parameter", presentation_.parameter_name);
+  json.Field("physical_parameter", presentation_.physical_parameter_name);
+  json.Field("physical_parameter_unit", presentation_.physical_parameter_unit);
+  json.Key("status");
+  json.BeginObject();
+  json.Field("status", BifurcationDiagramBuilder::ToString(summary.status));
+  json.Field("message", summary.message);
+  json.Field("complete", summary.status == BifurcationDiagramBuilder::Summary::Status::kCompleted);
+  json.EndObject();
+
+  json.Key("special_points");
+  json.BeginArray();
+  for (const SpecialPoint& point : diagram.special_points) {
+    json.BeginObject();
+    json.Field("type", platebif::ToString(point.type));
+    json.Field("branch", point.branch);
+    json.Field("lambda", point.parameter);
+    json.Field("physical", Physical(point.parameter));
+    json.Key("bracket");
+    json.BeginArray();
+    json.Number(point.bracket_low);
+    json.Number(point.bracket_high);
+    json.EndArray();
+    json.Key("bracket_physical");
+    json.BeginArray();
+    json.Number(Physical(point.bracket_low));
+    json.Number(Physical(point.bracket_high));
+    json.EndArray();
+    json.Field("precision", point.precision);
+    json.Field("converged", point.converged);
+    json.Field("status", point.status);
+    json.Field("evaluations", point.evaluations);
+    json.Field("morse_before", point.morse_before);
+    json.Field("morse_after", point.morse_after);
+    json.Field("crossing_eigenvalue", point.crossing_eigenvalue);
+    json.Field("parameter_derivative_projection", point.parameter_derivative_projection);
+    json.Field("broken_symmetry", point.broken_symmetry);
+    json.Field("null_vector_parity", point.null_vector_parity);
+    json.Field("kappa", point.kappa);
+    json.Field("kappa_normalization", point.kappa_normalization);
+    json.Field("criticality", point.criticality);
+    json.Field(presentation_.observable_column, system_.Observable(point.state));
+    if (!presentation_.reference_name.empty()) {
+      json.Field(presentation_.reference_name, presentation_.reference_critical_value);
+    }
+    json.Key("child_branches");
+    json.BeginArray();
+    for (const int child : point.child_branches) json.Integer(child);
+    json.EndArray();
+    json.Key("null_vector");
+    json.BeginArray();
+    for (int i = 0; i < point.null_vector.size(); ++i) json.Number(point.null_vector(i));
+    json.EndArray();
+    json.EndObject();
+  }
+  json.EndArray();
+
+  const DiagramFileNames names = FileNames(diagram);
+  json.Key("branches");
+  json.BeginArray();
+  for (size_t b = 0; b < diagram.branches.size(); ++b) {
+    const Branch& branch = diagram.branches[b];
+    json.BeginObject();
+    json.Field("id", branch.id);
+    json.Field("label", branch.label);
+    json.Field("file", names.branch_files[b]);
+    json.Field("points", static_cast<int>(branch.points.size()));
+    json.Field("parent_branch", branch.parent_branch);
+    json.Field("origin_special_point", branch.origin_special_point);
+    json.Field("depth", branch.depth);
+    json.Field("mirrored", branch.mirrored);
+    if (branch.mirrored) {
+      json.Field("mirror_of", branch.mirror_of);
+      json.Field("mirror_symmetry", branch.mirror_symmetry);
+      json.Field("mirror_max_residual", branch.mirror_max_residual);
+    }
+    json.Field("end_forward", platebif::ToString(branch.end_forward));
+    json.Field("end_backward", platebif::ToString(branch.end_backward));
+    json.Field("end_message", branch.end_message);
+    json.EndObject();
+  }
+  json.EndArray();
+  json.Field("auto_table", names.auto_table);
+
+  json.Key("timings");
+  json.BeginObject();
+  json.Field("total_s", summary.seconds_total);
+  json.Field("continuation_s", summary.seconds_continuation);
+  json.Field("location_s", summary.seconds_location);
+  json.Field("switching_s", summary.seconds_switching);
+  json.Field("corrector_iterations", summary.corrector_iterations);
+  json.Field("rejected_steps", summary.rejected_steps);
+  json.Field("location_eigensolves", summary.location_eigensolves);
+  json.Field("points", summary.points);
+  json.EndObject();
+  json.EndObject();
+  out << "\n";
+  return out.str();
+}
+
+bool DiagramWriter::Write(const std::string& directory, const BifurcationDiagram& diagram,
+                          const BifurcationDiagramBuilder::Summary& summary,
+                          const std::function<void(JsonWriter*)>& header, std::string* error) const {
+  const DiagramFileNames names = FileNames(diagram);
+  for (size_t b = 0; b < diagram.branches.size(); ++b) {
+    if (!WriteFileAtomically(directory + "/" + names.branch_files[b], BranchCsv(diagram.branches[b]), error)) {
+      return false;
+    }
+  }
+  return WriteFileAtomically(directory + "/" + names.auto_table, AutoTable(diagram), error) &&
+         WriteFileAtomically(directory + "/" + names.summary, SummaryJson(diagram, summary, header), error);
+}
+
+}  // namespace platebif

@@ -1,0 +1,74 @@
+#ifndef PLATEBIF_CONTINUATION_DIAGRAM_WRITER_H_
+#define PLATEBIF_CONTINUATION_DIAGRAM_WRITER_H_
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "continuation/bifurcation_diagram.h"
+#include "continuation/parameterized_system.h"
+#include "core/json_writer.h"
+
+namespace platebif {
+
+// How the problem layer wants its diagram presented: names and conversions
+// to physical units. Empty conversions mean "no physical data" (null / nan).
+struct DiagramPresentation {
+  std::string parameter_name = "lambda";          // the dimensionless parameter's symbol ("p", "gamma2")
+  std::string physical_parameter_name;            // "A", "Omega"
+  std::string physical_parameter_unit;            // "m/s^2", "rad/s"
+  std::function<double(double)> physical_parameter;   // lambda -> physical
+  std::string observable_column = "observable";   // "tip"
+  std::string physical_observable_column = "observable_physical";  // "tip_m"
+  std::function<double(double)> physical_observable;  // observable -> physical
+  std::function<double(double)> frequency_hz;     // sqrt(eigenvalue) -> Hz
+  int frequency_count = 5;                        // varpi_1..k columns
+  // The estimate a reader compares a special point with (e.g. the paper's one-mode value).
+  std::optional<double> reference_critical_value;
+  std::string reference_name;                     // "one_mode_estimate"
+};
+
+// The files of one diagram, relative to the output directory.
+struct DiagramFileNames {
+  std::vector<std::string> branch_files;  // one CSV per branch, in branch order
+  std::string summary = "summary.json";
+  std::string auto_table = "b.platebif";
+};
+
+// Writes a diagram into an existing directory: branch_<id>_<label>.csv per
+// branch, summary.json and an AUTO-07p style branch table. Each file is
+// written atomically (core/atomic_file.h). `header` adds the caller's
+// top-level fields (scene, discretization, options) to summary.json.
+class DiagramWriter {
+ public:
+  DiagramWriter(const ParameterizedSystem& system, DiagramPresentation presentation);
+
+  static DiagramFileNames FileNames(const BifurcationDiagram& diagram);
+
+  bool Write(const std::string& directory, const BifurcationDiagram& diagram,
+             const BifurcationDiagramBuilder::Summary& summary,
+             const std::function<void(JsonWriter*)>& header, std::string* error) const;
+
+  // The text of one branch CSV (documented in README.md, "Output files").
+  std::string BranchCsv(const Branch& branch) const;
+  // The AUTO b.-file text: BR PT TY LAB PAR L2-NORM <observable>; PT < 0 is a
+  // stable point (AUTO's convention); TY 1 BP, 2 LP, 9 EP, 0 regular.
+  std::string AutoTable(const BifurcationDiagram& diagram) const;
+  std::string SummaryJson(const BifurcationDiagram& diagram,
+                          const BifurcationDiagramBuilder::Summary& summary,
+                          const std::function<void(JsonWriter*)>& header) const;
+
+ private:
+  double Physical(double lambda) const;
+  const ParameterizedSystem& system_;
+  DiagramPresentation presentation_;
+};
+
+// sign(mu) sqrt(|mu|): a frequency from a squared one, negative for an
+// unstable direction (mu < 0) instead of NaN.
+double SignedSquareRoot(double squared);
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CONTINUATION_DIAGRAM_WRITER_H_
