@@ -1,0 +1,195 @@
+#include "cli/trace_command.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "cli/option_parsing.h"
+#include "continuation/bifurcation_diagram.h"
+#include "continuation/diagram_writer.h"
+#include "core/atomic_file.h"
+#include "problems/option_values.h"
+#include "problems/plate_basis.h"
+#include "problems/plate_model.h"
+#include "problems/plate_presentation.h"
+#include "problems/plate_system.h"
+#include "problems/scene_file.h"
+#include "problems/trace_settings.h"
+#include "problems/trivial_state_modes.h"
+#include "problems/usage_error.h"
+
+namespace platebif {
+namespace {
+
+namespace po = boost::program_options;
+
+CommandLineSpec TraceCommandSpec() {
+  CommandLineSpec spec;
+  spec.usage = "platebif trace --scene FILE --out DIR [--force] [--section.key value ...]";
+  spec.summary =
+      "Pseudo-arclength continuation of the plate's equilibria in the load (p or A in translation,\n"
+      "gamma2 or Omega in rotation): the trivial branch W = 0, every change of its Morse index\n"
+      "located and classified, both buckled halves of each pitchfork, and the lowest natural\n"
+      "frequencies along every branch. Writes branch CSVs, summary.json and an AUTO-style table.";
+  return spec;
+}
+
+void WriteSceneHeader(const SceneSetup& setup, const TraceSettings& settings, const PlateModel& model,
+                      const TrivialStateModes& direct, double direct_seconds, JsonWriter* json) {
+  const Scene& scene = setup.scene;
+  json->Key("scene");
+  json->BeginObject();
+  json->Field("kind", ToString(scene.kind));
+  json->Field("c", scene.model.aspect_ratio);
+  json->Field("nu", scene.model.poisson_ratio);
+  json->Field("r", scene.model.hub_radius_ratio);
+  json->Field("load", scene.load);
+  json->Field("physical_plate", scene.has_physical_plate);
+  if (scene.has_physical_plate) {
+    json->Field("a", scene.length);
+    json->Field("b", scene.width);
+    json->Field("h", scene.thickness);
+    json->Field("E", scene.youngs_modulus);
+    json->Field("rho", scene.density);
+    json->Field("D", scene.FlexuralRigidity());
+  }
+  json->EndObject();
+  json->Key("discretization");
+  json->BeginObject();
+  json->Field("basis", ToString(setup.ritz.basis));
+  json->Field("nx", setup.ritz.nx);
+  json->Field("ny", setup.ritz.ny);
+  json->Field("symmetry", ToString(setup.ritz.symmetry));
+  json->Field("size", model.Size());
+  json->EndObject();
+  json->Key("continuation");
+  json->BeginObject();
+  json->Field("parameter", ToString(settings.parameter));
+  json->Field("from", settings.from);
+  json->Field("to", settings.to);
+  json->Field("lambda_from", settings.lambda_from);
+  json->Field("lambda_to", settings.lambda_to);
+  json->Field("lambda_start", settings.lambda_start);
+  json->Field("tol", settings.builder.location.tolerance);
+  json->Field("residual_tol", settings.builder.continuation.newton.residual_tolerance);
+  json->Field("ds", settings.builder.continuation.ds_initial);
+  json->Field("ds_min", settings.builder.continuation.ds_min);
+  json->Field("ds_max", settings.builder.continuation.ds_max);
+  json->Field("depth", settings.builder.max_depth);
+  json->Field("mirror", settings.builder.mirror_symmetric_halves);
+  json->EndObject();
+  // The direct route (platebif modes) at the same discretization, for comparison.
+  json->Key("direct_critical_loads");
+  json->BeginArray();
+  for (const CriticalLoad& load : direct.critical_loads) {
+    json->BeginObject();
+    json->Field("lambda", load.load);
+    json->Field("physical", scene.PhysicalLoad(load.load));
+    json->Field("symmetry", ToString(load.symmetry));
+    json->EndObject();
+  }
+  json->EndArray();
+  json->Field("direct_solve_s", direct_seconds);
+}
+
+void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBuilder::Summary& summary,
+                  const Scene& scene, const PlateModel& model, const std::string& directory) {
+  std::printf("%s\n", summary.BriefReport().c_str());
+  const std::string name = scene.LoadName(), physical = scene.PhysicalLoadName();
+  for (const SpecialPoint& point : diagram.special_points) {
+    std::printf("  %-13s on branch %d: %s = %.15g", ToString(point.type).c_str(), point.branch, name.c_str(),
+                point.parameter);
+    if (scene.has_physical_plate) {
+      std::printf(" (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
+                  scene.PhysicalLoadUnit().c_str());
+    }
+    std::printf(", precision %.1e%s", point.precision, point.converged ? "" : " NOT CONVERGED");
+    if (point.type == SpecialPointType::kPitchfork && std::isfinite(point.kappa)) {
+      std::printf(", kappa = %.10g (%s)", point.kappa, point.criticality.c_str());
+    }
+    std::printf("\n");
+  }
+  for (const Branch& branch : diagram.branches) {
+    const BranchPoint& last = branch.points.back();
+    std::printf("  branch %d %-10s %4zu points, ends at %s = %.10g with tip W/h = %.10g%s\n", branch.id,
+                branch.label.c_str(), branch.points.size(), name.c_str(), last.parameter,
+                model.TipDeflection(last.state), branch.mirrored ? " (mirror image, verified)" : "");
+  }
+  if (summary.status != BifurcationDiagramBuilder::Summary::Status::kCompleted) {
+    std::printf("  incomplete: %s\n", summary.message.c_str());
+  }
+  std::printf("diagram written to %s\n", directory.c_str());
+}
+
+}  // namespace
+
+int RunTraceCommand(int argc, char** argv) {
+  SceneSetup setup;
+  std::string out_directory;
+  bool force = false;
+  po::variables_map values;
+  try {
+    po::options_description options;
+    AddSceneOptions(&options);
+    AddTraceOptions(&options);
+    options.add_options()
+        ("out", po::value<std::string>(), "output directory (same as output.dir); must not exist unless --force")
+        ("force", po::bool_switch(), "replace an existing output directory");
+    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), options, std::cout);
+    if (parsed.help_printed) return 0;
+    values = parsed.values;
+    setup = SceneSetupFromOptions(values);
+    out_directory = OptionOr<std::string>(values, "out", OptionOr<std::string>(values, "output.dir", ""));
+    force = OptionOr<bool>(values, "force", false);
+    if (out_directory.empty()) throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
+  } catch (const UsageError& error) {
+    std::cerr << "platebif trace: " << error.what() << "\n";
+    return 2;
+  }
+
+  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz));
+  const auto direct_start = std::chrono::steady_clock::now();
+  const TrivialStateModes direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count);
+  const double direct_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
+  const double first_critical = direct.success && !direct.critical_loads.empty()
+                                    ? direct.critical_loads.front().load
+                                    : std::nan("");
+  TraceSettings settings;
+  try {
+    settings = TraceSettingsFromOptions(values, setup.scene, setup.mode_count, first_critical);
+  } catch (const UsageError& error) {
+    std::cerr << "platebif trace: " << error.what() << "\n";
+    return 2;
+  }
+
+  StagingDirectory staging(out_directory);
+  std::string error;
+  if (!staging.Open(force, &error)) {
+    std::cerr << "platebif trace: " << error << "\n";
+    return 2;
+  }
+  const PlateSystem system(model);
+  BifurcationDiagramBuilder builder(system, settings.builder);
+  BifurcationDiagram diagram;
+  const BifurcationDiagramBuilder::Summary summary =
+      builder.Build(Eigen::VectorXd::Zero(model.Size()), settings.lambda_start, &diagram);
+  if (!summary.IsUsable()) {
+    std::cerr << "platebif trace: numerical failure, no diagram written: " << summary.message << "\n";
+    return 1;
+  }
+  const DiagramWriter writer(system, MakePlatePresentation(setup.scene, settings.frequency_count));
+  const auto header = [&](JsonWriter* json) {
+    WriteSceneHeader(setup, settings, model, direct, direct_seconds, json);
+  };
+  if (!writer.Write(staging.path(), diagram, summary, header, &error) || !staging.Commit(&error)) {
+    std::cerr << "platebif trace: cannot write the diagram: " << error << "\n";
+    return 1;
+  }
+  PrintSummary(diagram, summary, setup.scene, model, staging.target());
+  return summary.status == BifurcationDiagramBuilder::Summary::Status::kCompleted ? 0 : 3;
+}
+
+}  // namespace platebif
