@@ -1,0 +1,157 @@
+#include "core/generalized_eigen.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace platebif {
+
+namespace {
+
+// Relative size below which mu counts as zero, i.e. lambda = -1/mu as infinite:
+// a few hundred ulps of the largest |mu|, well above the rounding noise of the
+// reduction yet far below any physically meaningful load ratio.
+constexpr double kInfiniteLoadRelativeTolerance = 1e-13;
+
+void CheckShapes(const char* function, const char* first_name,
+                 const Eigen::Ref<const Eigen::MatrixXd>& first, const char* second_name,
+                 const Eigen::Ref<const Eigen::MatrixXd>& second) {
+  const auto shape = [](const Eigen::Ref<const Eigen::MatrixXd>& m) {
+    return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
+  };
+  if (first.rows() != first.cols() || second.rows() != second.cols() ||
+      first.rows() != second.rows()) {
+    throw std::invalid_argument(std::string(function) + ": " + first_name + " is " +
+                                shape(first) + ", " + second_name + " is " + shape(second) +
+                                ". Violated: both square of the same size");
+  }
+}
+
+bool LowerTriangleFinite(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    for (Eigen::Index i = j; i < m.rows(); ++i) {
+      if (!std::isfinite(m(i, j))) return false;
+    }
+  }
+  return true;
+}
+
+void FixSigns(Eigen::MatrixXd* vectors) {
+  for (Eigen::Index j = 0; j < vectors->cols(); ++j) {
+    Eigen::Index largest = 0;
+    vectors->col(j).cwiseAbs().maxCoeff(&largest);
+    if ((*vectors)(largest, j) < 0.0) vectors->col(j) *= -1.0;
+  }
+}
+
+// Shared by both public functions, which differ only in how mu is mapped.
+// `definite_name` names the matrix that must be positive definite in messages.
+SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& definite,
+                                         bool compute_vectors, const std::string& function,
+                                         const std::string& symmetric_name,
+                                         const std::string& definite_name) {
+  SymmetricEigenResult result;
+  if (!LowerTriangleFinite(symmetric) || !LowerTriangleFinite(definite)) {
+    result.message = function + ": " + symmetric_name + " or " + definite_name +
+                     " has a non-finite entry in its lower triangle";
+    return result;
+  }
+  const Eigen::Index n = symmetric.rows();
+  if (n == 0) {
+    result.eigenvalues.resize(0);
+    if (compute_vectors) result.eigenvectors.resize(0, 0);
+    result.success = true;
+    result.message = "ok";
+    return result;
+  }
+  // GeneralizedSelfAdjointEigenSolver ignores a failed Cholesky factorization
+  // and returns garbage, so definiteness is checked here first (n^3 / 3 flops,
+  // small next to the eigensolve's ~9 n^3).
+  const Eigen::LLT<Eigen::MatrixXd> cholesky(definite);
+  if (cholesky.info() != Eigen::Success) {
+    result.message = function + ": Cholesky factorization of " + definite_name +
+                     " failed: it is not symmetric positive definite";
+    return result;
+  }
+  const int options =
+      (compute_vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly) | Eigen::Ax_lBx;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(symmetric, definite,
+                                                                         options);
+  if (solver.info() != Eigen::Success) {
+    result.message = function + ": the symmetric QR iteration did not converge";
+    return result;
+  }
+  result.eigenvalues = solver.eigenvalues();
+  if (compute_vectors) result.eigenvectors = solver.eigenvectors();
+  if (!result.eigenvalues.allFinite() ||
+      (compute_vectors && !result.eigenvectors.allFinite())) {
+    result.eigenvalues.resize(0);
+    result.eigenvectors.resize(0, 0);
+    result.message = function + ": non-finite eigenpairs; " + definite_name +
+                     " is too close to singular";
+    return result;
+  }
+  result.success = true;
+  result.message = "ok";
+  return result;
+}
+
+}  // namespace
+
+SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
+                                               const Eigen::Ref<const Eigen::MatrixXd>& mass,
+                                               bool compute_vectors) {
+  CheckShapes("SolveGeneralizedSymmetric", "stiffness", stiffness, "mass", mass);
+  SymmetricEigenResult result = SolveDefinitePencil(
+      stiffness, mass, compute_vectors, "SolveGeneralizedSymmetric", "stiffness", "mass");
+  if (result.success && compute_vectors) FixSigns(&result.eigenvectors);
+  return result;
+}
+
+SymmetricEigenResult SolveBucklingEigenproblem(
+    const Eigen::Ref<const Eigen::MatrixXd>& positive_definite,
+    const Eigen::Ref<const Eigen::MatrixXd>& load_matrix, bool compute_vectors) {
+  CheckShapes("SolveBucklingEigenproblem", "positive_definite", positive_definite,
+              "load_matrix", load_matrix);
+  // B v = mu A v keeps the definite matrix on the right, where the Cholesky
+  // reduction needs it; (A + lambda B) v = 0 then gives lambda = -1 / mu.
+  const SymmetricEigenResult pencil =
+      SolveDefinitePencil(load_matrix, positive_definite, compute_vectors,
+                          "SolveBucklingEigenproblem", "load_matrix", "positive_definite");
+  if (!pencil.success) return pencil;
+
+  const Eigen::Index n = pencil.eigenvalues.size();
+  const double max_abs_mu = n > 0 ? pencil.eigenvalues.cwiseAbs().maxCoeff() : 0.0;
+  std::vector<Eigen::Index> finite;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (std::abs(pencil.eigenvalues(j)) > kInfiniteLoadRelativeTolerance * max_abs_mu) {
+      finite.push_back(j);
+    }
+  }
+  std::vector<double> lambdas(finite.size());
+  for (std::size_t i = 0; i < finite.size(); ++i) lambdas[i] = -1.0 / pencil.eigenvalues(finite[i]);
+  std::vector<std::size_t> order(finite.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&lambdas](std::size_t p, std::size_t q) { return lambdas[p] < lambdas[q]; });
+
+  SymmetricEigenResult result;
+  const Eigen::Index count = static_cast<Eigen::Index>(order.size());
+  result.eigenvalues.resize(count);
+  if (compute_vectors) result.eigenvectors.resize(n, count);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    result.eigenvalues(i) = lambdas[order[i]];
+    // GeneralizedSelfAdjointEigenSolver already normalizes v^T A v = 1.
+    if (compute_vectors) result.eigenvectors.col(i) = pencil.eigenvectors.col(finite[order[i]]);
+  }
+  if (compute_vectors) FixSigns(&result.eigenvectors);
+  result.success = true;
+  result.message = "ok";
+  return result;
+}
+
+}  // namespace platebif

@@ -1,0 +1,54 @@
+#ifndef PLATEBIF_CORE_GENERALIZED_EIGEN_H_
+#define PLATEBIF_CORE_GENERALIZED_EIGEN_H_
+
+#include <string>
+
+#include <Eigen/Dense>
+
+namespace platebif {
+
+// Result of a dense symmetric (generalized) eigenproblem. A failure (a mass
+// matrix that is not positive definite, non-finite input, no convergence of
+// the QR iteration) is reported here, not thrown: it is a numerical outcome.
+struct SymmetricEigenResult {
+  // Ascending.
+  Eigen::VectorXd eigenvalues;
+  // Column j belongs to eigenvalues(j). Empty (0 x 0) when vectors were not
+  // requested or on failure. Each column's sign is fixed so that its entry of
+  // largest magnitude is positive, so repeated solves agree.
+  Eigen::MatrixXd eigenvectors;
+  bool success = false;
+  // Names the problem on failure; "ok" on success.
+  std::string message;
+};
+
+// K v = mu M v with K symmetric and M symmetric positive definite, reduced to
+// the standard problem L^{-1} K L^{-T} by the Cholesky factor M = L L^T
+// (Eigen::GeneralizedSelfAdjointEigenSolver, Ax_lBx). Eigenvectors are
+// M-orthonormal: V^T M V = I, V^T K V = diag(mu).
+// Only the lower triangles of K and M are read.
+// If the Cholesky factorization of M breaks down (M not positive definite in
+// floating point), success = false and the message says so.
+// Throws std::invalid_argument if the matrices are not square of equal size.
+SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
+                                               const Eigen::Ref<const Eigen::MatrixXd>& mass,
+                                               bool compute_vectors);
+
+// Linear buckling (A + lambda B) v = 0 with A symmetric positive definite (the
+// stiffness at the reference state) and B symmetric, possibly indefinite (the
+// load-geometric matrix per unit load). Solved as B v = mu A v, which needs
+// only A to be definite; then lambda = -1 / mu. Eigenvalues with
+// |mu| <= 1e-13 * max_j |mu_j| belong to lambda = infinity (directions the
+// load does not destabilize) and are dropped, so the result may have fewer
+// than n entries (none if B = 0).
+// Returns the finite lambdas ascending (negative ones are buckling under the
+// reversed load) with eigenvectors normalized v^T A v = 1.
+// A not positive definite -> success = false. Only lower triangles are read.
+// Throws std::invalid_argument if the matrices are not square of equal size.
+SymmetricEigenResult SolveBucklingEigenproblem(
+    const Eigen::Ref<const Eigen::MatrixXd>& positive_definite,
+    const Eigen::Ref<const Eigen::MatrixXd>& load_matrix, bool compute_vectors);
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CORE_GENERALIZED_EIGEN_H_

@@ -1,0 +1,474 @@
+#include "core/kinsol_newton.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+// The only file that sees SUNDIALS: its API changed in version 7 (SUNContext
+// creation, error handling), so a port touches this file alone.
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace platebif {
+
+namespace {
+
+// Shortest text that reads back as the same double, so option messages show
+// exactly the value the caller set ("0", "1e-10", not "1.0000000000000000e-10").
+std::string FormatDouble(double value) {
+  char buffer[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
+std::string ReturnFlagName(int flag) {
+  // KINGetReturnFlagName mallocs its answer.
+  char* name = KINGetReturnFlagName(flag);
+  std::string result = name != nullptr ? name : "KIN_UNKNOWN_FLAG";
+  std::free(name);
+  return result;
+}
+
+double MaxNormOrNaN(const Eigen::VectorXd& v) {
+  if (!v.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
+}
+
+struct ContextDeleter {
+  void operator()(SUNContext context) const { SUNContext_Free(&context); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector vector) const { N_VDestroy(vector); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix matrix) const { SUNMatDestroy(matrix); }
+};
+struct LinearSolverDeleter {
+  void operator()(SUNLinearSolver solver) const { SUNLinSolFree(solver); }
+};
+struct KinsolDeleter {
+  void operator()(void* memory) const { KINFree(&memory); }
+};
+
+using ContextHandle = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorHandle = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using MatrixHandle = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+using LinearSolverHandle =
+    std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
+using KinsolHandle = std::unique_ptr<void, KinsolDeleter>;
+
+}  // namespace
+
+struct KinsolNewton::Impl {
+  int size = 0;
+  Options options;
+
+  // Declaration order is construction order; members are destroyed in
+  // reverse, i.e. KINSOL memory, linear solver, matrix, vectors, context, as
+  // SUNDIALS requires (each object refers to the ones declared above it).
+  ContextHandle context;
+  VectorHandle solution;
+  VectorHandle unit_scale;
+  MatrixHandle jacobian;
+  LinearSolverHandle linear_solver;
+  KinsolHandle kinsol;
+
+  // State of the Solve in progress. The callbacks receive `this` as user
+  // data; Impl lives on the heap, so the pointer survives moves of the
+  // KinsolNewton that owns it.
+  const NonlinearSystem* system = nullptr;
+  std::exception_ptr pending_exception;
+  std::string last_kinsol_message;
+  int nonfinite_residuals = 0;
+  int nonfinite_jacobians = 0;
+  long jacobian_evaluations = 0;
+  Eigen::VectorXd residual;
+
+  void ResetSolveState(const NonlinearSystem* new_system) {
+    system = new_system;
+    pending_exception = nullptr;
+    last_kinsol_message.clear();
+    nonfinite_residuals = 0;
+    nonfinite_jacobians = 0;
+    jacobian_evaluations = 0;
+  }
+
+  void Check(int flag, const char* call) const {
+    if (flag < 0) {
+      throw std::runtime_error(std::string("KinsolNewton: ") + call + " failed with " +
+                               ReturnFlagName(flag) +
+                               (last_kinsol_message.empty() ? "" : ": " + last_kinsol_message));
+    }
+  }
+
+  // A C++ exception must not unwind through KINSOL's C frames, so the
+  // callbacks catch everything, park it and return a negative
+  // (unrecoverable) code; Solve rethrows once KINSol has returned.
+  static int ResidualCallback(N_Vector y, N_Vector f, void* user_data) {
+    Impl* impl = static_cast<Impl*>(user_data);
+    if (impl->pending_exception) return -1;
+    try {
+      const Eigen::Map<const Eigen::VectorXd> y_view(N_VGetArrayPointer(y), impl->size);
+      Eigen::Map<Eigen::VectorXd> f_view(N_VGetArrayPointer(f), impl->size);
+      impl->system->Residual(y_view, f_view);
+      if (!f_view.allFinite()) {
+        // Recoverable: in a full Newton step KINSOL halves the step and
+        // retries (up to 5 times) instead of iterating on NaN.
+        ++impl->nonfinite_residuals;
+        return 1;
+      }
+      return 0;
+    } catch (...) {
+      impl->pending_exception = std::current_exception();
+      return -1;
+    }
+  }
+
+  static int JacobianCallback(N_Vector y, N_Vector /*f*/, SUNMatrix jacobian,
+                              void* user_data, N_Vector /*work1*/, N_Vector /*work2*/) {
+    Impl* impl = static_cast<Impl*>(user_data);
+    if (impl->pending_exception) return -1;
+    try {
+      ++impl->jacobian_evaluations;
+      const Eigen::Map<const Eigen::VectorXd> y_view(N_VGetArrayPointer(y), impl->size);
+      // Dense SUNDIALS storage is one column-major block with leading
+      // dimension = rows, exactly Eigen's default layout: no copy needed.
+      Eigen::Map<Eigen::MatrixXd> jacobian_view(SUNDenseMatrix_Data(jacobian), impl->size,
+                                                impl->size);
+      // The buffer holds the previous LU factors; clear it so a system that
+      // forgets an entry gets a zero rather than stale factors.
+      jacobian_view.setZero();
+      impl->system->Jacobian(y_view, jacobian_view);
+      if (!jacobian_view.allFinite()) {
+        ++impl->nonfinite_jacobians;
+        return 1;
+      }
+      return 0;
+    } catch (...) {
+      impl->pending_exception = std::current_exception();
+      return -1;
+    }
+  }
+
+  // Replaces KINSOL's default handler, which prints to stderr: the message
+  // belongs in the Summary. Must not throw (called from C).
+  static void ErrorHandler(int /*error_code*/, const char* module, const char* function,
+                           char* message, void* user_data) {
+    Impl* impl = static_cast<Impl*>(user_data);
+    try {
+      impl->last_kinsol_message = std::string(module != nullptr ? module : "") + "::" +
+                                  (function != nullptr ? function : "") + ": " +
+                                  (message != nullptr ? message : "");
+    } catch (...) {
+    }
+  }
+};
+
+bool KinsolNewton::Options::IsValid(std::string* error) const {
+  std::string problem;
+  const auto positive_finite = [&problem](const char* name, double value) {
+    if (!problem.empty()) return;
+    const std::string prefix =
+        std::string("KinsolNewton::Options::") + name + " = " + FormatDouble(value) + ". ";
+    if (!(value > 0.0)) {
+      problem = prefix + "Violated: " + name + " > 0";
+    } else if (!std::isfinite(value)) {
+      problem = prefix + "Violated: " + name + " finite";
+    }
+  };
+  positive_finite("residual_tolerance", residual_tolerance);
+  positive_finite("step_tolerance", step_tolerance);
+  if (problem.empty() && max_iterations < 1) {
+    problem = "KinsolNewton::Options::max_iterations = " + std::to_string(max_iterations) +
+              ". Violated: max_iterations >= 1";
+  }
+  if (problem.empty()) {
+    const std::string prefix =
+        "KinsolNewton::Options::max_newton_step = " + FormatDouble(max_newton_step) + ". ";
+    if (!(max_newton_step >= 0.0)) {
+      problem = prefix + "Violated: max_newton_step >= 0";
+    } else if (!std::isfinite(max_newton_step)) {
+      problem = prefix + "Violated: max_newton_step finite";
+    }
+  }
+  if (problem.empty()) return true;
+  if (error != nullptr) *error = problem;
+  return false;
+}
+
+std::string KinsolNewton::ToString(Summary::Status status) {
+  switch (status) {
+    case Summary::Status::kNotRun:
+      return "not_run";
+    case Summary::Status::kConverged:
+      return "converged";
+    case Summary::Status::kMaxIterations:
+      return "max_iterations";
+    case Summary::Status::kLineSearchFailed:
+      return "line_search_failed";
+    case Summary::Status::kStalled:
+      return "stalled";
+    case Summary::Status::kLinearSolverFailed:
+      return "linear_solver_failed";
+    case Summary::Status::kCallbackFailed:
+      return "callback_failed";
+    case Summary::Status::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+bool KinsolNewton::FromString(const std::string& name, Summary::Status* status) {
+  using Status = Summary::Status;
+  for (Status candidate :
+       {Status::kNotRun, Status::kConverged, Status::kMaxIterations, Status::kLineSearchFailed,
+        Status::kStalled, Status::kLinearSolverFailed, Status::kCallbackFailed,
+        Status::kFailed}) {
+    if (ToString(candidate) == name) {
+      *status = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string KinsolNewton::Summary::BriefReport() const {
+  std::ostringstream out;
+  out << "KinsolNewton: " << KinsolNewton::ToString(status) << ", " << iterations
+      << " iterations, " << residual_evaluations << " residual evaluations, ||F||_inf = "
+      << FormatDouble(residual_norm);
+  return out.str();
+}
+
+std::string KinsolNewton::Summary::FullReport() const {
+  std::ostringstream out;
+  out << "KinsolNewton summary\n"
+      << "  status:               " << KinsolNewton::ToString(status)
+      << (IsUsable() ? " (usable)" : " (not usable)") << "\n"
+      << "  iterations:           " << iterations << "\n"
+      << "  residual evaluations: " << residual_evaluations << "\n"
+      << "  jacobian evaluations: " << jacobian_evaluations << "\n"
+      << "  ||F(y)||_inf:         " << FormatDouble(residual_norm) << "\n"
+      << "  message:              " << message << "\n";
+  return out.str();
+}
+
+KinsolNewton::KinsolNewton(int size, const Options& options) : impl_(std::make_unique<Impl>()) {
+  if (size < 1) {
+    throw std::invalid_argument("KinsolNewton: size = " + std::to_string(size) +
+                                ". Violated: size >= 1");
+  }
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  Impl& impl = *impl_;
+  impl.size = size;
+  impl.options = options;
+  impl.residual.resize(size);
+
+  SUNContext context = nullptr;
+  if (SUNContext_Create(nullptr, &context) != 0 || context == nullptr) {
+    throw std::runtime_error("KinsolNewton: SUNContext_Create failed");
+  }
+  impl.context.reset(context);
+  impl.solution.reset(N_VNew_Serial(size, context));
+  impl.unit_scale.reset(N_VNew_Serial(size, context));
+  if (!impl.solution || !impl.unit_scale) {
+    throw std::runtime_error("KinsolNewton: N_VNew_Serial failed");
+  }
+  N_VConst(1.0, impl.unit_scale.get());
+  impl.jacobian.reset(SUNDenseMatrix(size, size, context));
+  if (!impl.jacobian) throw std::runtime_error("KinsolNewton: SUNDenseMatrix failed");
+  impl.linear_solver.reset(
+      SUNLinSol_Dense(impl.solution.get(), impl.jacobian.get(), context));
+  if (!impl.linear_solver) throw std::runtime_error("KinsolNewton: SUNLinSol_Dense failed");
+  impl.kinsol.reset(KINCreate(context));
+  if (!impl.kinsol) throw std::runtime_error("KinsolNewton: KINCreate failed");
+
+  void* memory = impl.kinsol.get();
+  // First, so that errors of the calls below land in our message, not stderr.
+  impl.Check(KINSetErrHandlerFn(memory, &Impl::ErrorHandler, impl_.get()),
+             "KINSetErrHandlerFn");
+  impl.Check(KINInit(memory, &Impl::ResidualCallback, impl.solution.get()), "KINInit");
+  impl.Check(KINSetUserData(memory, impl_.get()), "KINSetUserData");
+  impl.Check(KINSetLinearSolver(memory, impl.linear_solver.get(), impl.jacobian.get()),
+             "KINSetLinearSolver");
+  impl.Check(KINSetJacFn(memory, &Impl::JacobianCallback), "KINSetJacFn");
+  // KINSOL's default keeps a Jacobian for 10 iterations (modified Newton);
+  // 1 re-evaluates it every iteration, which makes this exact Newton.
+  impl.Check(KINSetMaxSetupCalls(memory, 1), "KINSetMaxSetupCalls");
+  // Residual monitoring only decides when to refresh a stale Jacobian; with a
+  // fresh one every iteration it has nothing to do.
+  impl.Check(KINSetNoResMon(memory, SUNTRUE), "KINSetNoResMon");
+  impl.Check(KINSetFuncNormTol(memory, options.residual_tolerance), "KINSetFuncNormTol");
+  impl.Check(KINSetScaledStepTol(memory, options.step_tolerance), "KINSetScaledStepTol");
+  impl.Check(KINSetNumMaxIters(memory, options.max_iterations), "KINSetNumMaxIters");
+  impl.Check(KINSetPrintLevel(memory, 0), "KINSetPrintLevel");
+  if (options.max_newton_step > 0.0) {
+    impl.Check(KINSetMaxNewtonStep(memory, options.max_newton_step), "KINSetMaxNewtonStep");
+  }
+}
+
+KinsolNewton::~KinsolNewton() = default;
+KinsolNewton::KinsolNewton(KinsolNewton&&) noexcept = default;
+KinsolNewton& KinsolNewton::operator=(KinsolNewton&&) noexcept = default;
+
+int KinsolNewton::Size() const {
+  if (!impl_) throw std::logic_error("KinsolNewton::Size called on a moved-from object");
+  return impl_->size;
+}
+
+const KinsolNewton::Options& KinsolNewton::options() const {
+  if (!impl_) throw std::logic_error("KinsolNewton::options called on a moved-from object");
+  return impl_->options;
+}
+
+KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::VectorXd* y) {
+  if (!impl_) throw std::logic_error("KinsolNewton::Solve called on a moved-from object");
+  Impl& impl = *impl_;
+  if (y == nullptr) {
+    throw std::invalid_argument("KinsolNewton::Solve: y = nullptr. Violated: y != nullptr");
+  }
+  if (system.Size() != impl.size || y->size() != impl.size) {
+    throw std::invalid_argument(
+        "KinsolNewton::Solve: solver size = " + std::to_string(impl.size) +
+        ", system.Size() = " + std::to_string(system.Size()) +
+        ", y->size() = " + std::to_string(y->size()) +
+        ". Violated: system.Size() == y->size() == solver size");
+  }
+  const Options& options = impl.options;
+  Summary summary;
+  impl.ResetSolveState(&system);
+
+  // Checked here rather than left to KINSOL, which accepts an initial guess
+  // only at 0.01 * fnormtol: "converged" must mean the same test everywhere.
+  // Outside KINSOL, an exception from the system propagates directly.
+  system.Residual(*y, impl.residual);
+  summary.residual_evaluations = 1;
+  summary.residual_norm = MaxNormOrNaN(impl.residual);
+  if (std::isnan(summary.residual_norm)) {
+    summary.status = Summary::Status::kCallbackFailed;
+    summary.message = "the residual at the initial guess has non-finite entries";
+    impl.system = nullptr;
+    return summary;
+  }
+  if (summary.residual_norm <= options.residual_tolerance) {
+    summary.status = Summary::Status::kConverged;
+    summary.message = "converged: the initial guess has ||F||_inf = " +
+                      FormatDouble(summary.residual_norm) +
+                      " <= residual_tolerance = " + FormatDouble(options.residual_tolerance);
+    impl.system = nullptr;
+    return summary;
+  }
+
+  N_Vector solution = impl.solution.get();
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(solution), impl.size) = *y;
+  void* memory = impl.kinsol.get();
+  const int flag = KINSol(memory, solution, options.line_search ? KIN_LINESEARCH : KIN_NONE,
+                          impl.unit_scale.get(), impl.unit_scale.get());
+  impl.system = nullptr;
+  *y = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(solution), impl.size);
+  if (impl.pending_exception) {
+    std::exception_ptr pending = impl.pending_exception;
+    impl.pending_exception = nullptr;
+    std::rethrow_exception(pending);
+  }
+
+  long iterations = 0;
+  long function_evaluations = 0;
+  KINGetNumNonlinSolvIters(memory, &iterations);
+  KINGetNumFuncEvals(memory, &function_evaluations);
+  summary.iterations = static_cast<int>(iterations);
+  summary.jacobian_evaluations = static_cast<int>(impl.jacobian_evaluations);
+  summary.residual_evaluations += static_cast<int>(function_evaluations);
+
+  // Re-evaluated here because KIN_STEP_LT_STPTOL is a positive ("success")
+  // flag that also means a stall: only the residual itself decides.
+  system.Residual(*y, impl.residual);
+  ++summary.residual_evaluations;
+  summary.residual_norm = MaxNormOrNaN(impl.residual);
+
+  const std::string flag_name = ReturnFlagName(flag);
+  const std::string norm_text = "||F||_inf = " + FormatDouble(summary.residual_norm);
+  const std::string kinsol_text =
+      impl.last_kinsol_message.empty() ? "" : " (" + impl.last_kinsol_message + ")";
+  switch (flag) {
+    case KIN_SUCCESS:
+    case KIN_INITIAL_GUESS_OK:
+    case KIN_STEP_LT_STPTOL:
+      if (summary.residual_norm <= options.residual_tolerance) {
+        summary.status = Summary::Status::kConverged;
+        summary.message = "converged (" + flag_name + "): " + norm_text +
+                          " <= residual_tolerance = " + FormatDouble(options.residual_tolerance);
+      } else if (std::isnan(summary.residual_norm)) {
+        summary.status = Summary::Status::kCallbackFailed;
+        summary.message = "KINSOL returned " + flag_name +
+                          " but the residual at the returned y has non-finite entries";
+      } else {
+        summary.status = Summary::Status::kStalled;
+        summary.message = "stalled (" + flag_name + "): the step fell below step_tolerance = " +
+                          FormatDouble(options.step_tolerance) + " with " + norm_text +
+                          " > residual_tolerance = " +
+                          FormatDouble(options.residual_tolerance);
+      }
+      break;
+    case KIN_MAXITER_REACHED:
+      summary.status = Summary::Status::kMaxIterations;
+      summary.message = "not converged in max_iterations = " +
+                        std::to_string(options.max_iterations) + " iterations (" + flag_name +
+                        "), " + norm_text + kinsol_text;
+      break;
+    case KIN_LINESEARCH_NONCONV:
+    case KIN_LINESEARCH_BCFAIL:
+      summary.status = Summary::Status::kLineSearchFailed;
+      summary.message = "line search failed (" + flag_name + "), " + norm_text + kinsol_text;
+      break;
+    case KIN_LINIT_FAIL:
+    case KIN_LSETUP_FAIL:
+    case KIN_LSOLVE_FAIL:
+    case KIN_LINSOLV_NO_RECOVERY:
+      if (impl.nonfinite_jacobians > 0) {
+        summary.status = Summary::Status::kCallbackFailed;
+        summary.message = "the Jacobian has non-finite entries (" + flag_name + "), " +
+                          norm_text + kinsol_text;
+      } else {
+        summary.status = Summary::Status::kLinearSolverFailed;
+        summary.message =
+            "the Newton linear system could not be solved: the Jacobian is singular (" +
+            flag_name + "), " + norm_text + kinsol_text;
+      }
+      break;
+    case KIN_SYSFUNC_FAIL:
+    case KIN_FIRST_SYSFUNC_ERR:
+    case KIN_REPTD_SYSFUNC_ERR:
+      summary.status = Summary::Status::kCallbackFailed;
+      summary.message = "the residual has non-finite entries at " +
+                        std::to_string(impl.nonfinite_residuals) + " trial point(s) (" +
+                        flag_name + "), " + norm_text + kinsol_text;
+      break;
+    case KIN_MXNEWT_5X_EXCEEDED:
+      summary.status = Summary::Status::kFailed;
+      summary.message = "diverging: five consecutive steps of maximum length (" + flag_name +
+                        "), " + norm_text + kinsol_text;
+      break;
+    default:
+      summary.status = Summary::Status::kFailed;
+      summary.message = "KINSOL failed (" + flag_name + "), " + norm_text + kinsol_text;
+      break;
+  }
+  return summary;
+}
+
+}  // namespace platebif
