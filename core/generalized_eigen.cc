@@ -106,9 +106,43 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass,
                                                bool compute_vectors) {
   CheckShapes("SolveGeneralizedSymmetric", "stiffness", stiffness, "mass", mass);
-  SymmetricEigenResult result = SolveDefinitePencil(
-      stiffness, mass, compute_vectors, "SolveGeneralizedSymmetric", "stiffness", "mass");
-  if (result.success && compute_vectors) FixSigns(&result.eigenvectors);
+  const char* kName = "SolveGeneralizedSymmetric";
+  if (!LowerTriangleFinite(stiffness) || !LowerTriangleFinite(mass)) {
+    return SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
+  }
+  // A shift s >= 0 that makes K + s M positive definite: 0 if K already is,
+  // else twice the most negative mu, estimated by the M-side reduction.
+  double shift = 0.0;
+  if (Eigen::LLT<Eigen::MatrixXd>(stiffness.selfadjointView<Eigen::Lower>()).info() != Eigen::Success) {
+    const SymmetricEigenResult estimate = SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass");
+    if (!estimate.success || estimate.eigenvalues.size() == 0) return estimate;
+    const double scale = estimate.eigenvalues.cwiseAbs().maxCoeff();
+    shift = 2.0 * std::abs(std::min(estimate.eigenvalues(0), 0.0)) + 1e-8 * scale + 1e-300;
+  }
+  const Eigen::MatrixXd shifted = stiffness + shift * mass;
+  // Reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s).
+  SymmetricEigenResult reversed =
+      SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass");
+  if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
+    // Not definite after all (rounding at the edge): the plain reduction.
+    SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
+    if (result.success && compute_vectors) FixSigns(&result.eigenvectors);
+    return result;
+  }
+  const Eigen::Index n = reversed.eigenvalues.size();
+  SymmetricEigenResult result;
+  result.eigenvalues.resize(n);
+  if (compute_vectors) result.eigenvectors.resize(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    // Largest sigma = lowest mu; v^T M v = sigma for a (K + sM)-orthonormal v.
+    const Eigen::Index k = n - 1 - j;
+    const double sigma = reversed.eigenvalues(k);
+    result.eigenvalues(j) = 1.0 / sigma - shift;
+    if (compute_vectors) result.eigenvectors.col(j) = reversed.eigenvectors.col(k) / std::sqrt(sigma);
+  }
+  if (compute_vectors) FixSigns(&result.eigenvectors);
+  result.success = true;
+  result.message = "ok";
   return result;
 }
 

@@ -22,13 +22,19 @@ struct SymmetricEigenResult {
   std::string message;
 };
 
-// K v = mu M v with K symmetric and M symmetric positive definite, reduced to
-// the standard problem L^{-1} K L^{-T} by the Cholesky factor M = L L^T
-// (Eigen::GeneralizedSelfAdjointEigenSolver, Ax_lBx). Eigenvectors are
-// M-orthonormal: V^T M V = I, V^T K V = diag(mu).
+// K v = mu M v with K symmetric and M symmetric positive definite.
+// Accuracy for the lowest modes: the textbook reduction L^{-1} K L^{-T} with
+// M = L L^T has absolute eigenvalue errors ~ eps mu_max, which for a Ritz
+// mass matrix (cond(M) ~ n^4) costs the lowest frequencies digits. So the
+// reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s), is solved
+// instead, with s = 0 when K is positive definite and otherwise s = 2 |mu_min|
+// (estimated by the plain reduction, one extra eigensolve): the lowest mu are
+// the largest sigma, accurate to a few eps relative. High modes lose relative
+// accuracy instead (eps mu / mu_min), which no caller here needs.
+// Eigenvectors are M-orthonormal: V^T M V = I, V^T K V = diag(mu).
 // Only the lower triangles of K and M are read.
-// If the Cholesky factorization of M breaks down (M not positive definite in
-// floating point), success = false and the message says so.
+// If M is not positive definite in floating point, success = false and the
+// message says so.
 // Throws std::invalid_argument if the matrices are not square of equal size.
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass,
