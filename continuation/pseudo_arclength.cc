@@ -128,7 +128,22 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start) {
       result.message = "reached lambda = " + Text(lambda);
       return result;
     }
+    const auto report = [&](bool accepted, double tried_lambda, int iterations, double residual,
+                            int morse, const std::string& note) {
+      if (!options_.on_step) return;
+      StepReport step;
+      step.accepted = accepted;
+      step.points = static_cast<int>(result.points.size());
+      step.parameter = tried_lambda;
+      step.ds = ds;
+      step.iterations = iterations;
+      step.residual_norm = residual;
+      step.morse_index = morse;
+      step.note = note;
+      options_.on_step(step);
+    };
     const auto reject = [&](const std::string& why) {
+      report(false, lambda, 0, std::numeric_limits<double>::quiet_NaN(), current.morse_index, why);
       ++result.rejected_steps;
       ds *= 0.5;
       if (ds < options_.ds_min) {
@@ -174,6 +189,8 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start) {
     const double angle = std::acos(std::clamp(tangent.dot(t), -1.0, 1.0));
     const double chord = (y - y_current).norm();
     if (angle > options_.max_tangent_angle && ds > 2.0 * options_.ds_min) {
+      report(false, y(n), summary.iterations, summary.residual_norm, current.morse_index,
+             "tangent turned by " + Text(angle) + " rad");
       ++result.rejected_steps;
       ds = std::max(0.5 * std::min(ds, chord), options_.ds_min);
       continue;
@@ -188,11 +205,14 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start) {
     Analyze(y, &point);
     // Never step over two crossings at once: refine until one, or ds_min.
     if (std::abs(point.morse_index - current.morse_index) > 1 && chord > 2.0 * options_.ds_min) {
+      report(false, y(n), summary.iterations, summary.residual_norm, point.morse_index,
+             "eigenvalue count jumped by more than one");
       ++result.rejected_steps;
       ds = std::max(0.5 * std::min(ds, chord), options_.ds_min);
       continue;
     }
     result.points.push_back(point);
+    report(true, point.parameter, point.iterations, point.residual_norm, point.morse_index, "");
     const int index = static_cast<int>(result.points.size()) - 1;
     if (result.points[index].morse_index != result.points[index - 1].morse_index) {
       result.events.push_back(index);

@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_CONTINUATION_PSEUDO_ARCLENGTH_H_
 #define PLATEBIF_CONTINUATION_PSEUDO_ARCLENGTH_H_
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -13,6 +14,18 @@
 #include "core/kinsol_newton.h"
 
 namespace platebif {
+
+// What a progress observer sees after every accepted or rejected step.
+struct StepReport {
+  bool accepted = false;
+  int points = 0;            // accepted points so far in this direction
+  double parameter = 0.0;    // lambda of the (tried) point
+  double ds = 0.0;           // the step tried
+  int iterations = 0;        // corrector iterations of the try
+  double residual_norm = 0.0;
+  int morse_index = 0;       // of an accepted point
+  std::string note;          // why a step was rejected, empty otherwise
+};
 
 // Tangent-predictor / KINSOL-corrector pseudo-arclength continuation of one
 // branch in one direction, with step control and monitoring of the Jacobian's
@@ -42,6 +55,8 @@ class PseudoArclength {
     // Bunch-Kaufman inertia (n^3/3 flops instead of an eigensolve).
     int eigenvalue_count = 5;  // >= 0
     KinsolNewton::Options newton;  // corrector (defaults: residual 1e-10, 10 iterations)
+    // Called after every step (accepted or rejected); may be empty. Must not throw.
+    std::function<void(const StepReport&)> on_step;
     // Messages name the field, the value and the rule.
     bool IsValid(std::string* error) const;
   };
