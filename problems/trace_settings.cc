@@ -48,17 +48,17 @@ void AddTraceOptions(po::options_description* description) {
       ("continuation.to", po::value<double>(),
        "end of the load range, in continuation.parameter's units; default: twice the first critical "
        "load of the trivial branch (direct eigen solve), or lambda = 100 if it has none")
-      ("continuation.tol", po::value<double>()->default_value(defaults.location.tolerance),
+      ("continuation.tol", po::value<double>()->default_value(defaults.location.tolerance, FormatOptionValue(defaults.location.tolerance)),
        "relative location tolerance of special points in lambda, 1e-14 <= tol <= 1e-2")
       ("continuation.ds", po::value<double>(),
        "first arclength step in (W/h, lambda); default (lambda_to - lambda_from) / 50")
-      ("continuation.ds_min", po::value<double>()->default_value(defaults.continuation.ds_min),
+      ("continuation.ds_min", po::value<double>()->default_value(defaults.continuation.ds_min, FormatOptionValue(defaults.continuation.ds_min)),
        "smallest step; a corrector failing at it ends the branch")
       ("continuation.ds_max", po::value<double>(),
        "largest step; default (lambda_to - lambda_from) / 20")
       ("continuation.max_points", po::value<int>()->default_value(2000),
        "accepted points per branch and direction, >= 2")
-      ("continuation.residual_tol", po::value<double>()->default_value(defaults.continuation.newton.residual_tolerance),
+      ("continuation.residual_tol", po::value<double>()->default_value(defaults.continuation.newton.residual_tolerance, FormatOptionValue(defaults.continuation.newton.residual_tolerance)),
        "corrector convergence: max-norm of the residual dPiBar/dq, > 0")
       ("continuation.max_iterations", po::value<int>()->default_value(defaults.continuation.newton.max_iterations),
        "corrector Newton iterations per step, >= 1")
@@ -68,7 +68,7 @@ void AddTraceOptions(po::options_description* description) {
        "pitchfork generations to switch onto: 0 trivial branch only, 1 its pitchforks, 2 also secondary ones")
       ("continuation.mirror", po::value<bool>()->default_value(defaults.mirror_symmetric_halves),
        "produce the second half of a symmetric pitchfork as the verified mirror image (true | false)")
-      ("continuation.switch_amplitude", po::value<double>()->default_value(defaults.switch_amplitude),
+      ("continuation.switch_amplitude", po::value<double>()->default_value(defaults.switch_amplitude, FormatOptionValue(defaults.switch_amplitude)),
        "size of the first step onto a bifurcating branch (unit null vector), > 0")
       ("output.dir", po::value<std::string>(), "directory for the diagram files (also --out)");
 }

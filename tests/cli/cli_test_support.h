@@ -1,0 +1,77 @@
+#ifndef PLATEBIF_TESTS_CLI_CLI_TEST_SUPPORT_H_
+#define PLATEBIF_TESTS_CLI_CLI_TEST_SUPPORT_H_
+
+// Running the real `platebif` executable (PLATEBIF_EXECUTABLE) as a user would,
+// each test in its own scratch directory.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace platebif {
+namespace testing_cli {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline std::string ShippedScene(const std::string& name) {
+  return std::string(PLATEBIF_SOURCE_DIR) + "/scenes/" + name;
+}
+
+// A fresh directory per test, removed afterwards.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("platebif_cli_" + std::to_string(getpid()) + "_" + test->test_suite_name() + "_" + test->name());
+    std::filesystem::remove_all(directory_);
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override { std::filesystem::remove_all(directory_); }
+
+  // `arguments` go to the shell as written (quote what needs it).
+  RunResult Run(const std::string& arguments) const {
+    const std::filesystem::path out = directory_ / "stdout", err = directory_ / "stderr";
+    const std::string command = "'" + std::string(PLATEBIF_EXECUTABLE) + "' " + arguments + " >'" +
+                                out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(command.c_str());
+    RunResult result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = ReadFile(out);
+    result.err = ReadFile(err);
+    return result;
+  }
+
+  std::string WriteFile(const std::string& name, const std::string& text) const {
+    const std::filesystem::path path = directory_ / name;
+    std::ofstream(path) << text;
+    return path.string();
+  }
+
+  std::string Path(const std::string& name) const { return (directory_ / name).string(); }
+
+  std::filesystem::path directory_;
+};
+
+}  // namespace testing_cli
+}  // namespace platebif
+
+#endif  // PLATEBIF_TESTS_CLI_CLI_TEST_SUPPORT_H_
