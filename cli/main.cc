@@ -1,0 +1,68 @@
+// platebif <command> [options]: dispatches to one subcommand.
+
+#include <algorithm>
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/modes_command.h"
+#include "cli/trace_command.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  // argv[0] is the command's name; returns the process exit code.
+  int (*run)(int argc, char** argv);
+};
+
+std::vector<Command> Commands() {
+  return {
+      {"modes", "natural frequencies and critical loads of the trivial state (the direct route)",
+       platebif::RunModesCommand},
+      {"trace", "continuation of the equilibria in the load: branches, special points, diagram files",
+       platebif::RunTraceCommand},
+  };
+}
+
+void PrintUsage(std::ostream& out) {
+  out << "usage: platebif <command> [options]\n"
+         "       platebif <command> --help\n\n"
+         "A continuation and bifurcation engine for a thin cantilever plate on a moving hub.\n\n"
+         "commands:\n";
+  for (const Command& command : Commands()) {
+    out << "  " << command.name << std::string(10 - std::min<std::size_t>(9, std::strlen(command.name)), ' ')
+        << command.summary << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    // Nothing asked for: a usage error, so scripts notice.
+    PrintUsage(std::cerr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    PrintUsage(std::cout);
+    return 0;
+  }
+  try {
+    for (const Command& command : Commands()) {
+      if (name == command.name) return command.run(argc - 1, argv + 1);
+    }
+  } catch (const std::exception& error) {
+    // A broken invariant (STYLE.md tier 1): not the user's fault, so not exit code 2.
+    std::cerr << "platebif " << name << ": internal error: " << error.what() << "\n";
+    return 1;
+  }
+  std::cerr << "platebif: unknown command '" << name << "'; commands are:";
+  for (const Command& command : Commands()) std::cerr << " " << command.name;
+  std::cerr << " (see platebif --help)\n";
+  return 2;
+}

@@ -1,0 +1,38 @@
+#ifndef PLATEBIF_CLI_MODES_REPORT_H_
+#define PLATEBIF_CLI_MODES_REPORT_H_
+
+#include <ostream>
+#include <string>
+
+#include "problems/scene_file.h"
+#include "problems/trivial_state_modes.h"
+
+namespace platebif {
+
+// What `platebif modes` found, with what it needs to say it.
+struct ModesReport {
+  SceneSetup setup;
+  int basis_size = 0;  // n, the number of Ritz coefficients
+  TrivialStateModes modes;
+};
+
+// Why the critical-load list is empty ("" when it is not): a rest scene has
+// no load; a rotation whose every mode stiffens has no positive critical
+// gamma2.
+std::string CriticalLoadNote(const ModesReport& report);
+
+// The human-readable report: scene, discretization, a frequency table
+// (varpi^2, varpi or "-" when unstable, Hz when physical, symmetry) and a
+// critical-load table (lambda, physical load, symmetry, and the one-mode
+// estimate of MODEL.md 4 beside the first).
+void WriteModesText(const ModesReport& report, std::ostream& out);
+
+// One JSON object (docs/modes_and_scenes.md): "scene", "discretization",
+// "frequencies" [{index, varpi2, varpi, hz, symmetry, unstable}],
+// "critical_loads" [{index, lambda, physical, symmetry}],
+// "critical_loads_note", "one_mode_critical_load"; null for absent values.
+void WriteModesJson(const ModesReport& report, std::ostream& out);
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CLI_MODES_REPORT_H_

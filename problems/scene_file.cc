@@ -1,0 +1,265 @@
+#include "problems/scene_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "problems/option_values.h"
+#include "problems/usage_error.h"
+
+namespace platebif {
+namespace {
+
+namespace po = boost::program_options;
+
+// The five options that together make a physical plate.
+std::vector<std::string> PhysicalPlateOptions() {
+  return {"plate.a", "plate.b", "plate.h", "plate.E", "plate.rho"};
+}
+
+[[noreturn]] void Fail(const std::string& name, const std::string& value, const std::string& rule) {
+  throw UsageError(name + " = " + value + ": " + rule);
+}
+
+void RequirePositive(const po::variables_map& values, const std::string& name) {
+  const std::optional<double> value = GivenOption<double>(values, name);
+  if (value && !(std::isfinite(*value) && *value > 0.0)) Fail(name, FormatOptionValue(*value), "must be finite and > 0");
+}
+
+void RequireFinite(const po::variables_map& values, const std::string& name) {
+  const std::optional<double> value = GivenOption<double>(values, name);
+  if (value && !std::isfinite(*value)) Fail(name, FormatOptionValue(*value), "must be finite");
+}
+
+// Range checks of each option on its own, before they are combined.
+void CheckValueRanges(const po::variables_map& values) {
+  for (const std::string& name : PhysicalPlateOptions()) RequirePositive(values, name);
+  RequirePositive(values, "plate.c");
+  const double nu = OptionOr(values, "plate.nu", 0.3);
+  if (!(nu > -1.0 && nu < 0.5)) Fail("plate.nu", FormatOptionValue(nu), "must satisfy -1 < nu < 0.5");
+  for (const char* name : {"motion.R", "motion.r", "motion.A", "motion.p", "motion.Omega"}) {
+    RequireFinite(values, name);
+  }
+  const std::optional<double> gamma2 = GivenOption<double>(values, "motion.gamma2");
+  if (gamma2 && !(std::isfinite(*gamma2) && *gamma2 >= 0.0)) {
+    Fail("motion.gamma2", FormatOptionValue(*gamma2), "must be finite and >= 0 (gamma^2 = rho h Omega^2 a^4 / D)");
+  }
+}
+
+SceneKind ParseSceneKind(const po::variables_map& values) {
+  const std::string name = OptionOr<std::string>(values, "scene.kind", "rest");
+  SceneKind kind = SceneKind::kRest;
+  if (!FromString(name, &kind)) Fail("scene.kind", name, "must be one of rest, translation, rotation");
+  return kind;
+}
+
+// The motion options a scene kind takes, and how to say so in a message.
+std::vector<std::string> MotionOptionsOf(SceneKind kind) {
+  switch (kind) {
+    case SceneKind::kTranslation: return {"motion.p", "motion.A"};
+    case SceneKind::kRotation: return {"motion.r", "motion.R", "motion.gamma2", "motion.Omega"};
+    case SceneKind::kRest: return {};
+  }
+  return {};
+}
+
+std::string MotionOptionsSentence(SceneKind kind) {
+  switch (kind) {
+    case SceneKind::kTranslation: return "scene.kind = translation takes motion.p or motion.A";
+    case SceneKind::kRotation:
+      return "scene.kind = rotation takes motion.r or motion.R, and motion.gamma2 or motion.Omega";
+    case SceneKind::kRest: return "scene.kind = rest takes no motion options";
+  }
+  return "";
+}
+
+void CheckMotionBelongsToKind(const po::variables_map& values, SceneKind kind) {
+  const std::vector<std::string> allowed = MotionOptionsOf(kind);
+  for (const char* name : {"motion.p", "motion.A", "motion.r", "motion.R", "motion.gamma2", "motion.Omega"}) {
+    const std::optional<double> value = GivenOption<double>(values, name);
+    bool belongs = false;
+    for (const std::string& candidate : allowed) belongs = belongs || candidate == name;
+    if (value && !belongs) {
+      Fail(name, FormatOptionValue(*value),
+           "not an option of a " + ToString(kind) + " scene (" + MotionOptionsSentence(kind) + ")");
+    }
+  }
+}
+
+void CheckNotBoth(const po::variables_map& values, const std::string& dimensionless, const std::string& physical) {
+  const std::optional<double> first = GivenOption<double>(values, dimensionless);
+  const std::optional<double> second = GivenOption<double>(values, physical);
+  if (first && second) {
+    Fail(dimensionless, FormatOptionValue(*first),
+         "conflicts with " + physical + " = " + FormatOptionValue(*second) +
+             "; give the dimensionless form or the physical one, not both");
+  }
+}
+
+// True when a complete physical plate is given; throws if it is incomplete.
+bool CheckPhysicalPlate(const po::variables_map& values) {
+  std::optional<std::string> first_given, first_missing;
+  for (const std::string& name : PhysicalPlateOptions()) {
+    if (GivenOption<double>(values, name)) {
+      if (!first_given) first_given = name;
+    } else if (!first_missing) {
+      first_missing = name;
+    }
+  }
+  if (!first_given) return false;
+  if (first_missing) {
+    Fail(*first_given, FormatOptionValue(*GivenOption<double>(values, *first_given)),
+         "a physical plate needs all of plate.a, plate.b, plate.h, plate.E and plate.rho; " + *first_missing +
+             " is missing");
+  }
+  return true;
+}
+
+void CheckPhysicalMotionHasPlate(const po::variables_map& values, bool has_physical_plate) {
+  if (has_physical_plate) return;
+  const std::vector<std::pair<std::string, std::string>> physical_to_dimensionless = {
+      {"motion.R", "motion.r"}, {"motion.A", "motion.p"}, {"motion.Omega", "motion.gamma2"}};
+  for (const auto& [physical, dimensionless] : physical_to_dimensionless) {
+    const std::optional<double> value = GivenOption<double>(values, physical);
+    if (value) {
+      Fail(physical, FormatOptionValue(*value),
+           "a physical motion needs a physical plate (plate.a, plate.b, plate.h, plate.E, plate.rho); "
+           "give " + dimensionless + " instead");
+    }
+  }
+}
+
+Scene BuildScene(const po::variables_map& values) {
+  Scene scene;
+  scene.kind = ParseSceneKind(values);
+  CheckValueRanges(values);
+  CheckMotionBelongsToKind(values, scene.kind);
+  CheckNotBoth(values, "plate.c", "plate.b");
+  CheckNotBoth(values, "motion.r", "motion.R");
+  CheckNotBoth(values, "motion.p", "motion.A");
+  CheckNotBoth(values, "motion.gamma2", "motion.Omega");
+  scene.has_physical_plate = CheckPhysicalPlate(values);
+  CheckPhysicalMotionHasPlate(values, scene.has_physical_plate);
+
+  scene.model.kind = scene.kind;
+  scene.model.poisson_ratio = OptionOr(values, "plate.nu", 0.3);
+  if (scene.has_physical_plate) {
+    scene.length = *GivenOption<double>(values, "plate.a");
+    scene.width = *GivenOption<double>(values, "plate.b");
+    scene.thickness = *GivenOption<double>(values, "plate.h");
+    scene.youngs_modulus = *GivenOption<double>(values, "plate.E");
+    scene.density = *GivenOption<double>(values, "plate.rho");
+    scene.model.aspect_ratio = scene.width / scene.length;
+  } else {
+    scene.model.aspect_ratio = GivenOption<double>(values, "plate.c").value_or(1.0);
+  }
+
+  if (scene.kind == SceneKind::kRotation) {
+    if (const std::optional<double> radius = GivenOption<double>(values, "motion.R")) {
+      scene.has_physical_hub = true;
+      scene.hub_radius = *radius;
+      scene.model.hub_radius_ratio = *radius / scene.length;
+    } else {
+      scene.model.hub_radius_ratio = GivenOption<double>(values, "motion.r").value_or(0.0);
+    }
+  }
+  const std::string physical_name = scene.kind == SceneKind::kTranslation ? "motion.A" : "motion.Omega";
+  const std::string dimensionless_name = scene.kind == SceneKind::kTranslation ? "motion.p" : "motion.gamma2";
+  if (scene.kind != SceneKind::kRest) {
+    if (const std::optional<double> physical = GivenOption<double>(values, physical_name)) {
+      scene.load = scene.DimensionlessLoad(*physical);
+    } else {
+      scene.load = GivenOption<double>(values, dimensionless_name).value_or(0.0);
+    }
+  }
+  // Reached only by extreme inputs (a ratio that overflows, say): the checks
+  // above already cover every option on its own.
+  std::string error;
+  if (!scene.IsValid(&error)) throw UsageError("the scene is out of range: " + error);
+  return scene;
+}
+
+RitzSettings BuildRitzSettings(const po::variables_map& values) {
+  RitzSettings ritz;
+  const std::string basis = OptionOr<std::string>(values, "ritz.basis", "legendre");
+  if (!FromString(basis, &ritz.basis)) Fail("ritz.basis", basis, "must be one of legendre, paper");
+  ritz.nx = GivenOption<int>(values, "ritz.nx").value_or(ritz.basis == RitzBasisKind::kPaper ? 1 : 12);
+  ritz.ny = OptionOr(values, "ritz.ny", 1);
+  const std::string symmetry = OptionOr<std::string>(values, "ritz.symmetry", "all");
+  if (!FromString(symmetry, &ritz.symmetry)) {
+    Fail("ritz.symmetry", symmetry, "must be one of all, symmetric, antisymmetric");
+  }
+  std::string error;
+  if (!ritz.IsValid(&error)) throw UsageError(error);
+  return ritz;
+}
+
+}  // namespace
+
+void AddSceneOptions(po::options_description* description) {
+  po::options_description scene("Scene");
+  scene.add_options()
+      ("scene.kind", po::value<std::string>()->default_value("rest"),
+       "steady overall motion of the hub (MODEL.md 1): rest | translation | rotation");
+
+  po::options_description plate(
+      "Plate (physical: all of a, b, h, E, rho; or dimensionless: c; nu in both)");
+  plate.add_options()
+      ("plate.a", po::value<double>(), "length a [m], clamped root to free tip; finite, > 0")
+      ("plate.b", po::value<double>(), "width b [m]; finite, > 0; not with plate.c")
+      ("plate.h", po::value<double>(), "thickness h [m]; finite, > 0")
+      ("plate.E", po::value<double>(), "Young's modulus E [Pa]; finite, > 0")
+      ("plate.rho", po::value<double>(), "density rho [kg/m^3]; finite, > 0")
+      ("plate.nu", po::value<double>()->default_value(0.3, "0.3"), "Poisson's ratio nu [-]; -1 < nu < 0.5")
+      ("plate.c", po::value<double>(),
+       "aspect ratio c = b / a [-]; finite, > 0; default 1 (plate.b / plate.a for a physical plate)");
+
+  po::options_description motion(
+      "Motion (translation: A or p; rotation: R or r, and Omega or gamma2; rest: none)");
+  motion.add_options()
+      ("motion.A", po::value<double>(),
+       "hub acceleration A [m/s^2] along +x, root to tip (translation; needs a physical plate); finite")
+      ("motion.p", po::value<double>(),
+       "dimensionless acceleration p = rho h A a^3 / D [-] (translation); finite; default 0")
+      ("motion.R", po::value<double>(),
+       "signed hub radius R [m] (rotation; needs a physical plate): > 0 external, < 0 internal "
+       "cantilever; finite")
+      ("motion.r", po::value<double>(), "hub radius ratio r = R / a [-] (rotation); finite; default 0")
+      ("motion.Omega", po::value<double>(),
+       "spin rate Omega [rad/s] (rotation; needs a physical plate); finite")
+      ("motion.gamma2", po::value<double>(),
+       "dimensionless spin gamma^2 = rho h Omega^2 a^4 / D [-] (rotation); finite, >= 0; default 0");
+
+  po::options_description ritz("Ritz discretization");
+  ritz.add_options()
+      ("ritz.basis", po::value<std::string>()->default_value("legendre"),
+       "xi family: legendre (clamped-free integrated Legendre polynomials) | paper (the single "
+       "assumed mode xi^4 - 4 xi^3 + 6 xi^2 of MODEL.md 4)")
+      ("ritz.nx", po::value<int>(),
+       "functions along xi (root to tip), 1 to 200; default 12 (legendre), must be 1 (paper)")
+      ("ritz.ny", po::value<int>()->default_value(1),
+       "Legendre functions along eta before the symmetry selection, 1 to 200; 1 is the strip (beam) "
+       "limit")
+      ("ritz.symmetry", po::value<std::string>()->default_value("all"),
+       "eta-parity subspace: all | symmetric | antisymmetric (needs ritz.ny >= 2)");
+
+  po::options_description modes("Modes");
+  modes.add_options()
+      ("modes.count", po::value<int>()->default_value(5),
+       "how many natural frequencies and critical loads to report; >= 1 (at most the basis size)");
+
+  description->add(scene).add(plate).add(motion).add(ritz).add(modes);
+}
+
+SceneSetup SceneSetupFromOptions(const po::variables_map& values) {
+  SceneSetup setup;
+  setup.scene = BuildScene(values);
+  setup.ritz = BuildRitzSettings(values);
+  setup.mode_count = OptionOr(values, "modes.count", 5);
+  if (setup.mode_count < 1) Fail("modes.count", std::to_string(setup.mode_count), "must be an integer >= 1");
+  return setup;
+}
+
+}  // namespace platebif

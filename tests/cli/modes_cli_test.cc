@@ -1,0 +1,264 @@
+// Runs the real `platebif` executable (PLATEBIF_EXECUTABLE) as a user would.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/cli/cli_test_support.h"
+
+namespace platebif {
+namespace {
+
+using testing_cli::CliTest;
+using testing_cli::ReadFile;
+using testing_cli::RunResult;
+
+std::string Scene(const std::string& name) { return testing_cli::ShippedScene(name); }
+
+// The raw JSON tokens that follow every "key": in `json`, in order.
+std::vector<std::string> ValuesOf(const std::string& json, const std::string& key) {
+  std::vector<std::string> values;
+  const std::string needle = "\"" + key + "\": ";
+  for (std::size_t at = json.find(needle); at != std::string::npos; at = json.find(needle, at + 1)) {
+    const std::size_t begin = at + needle.size();
+    const std::size_t end = json.find_first_of(",\n}", begin);
+    values.push_back(json.substr(begin, end - begin));
+  }
+  return values;
+}
+
+double NumberOf(const std::string& token) {
+  char* end = nullptr;
+  const double value = std::strtod(token.c_str(), &end);
+  EXPECT_TRUE(end != token.c_str() && *end == '\0') << "expected a JSON number, got '" << token << "'";
+  return value;
+}
+
+double RelativeError(double actual, double expected) { return std::abs(actual - expected) / std::abs(expected); }
+
+// Each test gets its own scratch directory for output and scene files.
+class ModesCli : public CliTest {
+ protected:
+  std::string WriteScene(const std::string& name, const std::string& text) const { return WriteFile(name, text); }
+
+  // Runs `arguments`, expecting exit code 2 and exactly `message` on stderr.
+  void ExpectUsageError(const std::string& arguments, const std::string& message) const {
+    const RunResult result = Run(arguments);
+    EXPECT_EQ(result.exit_code, 2) << "platebif " << arguments << ": expected exit code 2, got " << result.exit_code;
+    EXPECT_EQ(result.err, message + "\n") << "platebif " << arguments;
+    EXPECT_EQ(result.out, "") << "platebif " << arguments << ": expected nothing on stdout";
+  }
+};
+
+// Numbers are printed with 17 significant digits, so parsing them back is
+// exact; what remains is the model's own rounding (see plate_model_test.cc).
+constexpr double kOneModeTolerance = 1e-12;
+
+TEST_F(ModesCli, PaperBasisTranslationGivesTheOneModeResults) {
+  const RunResult result = Run("modes --scene.kind translation --ritz.basis paper --motion.p 2 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::vector<std::string> lambda = ValuesOf(result.out, "lambda");
+  ASSERT_EQ(lambda.size(), 1u) << "expected one critical load from one function:\n" << result.out;
+  EXPECT_LT(RelativeError(NumberOf(lambda[0]), 8.0), kOneModeTolerance) << "expected p_c = 8, got " << lambda[0];
+  const std::vector<std::string> varpi2 = ValuesOf(result.out, "varpi2");
+  ASSERT_EQ(varpi2.size(), 1u) << result.out;
+  const double expected = 162.0 / 13.0 - 81.0 / 52.0 * 2.0;
+  EXPECT_LT(RelativeError(NumberOf(varpi2[0]), expected), kOneModeTolerance)
+      << "expected varpi^2 = 162/13 - (81/52) 2, got " << varpi2[0];
+  EXPECT_LT(RelativeError(NumberOf(ValuesOf(result.out, "varpi")[0]), std::sqrt(expected)), kOneModeTolerance);
+  EXPECT_EQ(ValuesOf(result.out, "hz"), std::vector<std::string>{"null"}) << "expected no Hz without a physical plate";
+  EXPECT_EQ(ValuesOf(result.out, "unstable"), std::vector<std::string>{"false"});
+  EXPECT_EQ(ValuesOf(result.out, "symmetry"), (std::vector<std::string>{"\"all\"", "\"symmetric\"", "\"symmetric\""}))
+      << "expected the discretization's subspace, then each mode's symmetry";
+  EXPECT_EQ(ValuesOf(result.out, "one_mode_critical_load"), std::vector<std::string>{"8"});
+  EXPECT_EQ(ValuesOf(result.out, "size"), std::vector<std::string>{"1"});
+  // "physical" appears in the scene (false) and in the critical load (null).
+  EXPECT_EQ(ValuesOf(result.out, "physical"), (std::vector<std::string>{"false", "null"}));
+}
+
+TEST_F(ModesCli, PhysicalTranslationSceneReportsHzAndAcceleration) {
+  const RunResult result = Run("modes --scene '" + Scene("paper_translation.ini") + "' --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  // The aluminium panel: D / (rho h a^3) = 62500/1053 m/s^2 per unit of p.
+  const double unit = 62500.0 / 1053.0;
+  EXPECT_LT(RelativeError(NumberOf(ValuesOf(result.out, "load")[0]), 200.0 / unit), 1e-14)
+      << "expected p = A / (62500/1053) = 3.3696 (conversion rounding only)";
+  const std::vector<std::string> lambda = ValuesOf(result.out, "lambda");
+  ASSERT_EQ(lambda.size(), 5u) << result.out;
+  // The strip (ny = 1) at nx = 12: Greenhill to 6e-14 (plate_model_test.cc).
+  EXPECT_LT(RelativeError(NumberOf(lambda[0]), 7.837347438943), 1e-12) << "expected Greenhill's p_c, got "
+                                                                        << lambda[0];
+  const std::vector<std::string> physical = ValuesOf(result.out, "physical");
+  ASSERT_EQ(physical.size(), 6u) << "expected the scene's flag and one per critical load";
+  EXPECT_LT(RelativeError(NumberOf(physical[1]), NumberOf(lambda[0]) * unit), 1e-14)
+      << "expected A_c = p_c * 62500/1053, got " << physical[1];
+  const double varpi = NumberOf(ValuesOf(result.out, "varpi")[0]);
+  const double hz = NumberOf(ValuesOf(result.out, "hz")[0]);
+  EXPECT_LT(RelativeError(hz, varpi * std::sqrt(unit) / (2.0 * M_PI)), 1e-14)
+      << "expected f = varpi sqrt(D / (rho h a^4)) / (2 pi), got " << hz;
+  EXPECT_EQ(ValuesOf(result.out, "kind")[0], "\"translation\"");
+  EXPECT_EQ(ValuesOf(result.out, "physical_load_unit")[0], "\"m/s^2\"");
+}
+
+TEST_F(ModesCli, PastCriticalLoadFrequencyIsUnstableNeverNaN) {
+  // The command line wins over the file's A = 200: A = 600 m/s^2 is p = 10.1 > p_c = 7.84.
+  const RunResult json = Run("modes --scene '" + Scene("paper_translation.ini") + "' --motion.A 600 --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_LT(RelativeError(NumberOf(ValuesOf(json.out, "physical_load")[0]), 600.0), 1e-14);
+  EXPECT_LT(NumberOf(ValuesOf(json.out, "varpi2")[0]), 0.0) << "expected varpi_1^2 < 0 past p_c";
+  EXPECT_EQ(ValuesOf(json.out, "varpi")[0], "null");
+  EXPECT_EQ(ValuesOf(json.out, "hz")[0], "null");
+  EXPECT_EQ(ValuesOf(json.out, "unstable")[0], "true");
+  EXPECT_EQ(ValuesOf(json.out, "unstable")[1], "false");
+  EXPECT_EQ(json.out.find("nan"), std::string::npos) << "expected no NaN in:\n" << json.out;
+  EXPECT_EQ(json.out.find("inf"), std::string::npos) << "expected no inf in:\n" << json.out;
+
+  const RunResult text = Run("modes --scene '" + Scene("paper_translation.ini") + "' --motion.A 600");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("symmetric  unstable\n"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("nan"), std::string::npos) << "expected no NaN in:\n" << text.out;
+}
+
+TEST_F(ModesCli, TextOutputOfTheTranslationScene) {
+  const RunResult result = Run("modes --scene '" + Scene("paper_translation.ini") + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const std::string expected :
+       {"scene: translation\n", "motion: p = 3.3696 (A = 200 m/s^2)\n", "ritz: legendre 12x1 all (n = 12)\n",
+        "natural frequencies of the trivial state at p = 3.3696",
+        "  mode               varpi^2                 varpi          f [Hz]  symmetry\n",
+        "critical loads of the trivial branch ((K_b + lambda G) v = 0):\n",
+        "  mode                     p             A [m/s^2]  symmetry\n",
+        "        7.837347438943           465.1796913  symmetric  (one-mode estimate, MODEL.md 4: p = 8)\n"}) {
+    EXPECT_NE(result.out.find(expected), std::string::npos) << "expected '" << expected << "' in:\n" << result.out;
+  }
+}
+
+TEST_F(ModesCli, RestSceneSaysItHasNoCriticalLoads) {
+  const std::string arguments = "modes --scene '" + Scene("square_plate_rest.ini") + "' --ritz.nx 6 --ritz.ny 6";
+  const RunResult text = Run(arguments);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("critical loads of the trivial branch ((K_b + lambda G) v = 0): none: a rest scene "
+                          "carries no load\n"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("antisymmetric"), std::string::npos) << "expected an antisymmetric mode:\n" << text.out;
+  const RunResult json = Run(arguments + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_NE(json.out.find("\"critical_loads\": [],"), std::string::npos) << json.out;
+  EXPECT_EQ(ValuesOf(json.out, "varpi2").size(), 5u) << "expected modes.count = 5 frequencies";
+  EXPECT_EQ(ValuesOf(json.out, "load_name")[0], "null");
+}
+
+TEST_F(ModesCli, ExternalRotationSaysItStiffens) {
+  const RunResult result = Run("modes --scene '" + Scene("external_rotation.ini") + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find(": none: no positive gamma2 destabilizes the trivial state; the rotation stiffens "
+                            "every mode (r = 0.5)\n"),
+            std::string::npos)
+      << result.out;
+}
+
+TEST_F(ModesCli, InternalRotationListsCriticalSpinRates) {
+  const RunResult result = Run("modes --scene '" + Scene("internal_rotation.ini") + "' --modes.count 2 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::vector<std::string> lambda = ValuesOf(result.out, "lambda");
+  ASSERT_EQ(lambda.size(), 2u) << "expected modes.count = 2 critical loads:\n" << result.out;
+  // Ritz values lie below the one-mode upper bound 72/17 (MODEL.md 4).
+  EXPECT_LT(NumberOf(lambda[0]), 72.0 / 17.0) << "expected gamma_c^2 below the one-mode 72/17";
+  EXPECT_EQ(ValuesOf(result.out, "physical_load_name")[0], "\"Omega\"");
+  EXPECT_EQ(ValuesOf(result.out, "R")[0], "-2");
+}
+
+TEST_F(ModesCli, SceneFileMayHoldOtherCommandsSections) {
+  const std::string scene = WriteScene("shared.ini", "[scene]\nkind = translation\n[motion]\np = 1\n"
+                                                     "[continuation]\nds = 0.1\n[output]\nformat = csv\n");
+  const RunResult result = Run("modes --scene '" + scene + "' --json");
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+}
+
+TEST_F(ModesCli, HelpListsOptionsWithDefaultsAndUnits) {
+  const RunResult result = Run("modes --help");
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  for (const std::string expected : {"usage: platebif modes --scene FILE", "--plate.nu arg (=0.3)", "[kg/m^3]",
+                                     "--motion.Omega", "--ritz.basis arg (=legendre)", "--modes.count arg (=5)"}) {
+    EXPECT_NE(result.out.find(expected), std::string::npos) << "expected '" << expected << "' in:\n" << result.out;
+  }
+  const RunResult top = Run("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_NE(top.out.find("  modes "), std::string::npos) << "expected the command list:\n" << top.out;
+}
+
+TEST_F(ModesCli, MissingOrUnknownCommandIsAUsageError) {
+  const RunResult none = Run("");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("usage: platebif <command> [options]"), std::string::npos) << none.err;
+  const RunResult unknown = Run("frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  // The command list grows (trace, ...); pin the part that names the culprit.
+  EXPECT_EQ(unknown.err.rfind("platebif: unknown command 'frobnicate'; commands are: modes", 0), 0u) << unknown.err;
+}
+
+TEST_F(ModesCli, OutOfRangeValuesAreUsageErrors) {
+  const std::string panel = "modes --scene '" + Scene("paper_translation.ini") + "'";
+  ExpectUsageError("modes --plate.nu 0.7", "platebif modes: plate.nu = 0.7: must satisfy -1 < nu < 0.5");
+  ExpectUsageError("modes --plate.nu -1", "platebif modes: plate.nu = -1: must satisfy -1 < nu < 0.5");
+  ExpectUsageError(panel + " --plate.a -1", "platebif modes: plate.a = -1: must be finite and > 0");
+  ExpectUsageError(panel + " --plate.E 0", "platebif modes: plate.E = 0: must be finite and > 0");
+  ExpectUsageError(panel + " --plate.rho nan", "platebif modes: plate.rho = nan: must be finite and > 0");
+  ExpectUsageError("modes --ritz.nx 0", "platebif modes: ritz.nx = 0: must be an integer >= 1");
+  ExpectUsageError("modes --ritz.ny 0", "platebif modes: ritz.ny = 0: must be an integer >= 1");
+  ExpectUsageError("modes --scene '" + Scene("internal_rotation.ini") + "' --motion.R inf",
+                   "platebif modes: motion.R = inf: must be finite");
+  ExpectUsageError("modes --scene.kind rotation --motion.gamma2 -1",
+                   "platebif modes: motion.gamma2 = -1: must be finite and >= 0 (gamma^2 = rho h Omega^2 a^4 / D)");
+}
+
+TEST_F(ModesCli, UnknownOptionsAreUsageErrors) {
+  ExpectUsageError("modes --plate.nuu 0.3", "platebif modes: unrecognised option '--plate.nuu'");
+  // No prefix guessing: a truncated name is not silently completed.
+  ExpectUsageError("modes --plate.n 0.3", "platebif modes: unrecognised option '--plate.n'");
+  const std::string scene = WriteScene("typo.ini", "[plate]\nnu = 0.3\nnuu = 0.3\n");
+  ExpectUsageError("modes --scene '" + scene + "'",
+                   "platebif modes: scene file " + scene + ": unrecognised option 'plate.nuu'");
+  const std::string stray = WriteScene("stray.ini", "[plate]\nc = 1\n[solver]\ntolerance = 1\n");
+  ExpectUsageError("modes --scene '" + stray + "'",
+                   "platebif modes: scene file " + stray + ": unrecognised option 'solver.tolerance'");
+  ExpectUsageError("modes extra", "platebif modes: unexpected argument 'extra'; options are --section.key value");
+}
+
+TEST_F(ModesCli, MalformedValuesAreUsageErrors) {
+  ExpectUsageError("modes --plate.nu abc", "platebif modes: plate.nu = abc: not a number");
+  ExpectUsageError("modes --ritz.nx 1.5", "platebif modes: ritz.nx = 1.5: not an integer");
+  const std::string scene = WriteScene("malformed.ini", "[plate]\nnu = 0.3x\n");
+  ExpectUsageError("modes --scene '" + scene + "'",
+                   "platebif modes: scene file " + scene + ": plate.nu = 0.3x: not a number");
+}
+
+TEST_F(ModesCli, MissingSceneFileIsAUsageError) {
+  const std::string missing = (directory_ / "no_such_scene.ini").string();
+  ExpectUsageError("modes --scene '" + missing + "'", "platebif modes: scene file " + missing + ": no such file");
+}
+
+TEST_F(ModesCli, ConflictingFormsAreUsageErrors) {
+  ExpectUsageError("modes --scene '" + Scene("paper_translation.ini") + "' --plate.c 0.5",
+                   "platebif modes: plate.c = 0.5: conflicts with plate.b = 0.5; give the dimensionless form or "
+                   "the physical one, not both");
+  ExpectUsageError("modes --scene '" + Scene("paper_translation.ini") + "' --motion.p 1",
+                   "platebif modes: motion.p = 1: conflicts with motion.A = 200; give the dimensionless form or "
+                   "the physical one, not both");
+  ExpectUsageError("modes --scene '" + Scene("internal_rotation.ini") + "' --motion.A 1",
+                   "platebif modes: motion.A = 1: not an option of a rotation scene (scene.kind = rotation takes "
+                   "motion.r or motion.R, and motion.gamma2 or motion.Omega)");
+}
+
+}  // namespace
+}  // namespace platebif
