@@ -66,8 +66,11 @@ bool StagingDirectory::Open(bool replace_existing, std::string* error) {
   }
   const fs::path parent = fs::path(target_).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, code)) {
-    if (error) *error = "cannot create output directory " + target_ + ": " + parent.string() + " is not a directory";
-    return false;
+    fs::create_directories(parent, code);
+    if (code || !fs::is_directory(parent)) {
+      if (error) *error = "cannot create output directory " + target_ + ": " + parent.string() + " is not a directory";
+      return false;
+    }
   }
   fs::remove_all(staging_, code);
   if (!fs::create_directory(staging_, code)) {
