@@ -43,7 +43,22 @@ void RecomputeArclength(std::vector<BranchPoint>* points) {
 
 bool RegularEnd(BranchEnd end) {
   return end == BranchEnd::kParameterBound || end == BranchEnd::kStateNormBound ||
-         end == BranchEnd::kNotRun;
+         end == BranchEnd::kNotRun || end == BranchEnd::kConnected;
+}
+
+// Images of a state under the identity and each symmetry.
+std::vector<Eigen::VectorXd> Images(const Eigen::VectorXd& state, const std::vector<Symmetry>& symmetries) {
+  std::vector<Eigen::VectorXd> images{state};
+  for (const Symmetry& symmetry : symmetries) images.push_back(symmetry.signs.cwiseProduct(state));
+  return images;
+}
+
+// Distance from y to the chord from a to b.
+double DistanceToChord(const Eigen::VectorXd& y, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const Eigen::VectorXd chord = b - a;
+  const double length2 = chord.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((y - a).dot(chord) / length2, 0.0, 1.0) : 0.0;
+  return (y - a - t * chord).norm();
 }
 
 }  // namespace
@@ -139,21 +154,32 @@ BifurcationDiagramBuilder::Summary BifurcationDiagramBuilder::Build(const Eigen:
   if (!RegularEnd(forward.end) || !RegularEnd(backward.end)) problems.push_back("primary: " + primary.end_message);
   diagram->branches.push_back(std::move(primary));
 
-  // Breadth first: events of each branch, then switches at its pitchforks.
-  for (size_t branch = 0; branch < diagram->branches.size(); ++branch) {
-    if (diagram->branches[branch].mirrored) continue;
+  // Generation by generation: first every event of every branch of one depth
+  // (so a connecting branch of the next depth can recognize where it ends),
+  // then the switches at their pitchforks.
+  size_t generation_begin = 0;
+  while (generation_begin < diagram->branches.size()) {
+    const size_t generation_end = diagram->branches.size();
     const size_t first_new = diagram->special_points.size();
     phase = Clock::now();
-    LocateEvents(static_cast<int>(branch), diagram, &summary, &problems);
+    for (size_t branch = generation_begin; branch < generation_end; ++branch) {
+      if (!diagram->branches[branch].mirrored) {
+        LocateEvents(static_cast<int>(branch), diagram, &summary, &problems);
+      }
+    }
     summary.seconds_location += SecondsSince(phase);
-    if (diagram->branches[branch].depth >= options_.max_depth) continue;
     const size_t last_new = diagram->special_points.size();
     for (size_t special = first_new; special < last_new; ++special) {
-      if (diagram->special_points[special].type != SpecialPointType::kPitchfork) continue;
+      const SpecialPoint& point = diagram->special_points[special];
+      if (point.type != SpecialPointType::kPitchfork || point.same_as >= 0 ||
+          diagram->branches[point.branch].depth >= options_.max_depth) {
+        continue;
+      }
       phase = Clock::now();
       SwitchAt(static_cast<int>(special), diagram, &summary, &problems);
       summary.seconds_switching += SecondsSince(phase);
     }
+    generation_begin = generation_end;
   }
 
   summary.branches = static_cast<int>(diagram->branches.size());
@@ -170,6 +196,55 @@ BifurcationDiagramBuilder::Summary BifurcationDiagramBuilder::Build(const Eigen:
   return summary;
 }
 
+int BifurcationDiagramBuilder::KnownSpecialPoint(const BifurcationDiagram& diagram, const SpecialPoint& point,
+                                                 int exclude) const {
+  const std::vector<Symmetry> symmetries = system_.Symmetries();
+  for (size_t j = 0; j < diagram.special_points.size(); ++j) {
+    const SpecialPoint& known = diagram.special_points[j];
+    if (static_cast<int>(j) == exclude || known.same_as >= 0) continue;
+    if (std::abs(known.parameter - point.parameter) > 1e-8 * std::max(std::abs(point.parameter), 1.0)) continue;
+    for (const Eigen::VectorXd& image : Images(known.state, symmetries)) {
+      if ((image - point.state).norm() <= 1e-6 * (1.0 + point.state.norm())) return static_cast<int>(j);
+    }
+  }
+  return -1;
+}
+
+PseudoArclength::StopCondition BifurcationDiagramBuilder::ConnectionStop(const BifurcationDiagram& diagram,
+                                                                        int origin) {
+  // A switched branch that runs into a special point known from elsewhere
+  // (a connecting branch) stops there instead of retracing known branches.
+  // No eigenvalue count change is required: a branch crossing a pitchfork's
+  // bifurcating pair sees an eigenvalue touch zero without changing sign.
+  const int n = system_.Dimension();
+  return [this, &diagram, origin, n](const BranchPoint& previous, const BranchPoint& current) -> std::string {
+    const Eigen::VectorXd a = StackedState(previous), b = StackedState(current);
+    const double reach = 0.25 * (b - a).norm() + 1e-8 * (1.0 + a.norm());
+    for (size_t j = 0; j < diagram.special_points.size(); ++j) {
+      const SpecialPoint& known = diagram.special_points[j];
+      if (static_cast<int>(j) == origin || known.same_as >= 0) continue;
+      const std::vector<Eigen::VectorXd> images = Images(known.state, system_.Symmetries());
+      for (size_t k = 0; k < images.size(); ++k) {
+        const Eigen::VectorXd& image = images[k];
+        Eigen::VectorXd y(n + 1);
+        y << image, known.parameter;
+        if (DistanceToChord(y, a, b) > reach) continue;
+        // Close to the chord: the branch's own point on the hyperplane through
+        // y orthogonal to the tangent decides (it is y if the branch passes there).
+        Eigen::VectorXd on_branch = b;
+        const KinsolNewton::Summary summary = continuation_.corrector().Correct(previous.tangent, y, &on_branch);
+        if (summary.IsUsable() && (on_branch - y).norm() <= 1e-6 * (1.0 + y.norm())) {
+          connection_target_ = static_cast<int>(j);
+          connection_image_ = static_cast<int>(k);
+          return "reached special point " + std::to_string(j) + " (" + platebif::ToString(known.type) +
+                 " at lambda = " + Text(known.parameter) + ") of branch " + std::to_string(known.branch);
+        }
+      }
+    }
+    return "";
+  };
+}
+
 void BifurcationDiagramBuilder::LocateEvents(int branch_index, BifurcationDiagram* diagram,
                                              Summary* summary, std::vector<std::string>* problems) {
   const Branch& branch = diagram->branches[branch_index];
@@ -180,6 +255,7 @@ void BifurcationDiagramBuilder::LocateEvents(int branch_index, BifurcationDiagra
     SpecialPoint point = locator_.Locate(before, after);
     point.branch = branch_index;
     point.point_before = static_cast<int>(i - 1);
+    point.same_as = KnownSpecialPoint(*diagram, point, branch.origin_special_point);
     summary->location_eigensolves += point.evaluations;
     if (!point.converged) {
       problems->push_back(branch.label + ": " + platebif::ToString(point.type) + " near lambda = " +
@@ -313,6 +389,18 @@ void BifurcationDiagramBuilder::SwitchAt(int special_index, BifurcationDiagram* 
         }
       }
     }
+    // A connecting branch that already ran into this point along this half is
+    // this half, traced from its other end: do not compute it twice.
+    int known_half = -1;
+    for (const Branch& existing : diagram->branches) {
+      if (existing.connects_to != special_index || existing.connects_image != 0 || existing.points.size() < 2) continue;
+      const BranchPoint& arriving = existing.points[existing.points.size() - 2];
+      if (sign * point.null_vector.dot(arriving.state - point.state) > 0.0) known_half = existing.id;
+    }
+    if (known_half >= 0) {
+      diagram->special_points[special_index].child_branches.push_back(known_half);
+      continue;
+    }
     BranchPoint start;
     std::string message;
     if (!StartOnBifurcatingBranch(point, form, sign, &start, &message)) {
@@ -324,7 +412,7 @@ void BifurcationDiagramBuilder::SwitchAt(int special_index, BifurcationDiagram* 
     // the branch's own, so that the origin raises no event of its own.
     origin.morse_index = start.morse_index;
     const Clock::time_point trace_start = Clock::now();
-    const PseudoArclength::Result traced = continuation_.Trace(start);
+    const PseudoArclength::Result traced = continuation_.Trace(start, ConnectionStop(*diagram, special_index));
     summary->seconds_continuation += SecondsSince(trace_start);
     summary->seconds_switching -= SecondsSince(trace_start);
     summary->corrector_iterations += traced.corrector_iterations;
@@ -334,6 +422,10 @@ void BifurcationDiagramBuilder::SwitchAt(int special_index, BifurcationDiagram* 
     RecomputeArclength(&half.points);
     half.end_forward = traced.end;
     half.end_message = traced.message;
+    if (traced.end == BranchEnd::kConnected) {
+      half.connects_to = connection_target_;
+      half.connects_image = connection_image_;
+    }
     if (!RegularEnd(traced.end)) problems->push_back(half.label + ": " + traced.message);
     traced_half = half.id;
     diagram->special_points[special_index].child_branches.push_back(half.id);

@@ -81,9 +81,16 @@ class BifurcationDiagramBuilder {
   bool StartOnBifurcatingBranch(const SpecialPoint& point, const BranchPointNormalForm& form,
                                 double sign, BranchPoint* start, std::string* message);
   bool Mirror(const Branch& source, const Symmetry& symmetry, Branch* mirror) const;
+  // Index of a special point (other than `exclude`) that `point` coincides
+  // with, directly or under a symmetry; -1 if none.
+  int KnownSpecialPoint(const BifurcationDiagram& diagram, const SpecialPoint& point, int exclude) const;
+  PseudoArclength::StopCondition ConnectionStop(const BifurcationDiagram& diagram, int origin);
 
   const ParameterizedSystem& system_;
   Options options_;
+  // Set by the ConnectionStop condition when it ends a branch.
+  int connection_target_ = -1;
+  int connection_image_ = 0;
   PseudoArclength continuation_;
   BifurcationLocator locator_;
 };

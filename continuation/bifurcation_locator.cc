@@ -7,18 +7,12 @@
 #include <stdexcept>
 
 #include "continuation/pseudo_arclength.h"
+#include "continuation/segment_root.h"
 #include "continuation/spectral_analysis.h"
 
 namespace platebif {
 namespace {
 
-struct Sample {
-  double s = 0.0;
-  Eigen::VectorXd y;
-  double g = 0.0;          // the m-th eigenvalue
-  double g_next = 0.0;     // the (m+1)-th, to see a double crossing
-  bool ok = false;
-};
 
 std::string Text(double value) {
   std::ostringstream out;
@@ -55,15 +49,11 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
   const ParameterizedSystem& system = corrector_->system();
   const int n = system.Dimension();
   const int m = std::min(before.morse_index, after.morse_index);
-  const Eigen::VectorXd y_a = StackedState(before), y_b = StackedState(after);
-  const Eigen::VectorXd& t_a = before.tangent;
-  const double s_b = t_a.dot(y_b - y_a);
 
   SpecialPoint point;
   point.morse_before = before.morse_index;
   point.morse_after = after.morse_index;
   int evaluations = 0;
-  std::string last_corrector_message;
 
   Eigen::MatrixXd jacobian(n, n);
   auto spectrum_at = [&](const Eigen::VectorXd& y, bool vectors) {
@@ -71,37 +61,18 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
     ++evaluations;
     return AnalyzeSpectrum(system, jacobian, vectors, /*use_mass=*/false);
   };
-  auto fill = [&](Sample* sample) {
-    const SpectralAnalysis spectrum = spectrum_at(sample->y, false);
-    sample->ok = spectrum.success && spectrum.eigenvalues.size() > m;
-    if (!sample->ok) return;
-    sample->g = spectrum.eigenvalues(m);
-    sample->g_next = m + 1 < spectrum.eigenvalues.size() ? spectrum.eigenvalues(m + 1) : 0.0;
+  // g = the m-th eigenvalue of J, and the (m+1)-th to see a double crossing.
+  auto eigenvalues_at = [&](const Eigen::VectorXd& y, double* g, double* g_next) {
+    const SpectralAnalysis spectrum = spectrum_at(y, false);
+    if (!spectrum.success || spectrum.eigenvalues.size() <= m) return false;
+    *g = spectrum.eigenvalues(m);
+    *g_next = m + 1 < spectrum.eigenvalues.size() ? spectrum.eigenvalues(m + 1) : 0.0;
+    return true;
   };
-  auto sample_at = [&](double s) {
-    Sample sample;
-    sample.s = s;
-    // Guess on the chord, then the hyperplane t_a . (y - y_a) = s.
-    sample.y = y_a + (s / s_b) * (y_b - y_a);
-    const Eigen::VectorXd anchor = y_a + s * t_a;
-    const KinsolNewton::Summary summary = corrector_->Correct(t_a, anchor, &sample.y);
-    if (!summary.IsUsable()) {
-      last_corrector_message = summary.message;
-      return sample;
-    }
-    fill(&sample);
-    return sample;
-  };
-
-  Sample lo, hi;
-  lo.s = 0.0;
-  lo.y = y_a;
-  fill(&lo);
-  hi.s = s_b;
-  hi.y = y_b;
-  fill(&hi);
-  const double next_lo = lo.g_next, next_hi = hi.g_next;
-  if (!lo.ok || !hi.ok || lo.g * hi.g > 0.0) {
+  double g_lo = 0.0, g_hi = 0.0, next_lo = 0.0, next_hi = 0.0;
+  const bool ends_ok = eigenvalues_at(StackedState(before), &g_lo, &next_lo) &&
+                       eigenvalues_at(StackedState(after), &g_hi, &next_hi);
+  if (!ends_ok || g_lo * g_hi > 0.0) {
     point.status = "the bracket does not change sign in eigenvalue " + std::to_string(m);
     point.parameter = 0.5 * (before.parameter + after.parameter);
     point.state = 0.5 * (before.state + after.state);
@@ -110,102 +81,28 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
     point.precision = std::abs(point.bracket_high - point.bracket_low) /
                       std::max(std::abs(point.parameter), std::numeric_limits<double>::min());
     point.type = SpecialPointType::kMultiple;
+    point.evaluations = evaluations;
     return point;
   }
-
-  // Brent's zeroin in s (Brent 1973, ch. 4), with the stop test in lambda.
-  Sample a = lo, b = hi, c = lo;
-  double d = b.s - a.s, e = d;
-  bool converged = false;
-  std::string failure;
-  for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
-    if ((b.g > 0.0) == (c.g > 0.0)) {
-      c = a;
-      d = e = b.s - a.s;
-    }
-    if (std::abs(c.g) < std::abs(b.g)) {
-      a = b;
-      b = c;
-      c = a;
-    }
-    const double lambda_scale = std::max(std::abs(b.y(n)), 1e-300);
-    if (b.g == 0.0) {
-      // An exactly zero eigenvalue: the root is b to rounding.
-      c = b;
-      converged = true;
-      break;
-    }
-    if (std::abs(b.y(n) - c.y(n)) <= options_.tolerance * lambda_scale) {
-      // At a fold lambda is stationary in s: also demand a small s bracket.
-      if (std::abs(b.s - c.s) <= std::sqrt(options_.tolerance) * std::max(std::abs(s_b), 1e-300)) {
-        converged = true;
-        break;
-      }
-    }
-    const double slope = std::abs((b.y(n) - c.y(n)) / (b.s - c.s));
-    const double s_tolerance = std::max(
-        std::min(0.25 * options_.tolerance * lambda_scale / std::max(slope, 1e-300),
-                 0.25 * std::sqrt(options_.tolerance) * std::abs(s_b)),
-        4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(b.s), std::abs(s_b)));
-    const double half = 0.5 * (c.s - b.s);
-    if (std::abs(half) <= s_tolerance) {
-      // Brent cannot shrink the s bracket further in floating point.
-      converged = std::abs(b.y(n) - c.y(n)) <= options_.tolerance * lambda_scale;
-      if (!converged) failure = "s bracket exhausted at width " + Text(std::abs(c.s - b.s));
-      break;
-    }
-    if (std::abs(e) >= s_tolerance && std::abs(a.g) > std::abs(b.g)) {
-      const double ratio = b.g / a.g;
-      double p, q;
-      if (a.s == c.s) {
-        p = 2.0 * half * ratio;
-        q = 1.0 - ratio;
-      } else {
-        const double qa = a.g / c.g, rb = b.g / c.g;
-        p = ratio * (2.0 * half * qa * (qa - rb) - (b.s - a.s) * (rb - 1.0));
-        q = (qa - 1.0) * (rb - 1.0) * (ratio - 1.0);
-      }
-      if (p > 0.0) q = -q; else p = -p;
-      if (2.0 * p < std::min(3.0 * half * q - std::abs(s_tolerance * q), std::abs(e * q))) {
-        e = d;
-        d = p / q;
-      } else {
-        d = half;
-        e = d;
-      }
-    } else {
-      d = half;
-      e = d;
-    }
-    a = b;
-    const double s_next = b.s + (std::abs(d) > s_tolerance ? d : std::copysign(s_tolerance, half));
-    b = sample_at(s_next);
-    // A probe exactly on the branch point makes the bordered Jacobian singular
-    // (secant steps land there on problems linear in s): nudge it into the bracket.
-    for (int nudge = 1; !b.ok && nudge <= 3; ++nudge) {
-      b = sample_at(s_next + std::pow(1e-3, 4 - nudge) * (c.s - s_next));
-    }
-    if (!b.ok) {
-      failure = "corrector or eigensolver failed at s = " + Text(s_next) + ": " + last_corrector_message;
-      b = a;
-      break;
-    }
-  }
-  if (!converged && failure.empty()) failure = "max_iterations = " + std::to_string(options_.max_iterations) + " reached";
-
-  point.parameter = b.y(n);
-  point.state = b.y.head(n);
-  point.bracket_low = std::min(b.y(n), c.y(n));
-  point.bracket_high = std::max(b.y(n), c.y(n));
+  const SegmentFunction crossing_eigenvalue = [&](const Eigen::VectorXd& y, double* g) {
+    double unused = 0.0;
+    return eigenvalues_at(y, g, &unused);
+  };
+  const SegmentRoot root = FindRootOnSegment(corrector_, before, after, g_lo, g_hi, crossing_eigenvalue,
+                                             options_.tolerance, options_.max_iterations);
+  point.parameter = root.best(n);
+  point.state = root.best.head(n);
+  point.bracket_low = std::min(root.best(n), root.other(n));
+  point.bracket_high = std::max(root.best(n), root.other(n));
   point.precision = std::max((point.bracket_high - point.bracket_low) /
-                                  std::max(std::abs(point.parameter), std::numeric_limits<double>::min()),
-                              std::numeric_limits<double>::epsilon());
-  point.converged = converged;
-  point.status = converged ? "converged" : failure;
+                                 std::max(std::abs(point.parameter), std::numeric_limits<double>::min()),
+                             std::numeric_limits<double>::epsilon());
+  point.converged = root.converged;
+  point.status = root.status;
 
   // Null vector and classification at the best point.
-  const SpectralAnalysis spectrum = spectrum_at(b.y, true);
-  point.evaluations = evaluations;
+  const SpectralAnalysis spectrum = spectrum_at(root.best, true);
+  point.evaluations = evaluations + root.evaluations;
   if (!spectrum.success || spectrum.eigenvectors.cols() <= m) {
     point.status += "; eigenvectors unavailable: " + spectrum.message;
     point.converged = false;

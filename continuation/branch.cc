@@ -10,6 +10,7 @@ std::string ToString(BranchEnd end) {
     case BranchEnd::kStateNormBound: return "state_norm_bound";
     case BranchEnd::kStepTooSmall: return "step_too_small";
     case BranchEnd::kStartFailed: return "start_failed";
+    case BranchEnd::kConnected: return "connected";
   }
   return "unknown";
 }

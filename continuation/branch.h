@@ -34,6 +34,7 @@ enum class BranchEnd {
   kStateNormBound,   // ||x|| exceeded Options::max_state_norm
   kStepTooSmall,     // the corrector failed at ds_min: reason recorded
   kStartFailed,      // the first point could not be computed
+  kConnected,        // reached a special point already known from another branch
 };
 std::string ToString(BranchEnd end);
 
@@ -56,6 +57,10 @@ struct Branch {
   BranchEnd end_forward = BranchEnd::kNotRun;
   BranchEnd end_backward = BranchEnd::kNotRun;
   std::string end_message;           // reasons, human readable
+  // For end kConnected: the special point it ran into, and which image of it
+  // (0 the point itself, k > 0 under the system's k-th symmetry).
+  int connects_to = -1;
+  int connects_image = 0;
 };
 
 }  // namespace platebif

@@ -107,7 +107,7 @@ bool PseudoArclength::MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, 
   return true;
 }
 
-PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start) {
+PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const StopCondition& stop) {
   const int n = system_.Dimension();
   Result result;
   result.points.push_back(start);
@@ -216,6 +216,14 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start) {
     const int index = static_cast<int>(result.points.size()) - 1;
     if (result.points[index].morse_index != result.points[index - 1].morse_index) {
       result.events.push_back(index);
+    }
+    if (stop) {
+      const std::string reason = stop(result.points[index - 1], result.points[index]);
+      if (!reason.empty()) {
+        result.end = BranchEnd::kConnected;
+        result.message = reason;
+        return result;
+      }
     }
     if (at_bound) {
       result.end = BranchEnd::kParameterBound;

@@ -80,9 +80,12 @@ class PseudoArclength {
   bool MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, double direction,
                       BranchPoint* start, std::string* message);
 
+  // Ends a branch after `current` when it returns a non-empty reason.
+  using StopCondition = std::function<std::string(const BranchPoint& previous, const BranchPoint& current)>;
+
   // Continues from a corrected start point along its tangent until an end
   // condition. The start is copied as points[0].
-  Result Trace(const BranchPoint& start);
+  Result Trace(const BranchPoint& start, const StopCondition& stop = nullptr);
 
   // Fills morse_index, eigenvalues and residual_norm of a point at y.
   void Analyze(const Eigen::VectorXd& y, BranchPoint* point) const;

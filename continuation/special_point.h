@@ -49,6 +49,9 @@ struct SpecialPoint {
   std::string kappa_normalization;
   std::string criticality;           // "supercritical", "subcritical", "degenerate" or ""
   std::vector<int> child_branches;   // branches switched onto from here
+  // Index of an earlier special point that is this one (possibly under a
+  // symmetry): the branch connects to it, and it is not switched at again.
+  int same_as = -1;
 };
 
 }  // namespace platebif

@@ -8,6 +8,9 @@ PlateSystem::PlateSystem(const PlateModel& model) : model_(model) {
   // Only a basis with both parities has a non-trivial eta reflection.
   if (eta_signs.size() > 0 && eta_signs.cwiseAbs().minCoeff() > 0.0 && (eta_signs.array() < 0.0).any()) {
     symmetries_.push_back({"eta->1-eta", eta_signs});
+    // The composite leaves the eta-antisymmetric branches invariant, so
+    // pitchforks off them are recognized as symmetry breaking too.
+    symmetries_.push_back({"w->-w,eta->1-eta", -eta_signs});
   }
 }
 

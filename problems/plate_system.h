@@ -12,7 +12,7 @@ namespace platebif {
 // seen by the continuation layer: a symmetric Jacobian K_T, the mass matrix
 // M of Leissa's frequency form, the tip deflection W(1, 1/2) as observable,
 // and the symmetries W -> -W (MODEL.md 2: the problem is odd in W) and, when
-// the basis has both parities, eta -> 1 - eta.
+// the basis has both parities, eta -> 1 - eta and their composite.
 class PlateSystem final : public ParameterizedSystem {
  public:
   // The model must outlive the system.

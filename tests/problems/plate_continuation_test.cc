@@ -205,3 +205,58 @@ TEST(PlateContinuation, BuckledHalvesAreMirrorImagesAndTrivialBranchLosesStabili
 
 }  // namespace
 }  // namespace platebif
+
+namespace platebif {
+namespace {
+
+TEST(PlateContinuation, SecondaryBifurcationsOfSquarePlateAgreeWithDirectEigenSolve) {
+  RitzSettings ritz;
+  ritz.nx = 8;
+  ritz.ny = 4;
+  const PlateModel model = MakeModel(SceneKind::kTranslation, ritz);
+  const PlateSystem system(model);
+  BifurcationDiagramBuilder::Options options;
+  // Up to 20 p_c (p_c = 7.697 at this discretization), secondary switching on.
+  options.continuation.parameter_min = 0.0;
+  options.continuation.parameter_max = 154.0;
+  options.continuation.ds_max = 154.0 / 20.0;
+  options.continuation.ds_initial = 154.0 / 50.0;
+  options.max_depth = 2;
+  BifurcationDiagramBuilder builder(system, options);
+  BifurcationDiagram diagram;
+  const auto summary = builder.Build(Eigen::VectorXd::Zero(model.Size()), 0.0, &diagram);
+  ASSERT_EQ(summary.status, BifurcationDiagramBuilder::Summary::Status::kCompleted) << summary.FullReport();
+
+  // The first buckled pair has no secondary bifurcation up to 20 p_c: it stays stable.
+  const SpecialPoint& first = diagram.special_points[0];
+  ASSERT_EQ(first.child_branches.size(), 2u);
+  for (const int child : first.child_branches) {
+    const Branch& branch = diagram.branches[child];
+    for (size_t i = 1; i < branch.points.size(); ++i) {
+      EXPECT_EQ(branch.points[i].morse_index, 0) << branch.label << " at p = " << branch.points[i].parameter;
+    }
+  }
+  // Every secondary special point (on a buckled branch) is a genuine singular
+  // state: a direct eigen solve of K_T there has an eigenvalue at zero to the
+  // location tolerance, and below it exactly min(morse_before, morse_after) negative ones.
+  int secondary = 0;
+  for (const SpecialPoint& point : diagram.special_points) {
+    if (diagram.branches[point.branch].depth == 0) continue;
+    ++secondary;
+    const Eigen::MatrixXd tangent_stiffness = model.Hessian(point.state, point.parameter);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(tangent_stiffness);
+    const Eigen::VectorXd values = solver.eigenvalues();
+    const double scale = values.cwiseAbs().maxCoeff();
+    // |mu_min| <= 1e-9 ||K_T||: the 1e-12 lambda tolerance times dmu/dlambda, with margin.
+    EXPECT_LE(values.cwiseAbs().minCoeff(), 1e-9 * scale) << "at p = " << point.parameter;
+    EXPECT_EQ((values.array() < -1e-9 * scale).count(), std::min(point.morse_before, point.morse_after));
+  }
+  EXPECT_GE(secondary, 1) << "the unstable buckled branches of this plate have secondary pitchforks below 20 p_c";
+  // Connecting branches end on the special point they run into; none runs to max_points.
+  for (const Branch& branch : diagram.branches) {
+    EXPECT_NE(branch.end_forward, BranchEnd::kMaxPoints) << branch.label;
+  }
+}
+
+}  // namespace
+}  // namespace platebif
