@@ -39,53 +39,71 @@ bool PlateModelParameters::IsValid(std::string* error) const {
   return true;
 }
 
-PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis)
-    : parameters_(parameters), basis_(std::move(basis)) {
-  std::string error;
-  if (!parameters_.IsValid(&error)) throw std::invalid_argument(error);
-  const RitzFamily1D& fx = basis_.x_family();
-  const RitzFamily1D& fy = basis_.y_family();
-  const double c = parameters_.aspect_ratio, nu = parameters_.poisson_ratio;
-  const double c2 = c * c;
+namespace {
 
+Eigen::MatrixXd Symmetrized(const Eigen::MatrixXd& matrix) { return 0.5 * (matrix + matrix.transpose()); }
+
+PlateLinearTerms ComputeLinearTerms(const TensorProductBasis& basis) {
+  const RitzFamily1D& fx = basis.x_family();
+  const RitzFamily1D& fy = basis.y_family();
   const Eigen::MatrixXd x00 = GramMatrix(fx, 0, 0, One, 0), x11 = GramMatrix(fx, 1, 1, One, 0);
   const Eigen::MatrixXd x22 = GramMatrix(fx, 2, 2, One, 0), x20 = GramMatrix(fx, 2, 0, One, 0);
   const Eigen::MatrixXd y00 = GramMatrix(fy, 0, 0, One, 0), y11 = GramMatrix(fy, 1, 1, One, 0);
   const Eigen::MatrixXd y22 = GramMatrix(fy, 2, 2, One, 0), y20 = GramMatrix(fy, 2, 0, One, 0);
+  PlateLinearTerms terms;
+  terms.xx = Symmetrized(basis.Kronecker(x22, y00));
+  terms.mixed = Symmetrized(basis.Kronecker(x20, y20.transpose()) + basis.Kronecker(x20.transpose(), y20));
+  terms.yy = Symmetrized(basis.Kronecker(x00, y22));
+  terms.twist = Symmetrized(basis.Kronecker(x11, y11));
+  terms.mass = Symmetrized(basis.Kronecker(x00, y00));
+  terms.translation_prestress =
+      Symmetrized(basis.Kronecker(GramMatrix(fx, 1, 1, [](double x) { return x - 1.0; }, 1), y00));
+  terms.rotation_prestress =
+      Symmetrized(basis.Kronecker(GramMatrix(fx, 1, 1, [](double x) { return 0.5 * (1.0 - x * x); }, 2), y00));
+  terms.hub_prestress = Symmetrized(basis.Kronecker(GramMatrix(fx, 1, 1, [](double x) { return 1.0 - x; }, 1), y00));
+  return terms;
+}
 
+}  // namespace
+
+Eigen::MatrixXd PlateLinearTerms::Bending(double c, double nu) const {
   // MODEL.md 3, B[W] expanded: W_xx^2 + 2 nu/c^2 W_xx W_yy + W_yy^2/c^4 + 2 (1 - nu)/c^2 W_xy^2.
-  bending_matrix_ = basis_.Kronecker(x22, y00) +
-                    (nu / c2) * (basis_.Kronecker(x20, y20.transpose()) +
-                                 basis_.Kronecker(x20.transpose(), y20)) +
-                    (1.0 / (c2 * c2)) * basis_.Kronecker(x00, y22) +
-                    (2.0 * (1.0 - nu) / c2) * basis_.Kronecker(x11, y11);
-  mass_matrix_ = basis_.Kronecker(x00, y00);
+  const double c2 = c * c;
+  return xx + (nu / c2) * mixed + (1.0 / (c2 * c2)) * yy + (2.0 * (1.0 - nu) / c2) * twist;
+}
 
-  switch (parameters_.kind) {
+Eigen::MatrixXd PlateLinearTerms::Load(SceneKind kind, double r) const {
+  switch (kind) {
     case SceneKind::kRest:
-      load_matrix_ = Eigen::MatrixXd::Zero(Size(), Size());
-      break;
+      return Eigen::MatrixXd::Zero(mass.rows(), mass.cols());
     case SceneKind::kTranslation:
       // MODEL.md 3: G[W] = int (xi - 1) W_xi^2 (axial prestress of the accelerated plate).
-      load_matrix_ = basis_.Kronecker(GramMatrix(fx, 1, 1, [](double x) { return x - 1.0; }, 1), y00);
-      break;
-    case SceneKind::kRotation: {
+      return translation_prestress;
+    case SceneKind::kRotation:
       // MODEL.md 3: G[W] = int [(1 - xi^2)/2 + r (1 - xi)] W_xi^2 - W^2 (centrifugal
       // prestress minus the centrifugal softening of the in-plane deflection).
-      const double r = parameters_.hub_radius_ratio;
-      const Eigen::MatrixXd prestress = GramMatrix(
-          fx, 1, 1, [r](double x) { return 0.5 * (1.0 - x * x) + r * (1.0 - x); }, 2);
-      load_matrix_ = basis_.Kronecker(prestress, y00) - mass_matrix_;
-      break;
-    }
+      return rotation_prestress + r * hub_prestress - mass;
   }
-  // Symmetrize against rounding so every consumer sees exactly symmetric matrices.
-  bending_matrix_ = 0.5 * (bending_matrix_ + bending_matrix_.transpose()).eval();
-  load_matrix_ = 0.5 * (load_matrix_ + load_matrix_.transpose()).eval();
-  mass_matrix_ = 0.5 * (mass_matrix_ + mass_matrix_.transpose()).eval();
+  return translation_prestress;
+}
 
+PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis)
+    : parameters_(parameters), basis_(std::move(basis)) {
+  std::string error;
+  if (!parameters_.IsValid(&error)) throw std::invalid_argument(error);
+  terms_ = ComputeLinearTerms(basis_);
+  bending_matrix_ = terms_.Bending(parameters_.aspect_ratio, parameters_.poisson_ratio);
+  load_matrix_ = terms_.Load(parameters_.kind, parameters_.hub_radius_ratio);
+  mass_matrix_ = terms_.mass;
   tip_functional_ = basis_.PointFunctional(1.0, 0.5, 0, 0);
-  grid_ = basis_.Tabulate(fx.ExactRule(4, 0), fy.ExactRule(4, 0));
+  grid_ = basis_.Tabulate(basis_.x_family().ExactRule(4, 0), basis_.y_family().ExactRule(4, 0));
+}
+
+Eigen::Vector3d PlateModel::QuarticParts(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  const Eigen::VectorXd w_xi = grid_.d_x * q, w_eta = grid_.d_y * q;
+  const Eigen::ArrayXd xi2 = w_xi.array().square(), eta2 = w_eta.array().square();
+  return Eigen::Vector3d(grid_.weights.dot((xi2 * xi2).matrix()), grid_.weights.dot((xi2 * eta2).matrix()),
+                         grid_.weights.dot((eta2 * eta2).matrix()));
 }
 
 void PlateModel::MembraneFields(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd* w_xi,

@@ -20,6 +20,24 @@ struct PlateModelParameters {
   bool IsValid(std::string* error) const;
 };
 
+// The linear parts of the Ritz model, each independent of c, nu and r, so
+// that a family of models in one of those parameters (a pitchfork locus) is
+// assembled in O(n^2) per parameter value.
+struct PlateLinearTerms {
+  Eigen::MatrixXd xx;       // int W_xixi^2                   (MODEL.md 3, coefficient 1)
+  Eigen::MatrixXd mixed;    // 2 int W_xixi W_etaeta           (coefficient nu / c^2)
+  Eigen::MatrixXd yy;       // int W_etaeta^2                  (1 / c^4)
+  Eigen::MatrixXd twist;    // int W_xieta^2                   (2 (1 - nu) / c^2)
+  Eigen::MatrixXd mass;     // int W^2
+  Eigen::MatrixXd translation_prestress;  // int (xi - 1) W_xi^2
+  Eigen::MatrixXd rotation_prestress;     // int (1 - xi^2)/2 W_xi^2
+  Eigen::MatrixXd hub_prestress;          // int (1 - xi) W_xi^2  (coefficient r)
+  // K_b(c, nu), the Hessian of 1/2 B.
+  Eigen::MatrixXd Bending(double c, double nu) const;
+  // G(r) of the scene kind (zero at rest).
+  Eigen::MatrixXd Load(SceneKind kind, double r) const;
+};
+
 // Ritz discretization of PiBar[W] = 1/2 B[W] + 1/2 lambda G[W] + 3/2 Q[W]
 // (MODEL.md 3) with W = sum_k q_k N_k(xi, eta). lambda is p (translation) or
 // gamma^2 (rotation); the rest scene has G = 0.
@@ -59,6 +77,11 @@ class PlateModel {
   double TipDeflection(const Eigen::Ref<const Eigen::VectorXd>& q) const { return tip_functional_.dot(q); }
   const Eigen::VectorXd& TipFunctional() const { return tip_functional_; }
 
+  const PlateLinearTerms& linear_terms() const { return terms_; }
+  // (int W_xi^4, int W_xi^2 W_eta^2, int W_eta^4), so that
+  // Q[W] = Q0 + 2 Q1 / c^2 + Q2 / c^4 for any aspect ratio c.
+  Eigen::Vector3d QuarticParts(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
   // Sign of each coefficient under eta -> 1 - eta (all +1 for a symmetric
   // subspace); the zero vector if some basis function has no parity.
   Eigen::VectorXd EtaReflectionSigns() const;
@@ -70,6 +93,7 @@ class PlateModel {
 
   PlateModelParameters parameters_;
   TensorProductBasis basis_;
+  PlateLinearTerms terms_;
   Eigen::MatrixXd bending_matrix_;
   Eigen::MatrixXd load_matrix_;
   Eigen::MatrixXd mass_matrix_;
