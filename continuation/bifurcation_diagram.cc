@@ -22,25 +22,6 @@ std::string Text(double value) {
   return out.str();
 }
 
-// Reverses a traced direction so that it runs towards its start.
-std::vector<BranchPoint> Reversed(const std::vector<BranchPoint>& points) {
-  std::vector<BranchPoint> reversed(points.rbegin(), points.rend());
-  for (BranchPoint& point : reversed) point.tangent = -point.tangent;
-  return reversed;
-}
-
-void RecomputeArclength(std::vector<BranchPoint>* points) {
-  double s = 0.0;
-  for (size_t i = 0; i < points->size(); ++i) {
-    if (i > 0) {
-      const double chord = (StackedState((*points)[i]) - StackedState((*points)[i - 1])).norm();
-      s += chord;
-      (*points)[i].step = chord;
-    }
-    (*points)[i].arclength = s;
-  }
-}
-
 bool RegularEnd(BranchEnd end) {
   return end == BranchEnd::kParameterBound || end == BranchEnd::kStateNormBound ||
          end == BranchEnd::kNotRun || end == BranchEnd::kConnected;
@@ -143,9 +124,7 @@ BifurcationDiagramBuilder::Summary BifurcationDiagramBuilder::Build(const Eigen:
   Branch primary;
   primary.id = 0;
   primary.label = "primary";
-  primary.points = Reversed(std::vector<BranchPoint>(backward.points.begin() + 1, backward.points.end()));
-  primary.points.insert(primary.points.end(), forward.points.begin(), forward.points.end());
-  RecomputeArclength(&primary.points);
+  primary.points = JoinDirections(backward, forward);
   primary.end_forward = forward.end;
   primary.end_backward = backward.end;
   primary.end_message = "forward: " + forward.message + "; backward: " + backward.message;

@@ -25,6 +25,27 @@ Eigen::VectorXd StackedState(const BranchPoint& point) {
   return y;
 }
 
+std::vector<BranchPoint> JoinDirections(const PseudoArclength::Result& backward,
+                                        const PseudoArclength::Result& forward) {
+  std::vector<BranchPoint> points(backward.points.rbegin(), backward.points.rend() - 1);
+  for (BranchPoint& point : points) point.tangent = -point.tangent;
+  points.insert(points.end(), forward.points.begin(), forward.points.end());
+  RecomputeArclength(&points);
+  return points;
+}
+
+void RecomputeArclength(std::vector<BranchPoint>* points) {
+  double s = 0.0;
+  for (size_t i = 0; i < points->size(); ++i) {
+    if (i > 0) {
+      const double chord = (StackedState((*points)[i]) - StackedState((*points)[i - 1])).norm();
+      s += chord;
+      (*points)[i].step = chord;
+    }
+    (*points)[i].arclength = s;
+  }
+}
+
 bool PseudoArclength::Options::IsValid(std::string* error) const {
   auto fail = [&](const std::string& field, double value, const std::string& rule) {
     if (error) *error = "PseudoArclength::Options::" + field + " = " + Text(value) + ". Violated: " + rule;
@@ -60,9 +81,14 @@ PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Option
 
 void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point) const {
   const int n = system_.Dimension();
+  point->residual_norm = corrector_.ResidualNorm(y);
+  if (!options_.monitor_eigenvalues) {
+    point->morse_index = 0;
+    point->eigenvalues.resize(0);
+    return;
+  }
   Eigen::MatrixXd jacobian(n, n);
   system_.Jacobian(y.head(n), y(n), jacobian);
-  point->residual_norm = corrector_.ResidualNorm(y);
   if (options_.eigenvalue_count == 0) {
     point->morse_index = NegativeEigenvalueCount(system_, jacobian);
     point->eigenvalues.resize(0);

@@ -54,6 +54,9 @@ class PseudoArclength {
     // morse + 2 are kept so events can be refined). 0: only the count, by
     // Bunch-Kaufman inertia (n^3/3 flops instead of an eigensolve).
     int eigenvalue_count = 5;  // >= 0
+    // false: no stability monitoring at all (morse_index 0, no eigenvalues),
+    // for extended systems whose Jacobian's spectrum means nothing.
+    bool monitor_eigenvalues = true;
     KinsolNewton::Options newton;  // corrector (defaults: residual 1e-10, 10 iterations)
     // Called after every step (accepted or rejected); may be empty. Must not throw.
     std::function<void(const StepReport&)> on_step;
@@ -101,6 +104,15 @@ class PseudoArclength {
 
 // y = (x, lambda) of a point.
 Eigen::VectorXd StackedState(const BranchPoint& point);
+
+// One branch from the two directions traced from a common start: the backward
+// points reversed (tangents flipped), then the forward ones; arclength and
+// step recomputed along the joined branch.
+std::vector<BranchPoint> JoinDirections(const PseudoArclength::Result& backward,
+                                        const PseudoArclength::Result& forward);
+
+// Recomputes arclength (cumulative chord length) and step of every point.
+void RecomputeArclength(std::vector<BranchPoint>* points);
 
 }  // namespace platebif
 

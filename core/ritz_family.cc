@@ -111,6 +111,23 @@ PolynomialFamily ClampedFreeLegendreFamily(int size) {
   return PolynomialFamily("legendre-clamped-free", value, first, second);
 }
 
+PolynomialFamily PinnedFreeLegendreFamily(int size) {
+  if (size < 1) {
+    throw std::invalid_argument("PinnedFreeLegendreFamily: size = " + std::to_string(size) +
+                                ". Violated: size >= 1");
+  }
+  const int rows = size + 1;
+  Eigen::MatrixXd first = Eigen::MatrixXd::Zero(rows, size);
+  Eigen::MatrixXd value = Eigen::MatrixXd::Zero(rows, size);
+  Eigen::MatrixXd second = Eigen::MatrixXd::Zero(rows, size);
+  for (int k = 0; k < size; ++k) {
+    first(k, k) = std::sqrt(2.0 * k + 1.0);
+    value.col(k).head(k + 2) = 0.5 * IntegrateLegendreSeries(first.col(k).head(k + 1));
+    second.col(k) = 2.0 * DifferentiateLegendreSeries(first.col(k));
+  }
+  return PolynomialFamily("legendre-pinned-free", value, first, second);
+}
+
 PolynomialFamily FreeFreeLegendreFamily(int size) {
   if (size < 1) {
     throw std::invalid_argument("FreeFreeLegendreFamily: size = " + std::to_string(size) +

@@ -60,6 +60,12 @@ class PolynomialFamily final : public RitzFamily1D {
 // order (cond(K) = 1, cond(M) grows only like n^4 from the physics).
 PolynomialFamily ClampedFreeLegendreFamily(int size);
 
+// Pinned-free family on [0, 1] (f(0) = 0 only): f_k' = sqrt(2k + 1) P_k(2x - 1),
+// integrated once from 0. It spans H^1 functions vanishing at 0, the closure
+// of the clamped family in the H^1 norm: energies without second derivatives
+// reach their infimum over clamped functions only in this larger space.
+PolynomialFamily PinnedFreeLegendreFamily(int size);
+
 // Free-free family on [0, 1]: f_j = sqrt(2j + 1) P_j(2x - 1), j = 0..n-1,
 // orthonormal in L2(0, 1); f_0 = 1 is the strip (beam) limit. f_j has
 // parity (-1)^j about x = 1/2.

@@ -1,0 +1,284 @@
+#include "cli/locus_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/option_parsing.h"
+#include "continuation/eigenvalue_locus.h"
+#include "continuation/locus_writer.h"
+#include "core/atomic_file.h"
+#include "core/generalized_eigen.h"
+#include "core/json_writer.h"
+#include "problems/option_values.h"
+#include "problems/plate_basis.h"
+#include "problems/plate_model.h"
+#include "problems/plate_pencil_family.h"
+#include "problems/scene_file.h"
+#include "problems/softening_threshold.h"
+#include "problems/trivial_state_modes.h"
+#include "problems/usage_error.h"
+
+namespace platebif {
+namespace {
+
+namespace po = boost::program_options;
+
+CommandLineSpec LocusCommandSpec() {
+  CommandLineSpec spec;
+  spec.usage = "platebif locus --scene FILE --out DIR --vary r|c|nu --from MU0 --to MU1 [--section.key value ...]";
+  spec.summary =
+      "Two-parameter continuation of the k-th pitchfork of the trivial branch: its critical load\n"
+      "(p or gamma2) against r = R/a, c = b/a or nu, on the extended system (sigma K_b + G) v = 0,\n"
+      "|v| = 1, sigma = 1/lambda. Locates mode interactions (double eigenvalues), the softening\n"
+      "threshold (lambda_c -> infinity) and sign changes of Koiter's coefficient kappa.";
+  spec.ignored_file_sections = {"continuation", "output"};
+  return spec;
+}
+
+struct LocusSettings {
+  LocusParameter vary = LocusParameter::kR;
+  double from = 0.0, to = 0.0, start = 0.0;
+  int mode = 1;
+  double tolerance = 1e-12;
+  double ds_max = 0.0;
+  std::string out;
+  bool force = false;
+};
+
+double CurrentValue(const Scene& scene, LocusParameter vary) {
+  switch (vary) {
+    case LocusParameter::kR: return scene.model.hub_radius_ratio;
+    case LocusParameter::kC: return scene.model.aspect_ratio;
+    case LocusParameter::kNu: return scene.model.poisson_ratio;
+  }
+  return 0.0;
+}
+
+LocusSettings ReadSettings(const po::variables_map& values, const Scene& scene) {
+  LocusSettings settings;
+  const std::string vary = OptionOr<std::string>(values, "vary", "");
+  if (vary.empty()) throw UsageError("--vary: missing; give r, c or nu");
+  if (!FromString(vary, &settings.vary)) throw UsageError("--vary = " + vary + ": must be one of r, c, nu");
+  if (scene.kind == SceneKind::kRest) {
+    throw UsageError("scene.kind = rest: has no critical load to follow; use translation or rotation");
+  }
+  if (settings.vary == LocusParameter::kR && scene.kind != SceneKind::kRotation) {
+    throw UsageError("--vary = r: the hub radius enters only a rotation scene (scene.kind = rotation)");
+  }
+  const auto from = GivenOption<double>(values, "from"), to = GivenOption<double>(values, "to");
+  if (!from || !to) throw UsageError(std::string(!from ? "--from" : "--to") + ": missing; give the range of " + vary);
+  settings.from = *from;
+  settings.to = *to;
+  if (!std::isfinite(settings.from) || !std::isfinite(settings.to) || !(settings.to > settings.from)) {
+    throw UsageError("--to = " + FormatOptionValue(settings.to) + ": the range is empty; --to must exceed --from = " +
+                     FormatOptionValue(settings.from));
+  }
+  if (settings.vary == LocusParameter::kC && !(settings.from > 0.0)) {
+    throw UsageError("--from = " + FormatOptionValue(settings.from) + ": c = b/a must stay > 0");
+  }
+  if (settings.vary == LocusParameter::kNu && !(settings.from > -1.0 && settings.to < 0.5)) {
+    throw UsageError("--from/--to = " + FormatOptionValue(settings.from) + ".." + FormatOptionValue(settings.to) +
+                     ": nu must stay in -1 < nu < 0.5");
+  }
+  settings.mode = OptionOr<int>(values, "locus.mode", 1);
+  if (settings.mode < 1) throw UsageError("locus.mode = " + std::to_string(settings.mode) + ": must be >= 1");
+  settings.tolerance = OptionOr<double>(values, "locus.tol", 1e-12);
+  if (!(settings.tolerance >= 1e-14 && settings.tolerance <= 1e-2)) {
+    throw UsageError("locus.tol = " + FormatOptionValue(settings.tolerance) + ": must satisfy 1e-14 <= tol <= 1e-2");
+  }
+  settings.ds_max = OptionOr<double>(values, "locus.ds_max", (settings.to - settings.from) / 100.0);
+  if (!(settings.ds_max > 0.0 && std::isfinite(settings.ds_max))) {
+    throw UsageError("locus.ds_max = " + FormatOptionValue(settings.ds_max) + ": must be finite and > 0");
+  }
+  const double current = CurrentValue(scene, settings.vary);
+  settings.start = (current >= settings.from && current <= settings.to) ? current : settings.from;
+  settings.out = OptionOr<std::string>(values, "out", "");
+  if (settings.out.empty()) throw UsageError("--out: missing; give the output directory");
+  settings.force = OptionOr<bool>(values, "force", false);
+  return settings;
+}
+
+int CountPositiveLoads(const PencilFamily& family, double mu) {
+  Eigen::MatrixXd a, b;
+  family.Evaluate(mu, &a, &b);
+  const SymmetricEigenResult result = SolveBucklingEigenproblem(a, b, false);
+  return result.success ? static_cast<int>((result.eigenvalues.array() > 0.0).count()) : 0;
+}
+
+}  // namespace
+
+int RunLocusCommand(int argc, char** argv) {
+  SceneSetup setup;
+  LocusSettings settings;
+  try {
+    po::options_description options;
+    AddSceneOptions(&options);
+    options.add_options()
+        ("vary", po::value<std::string>(), "parameter to vary: r (rotation: R/a), c (b/a) or nu")
+        ("from", po::value<double>(), "start of its range")
+        ("to", po::value<double>(), "end of its range (> from)")
+        ("locus.mode", po::value<int>()->default_value(1), "which positive critical load k to follow, >= 1")
+        ("locus.tol", po::value<double>()->default_value(1e-12, "1e-12"),
+         "relative location tolerance of locus events in the varied parameter")
+        ("locus.ds_max", po::value<double>(), "largest arclength step; default (to - from) / 100")
+        ("out", po::value<std::string>(), "output directory; must not exist unless --force")
+        ("force", po::bool_switch(), "replace an existing output directory");
+    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, LocusCommandSpec(), options, std::cout);
+    if (parsed.help_printed) return 0;
+    setup = SceneSetupFromOptions(parsed.values);
+    settings = ReadSettings(parsed.values, setup.scene);
+  } catch (const UsageError& error) {
+    std::cerr << "platebif locus: " << error.what() << "\n";
+    return 2;
+  }
+
+  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz));
+  const PlatePencilFamily family(model, settings.vary);
+  // Start where the mode exists: the scene's value, else the ends, else the middle.
+  double start = settings.start;
+  for (const double candidate : {settings.start, settings.from, settings.to, 0.5 * (settings.from + settings.to)}) {
+    if (CountPositiveLoads(family, candidate) >= settings.mode) {
+      start = candidate;
+      break;
+    }
+  }
+  StagingDirectory staging(settings.out);
+  std::string error;
+  if (!staging.Open(settings.force, &error)) {
+    std::cerr << "platebif locus: " << error << "\n";
+    return 2;
+  }
+  EigenvalueLocus::Options options;
+  options.mode = settings.mode;
+  options.tolerance = settings.tolerance;
+  options.continuation.parameter_min = settings.from;
+  options.continuation.parameter_max = settings.to;
+  options.continuation.ds_max = settings.ds_max;
+  options.continuation.ds_initial = settings.ds_max / 4.0;
+  options.continuation.ds_min = 1e-10 * (settings.to - settings.from);
+  options.continuation.max_points = 100000;
+  options.kappa = [&family](const Eigen::VectorXd& v, double lambda, double mu) { return family.Kappa(v, lambda, mu); };
+  EigenvalueLocus locus(family, options);
+  const EigenvalueLocus::Result result = locus.Trace(start);
+  if (!result.summary.IsUsable()) {
+    std::cerr << "platebif locus: numerical failure, nothing written: " << result.summary.message << "\n";
+    return 1;
+  }
+
+  const Scene& scene = setup.scene;
+  const std::string name = ToString(settings.vary);
+  LocusPresentation presentation;
+  presentation.parameter_name = name;
+  if (scene.has_physical_plate) {
+    presentation.physical = [&scene, &settings](double lambda, double mu) {
+      Scene at = scene;
+      if (settings.vary == LocusParameter::kNu) at.model.poisson_ratio = mu;
+      return at.PhysicalLoad(lambda);
+    };
+  }
+  presentation.parity = [&model](const Eigen::VectorXd& v) { return ToString(ClassifyEtaSymmetry(model.basis(), v)); };
+  presentation.reference = [&scene, &settings](double mu) {
+    Scene at = scene;
+    if (settings.vary == LocusParameter::kR) at.model.hub_radius_ratio = mu;
+    const std::optional<double> estimate = at.OneModeCriticalLoad();
+    return estimate ? *estimate : std::nan("");
+  };
+
+  std::ostringstream summary;
+  JsonWriter json(&summary);
+  json.BeginObject();
+  json.Field("command", "locus");
+  json.Field("vary", name);
+  json.Field("from", settings.from);
+  json.Field("to", settings.to);
+  json.Field("start", start);
+  json.Field("mode", settings.mode);
+  json.Field("load", scene.LoadName());
+  json.Field("physical_load", scene.PhysicalLoadName());
+  json.Key("scene");
+  json.BeginObject();
+  json.Field("kind", ToString(scene.kind));
+  json.Field("c", scene.model.aspect_ratio);
+  json.Field("nu", scene.model.poisson_ratio);
+  json.Field("r", scene.model.hub_radius_ratio);
+  json.EndObject();
+  json.Key("discretization");
+  json.BeginObject();
+  json.Field("basis", ToString(setup.ritz.basis));
+  json.Field("nx", setup.ritz.nx);
+  json.Field("ny", setup.ritz.ny);
+  json.Field("symmetry", ToString(setup.ritz.symmetry));
+  json.Field("size", model.Size());
+  json.EndObject();
+  WriteLocusEventsJson(result, presentation, &json);
+  json.Field("file", "locus.csv");
+  std::vector<std::string> report;
+  if (scene.kind == SceneKind::kRotation && settings.vary == LocusParameter::kR) {
+    // MODEL.md 6: the one-mode threshold, the Ritz one and its convergence in nx.
+    json.Key("threshold");
+    json.BeginObject();
+    json.Field("one_mode", -1.0 / 9.0);
+    const double ritz = RitzSofteningThreshold(model);
+    json.Field("ritz", ritz);
+    json.Key("study");
+    json.BeginArray();
+    for (const int nx : {4, 8, 12, 16, 24, 32, 48}) {
+      json.BeginObject();
+      json.Field("nx", nx);
+      json.Field("r_star", ClampedStripSofteningThreshold(nx));
+      json.EndObject();
+    }
+    json.EndArray();
+    const double converged = ConvergedSofteningThreshold(40);
+    json.Field("converged", converged);
+    json.Field("converged_uncertainty", std::abs(converged - ConvergedSofteningThreshold(30)));
+    json.Field("converged_note",
+               "H^1 limit (pinned Legendre, 40 functions; uncertainty = difference to 30): the clamped Ritz "
+               "thresholds increase towards it through a root boundary layer");
+    // The window 3e-7 .. 1e-3 of the range: close enough for the simple zero of sigma to show.
+    const PowerLawFit fit =
+        FitCriticalLoadPowerLaw(family, ritz, -1.0, 1e-2 * (settings.to - settings.from), settings.mode);
+    json.Key("asymptotic_law");
+    json.BeginObject();
+    json.Field("form", "lambda_c = prefactor * (r* - r)^(-exponent)");
+    json.Field("success", fit.success);
+    json.Field("exponent", fit.exponent);
+    json.Field("exponent_standard_error", fit.exponent_standard_error);
+    json.Field("prefactor", fit.prefactor);
+    json.Field("prefactor_relative_error", fit.prefactor_relative_error);
+    json.Field("r_squared", fit.r_squared);
+    json.Field("points", fit.points);
+    json.Field("distance_min", fit.distance_min);
+    json.Field("distance_max", fit.distance_max);
+    json.EndObject();
+    json.EndObject();
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "softening threshold r* = %.12g in this basis (one-mode -1/9 = %.6g, converged H^1 limit %.10g); "
+                  "near it lambda_c = %.6g (r* - r)^-%.6f (+- %.1e, %d points)",
+                  ritz, -1.0 / 9.0, converged, fit.prefactor, fit.exponent, fit.exponent_standard_error, fit.points);
+    report.push_back(line);
+  }
+  json.EndObject();
+  summary << "\n";
+
+  if (!WriteFileAtomically(staging.path() + "/locus.csv", LocusCsv(result, presentation), &error) ||
+      !WriteFileAtomically(staging.path() + "/summary.json", summary.str(), &error) || !staging.Commit(&error)) {
+    std::cerr << "platebif locus: cannot write: " << error << "\n";
+    return 1;
+  }
+  std::printf("%s\n", result.summary.BriefReport().c_str());
+  for (const LocusEvent& event : result.events) {
+    std::printf("  %-17s at %s = %.15g (precision %.1e)%s\n", ToString(event.type).c_str(), name.c_str(), event.mu,
+                event.precision, event.converged ? "" : " NOT CONVERGED");
+  }
+  for (const std::string& line : report) std::printf("  %s\n", line.c_str());
+  std::printf("locus written to %s\n", staging.target().c_str());
+  return result.summary.status == EigenvalueLocus::Summary::Status::kCompleted ? 0 : 3;
+}
+
+}  // namespace platebif

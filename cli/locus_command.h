@@ -1,0 +1,14 @@
+#ifndef PLATEBIF_CLI_LOCUS_COMMAND_H_
+#define PLATEBIF_CLI_LOCUS_COMMAND_H_
+
+namespace platebif {
+
+// platebif locus --scene FILE --out DIR --vary r|c|nu --from MU0 --to MU1:
+// the k-th pitchfork of the trivial branch continued in r, c or nu, with
+// mode interactions, the softening threshold and kappa sign changes located;
+// writes locus.csv and summary.json into DIR. Exit codes as for trace.
+int RunLocusCommand(int argc, char** argv);
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CLI_LOCUS_COMMAND_H_
