@@ -167,6 +167,7 @@ std::string DiagramWriter::SummaryJson(const BifurcationDiagram& diagram,
     json.Field("kappa", point.kappa);
     json.Field("kappa_normalization", point.kappa_normalization);
     json.Field("criticality", point.criticality);
+    json.Field("same_as", point.same_as);
     json.Field(presentation_.observable_column, system_.Observable(point.state));
     if (!presentation_.reference_name.empty()) {
       json.Field(presentation_.reference_name, presentation_.reference_critical_value);
@@ -205,6 +206,7 @@ std::string DiagramWriter::SummaryJson(const BifurcationDiagram& diagram,
     json.Field("end_forward", platebif::ToString(branch.end_forward));
     json.Field("end_backward", platebif::ToString(branch.end_backward));
     json.Field("end_message", branch.end_message);
+    json.Field("connects_to", branch.connects_to);
     json.EndObject();
   }
   json.EndArray();
