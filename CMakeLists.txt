@@ -43,7 +43,7 @@ target_compile_definitions(platebif_tests PRIVATE
   PLATEBIF_EXECUTABLE="$<TARGET_FILE:platebif>"
   PLATEBIF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(platebif_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(platebif_tests PRIVATE platebif_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(platebif_tests PRIVATE platebif_lib GTest::gtest GTest::gtest_main util)
 add_dependencies(platebif_tests platebif)
 include(GoogleTest)
 gtest_discover_tests(platebif_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

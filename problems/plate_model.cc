@@ -97,6 +97,7 @@ PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasi
   mass_matrix_ = terms_.mass;
   tip_functional_ = basis_.PointFunctional(1.0, 0.5, 0, 0);
   grid_ = basis_.Tabulate(basis_.x_family().ExactRule(4, 0), basis_.y_family().ExactRule(4, 0));
+  has_eta_derivatives_ = grid_.d_y.cwiseAbs().maxCoeff() > 0.0;
 }
 
 Eigen::Vector3d PlateModel::QuarticParts(const Eigen::Ref<const Eigen::VectorXd>& q) const {
@@ -123,13 +124,17 @@ double PlateModel::Energy(const Eigen::Ref<const Eigen::VectorXd>& q, double lam
 
 Eigen::VectorXd PlateModel::Gradient(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const {
   Eigen::VectorXd gradient = bending_matrix_ * q + lambda * (load_matrix_ * q);
+  // The quartic's gradient vanishes at W = 0: the trivial branch pays only O(n^2).
+  if (q.cwiseAbs().maxCoeff() == 0.0) return gradient;
   Eigen::VectorXd w_xi, w_eta, a;
   MembraneFields(q, &w_xi, &w_eta, &a);
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
   // d(3/2 Q)/dq = 6 int a (W_xi dN/dxi + W_eta dN/deta / c^2).
   const Eigen::VectorXd weighted_a = 6.0 * grid_.weights.cwiseProduct(a);
   gradient.noalias() += grid_.d_x.transpose() * weighted_a.cwiseProduct(w_xi);
-  gradient.noalias() += grid_.d_y.transpose() * (inverse_c2 * weighted_a.cwiseProduct(w_eta));
+  if (has_eta_derivatives_) {
+    gradient.noalias() += grid_.d_y.transpose() * (inverse_c2 * weighted_a.cwiseProduct(w_eta));
+  }
   return gradient;
 }
 
@@ -141,16 +146,22 @@ Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, 
   MembraneFields(q, &w_xi, &w_eta, &a);
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
   // d^2(3/2 Q)/dq^2 = 12 int g g^T + 6 int a (N_xi N_xi^T + N_eta N_eta^T / c^2),
-  // g = W_xi N_xi + W_eta N_eta / c^2 (half the gradient of a).
+  // g = W_xi N_xi + W_eta N_eta / c^2 (half the gradient of a): one symmetric
+  // rank update X^T X with X stacking the weighted rows of g, N_xi and N_eta
+  // (a strip, whose N_eta vanish, stacks only g and N_xi).
+  const Eigen::Index nq = grid_.weights.size();
   const Eigen::VectorXd sqrt_w = grid_.weights.cwiseSqrt();
-  Eigen::MatrixXd g = (std::sqrt(12.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid_.d_x;
-  g.noalias() += (std::sqrt(12.0) * inverse_c2 * sqrt_w.cwiseProduct(w_eta)).asDiagonal() * grid_.d_y;
-  hessian.noalias() += g.transpose() * g;
   const Eigen::VectorXd root_a = (6.0 * a).cwiseSqrt().cwiseProduct(sqrt_w);
-  const Eigen::MatrixXd scaled_x = root_a.asDiagonal() * grid_.d_x;
-  const Eigen::MatrixXd scaled_y = (std::sqrt(inverse_c2) * root_a).asDiagonal() * grid_.d_y;
-  hessian.noalias() += scaled_x.transpose() * scaled_x;
-  hessian.noalias() += scaled_y.transpose() * scaled_y;
+  Eigen::MatrixXd stacked(has_eta_derivatives_ ? 3 * nq : 2 * nq, Size());
+  auto g = stacked.topRows(nq);
+  g.noalias() = (std::sqrt(12.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid_.d_x;
+  stacked.middleRows(nq, nq).noalias() = root_a.asDiagonal() * grid_.d_x;
+  if (has_eta_derivatives_) {
+    g.noalias() += (std::sqrt(12.0) * inverse_c2 * sqrt_w.cwiseProduct(w_eta)).asDiagonal() * grid_.d_y;
+    stacked.bottomRows(nq).noalias() = (std::sqrt(inverse_c2) * root_a).asDiagonal() * grid_.d_y;
+  }
+  hessian.selfadjointView<Eigen::Lower>().rankUpdate(stacked.transpose());
+  hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
   return hessian;
 }
 

@@ -99,6 +99,7 @@ class PlateModel {
   Eigen::MatrixXd mass_matrix_;
   Eigen::VectorXd tip_functional_;
   TensorGridTables grid_;
+  bool has_eta_derivatives_ = true;  // false for the strip (ny = 1): N_eta = 0
 };
 
 }  // namespace platebif

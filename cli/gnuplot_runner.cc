@@ -1,0 +1,126 @@
+#include "cli/gnuplot_runner.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+namespace platebif {
+
+std::string FindGnuplot() {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return "";
+  std::istringstream directories(path);
+  std::string directory;
+  while (std::getline(directories, directory, ':')) {
+    if (directory.empty()) continue;  // an empty entry would mean ".", which a user rarely intends
+    const std::string candidate = directory + "/gnuplot";
+    struct stat status;
+    if (stat(candidate.c_str(), &status) == 0 && S_ISREG(status.st_mode) && access(candidate.c_str(), X_OK) == 0) {
+      return candidate;
+    }
+  }
+  return "";
+}
+
+std::string GnuplotMissingMessage() {
+  return "gnuplot not found on PATH; install it with `sudo apt-get install gnuplot-nox` "
+         "(or scripts/install_deps.sh)";
+}
+
+bool RunGnuplot(const std::string& executable, const std::string& directory, const std::string& script,
+                const std::string& preamble, double timeout_seconds, std::string* messages, std::string* problem) {
+  messages->clear();
+  int error_pipe[2];
+  if (pipe(error_pipe) != 0) {
+    *problem = std::string("cannot create a pipe: ") + std::strerror(errno);
+    return false;
+  }
+  // Everything the child needs is prepared before fork (no allocation after it).
+  std::vector<std::string> arguments = {executable};
+  if (!preamble.empty()) {
+    arguments.push_back("-e");
+    arguments.push_back(preamble);
+  }
+  arguments.push_back(script);
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+
+  const pid_t child = fork();
+  if (child < 0) {
+    *problem = std::string("cannot start gnuplot: ") + std::strerror(errno);
+    close(error_pipe[0]);
+    close(error_pipe[1]);
+    return false;
+  }
+  if (child == 0) {
+    const int null_device = open("/dev/null", O_RDWR);
+    if (null_device >= 0) {
+      dup2(null_device, STDIN_FILENO);
+      dup2(null_device, STDOUT_FILENO);
+    }
+    dup2(error_pipe[1], STDERR_FILENO);
+    close(error_pipe[0]);
+    close(error_pipe[1]);
+    if (chdir(directory.c_str()) != 0) {
+      const char text[] = "platebif: cannot enter the diagram directory\n";
+      [[maybe_unused]] const ssize_t written = write(STDERR_FILENO, text, sizeof(text) - 1);
+      _exit(126);
+    }
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  close(error_pipe[1]);
+
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
+  bool timed_out = false;
+  char buffer[4096];
+  while (true) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timed_out = true;
+      break;
+    }
+    struct pollfd descriptor = {error_pipe[0], POLLIN, 0};
+    const int ready = poll(&descriptor, 1, static_cast<int>(left.count()));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) {
+      timed_out = ready == 0;
+      break;
+    }
+    const ssize_t count = read(error_pipe[0], buffer, sizeof(buffer));
+    if (count < 0 && errno == EINTR) continue;
+    if (count <= 0) break;  // EOF: gnuplot closed stderr (it is exiting)
+    messages->append(buffer, static_cast<std::size_t>(count));
+  }
+  close(error_pipe[0]);
+  if (timed_out) kill(child, SIGKILL);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out) {
+    *problem = "gnuplot did not finish within " + std::to_string(static_cast<int>(timeout_seconds)) + " s; stopped it";
+    return false;
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    *problem = "cannot run " + executable;
+  } else if (WIFEXITED(status)) {
+    *problem = "gnuplot failed (exit code " + std::to_string(WEXITSTATUS(status)) + ")";
+  } else {
+    *problem = "gnuplot was stopped by signal " + std::to_string(WTERMSIG(status));
+  }
+  return false;
+}
+
+}  // namespace platebif

@@ -1,0 +1,250 @@
+#include "cli/plot_command.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "cli/gnuplot_runner.h"
+#include "core/atomic_file.h"
+#include "problems/diagram_files.h"
+#include "problems/usage_error.h"
+
+namespace platebif {
+namespace {
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+constexpr const char* kUsage =
+    "usage: platebif plot DIR [--load dimensionless|physical] [--campbell] [--format png,svg] [--frequencies K]";
+constexpr double kGnuplotTimeoutSeconds = 300.0;
+
+po::options_description PlotOptionsDescription() {
+  po::options_description options("Options");
+  options.add_options()
+      ("help,h", "print this help and exit")
+      ("load", po::value<std::string>()->value_name("AXIS"),
+       "load axis: dimensionless (p or gamma^2, default) | physical (A [m/s^2] or Omega [rad/s]; needs a "
+       "physical plate)")
+      ("campbell", po::bool_switch(),
+       "also draw the Campbell chart of a rotation scene: frequencies [Hz] against the spin rate [rpm] "
+       "(varpi against gamma without a physical plate)")
+      ("format", po::value<std::string>()->value_name("LIST"), "picture formats, comma separated: png,svg (default)")
+      ("frequencies", po::value<std::string>()->value_name("K"),
+       "natural frequencies varpi_1..varpi_K to draw; default min(3, the modes traced)");
+  return options;
+}
+
+void PrintHelp(const po::options_description& options) {
+  std::cout << kUsage << "\n\n"
+            << "Draws the pictures of a platebif trace output directory DIR with gnuplot, from its\n"
+               "files only, into DIR: bifurcation.png|svg (load against tip deflection W/h, stable\n"
+               "branches solid, unstable dashed, special points labelled), frequencies.png|svg (the\n"
+               "natural frequencies varpi_i against the load along every branch) and, with --campbell,\n"
+               "campbell.png|svg. The gnuplot script is left in DIR/plot.gp: edit it to restyle, then\n"
+               "run `gnuplot plot.gp` in DIR.\n\n"
+            << options << "\n";
+}
+
+std::vector<std::string> SplitCommas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, ',')) parts.push_back(part);
+  if (!text.empty() && text.back() == ',') parts.emplace_back();
+  return parts;
+}
+
+struct PlotRequest {
+  bool help = false;
+  std::string directory;
+  PlotOptions options;
+};
+
+PlotRequest ParsePlotArguments(int argc, char** argv) {
+  const po::options_description options = PlotOptionsDescription();
+  po::options_description all;
+  all.add(options).add_options()("dir", po::value<std::vector<std::string>>());
+  po::positional_options_description positional;
+  positional.add("dir", -1);
+  PlotRequest request;
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    if (argument == "--help" || argument == "-h") {
+      PrintHelp(options);
+      request.help = true;
+      return request;
+    }
+  }
+  po::variables_map values;
+  // No prefix guessing: --freq must not silently mean --frequencies.
+  const int style = po::command_line_style::unix_style & ~po::command_line_style::allow_guessing;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).style(style).run(), values);
+    po::notify(values);
+  } catch (const po::unknown_option& error) {
+    throw UsageError("unrecognised option '" + error.get_option_name() + "' (see platebif plot --help)");
+  } catch (const po::error& error) {
+    throw UsageError(error.what());
+  }
+  const std::vector<std::string> directories =
+      values.count("dir") ? values["dir"].as<std::vector<std::string>>() : std::vector<std::string>();
+  if (directories.empty()) {
+    throw UsageError("missing the diagram directory DIR (the --out of platebif trace); " + std::string(kUsage));
+  }
+  if (directories.size() > 1) {
+    throw UsageError("unexpected argument '" + directories[1] + "'; give one directory");
+  }
+  request.directory = directories.front();
+  if (values.count("load")) {
+    const std::string load = values["load"].as<std::string>();
+    if (!FromString(load, &request.options.load)) {
+      throw UsageError("--load " + load + ": not a load axis; give dimensionless or physical");
+    }
+  }
+  request.options.campbell = values["campbell"].as<bool>();
+  if (values.count("format")) {
+    const std::string list = values["format"].as<std::string>();
+    request.options.formats.clear();
+    for (const std::string& name : SplitCommas(list)) {
+      PictureFormat format;
+      if (!FromString(name, &format)) {
+        throw UsageError("--format " + list + ": '" + name + "' is not a format; give png, svg or png,svg");
+      }
+      for (const PictureFormat given : request.options.formats) {
+        if (given == format) throw UsageError("--format " + list + ": " + name + " is given twice");
+      }
+      request.options.formats.push_back(format);
+    }
+    if (request.options.formats.empty()) throw UsageError("--format '': give png, svg or png,svg");
+  }
+  if (values.count("frequencies")) {
+    const std::string text = values["frequencies"].as<std::string>();
+    char* end = nullptr;
+    errno = 0;
+    const long k = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno != 0) {
+      throw UsageError("--frequencies " + text + ": not an integer");
+    }
+    if (k < 1 || k > 1000) throw UsageError("--frequencies " + text + ": must be at least 1");
+    request.options.frequency_count = static_cast<int>(k);
+  }
+  return request;
+}
+
+// Moves the finished pictures from the staging directory into place, each
+// by one rename (atomic within a file system).
+bool MovePictures(const fs::path& staging, const fs::path& directory, const std::vector<std::string>& pictures,
+                  std::string* error) {
+  for (const std::string& picture : pictures) {
+    std::error_code code;
+    const fs::path made = staging / picture;
+    if (!fs::is_regular_file(made, code) || fs::file_size(made, code) == 0) {
+      *error = "gnuplot did not write " + picture;
+      return false;
+    }
+    fs::rename(made, directory / picture, code);
+    if (code) {
+      *error = "cannot move " + made.string() + " to " + (directory / picture).string() + ": " + code.message();
+      return false;
+    }
+  }
+  return true;
+}
+
+// Removes the staging directory however RenderPictures returns.
+class StagingCleanup {
+ public:
+  explicit StagingCleanup(fs::path path) : path_(std::move(path)) {}
+  ~StagingCleanup() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  StagingCleanup(const StagingCleanup&) = delete;
+  StagingCleanup& operator=(const StagingCleanup&) = delete;
+
+ private:
+  fs::path path_;
+};
+
+std::string Indented(const std::string& text) {
+  std::string indented;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) indented += "  " + line + "\n";
+  return indented;
+}
+
+}  // namespace
+
+int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command) {
+  PlotScript script;
+  try {
+    script = MakePlotScript(ReadDiagramFiles(directory), options);
+  } catch (const UsageError& error) {
+    std::cerr << command << ": " << error.what() << "\n";
+    return 2;
+  }
+  const fs::path root(directory);
+  const fs::path script_path = root / "plot.gp";
+  std::string error;
+  if (!WriteFileAtomically(script_path.string(), script.text, &error)) {
+    std::cerr << command << ": cannot write the gnuplot script: " << error << "\n";
+    return 1;
+  }
+  const std::string gnuplot = FindGnuplot();
+  if (gnuplot.empty()) {
+    std::cerr << command << ": " << GnuplotMissingMessage() << "; then run platebif plot " << directory
+              << " again (the script " << script_path.string() << " is written)\n";
+    return 1;
+  }
+
+  const std::string staging_name = ".plot-staging-" + std::to_string(getpid());
+  const fs::path staging = root / staging_name;
+  std::error_code code;
+  fs::remove_all(staging, code);
+  if (!fs::create_directory(staging, code)) {
+    std::cerr << command << ": cannot create " << staging.string() << ": " << code.message() << "\n";
+    return 1;
+  }
+  const StagingCleanup cleanup(staging);
+  std::string messages, problem;
+  const bool ran = RunGnuplot(gnuplot, directory, "plot.gp", "output_prefix = '" + staging_name + "/'",
+                              kGnuplotTimeoutSeconds, &messages, &problem);
+  if (!ran) {
+    std::cerr << command << ": " << problem << " on " << script_path.string() << "; no picture was changed"
+              << (messages.empty() ? std::string("\n") : ":\n" + Indented(messages));
+    return 1;
+  }
+  if (!messages.empty()) std::cerr << command << ": gnuplot warned:\n" << Indented(messages);
+  if (!MovePictures(staging, root, script.outputs, &error)) {
+    std::cerr << command << ": " << error << "\n";
+    return 1;
+  }
+  std::cout << "pictures written to " << directory << ":";
+  for (const std::string& picture : script.outputs) std::cout << " " << picture;
+  std::cout << "\n  restyle: edit " << script_path.string() << ", then run `gnuplot plot.gp` in " << directory
+            << "\n";
+  return 0;
+}
+
+int RunPlotCommand(int argc, char** argv) {
+  PlotRequest request;
+  try {
+    request = ParsePlotArguments(argc, argv);
+  } catch (const UsageError& error) {
+    std::cerr << "platebif plot: " << error.what() << "\n";
+    return 2;
+  }
+  if (request.help) return 0;
+  return RenderPictures(request.directory, request.options, "platebif plot");
+}
+
+}  // namespace platebif

@@ -1,0 +1,237 @@
+#include "problems/diagram_files.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/json_reader.h"
+#include "problems/usage_error.h"
+
+namespace platebif {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Join(const std::string& directory, const std::string& name) {
+  return (fs::path(directory) / name).string();
+}
+
+bool ReadText(const std::string& path, std::string* text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  *text = contents.str();
+  return true;
+}
+
+// Accessors that name the missing key, so a hand-edited or foreign summary
+// gets a message instead of a wrong picture.
+class SummaryReader {
+ public:
+  explicit SummaryReader(std::string path) : path_(std::move(path)) {}
+
+  const JsonValue& Member(const JsonValue& object, const std::string& key, JsonValue::Kind kind,
+                          const std::string& where) const {
+    const JsonValue* value = object.Find(key);
+    if (value == nullptr || value->kind() != kind) {
+      throw UsageError(path_ + ": no " + KindName(kind) + " '" + Qualified(where, key) +
+                       "'; was it written by platebif trace?");
+    }
+    return *value;
+  }
+  std::string String(const JsonValue& object, const std::string& key, const std::string& where) const {
+    return Member(object, key, JsonValue::Kind::kString, where).AsString();
+  }
+  bool Bool(const JsonValue& object, const std::string& key, const std::string& where) const {
+    return Member(object, key, JsonValue::Kind::kBool, where).AsBool();
+  }
+  int Integer(const JsonValue& object, const std::string& key, const std::string& where) const {
+    return static_cast<int>(Member(object, key, JsonValue::Kind::kNumber, where).AsNumber(0.0));
+  }
+  // A number, or NaN for null / absent (JsonWriter writes a non-finite number as null).
+  static double NumberOrNaN(const JsonValue& object, const std::string& key) {
+    const JsonValue* value = object.Find(key);
+    return value == nullptr ? DiagramFiles::kNaN : value->AsNumber(DiagramFiles::kNaN);
+  }
+
+ private:
+  static std::string KindName(JsonValue::Kind kind) {
+    switch (kind) {
+      case JsonValue::Kind::kString: return "string";
+      case JsonValue::Kind::kBool: return "boolean";
+      case JsonValue::Kind::kNumber: return "number";
+      case JsonValue::Kind::kArray: return "array";
+      case JsonValue::Kind::kObject: return "object";
+      case JsonValue::Kind::kNull: break;
+    }
+    return "value";
+  }
+  static std::string Qualified(const std::string& where, const std::string& key) {
+    return where.empty() ? key : where + "." + key;
+  }
+  std::string path_;
+};
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+void ReadBranchCsv(const std::string& directory, DiagramFiles::BranchFile* branch) {
+  const std::string path = Join(directory, branch->file);
+  std::string text;
+  if (!fs::is_regular_file(path) || !ReadText(path, &text)) {
+    throw UsageError(path + ": listed in summary.json but missing; trace again (platebif trace ... --force)");
+  }
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw UsageError(path + ": empty; expected a header line");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  branch->columns = SplitCsvLine(line);
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> fields = SplitCsvLine(line);
+    if (fields.size() != branch->columns.size()) {
+      throw UsageError(path + ": line " + std::to_string(line_number) + " has " + std::to_string(fields.size()) +
+                       " fields, the header " + std::to_string(branch->columns.size()));
+    }
+    std::vector<double> row;
+    row.reserve(fields.size());
+    for (const std::string& field : fields) {
+      char* end = nullptr;
+      const double value = std::strtod(field.c_str(), &end);
+      if (field.empty() || *end != '\0') {
+        throw UsageError(path + ": line " + std::to_string(line_number) + ": '" + field + "' is not a number");
+      }
+      row.push_back(value);
+    }
+    branch->rows.push_back(std::move(row));
+  }
+}
+
+int FrequencyColumns(const DiagramFiles::BranchFile& branch) {
+  int count = 0;
+  while (branch.Column("varpi_" + std::to_string(count + 1)) >= 0) ++count;
+  return count;
+}
+
+}  // namespace
+
+int DiagramFiles::BranchFile::Column(const std::string& name) const {
+  const auto found = std::find(columns.begin(), columns.end(), name);
+  return found == columns.end() ? -1 : static_cast<int>(found - columns.begin());
+}
+
+double DiagramFiles::BranchFile::Value(int row, const std::string& name) const {
+  const int column = Column(name);
+  if (column < 0 || row < 0 || row >= static_cast<int>(rows.size())) return kNaN;
+  return rows[row][column];
+}
+
+int DiagramFiles::BranchFile::StableRows() const {
+  const int column = Column("stable");
+  if (column < 0) return 0;
+  return static_cast<int>(std::count_if(rows.begin(), rows.end(),
+                                        [column](const std::vector<double>& row) { return row[column] == 1.0; }));
+}
+
+const DiagramFiles::BranchFile* DiagramFiles::FindBranch(int id) const {
+  for (const BranchFile& branch : branches) {
+    if (branch.id == id) return &branch;
+  }
+  return nullptr;
+}
+
+DiagramFiles ReadDiagramFiles(const std::string& directory) {
+  std::error_code code;
+  if (!fs::exists(directory, code)) {
+    throw UsageError(directory + ": no such directory; give the output directory of platebif trace");
+  }
+  if (!fs::is_directory(directory, code)) {
+    throw UsageError(directory + ": not a directory; give the output directory of platebif trace");
+  }
+  const std::string summary_path = Join(directory, "summary.json");
+  std::string text;
+  if (!fs::exists(summary_path, code)) {
+    throw UsageError(directory + " has no summary.json: it is not a platebif trace output directory (make one with "
+                     "platebif trace --scene FILE --out " + directory + ")");
+  }
+  if (!ReadText(summary_path, &text)) throw UsageError(summary_path + ": cannot be read");
+  JsonValue summary;
+  std::string error;
+  if (!ParseJson(text, &summary, &error)) throw UsageError(summary_path + ": " + error);
+  const SummaryReader read(summary_path);
+  if (!summary.IsObject()) throw UsageError(summary_path + ": expected a JSON object; was it written by platebif trace?");
+
+  DiagramFiles files;
+  files.directory = directory;
+  const JsonValue& scene = read.Member(summary, "scene", JsonValue::Kind::kObject, "");
+  files.scene_kind = read.String(scene, "kind", "scene");
+  files.physical_plate = read.Bool(scene, "physical_plate", "scene");
+  files.aspect_ratio = SummaryReader::NumberOrNaN(scene, "c");
+  files.poisson_ratio = SummaryReader::NumberOrNaN(scene, "nu");
+  files.hub_radius_ratio = SummaryReader::NumberOrNaN(scene, "r");
+  if (const JsonValue* discretization = summary.Find("discretization")) {
+    files.basis = discretization->Find("basis") ? discretization->Find("basis")->AsString() : "";
+    files.nx = static_cast<int>(SummaryReader::NumberOrNaN(*discretization, "nx") + 0.5);
+    files.ny = static_cast<int>(SummaryReader::NumberOrNaN(*discretization, "ny") + 0.5);
+  }
+  files.parameter = read.String(summary, "parameter", "");
+  files.physical_parameter = read.String(summary, "physical_parameter", "");
+  files.physical_parameter_unit = read.String(summary, "physical_parameter_unit", "");
+  if (const JsonValue* status = summary.Find("status")) {
+    files.complete = status->Find("complete") != nullptr && status->Find("complete")->AsBool();
+  }
+
+  for (const JsonValue& entry : read.Member(summary, "special_points", JsonValue::Kind::kArray, "").Elements()) {
+    DiagramFiles::SpecialPointEntry point;
+    point.type = read.String(entry, "type", "special_points[]");
+    point.branch = read.Integer(entry, "branch", "special_points[]");
+    point.lambda = SummaryReader::NumberOrNaN(entry, "lambda");
+    point.physical = SummaryReader::NumberOrNaN(entry, "physical");
+    point.observable = SummaryReader::NumberOrNaN(entry, files.observable_column);
+    if (const JsonValue* criticality = entry.Find("criticality")) point.criticality = criticality->AsString();
+    if (const JsonValue* converged = entry.Find("converged")) point.converged = converged->AsBool();
+    files.special_points.push_back(point);
+  }
+
+  const JsonValue& branches = read.Member(summary, "branches", JsonValue::Kind::kArray, "");
+  if (branches.Elements().empty()) throw UsageError(summary_path + ": lists no branches; nothing to plot");
+  for (const JsonValue& entry : branches.Elements()) {
+    DiagramFiles::BranchFile branch;
+    branch.id = read.Integer(entry, "id", "branches[]");
+    branch.label = read.String(entry, "label", "branches[]");
+    branch.file = read.String(entry, "file", "branches[]");
+    if (branch.file.empty() || branch.file.find('/') != std::string::npos || branch.file[0] == '.') {
+      // The picture must be drawn from this directory's own files only.
+      throw UsageError(summary_path + ": branch file '" + branch.file + "' is not a plain file name in the directory");
+    }
+    branch.mirrored = entry.Find("mirrored") != nullptr && entry.Find("mirrored")->AsBool();
+    branch.mirror_of = branch.mirrored ? read.Integer(entry, "mirror_of", "branches[]") : -1;
+    ReadBranchCsv(directory, &branch);
+    for (const std::string& column : {std::string("lambda"), std::string("lambda_physical"),
+                                      files.observable_column, std::string("stable")}) {
+      if (branch.Column(column) < 0) {
+        throw UsageError(Join(directory, branch.file) + ": no column '" + column + "' in its header");
+      }
+    }
+    files.branches.push_back(std::move(branch));
+  }
+  files.frequency_count = FrequencyColumns(files.branches.front());
+  for (const DiagramFiles::BranchFile& branch : files.branches) {
+    files.frequency_count = std::min(files.frequency_count, FrequencyColumns(branch));
+  }
+  return files;
+}
+
+}  // namespace platebif

@@ -1,0 +1,545 @@
+#include "problems/plot_script.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "problems/usage_error.h"
+
+namespace platebif {
+namespace {
+
+// Okabe-Ito first (colour-blind safe), then Paul Tol's muted scheme; branch i
+// takes entry i mod 15.
+const char* const kBranchColors[] = {"#000000", "#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                     "#e69f00", "#56b4e9", "#f0e442", "#332288", "#882255",
+                                     "#117733", "#999933", "#44aa99", "#aa4499", "#888888"};
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kBranchColorCount = sizeof(kBranchColors) / sizeof(kBranchColors[0]);
+
+// A gnuplot single-quoted string: no escapes inside but '' for a quote.
+std::string Quote(const std::string& text) {
+  std::string quoted = "'";
+  for (const char c : text) quoted += (c == '\'') ? std::string("''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// Exact, for coordinates.
+std::string Exact(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+// Short, for labels.
+std::string Short(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  return buffer;
+}
+
+const char* const kSubscriptDigits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+
+std::string Subscript(int number) {
+  std::string text;
+  for (const char digit : std::to_string(number)) text += kSubscriptDigits[digit - '0'];
+  return text;
+}
+
+// "m/s^2" -> "m/s²": every text of the pictures is Unicode and marked
+// noenhanced, so no gnuplot markup (_ ^ { } @ &) can garble a label taken
+// from the files. (The terminals stay enhanced: only then does the SVG name
+// each curve's group with its title.)
+std::string PrettyUnit(std::string unit) {
+  const std::pair<const char*, const char*> powers[] = {{"^2", "²"}, {"^3", "³"}, {"^4", "⁴"}};
+  for (const auto& power : powers) {
+    for (std::size_t at = unit.find(power.first); at != std::string::npos; at = unit.find(power.first)) {
+      unit.replace(at, 2, power.second);
+    }
+  }
+  return unit;
+}
+
+std::string PrettySymbol(const std::string& name) {
+  if (name == "gamma2") return "γ²";
+  if (name == "Omega") return "Ω";
+  if (name == "lambda") return "λ";
+  return name;
+}
+
+bool IsRotation(const DiagramFiles& files) { return files.scene_kind == "rotation"; }
+
+// The load axis of the bifurcation and frequency diagrams.
+struct LoadAxis {
+  std::string column;  // CSV column
+  std::string label;   // axis title
+  std::string symbol;  // in special-point labels: "p", "A", ...
+  std::string unit;    // "" or " m/s²"
+  double Of(const DiagramFiles::SpecialPointEntry& point, bool physical) const {
+    return physical ? point.physical : point.lambda;
+  }
+};
+
+LoadAxis MakeLoadAxis(const DiagramFiles& files, PlotLoad load) {
+  LoadAxis axis;
+  if (load == PlotLoad::kPhysical) {
+    axis.column = "lambda_physical";
+    axis.symbol = PrettySymbol(files.physical_parameter);
+    const std::string unit = PrettyUnit(files.physical_parameter_unit);
+    axis.unit = unit.empty() ? "" : " " + unit;
+    axis.label = files.scene_kind == "translation" ? "hub acceleration A [" + unit + "]"
+                 : IsRotation(files)               ? "spin rate Ω [" + unit + "]"
+                                                   : axis.symbol + " [" + unit + "]";
+  } else {
+    axis.column = "lambda";
+    axis.symbol = PrettySymbol(files.parameter);
+    axis.label = files.parameter == "p"        ? "p = ρhAa³/D"
+                 : files.parameter == "gamma2" ? "γ² = ρhΩ²a⁴/D"
+                                               : axis.symbol;
+  }
+  return axis;
+}
+
+std::string SceneCaption(const DiagramFiles& files) {
+  std::string caption = files.scene_kind;
+  if (std::isfinite(files.aspect_ratio)) caption += ", c = " + Short(files.aspect_ratio);
+  if (std::isfinite(files.poisson_ratio)) caption += ", ν = " + Short(files.poisson_ratio);
+  if (IsRotation(files) && std::isfinite(files.hub_radius_ratio)) caption += ", r = " + Short(files.hub_radius_ratio);
+  if (!files.basis.empty() && files.nx > 0) {
+    caption += "; " + files.basis + " basis " + std::to_string(files.nx) + " × " + std::to_string(files.ny);
+  }
+  if (!files.complete) caption += "; INCOMPLETE, see summary.json";
+  return caption;
+}
+
+// "pitchfork, p = 7.83735 (A = 465.18 m/s²)": the axis' load first, the other in parentheses.
+std::string PointCaption(const DiagramFiles& files, const DiagramFiles::SpecialPointEntry& point,
+                         const LoadAxis& axis, const LoadAxis& other_axis, bool physical) {
+  const double load = axis.Of(point, physical), other = other_axis.Of(point, !physical);
+  std::string caption = point.type + ", " + axis.symbol + " = " + Short(load) + axis.unit;
+  if (files.physical_plate && std::isfinite(other)) {
+    caption += " (" + other_axis.symbol + " = " + Short(other) + other_axis.unit + ")";
+  }
+  if (!point.converged) caption += ", NOT CONVERGED";
+  return caption;
+}
+
+std::string Color(int branch_index) { return "color_" + std::to_string(branch_index); }
+
+// One curve of a branch split into its stable and unstable runs: the two
+// plot elements that draw y against x, the title on the first one drawn.
+void AppendRuns(const DiagramFiles::BranchFile& branch, int branch_index, const std::string& x,
+                const std::string& y_column, const std::string& title, std::vector<std::string>* elements) {
+  const int stable = branch.StableRows();
+  const int unstable = static_cast<int>(branch.rows.size()) - stable;
+  bool titled = title.empty();
+  const auto element = [&](const char* run, const char* dash) {
+    std::string text = "stability = -1, " + Quote(branch.file) + " using " + x + ":(" + run + "(column(" +
+                       Quote(y_column) + "))) with lines lw line_width lc rgb " + Color(branch_index) +
+                       " dt " + dash + " ";
+    text += titled ? std::string("notitle") : "title " + Quote(title) + " noenhanced";
+    titled = true;
+    elements->push_back(text);
+  };
+  if (stable > 0) element("on_stable_run", "stable_dash");
+  if (unstable > 0) element("on_unstable_run", "unstable_dash");
+}
+
+std::string PlotCommand(const std::vector<std::string>& elements) {
+  std::string text = "  plot \\\n";
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    text += "    " + elements[i] + (i + 1 < elements.size() ? ", \\\n" : "\n");
+  }
+  return text;
+}
+
+std::vector<std::string> StabilityKey() {
+  return {"keyentry with lines lw line_width lc rgb 'gray40' dt stable_dash title 'stable' noenhanced",
+          "keyentry with lines lw line_width lc rgb 'gray40' dt unstable_dash title 'unstable' noenhanced"};
+}
+
+// Opens one chart: the loop over formats and what every chart shares.
+std::string BeginChart(const std::string& name, const std::string& title) {
+  return "do for [format in formats] {\n"
+         "  reset\n"
+         "  eval common_settings\n"
+         "  eval (format eq 'png' ? png_terminal : svg_terminal)\n"
+         "  set output output_prefix." + Quote(name + ".") + ".format\n"
+         "  set title " + Quote(title) + " noenhanced\n";
+}
+
+std::string EndChart() { return "  set output\n}\n\n"; }
+
+// A special load in the frequency charts: where the vertical line goes, and
+// its label alone ("full") or within a cluster of nearby loads ("type" and "value").
+struct LoadMarker {
+  double x = 0.0;
+  std::string type;   // "pitchfork"
+  std::string value;  // "p = 7.83735"
+  std::string full;   // "pitchfork, p = 7.83735 (A = 465.18 m/s²)"
+};
+
+// The smallest and largest finite value of `of(branch, row)` over every row.
+template <typename ValueOf>
+std::pair<double, double> DataRange(const DiagramFiles& files, const ValueOf& of) {
+  double low = HUGE_VAL, high = -HUGE_VAL;
+  for (const DiagramFiles::BranchFile& branch : files.branches) {
+    for (int row = 0; row < static_cast<int>(branch.rows.size()); ++row) {
+      const double value = of(branch, row);
+      if (!std::isfinite(value)) continue;
+      low = std::min(low, value);
+      high = std::max(high, value);
+    }
+  }
+  if (low > high) return {0.0, 1.0};
+  if (high - low < 1e-300) return {low - 1.0, high + 1.0};
+  return {low, high};
+}
+
+// A dotted vertical line at each distinct special load, and one rotated label
+// per cluster of loads closer than 3% of the axis (labels would overlap).
+std::string SpecialLoadMarkers(std::vector<LoadMarker> markers, std::pair<double, double> range) {
+  markers.erase(std::remove_if(markers.begin(), markers.end(),
+                               [](const LoadMarker& marker) { return !std::isfinite(marker.x); }),
+                markers.end());
+  std::sort(markers.begin(), markers.end(), [](const LoadMarker& a, const LoadMarker& b) { return a.x < b.x; });
+  // A mirrored branch repeats its source's special points: one line each.
+  markers.erase(std::unique(markers.begin(), markers.end(),
+                            [](const LoadMarker& a, const LoadMarker& b) {
+                              return a.type == b.type && Short(a.x) == Short(b.x);
+                            }),
+                markers.end());
+  const double near = 0.03 * (range.second - range.first);
+  std::string text;
+  for (std::size_t first = 0; first < markers.size();) {
+    std::size_t end = first + 1;
+    while (end < markers.size() && markers[end].x - markers[first].x <= near) ++end;
+    std::string caption = markers[first].full;
+    if (end - first > 1) {
+      bool same_type = true;
+      for (std::size_t i = first; i < end; ++i) same_type = same_type && markers[i].type == markers[first].type;
+      caption = same_type ? markers[first].type + "s: " : "";
+      for (std::size_t i = first; i < end; ++i) {
+        if (i > first) caption += same_type ? ", " : "; ";
+        caption += same_type ? markers[i].value : markers[i].type + ", " + markers[i].value;
+      }
+    }
+    for (std::size_t i = first; i < end; ++i) {
+      text += "  set arrow from " + Exact(markers[i].x) + ", graph 0 to " + Exact(markers[i].x) +
+              ", graph 1 nohead dt 3 lw 1.5 lc rgb 'gray40' back\n";
+    }
+    text += "  set label " + Quote(caption) + " at " + Exact(markers[first].x) +
+            ", graph 0.98 right rotate by 90 offset char -0.9, 0 tc rgb 'gray30' boxed front noenhanced\n";
+    first = end;
+  }
+  return text;
+}
+
+// Titles of the branches drawn in the frequency charts: a verified mirror
+// image has the same frequencies as its source, so it is named there.
+std::string FrequencyTitle(const DiagramFiles& files, const DiagramFiles::BranchFile& branch) {
+  std::string title = branch.label;
+  for (const DiagramFiles::BranchFile& other : files.branches) {
+    if (other.mirrored && other.mirror_of == branch.id) title += " (= " + other.label + ", mirror image)";
+  }
+  return title;
+}
+
+// Mode labels varpi_1.. at the first point of the primary branch.
+std::string ModeLabels(const DiagramFiles::BranchFile& primary, const std::string& x_column, bool x_in_rpm,
+                       bool x_is_sqrt, const std::string& prefix, const std::string& column_prefix, int k) {
+  std::string text;
+  double x = primary.Value(0, x_column);
+  if (x_in_rpm) x *= 30.0 / kPi;
+  if (x_is_sqrt) x = std::sqrt(std::max(x, 0.0));
+  for (int i = 1; i <= k; ++i) {
+    const double y = primary.Value(0, column_prefix + std::to_string(i));
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    text += "  set label " + Quote(prefix + Subscript(i)) + " at " + Exact(x) + ", " + Exact(y) +
+            " offset char 0.6, 0.7 boxed front noenhanced\n";
+  }
+  return text;
+}
+
+void CheckFits(const DiagramFiles& files, const PlotOptions& options, int* frequency_count) {
+  if (options.load == PlotLoad::kPhysical && !files.physical_plate) {
+    throw UsageError("--load physical: the diagram in " + files.directory +
+                     " has no physical plate (scene.physical_plate = false); use --load dimensionless, or trace "
+                     "a scene with plate.a, b, h, E and rho");
+  }
+  if (options.campbell && !IsRotation(files)) {
+    throw UsageError("--campbell: the diagram in " + files.directory + " is a " + files.scene_kind +
+                     " scene; a Campbell chart needs a rotation scene");
+  }
+  if (files.frequency_count < 1) {
+    throw UsageError(files.directory + ": the branch files hold no varpi_1 column; nothing for the frequency diagram");
+  }
+  if (options.frequency_count > files.frequency_count) {
+    const std::string k = std::to_string(options.frequency_count);
+    const std::string available = std::to_string(files.frequency_count);
+    throw UsageError("--frequencies " + k + ": the branch files in " + files.directory + " hold varpi_1..varpi_" +
+                     available + "; give 1 to " + available + " (trace with --modes.count " + k + " for more)");
+  }
+  *frequency_count = options.frequency_count > 0
+                         ? options.frequency_count
+                         : std::min(PlotOptions::kDefaultFrequencies, files.frequency_count);
+}
+
+std::string Header(const DiagramFiles& files, const PlotOptions& options, int k) {
+  std::ostringstream out;
+  std::string formats;
+  for (const PictureFormat format : options.formats) formats += (formats.empty() ? "" : " ") + ToString(format);
+  out << "# plot.gp: the pictures of a platebif diagram, written by `platebif plot`.\n"
+      << "# Reads only this directory's branch files; restyle freely, then run it\n"
+      << "# from this directory:  gnuplot plot.gp   (platebif plot overwrites it).\n"
+      << "#\n"
+      << "# Scene: " << SceneCaption(files) << ".\n"
+      << "# Load axis: " << ToString(options.load) << "; frequencies drawn: varpi_1..varpi_" << k << ".\n"
+      << "\n"
+      << "# platebif plot stages the pictures in a subdirectory; standalone, they go here.\n"
+      << "if (!exists('output_prefix')) output_prefix = ''\n"
+      << "formats = " << Quote(formats) << "   # any of: png svg\n"
+      << "\n"
+      << "# ---- Style ----\n"
+      << "png_terminal = 'set terminal pngcairo size " << options.width << "," << options.height
+      << " enhanced font \"DejaVu Sans,12\"'\n"
+      << "svg_terminal = 'set terminal svg size " << options.width << "," << options.height
+      << " dynamic enhanced font \"DejaVu Sans,12\"'\n"
+      << "common_settings = 'set encoding utf8; set datafile separator \",\"; set datafile columnheaders; "
+         "set grid lc rgb \"gray85\"; set key tmargin center horizontal box; set style textbox opaque noborder; set zeroaxis lt 0'\n"
+      << "line_width = 2\n"
+      << "stable_dash = 1     # solid\n"
+      << "unstable_dash = 2   # dashed\n";
+  for (std::size_t b = 0; b < files.branches.size(); ++b) {
+    out << Color(static_cast<int>(b)) << " = " << Quote(kBranchColors[b % kBranchColorCount]) << "   # branch "
+        << files.branches[b].id << " " << files.branches[b].label << "\n";
+  }
+  out << "\n"
+      << "# ---- Stability runs ----\n"
+      << "# A row belongs to the stable run if it or the row before it is stable (and\n"
+      << "# likewise for the unstable run): the segment from one point to the next takes\n"
+      << "# the style of the first, so solid and dashed runs meet without a gap. Rows\n"
+      << "# outside a run become NaN, which breaks the line. `stability = -1` before each\n"
+      << "# curve resets the memory of the row before.\n"
+      << "on_stable_run(y) = (stability_before = stability, stability = column('stable'), "
+         "(stability_before == 1 || stability == 1) ? y : NaN)\n"
+      << "on_unstable_run(y) = (stability_before = stability, stability = column('stable'), "
+         "(stability_before == 0 || stability == 0) ? y : NaN)\n"
+      << "rpm(omega) = omega * 30 / pi   # rad/s -> revolutions per minute\n"
+      << "\n";
+  return out.str();
+}
+
+std::string BifurcationChart(const DiagramFiles& files, const PlotOptions& options) {
+  const LoadAxis axis = MakeLoadAxis(files, options.load);
+  const bool physical = options.load == PlotLoad::kPhysical;
+  const LoadAxis other_axis = MakeLoadAxis(files, physical ? PlotLoad::kDimensionless : PlotLoad::kPhysical);
+  std::string text = "# ---- 1. Bifurcation diagram: load against tip deflection ----\n";
+  text += BeginChart("bifurcation", "Bifurcation diagram: " + SceneCaption(files));
+  text += "  set xlabel 'tip deflection W/h (middle of the free edge)' noenhanced\n";
+  text += "  set ylabel " + Quote(axis.label) + " noenhanced\n";
+  text += "  set offsets graph 0.05, graph 0.05, graph 0.04, graph 0.02\n";
+  // Labels start right of and below their point; one that would overlap an
+  // earlier one (in fractions of the data range, a label is ~0.3 wide and a
+  // line of 1.3 characters ~0.05 high)
+  // moves one line further down.
+  const auto x_range = DataRange(files, [&](const DiagramFiles::BranchFile& branch, int row) {
+    return branch.Value(row, files.observable_column);
+  });
+  const auto y_range = DataRange(files, [&](const DiagramFiles::BranchFile& branch, int row) {
+    return branch.Value(row, axis.column);
+  });
+  std::vector<std::pair<double, double>> placed;
+  for (const DiagramFiles::SpecialPointEntry& point : files.special_points) {
+    const double load = axis.Of(point, physical);
+    if (!std::isfinite(load) || !std::isfinite(point.observable)) continue;
+    const double x = (point.observable - x_range.first) / (x_range.second - x_range.first);
+    const double y = (load - y_range.first) / (y_range.second - y_range.first);
+    int line = 0;
+    for (bool overlaps = true; overlaps && line < 20;) {
+      overlaps = false;
+      for (const auto& other : placed) {
+        if (std::abs(other.first - x) < 0.3 && std::abs(other.second - (y - 0.05 * line)) < 0.045) overlaps = true;
+      }
+      if (overlaps) ++line;
+    }
+    placed.emplace_back(x, y - 0.05 * line);
+    char offset[64];
+    std::snprintf(offset, sizeof(offset), "offset char 1.2, %.1f", -0.9 - 1.3 * line);
+    text += "  set label " + Quote(PointCaption(files, point, axis, other_axis, physical)) + " at " +
+            Exact(point.observable) + ", " + Exact(load) + " point pt 7 ps 1.6 lc rgb 'black' " + offset +
+            " boxed front noenhanced\n";
+  }
+  std::vector<std::string> elements = StabilityKey();
+  for (std::size_t b = 0; b < files.branches.size(); ++b) {
+    const DiagramFiles::BranchFile& branch = files.branches[b];
+    AppendRuns(branch, static_cast<int>(b), "(column(" + Quote(files.observable_column) + "))", axis.column,
+               branch.label, &elements);
+  }
+  text += PlotCommand(elements);
+  return text + EndChart();
+}
+
+std::string FrequencyChart(const DiagramFiles& files, const PlotOptions& options, int k) {
+  const LoadAxis axis = MakeLoadAxis(files, options.load);
+  const bool physical = options.load == PlotLoad::kPhysical;
+  const LoadAxis other_axis = MakeLoadAxis(files, physical ? PlotLoad::kDimensionless : PlotLoad::kPhysical);
+  std::string text = "# ---- 2. Frequency diagram: varpi_1..varpi_" + std::to_string(k) + " against the load ----\n";
+  text += BeginChart("frequencies", "Natural frequencies: " + SceneCaption(files));
+  text += "  set xlabel " + Quote(axis.label) + " noenhanced\n";
+  text += "  set ylabel 'ϖ = ωa²√(ρh/D)   (negative: −√|μ| of an unstable direction)' noenhanced\n";
+  text += "  set offsets 0, 0, graph 0.05, graph 0.02\n";
+  std::vector<LoadMarker> markers;
+  for (const DiagramFiles::SpecialPointEntry& point : files.special_points) {
+    const double x = axis.Of(point, physical);
+    markers.push_back({x, point.type, axis.symbol + " = " + Short(x) + axis.unit,
+                       PointCaption(files, point, axis, other_axis, physical)});
+  }
+  text += SpecialLoadMarkers(markers, DataRange(files, [&](const DiagramFiles::BranchFile& branch, int row) {
+                               return branch.Value(row, axis.column);
+                             }));
+  text += ModeLabels(files.branches.front(), axis.column, false, false, "ϖ", "varpi_", k);
+  std::vector<std::string> elements = StabilityKey();
+  for (std::size_t b = 0; b < files.branches.size(); ++b) {
+    const DiagramFiles::BranchFile& branch = files.branches[b];
+    if (branch.mirrored) continue;
+    for (int i = 1; i <= k; ++i) {
+      AppendRuns(branch, static_cast<int>(b), "(column(" + Quote(axis.column) + "))", "varpi_" + std::to_string(i),
+                 i == 1 ? FrequencyTitle(files, branch) : "", &elements);
+    }
+  }
+  text += PlotCommand(elements);
+  return text + EndChart();
+}
+
+std::string CampbellChart(const DiagramFiles& files, int k) {
+  const bool physical = files.physical_plate;
+  std::string text = "# ---- 3. Campbell chart: frequencies against the spin rate ----\n";
+  text += BeginChart("campbell", "Campbell chart: " + SceneCaption(files));
+  std::string x, prefix, column_prefix, order_line_slope;
+  std::vector<LoadMarker> markers;
+  if (physical) {
+    text += "  set xlabel 'spin rate Ω [rpm]' noenhanced\n";
+    text += "  set ylabel 'f [Hz]   (negative: unstable direction)' noenhanced\n";
+    x = "(rpm(column('lambda_physical')))";
+    prefix = "f";
+    column_prefix = "hz_";
+    order_line_slope = " * x / 60";  // f = n Omega / (2 pi), Omega in rpm
+    for (const DiagramFiles::SpecialPointEntry& point : files.special_points) {
+      const double rpm = point.physical * 30.0 / kPi;
+      markers.push_back({rpm, point.type, "Ω = " + Short(rpm) + " rpm",
+                         point.type + ", Ω = " + Short(rpm) + " rpm (" + Short(point.physical) + " rad/s)"});
+    }
+  } else {
+    text += "  set xlabel 'γ = Ωa²√(ρh/D)' noenhanced\n";
+    text += "  set ylabel 'ϖ = ωa²√(ρh/D)   (negative: unstable direction)' noenhanced\n";
+    x = "(sqrt(column('lambda')))";
+    prefix = "ϖ";
+    column_prefix = "varpi_";
+    order_line_slope = " * x";  // varpi = n gamma
+    for (const DiagramFiles::SpecialPointEntry& point : files.special_points) {
+      const double gamma = std::sqrt(point.lambda);
+      markers.push_back({gamma, point.type, "γ = " + Short(gamma), point.type + ", γ = " + Short(gamma)});
+    }
+  }
+  text += "  set xrange [0:*]\n";
+  text += "  set offsets 0, 0, graph 0.05, graph 0.02\n";
+  text += SpecialLoadMarkers(markers, DataRange(files, [&](const DiagramFiles::BranchFile& branch, int row) {
+                               const double lambda = branch.Value(row, physical ? "lambda_physical" : "lambda");
+                               return physical ? lambda * 30.0 / kPi : std::sqrt(lambda);
+                             }));
+  text += ModeLabels(files.branches.front(), physical ? "lambda_physical" : "lambda", physical, !physical, prefix,
+                     column_prefix, k);
+  std::vector<std::string> elements = StabilityKey();
+  for (int n = 1; n <= 2; ++n) {
+    elements.push_back(std::to_string(n) + order_line_slope + " with lines lw 1 lc rgb 'gray50' dt 4 " +
+                       (n == 1 ? "title 'excitation n × Ω (n = 1, 2)' noenhanced" : std::string("notitle")));
+  }
+  for (std::size_t b = 0; b < files.branches.size(); ++b) {
+    const DiagramFiles::BranchFile& branch = files.branches[b];
+    if (branch.mirrored) continue;
+    for (int i = 1; i <= k; ++i) {
+      AppendRuns(branch, static_cast<int>(b), x, column_prefix + std::to_string(i),
+                 i == 1 ? FrequencyTitle(files, branch) : "", &elements);
+    }
+  }
+  text += PlotCommand(elements);
+  return text + EndChart();
+}
+
+}  // namespace
+
+std::string ToString(PlotLoad load) {
+  return load == PlotLoad::kPhysical ? "physical" : "dimensionless";
+}
+
+bool FromString(const std::string& name, PlotLoad* load) {
+  if (name == "dimensionless") {
+    *load = PlotLoad::kDimensionless;
+  } else if (name == "physical") {
+    *load = PlotLoad::kPhysical;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::string ToString(PictureFormat format) { return format == PictureFormat::kSvg ? "svg" : "png"; }
+
+bool FromString(const std::string& name, PictureFormat* format) {
+  if (name == "png") {
+    *format = PictureFormat::kPng;
+  } else if (name == "svg") {
+    *format = PictureFormat::kSvg;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool PlotOptions::IsValid(std::string* error) const {
+  const auto fail = [error](const std::string& message) {
+    if (error) *error = "PlotOptions::" + message;
+    return false;
+  };
+  if (formats.empty()) return fail("formats is empty. Violated: at least one format");
+  for (std::size_t i = 0; i < formats.size(); ++i) {
+    for (std::size_t j = i + 1; j < formats.size(); ++j) {
+      if (formats[i] == formats[j]) return fail("formats lists " + ToString(formats[i]) + " twice. Violated: each once");
+    }
+  }
+  if (frequency_count < 0) {
+    return fail("frequency_count = " + std::to_string(frequency_count) + ". Violated: frequency_count >= 0");
+  }
+  if (width < 200 || width > 10000) {
+    return fail("width = " + std::to_string(width) + ". Violated: 200 <= width <= 10000");
+  }
+  if (height < 200 || height > 10000) {
+    return fail("height = " + std::to_string(height) + ". Violated: 200 <= height <= 10000");
+  }
+  return true;
+}
+
+PlotScript MakePlotScript(const DiagramFiles& files, const PlotOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  if (files.branches.empty()) throw std::invalid_argument("MakePlotScript: a diagram without branches");
+  int k = 0;
+  CheckFits(files, options, &k);
+  PlotScript script;
+  script.text = Header(files, options, k) + BifurcationChart(files, options) + FrequencyChart(files, options, k);
+  std::vector<std::string> charts = {"bifurcation", "frequencies"};
+  if (options.campbell) {
+    script.text += CampbellChart(files, k);
+    charts.push_back("campbell");
+  }
+  for (const DiagramFiles::BranchFile& branch : files.branches) script.inputs.push_back(branch.file);
+  for (const std::string& chart : charts) {
+    for (const PictureFormat format : options.formats) script.outputs.push_back(chart + "." + ToString(format));
+  }
+  return script;
+}
+
+}  // namespace platebif

@@ -1,0 +1,74 @@
+#ifndef PLATEBIF_PROBLEMS_PLOT_SCRIPT_H_
+#define PLATEBIF_PROBLEMS_PLOT_SCRIPT_H_
+
+#include <string>
+#include <vector>
+
+#include "problems/diagram_files.h"
+
+namespace platebif {
+
+// Which load the pictures put on their load axis.
+enum class PlotLoad {
+  kDimensionless,  // the column lambda: p (translation) or gamma^2 (rotation), MODEL.md 3
+  kPhysical,       // the column lambda_physical: A [m/s^2] or Omega [rad/s]; needs a physical plate
+};
+std::string ToString(PlotLoad load);  // "dimensionless", "physical"
+bool FromString(const std::string& name, PlotLoad* load);
+
+enum class PictureFormat { kPng, kSvg };
+std::string ToString(PictureFormat format);  // "png", "svg"
+bool FromString(const std::string& name, PictureFormat* format);
+
+// What `platebif plot` draws, and how.
+struct PlotOptions {
+  PlotLoad load = PlotLoad::kDimensionless;
+  // Also the Campbell chart of a rotation scene: f_i [Hz] against Omega [rpm]
+  // (physical plate) or varpi_i against gamma = sqrt(gamma^2) (dimensionless),
+  // with the excitation lines f = n Omega / (2 pi), n = 1, 2.
+  bool campbell = false;
+  // Picture files per chart; non-empty, no format twice.
+  std::vector<PictureFormat> formats = {PictureFormat::kPng, PictureFormat::kSvg};
+  // varpi_1..varpi_k drawn in the frequency diagram and the Campbell chart.
+  // 0: min(kDefaultFrequencies, what the branch files hold); otherwise
+  // 1 <= k <= DiagramFiles::frequency_count.
+  static constexpr int kDefaultFrequencies = 3;
+  int frequency_count = 0;
+  int width = 1000;   // picture size [px] (PNG) or SVG user units; 200 <= width <= 10000
+  int height = 700;   // 200 <= height <= 10000
+  // Messages name the field, the value and the rule
+  // ("PlotOptions::width = 10. Violated: 200 <= width <= 10000").
+  bool IsValid(std::string* error) const;
+};
+
+// The gnuplot script (plot.gp) of a diagram's pictures. It reads only the
+// branch CSVs of the diagram's own directory (by plain file name, so it runs
+// from that directory: `gnuplot plot.gp`), and writes into that directory
+//   bifurcation.<format>  load against tip deflection W/h, every branch,
+//                         stable runs solid, unstable dashed, special points
+//                         marked and labelled with their type and load;
+//   frequencies.<format>  varpi_1..k against the load along every branch
+//                         (a verified mirror image is drawn once, with its
+//                         source: its frequencies are the same);
+//   campbell.<format>     with PlotOptions::campbell (rotation only).
+// Special-point positions and labels come from summary.json and are written
+// into the script as numbers. If the gnuplot variable output_prefix is
+// defined (gnuplot -e "output_prefix='dir/'"), picture names are prefixed
+// with it (platebif plot writes them through a staging directory).
+struct PlotScript {
+  std::string text;
+  std::vector<std::string> inputs;   // data files read, relative to the directory
+  std::vector<std::string> outputs;  // pictures written, relative to the directory
+};
+
+// Throws std::invalid_argument for options that are not IsValid() (a
+// programmer error), and UsageError (problems/usage_error.h) for options
+// that do not fit this diagram, naming the command-line option:
+//   --load physical: the diagram in DIR has no physical plate (scene.physical_plate = false); use --load dimensionless
+//   --campbell: the diagram in DIR is a translation scene; a Campbell chart needs a rotation scene
+//   --frequencies 7: the branch files in DIR hold varpi_1..varpi_5; give 1 to 5 (trace with --modes.count 7 for more)
+PlotScript MakePlotScript(const DiagramFiles& files, const PlotOptions& options);
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_PROBLEMS_PLOT_SCRIPT_H_

@@ -1,0 +1,336 @@
+// `platebif plot` (and `platebif trace --plot`) end to end: the real
+// executable on a real trace, drawing with the real gnuplot.
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/cli/cli_test_support.h"
+
+namespace platebif {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_cli::CliTest;
+using testing_cli::ReadFile;
+using testing_cli::RunResult;
+using testing_cli::ShippedScene;
+
+std::vector<std::string> Matches(const std::string& text, const std::string& pattern) {
+  std::vector<std::string> found;
+  const std::regex expression(pattern);
+  for (std::sregex_iterator it(text.begin(), text.end(), expression), end; it != end; ++it) found.push_back((*it)[1]);
+  return found;
+}
+
+// The stable column of a branch CSV, one entry per point.
+std::vector<int> StableColumn(const fs::path& csv) {
+  std::istringstream in(ReadFile(csv));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream cells(line);
+  for (std::string cell; std::getline(cells, cell, ',');) header.push_back(cell);
+  std::size_t column = 0;
+  while (column < header.size() && header[column] != "stable") ++column;
+  EXPECT_LT(column, header.size()) << csv << " has no stable column";
+  std::vector<int> stable;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= column && std::getline(row, cell, ','); ++i) {
+    }
+    stable.push_back(std::stoi(cell));
+  }
+  return stable;
+}
+
+// Rows gnuplot draws in a run: a row and the one after each row of the run
+// (the script's rule, see problems/plot_script.cc), i.e. the points of the
+// run's segments.
+int RunRows(const std::vector<int>& stable, int want) {
+  int rows = 0;
+  for (std::size_t i = 0; i < stable.size(); ++i) {
+    if (stable[i] == want || (i > 0 && stable[i - 1] == want)) ++rows;
+  }
+  return rows;
+}
+
+// One plot element of a gnuplot SVG: <g id="gnuplot_plot_N"><title>T</title>
+// with the data path(s) drawn in a colour.
+struct SvgCurve {
+  std::string title;
+  std::string stroke;  // "rgb(  0, 114, 178)"
+  bool dashed = false;
+  int vertices = 0;    // M and L commands: the key sample (2, if titled) and the data points
+};
+
+std::vector<SvgCurve> Curves(const std::string& svg) {
+  std::vector<SvgCurve> curves;
+  const std::string marker = "<g id=\"gnuplot_plot_";
+  for (std::size_t at = svg.find(marker); at != std::string::npos;) {
+    const std::size_t next = svg.find(marker, at + 1);
+    const std::string group = svg.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    at = next;
+    const std::vector<std::string> titles = Matches(group, "<title>([^<]*)</title>");
+    const std::regex path("<path stroke='(rgb\\([^']*\\))'([^>]*?)d='([^']*)'");
+    for (std::sregex_iterator it(group.begin(), group.end(), path), end; it != end; ++it) {
+      SvgCurve curve;
+      curve.title = titles.empty() ? "" : titles.front();
+      curve.stroke = (*it)[1];
+      curve.dashed = std::string((*it)[2]).find("stroke-dasharray") != std::string::npos;
+      const std::string d = (*it)[3];
+      for (const char c : d) curve.vertices += (c == 'M' || c == 'L') ? 1 : 0;
+      curves.push_back(curve);
+    }
+  }
+  return curves;
+}
+
+class PlotCli : public CliTest {
+ protected:
+  // Traces a shipped scene into DIR = Path(name) and checks that it worked.
+  std::string Trace(const std::string& scene, const std::string& name, const std::string& extra = "") {
+    const RunResult result =
+        Run("trace --scene '" + ShippedScene(scene) + "' --out '" + Path(name) + "' --quiet " + extra);
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return Path(name);
+  }
+
+  // Runs platebif with PATH replaced by `path` (the executable is named absolutely).
+  RunResult RunWithPath(const std::string& path, const std::string& arguments) const {
+    const fs::path out = directory_ / "stdout", err = directory_ / "stderr";
+    const std::string command = "env PATH='" + path + "' '" + std::string(PLATEBIF_EXECUTABLE) + "' " + arguments +
+                                " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(command.c_str());
+    RunResult result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = ReadFile(out);
+    result.err = ReadFile(err);
+    return result;
+  }
+
+  static void ExpectPicture(const fs::path& path) {
+    ASSERT_TRUE(fs::is_regular_file(path)) << "expected the picture " << path;
+    EXPECT_GT(fs::file_size(path), 1000u) << path << " is (nearly) empty";
+    const std::string bytes = ReadFile(path);
+    if (path.extension() == ".png") {
+      EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << path << " is not a PNG file";
+    } else {
+      EXPECT_EQ(bytes.rfind("<?xml", 0), 0u) << path << " does not start as XML";
+      EXPECT_NE(bytes.find("</svg>"), std::string::npos) << path << " is not a complete SVG file";
+    }
+  }
+};
+
+TEST_F(PlotCli, RealTraceGivesNonEmptyPngAndSvgPictures) {
+  const std::string dir = Trace("paper_translation.ini", "paper");
+  const RunResult result = Run("plot '" + dir + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err, "") << "gnuplot must not warn on a normal diagram";
+  EXPECT_EQ(result.out, "pictures written to " + dir +
+                            ": bifurcation.png bifurcation.svg frequencies.png frequencies.svg\n"
+                            "  restyle: edit " + dir + "/plot.gp, then run `gnuplot plot.gp` in " + dir + "\n");
+  for (const char* picture : {"bifurcation.png", "bifurcation.svg", "frequencies.png", "frequencies.svg"}) {
+    ExpectPicture(fs::path(dir) / picture);
+  }
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "campbell.png")) << "no Campbell chart without --campbell";
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_NE(entry.path().filename().string()[0], '.') << "a staging file was left behind: " << entry.path();
+  }
+}
+
+// "One path per branch": the SVG has exactly one curve titled with each
+// branch's label, in a colour of its own, drawing that branch's points (its
+// first stability run); each further curve in that colour is the branch's
+// other run, dashed if unstable. So no branch is missing, doubled or empty.
+TEST_F(PlotCli, SvgHasOnePathPerBranchDrawingItsPoints) {
+  const std::string dir = Trace("paper_translation.ini", "paper");
+  ASSERT_EQ(Run("plot '" + dir + "' --format svg").exit_code, 0);
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "bifurcation.png")) << "--format svg draws no PNG";
+  const std::string summary = ReadFile(fs::path(dir) / "summary.json");
+  const std::vector<std::string> labels = Matches(summary, "\"label\": \"([^\"]*)\"");
+  const std::vector<std::string> files = Matches(summary, "\"file\": \"([^\"]*)\"");
+  ASSERT_EQ(labels, (std::vector<std::string>{"primary", "bif1+", "bif1-"}));
+  ASSERT_EQ(files.size(), labels.size());
+
+  const std::vector<SvgCurve> curves = Curves(ReadFile(fs::path(dir) / "bifurcation.svg"));
+  std::map<std::string, std::string> color_of;  // label -> stroke
+  for (std::size_t b = 0; b < labels.size(); ++b) {
+    const std::vector<int> stable = StableColumn(fs::path(dir) / files[b]);
+    const bool starts_stable = RunRows(stable, 1) > 0;
+    int titled = 0;
+    for (const SvgCurve& curve : curves) {
+      if (curve.title != labels[b]) continue;
+      ++titled;
+      color_of[labels[b]] = curve.stroke;
+      EXPECT_EQ(curve.vertices, 2 + RunRows(stable, starts_stable ? 1 : 0))
+          << labels[b] << ": expected the key sample and every point of its first run";
+      EXPECT_EQ(curve.dashed, !starts_stable) << labels[b] << ": a stable run is solid";
+    }
+    EXPECT_EQ(titled, 1) << "expected one curve titled " << labels[b];
+  }
+  std::set<std::string> colors;
+  for (const auto& entry : color_of) colors.insert(entry.second);
+  EXPECT_EQ(colors.size(), labels.size()) << "every branch in a colour of its own";
+
+  // The primary branch loses stability at the pitchfork: its unstable run is
+  // the one untitled curve, dashed, in the primary's colour.
+  const std::vector<int> primary = StableColumn(fs::path(dir) / files[0]);
+  int untitled = 0;
+  for (const SvgCurve& curve : curves) {
+    if (curve.title.rfind("gnuplot_plot_", 0) != 0) continue;
+    ++untitled;
+    EXPECT_EQ(curve.stroke, color_of["primary"]);
+    EXPECT_TRUE(curve.dashed) << "the unstable run is dashed";
+    EXPECT_EQ(curve.vertices, RunRows(primary, 0)) << "expected every point of the unstable run";
+  }
+  EXPECT_EQ(untitled, 1);
+  EXPECT_GT(RunRows(primary, 0), 2) << "the trace should reach past the pitchfork";
+}
+
+TEST_F(PlotCli, ScriptReadsOnlyFilesOfTheDirectoryAndRunsOnItsOwn) {
+  const std::string dir = Trace("paper_translation.ini", "paper");
+  ASSERT_EQ(Run("plot '" + dir + "'").exit_code, 0);
+  const std::string script = ReadFile(fs::path(dir) / "plot.gp");
+  std::set<std::string> named;
+  for (const std::string& name : Matches(script, "'([^']*\\.(csv|json|dat|txt|gp|png|svg))'")) named.insert(name);
+  const std::set<std::string> branch_files = {"branch_0_primary.csv", "branch_1_bif1p.csv", "branch_2_bif1m.csv"};
+  EXPECT_EQ(named, branch_files) << "the script names exactly the branch files";
+  for (const std::string& name : named) {
+    EXPECT_EQ(name.find('/'), std::string::npos) << name << " is not a plain name in the directory";
+    EXPECT_TRUE(fs::is_regular_file(fs::path(dir) / name)) << "the script refers to " << name << ", which is missing";
+  }
+  // Nothing else is needed: plot.gp and the branch files alone redraw every picture.
+  const fs::path alone = directory_ / "alone";
+  fs::create_directories(alone);
+  fs::copy_file(fs::path(dir) / "plot.gp", alone / "plot.gp");
+  for (const std::string& name : branch_files) fs::copy_file(fs::path(dir) / name, alone / name);
+  const std::string command = "cd '" + alone.string() + "' && gnuplot plot.gp 2>'" + (directory_ / "gp.err").string() + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0) << ReadFile(directory_ / "gp.err");
+  EXPECT_EQ(ReadFile(directory_ / "gp.err"), "");
+  for (const char* picture : {"bifurcation.png", "bifurcation.svg", "frequencies.png", "frequencies.svg"}) {
+    ExpectPicture(alone / picture);
+  }
+}
+
+TEST_F(PlotCli, MissingGnuplotNamesTheFix) {
+  const std::string dir = Trace("paper_translation.ini", "paper");
+  fs::create_directories(directory_ / "empty_path");
+  const RunResult result = RunWithPath(Path("empty_path"), "plot '" + dir + "'");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.err, "platebif plot: gnuplot not found on PATH; install it with `sudo apt-get install gnuplot-nox` "
+                        "(or scripts/install_deps.sh); then run platebif plot " + dir + " again (the script " + dir +
+                        "/plot.gp is written)\n");
+  EXPECT_TRUE(fs::is_regular_file(fs::path(dir) / "plot.gp")) << "the script is there to run elsewhere";
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "bifurcation.png"));
+}
+
+TEST_F(PlotCli, TracePlotWithoutGnuplotIsRefusedBeforeTracing) {
+  fs::create_directories(directory_ / "empty_path");
+  const RunResult result = RunWithPath(Path("empty_path"), "trace --scene '" + ShippedScene("paper_translation.ini") +
+                                                               "' --out '" + Path("paper") + "' --plot");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.err, "platebif trace: --plot: gnuplot not found on PATH; install it with `sudo apt-get install "
+                        "gnuplot-nox` (or scripts/install_deps.sh), or trace without --plot\n");
+  EXPECT_EQ(result.out, "");
+  EXPECT_FALSE(fs::exists(Path("paper"))) << "nothing is traced or written";
+}
+
+TEST_F(PlotCli, TracePlotDrawsAfterTracing) {
+  const RunResult result =
+      Run("trace --scene '" + ShippedScene("paper_translation.ini") + "' --out '" + Path("paper") + "' --plot");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("diagram written to " + Path("paper") + "\npictures written to " + Path("paper") +
+                            ": bifurcation.png bifurcation.svg frequencies.png frequencies.svg\n"),
+            std::string::npos)
+      << result.out;
+  ExpectPicture(fs::path(Path("paper")) / "bifurcation.png");
+  ExpectPicture(fs::path(Path("paper")) / "frequencies.svg");
+}
+
+TEST_F(PlotCli, RotationSceneGetsACampbellChartInHertzAndRpm) {
+  const std::string dir = Trace("internal_rotation.ini", "rotation");
+  const RunResult result = Run("plot '" + dir + "' --campbell --load physical");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err, "");
+  for (const char* picture : {"bifurcation.png", "bifurcation.svg", "frequencies.png", "frequencies.svg",
+                              "campbell.png", "campbell.svg"}) {
+    ExpectPicture(fs::path(dir) / picture);
+  }
+  const std::string campbell = ReadFile(fs::path(dir) / "campbell.svg");
+  EXPECT_NE(campbell.find("spin rate Ω [rpm]"), std::string::npos);
+  EXPECT_NE(campbell.find("f [Hz]"), std::string::npos);
+  EXPECT_NE(campbell.find("<title>excitation n × Ω (n = 1, 2)</title>"), std::string::npos);
+  EXPECT_NE(ReadFile(fs::path(dir) / "bifurcation.svg").find("spin rate Ω [rad/s]"), std::string::npos)
+      << "--load physical puts Omega on the load axis";
+}
+
+TEST_F(PlotCli, DirectoryWithoutSummarySaysWhatIsMissing) {
+  fs::create_directories(directory_ / "empty");
+  const RunResult result = Run("plot '" + Path("empty") + "'");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err, "platebif plot: " + Path("empty") +
+                            " has no summary.json: it is not a platebif trace output directory (make one with "
+                            "platebif trace --scene FILE --out " + Path("empty") + ")\n");
+  EXPECT_EQ(result.out, "");
+}
+
+TEST_F(PlotCli, OptionsThatDoNotFitTheDiagramAreUsageErrors) {
+  // A dimensionless scene: no physical plate.
+  const RunResult traced = Run("trace --scene.kind translation --plate.c 0.5 --motion.p 2 --continuation.to 10 "
+                               "--out '" + Path("strip") + "' --quiet");
+  ASSERT_EQ(traced.exit_code, 0) << traced.err;
+  const RunResult physical = Run("plot '" + Path("strip") + "' --load physical");
+  EXPECT_EQ(physical.exit_code, 2);
+  EXPECT_EQ(physical.err, "platebif plot: --load physical: the diagram in " + Path("strip") +
+                              " has no physical plate (scene.physical_plate = false); use --load dimensionless, or "
+                              "trace a scene with plate.a, b, h, E and rho\n");
+  const RunResult campbell = Run("plot '" + Path("strip") + "' --campbell");
+  EXPECT_EQ(campbell.exit_code, 2);
+  EXPECT_EQ(campbell.err, "platebif plot: --campbell: the diagram in " + Path("strip") +
+                              " is a translation scene; a Campbell chart needs a rotation scene\n");
+  const RunResult frequencies = Run("plot '" + Path("strip") + "' --frequencies 6");
+  EXPECT_EQ(frequencies.exit_code, 2);
+  EXPECT_EQ(frequencies.err, "platebif plot: --frequencies 6: the branch files in " + Path("strip") +
+                                 " hold varpi_1..varpi_5; give 1 to 5 (trace with --modes.count 6 for more)\n");
+  EXPECT_FALSE(fs::exists(fs::path(Path("strip")) / "plot.gp")) << "nothing is written for a refused request";
+}
+
+TEST_F(PlotCli, BadCommandLinesAreUsageErrors) {
+  const auto expect = [&](const std::string& arguments, const std::string& message) {
+    const RunResult result = Run(arguments);
+    EXPECT_EQ(result.exit_code, 2) << arguments;
+    EXPECT_EQ(result.err, "platebif plot: " + message + "\n") << arguments;
+  };
+  expect("plot", "missing the diagram directory DIR (the --out of platebif trace); usage: platebif plot DIR "
+                 "[--load dimensionless|physical] [--campbell] [--format png,svg] [--frequencies K]");
+  expect("plot a b", "unexpected argument 'b'; give one directory");
+  expect("plot a --format gif", "--format gif: 'gif' is not a format; give png, svg or png,svg");
+  expect("plot a --format png,png", "--format png,png: png is given twice");
+  expect("plot a --load metric", "--load metric: not a load axis; give dimensionless or physical");
+  expect("plot a --frequencies two", "--frequencies two: not an integer");
+  expect("plot a --frequencies 0", "--frequencies 0: must be at least 1");
+  expect("plot a --campbel", "unrecognised option '--campbel' (see platebif plot --help)");
+  expect("plot '" + Path("nowhere") + "'",
+         Path("nowhere") + ": no such directory; give the output directory of platebif trace");
+}
+
+TEST_F(PlotCli, HelpDescribesThePictures) {
+  const RunResult result = Run("plot --help");
+  EXPECT_EQ(result.exit_code, 0);
+  for (const char* text : {"usage: platebif plot DIR", "--load", "--campbell", "--format", "--frequencies",
+                           "bifurcation.png|svg", "plot.gp"}) {
+    EXPECT_NE(result.out.find(text), std::string::npos) << "help lacks " << text << ":\n" << result.out;
+  }
+}
+
+}  // namespace
+}  // namespace platebif

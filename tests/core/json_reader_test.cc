@@ -1,0 +1,103 @@
+#include "core/json_reader.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/json_writer.h"
+
+namespace platebif {
+namespace {
+
+JsonValue Parsed(const std::string& text) {
+  JsonValue value;
+  std::string error;
+  EXPECT_TRUE(ParseJson(text, &value, &error)) << "expected '" << text << "' to parse, got: " << error;
+  return value;
+}
+
+std::string ErrorOf(const std::string& text) {
+  JsonValue value;
+  std::string error;
+  EXPECT_FALSE(ParseJson(text, &value, &error)) << "expected '" << text << "' to be refused";
+  return error;
+}
+
+TEST(JsonReader, ReadsEveryKindInDocumentOrder) {
+  const JsonValue value =
+      Parsed(" {\"b\": [1, -2.5e3, true, false, null], \"a\": {\"s\": \"x\"}, \"n\": 0} \n");
+  ASSERT_TRUE(value.IsObject());
+  ASSERT_EQ(value.Members().size(), 3u);
+  EXPECT_EQ(value.Members()[0].first, "b") << "expected the document's key order";
+  EXPECT_EQ(value.Members()[1].first, "a");
+  const JsonValue* array = value.Find("b");
+  ASSERT_NE(array, nullptr);
+  ASSERT_EQ(array->Elements().size(), 5u);
+  EXPECT_EQ(array->Elements()[0].AsNumber(0.0), 1.0);
+  EXPECT_EQ(array->Elements()[1].AsNumber(0.0), -2500.0);
+  EXPECT_TRUE(array->Elements()[2].AsBool(false));
+  EXPECT_FALSE(array->Elements()[3].AsBool(true));
+  EXPECT_TRUE(array->Elements()[4].IsNull());
+  EXPECT_EQ(value.Find("a")->Find("s")->AsString(), "x");
+  EXPECT_EQ(value.Find("n")->AsNumber(1.0), 0.0);
+  EXPECT_EQ(value.Find("missing"), nullptr);
+  EXPECT_EQ(array->Find("b"), nullptr) << "an array has no members";
+}
+
+TEST(JsonReader, AccessorsOfTheWrongKindGiveTheFallback) {
+  const JsonValue value = Parsed("\"text\"");
+  EXPECT_EQ(value.AsNumber(7.0), 7.0);
+  EXPECT_TRUE(value.AsBool(true));
+  EXPECT_TRUE(Parsed("1").AsString().empty());
+}
+
+TEST(JsonReader, DecodesEscapesAndUnicode) {
+  const JsonValue value = Parsed(R"("q\" b\\ s\/ \b\f\n\r\t \u00e9 \u03d6 \ud83d\ude00")");
+  EXPECT_EQ(value.AsString(), "q\" b\\ s/ \b\f\n\r\t \xC3\xA9 \xCF\x96 \xF0\x9F\x98\x80");
+}
+
+TEST(JsonReader, ReadsBackWhatJsonWriterWrites) {
+  const double third = 1.0 / 3.0;
+  std::ostringstream out;
+  JsonWriter writer(&out);
+  writer.BeginObject();
+  writer.Field("third", third);
+  writer.Field("nan", std::numeric_limits<double>::quiet_NaN());
+  writer.Field("label", std::string("bif1+ \"quoted\"\n"));
+  writer.Key("list");
+  writer.BeginArray();
+  writer.Integer(-3);
+  writer.EndArray();
+  writer.EndObject();
+  const JsonValue value = Parsed(out.str());
+  EXPECT_EQ(value.Find("third")->AsNumber(0.0), third) << "17 digits must read back exactly";
+  EXPECT_TRUE(value.Find("nan")->IsNull()) << "the writer's null for NaN";
+  EXPECT_EQ(value.Find("label")->AsString(), "bif1+ \"quoted\"\n");
+  EXPECT_EQ(value.Find("list")->Elements().at(0).AsNumber(0.0), -3.0);
+}
+
+TEST(JsonReader, MalformedTextNamesLineColumnAndWhatWasExpected) {
+  EXPECT_EQ(ErrorOf("{\n  \"a\" 1\n}"), "line 2, column 7: expected ':' after the key");
+  EXPECT_EQ(ErrorOf("[1, 2"), "line 1, column 6: expected ',' or ']'");
+  EXPECT_EQ(ErrorOf("{\"a\": 1,}"), "line 1, column 9: expected a string key");
+  EXPECT_EQ(ErrorOf("\"open"), "line 1, column 6: expected '\"' to close the string");
+  EXPECT_EQ(ErrorOf("01"), "line 1, column 2: expected the end of the document");
+  EXPECT_EQ(ErrorOf("1."), "line 1, column 3: expected a digit after '.'");
+  EXPECT_EQ(ErrorOf("nan"), "line 1, column 1: expected a value (object, array, string, number, true, false or null)");
+  EXPECT_EQ(ErrorOf(""), "line 1, column 1: expected a value");
+  EXPECT_EQ(ErrorOf("\"\\x\""), "line 1, column 3: expected one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\u");
+  EXPECT_EQ(ErrorOf("\"\\ud83d\""), "line 1, column 8: expected a low surrogate \\uDC00..\\uDFFF after a high one");
+  EXPECT_EQ(ErrorOf("{} {}"), "line 1, column 4: expected the end of the document");
+}
+
+TEST(JsonReader, RefusesNestingDeeperThan256Levels) {
+  EXPECT_EQ(ErrorOf(std::string(300, '[') + std::string(300, ']')),
+            "line 1, column 258: expected at most 256 nested levels");
+  Parsed(std::string(200, '[') + std::string(200, ']'));
+}
+
+}  // namespace
+}  // namespace platebif

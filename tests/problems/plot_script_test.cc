@@ -1,0 +1,232 @@
+#include "problems/plot_script.h"
+
+#include <regex>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "problems/usage_error.h"
+
+namespace platebif {
+namespace {
+
+DiagramFiles::BranchFile Branch(int id, const std::string& label, const std::string& file,
+                                const std::vector<std::vector<double>>& rows) {
+  DiagramFiles::BranchFile branch;
+  branch.id = id;
+  branch.label = label;
+  branch.file = file;
+  branch.columns = {"point", "lambda", "lambda_physical", "tip", "stable", "varpi_1", "varpi_2", "hz_1", "hz_2"};
+  branch.rows = rows;
+  return branch;
+}
+
+// A translation pitchfork at p = 8: the primary branch loses stability, two stable halves.
+DiagramFiles Translation() {
+  DiagramFiles files;
+  files.directory = "runs/t";
+  files.scene_kind = "translation";
+  files.physical_plate = true;
+  files.aspect_ratio = 0.5;
+  files.poisson_ratio = 0.3;
+  files.basis = "legendre";
+  files.nx = 12;
+  files.ny = 1;
+  files.parameter = "p";
+  files.physical_parameter = "A";
+  files.physical_parameter_unit = "m/s^2";
+  files.complete = true;
+  files.frequency_count = 2;
+  files.branches.push_back(Branch(0, "primary", "branch_0_primary.csv",
+                                  {{0, 0, 0, 0, 1, 3.5, 22, 4.3, 27},
+                                   {1, 7, 415, 0, 1, 1.2, 21, 1.5, 26},
+                                   {2, 9, 534, 0, 0, -1.0, 20, -1.2, 25}}));
+  files.branches.push_back(Branch(1, "bif1+", "branch_1_bif1p.csv",
+                                  {{0, 8, 475, 0, 1, 0, 20.5, 0, 25.2}, {1, 9, 534, 0.3, 1, 1.0, 21, 1.2, 26}}));
+  files.branches.push_back(Branch(2, "bif1-", "branch_2_bif1m.csv",
+                                  {{0, 8, 475, 0, 1, 0, 20.5, 0, 25.2}, {1, 9, 534, -0.3, 1, 1.0, 21, 1.2, 26}}));
+  files.branches[2].mirrored = true;
+  files.branches[2].mirror_of = 1;
+  DiagramFiles::SpecialPointEntry pitchfork;
+  pitchfork.type = "pitchfork";
+  pitchfork.branch = 0;
+  pitchfork.lambda = 8;
+  pitchfork.physical = 474.83;
+  pitchfork.observable = 0;
+  pitchfork.converged = true;
+  files.special_points.push_back(pitchfork);
+  return files;
+}
+
+std::string UsageErrorOf(const DiagramFiles& files, const PlotOptions& options) {
+  try {
+    MakePlotScript(files, options);
+  } catch (const UsageError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "expected a UsageError";
+  return "";
+}
+
+// Every single-quoted token of the script that names a file (ends in .csv).
+std::set<std::string> DataFilesNamed(const std::string& script) {
+  std::set<std::string> names;
+  const std::regex quoted("'([^']*\\.csv)'");
+  for (std::sregex_iterator it(script.begin(), script.end(), quoted), end; it != end; ++it) {
+    names.insert((*it)[1]);
+  }
+  return names;
+}
+
+int Count(const std::string& text, const std::string& needle) {
+  int count = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++count;
+  return count;
+}
+
+TEST(PlotScript, ReadsOnlyTheDiagramsBranchFiles) {
+  const PlotScript script = MakePlotScript(Translation(), PlotOptions());
+  EXPECT_EQ(DataFilesNamed(script.text),
+            (std::set<std::string>{"branch_0_primary.csv", "branch_1_bif1p.csv", "branch_2_bif1m.csv"}));
+  EXPECT_EQ(script.inputs, (std::vector<std::string>{"branch_0_primary.csv", "branch_1_bif1p.csv",
+                                                      "branch_2_bif1m.csv"}));
+  EXPECT_EQ(script.text.find("summary.json"), std::string::npos) << "the script must not need summary.json";
+  EXPECT_EQ(script.outputs, (std::vector<std::string>{"bifurcation.png", "bifurcation.svg", "frequencies.png",
+                                                       "frequencies.svg"}));
+}
+
+TEST(PlotScript, SplitsEachBranchIntoStableAndUnstableRuns) {
+  const std::string text = MakePlotScript(Translation(), PlotOptions()).text;
+  // Bifurcation diagram: the primary branch has both runs, each half one stable run.
+  const std::string bifurcation = text.substr(0, text.find("# ---- 2."));
+  EXPECT_EQ(Count(bifurcation, "'branch_0_primary.csv' using (column('tip')):(on_stable_run(column('lambda')))"), 1);
+  EXPECT_EQ(Count(bifurcation, "'branch_0_primary.csv' using (column('tip')):(on_unstable_run(column('lambda')))"), 1);
+  EXPECT_EQ(Count(bifurcation, "'branch_1_bif1p.csv'"), 1);
+  EXPECT_EQ(Count(bifurcation, "on_unstable_run(column('lambda'))) with lines lw line_width lc rgb color_0 dt "
+                               "unstable_dash notitle"), 1)
+      << "the unstable run is dashed and the branch is titled once:\n" << bifurcation;
+  EXPECT_EQ(Count(bifurcation, "title 'primary' noenhanced"), 1);
+  EXPECT_EQ(Count(bifurcation, "title 'bif1-' noenhanced"), 1);
+  // The special point is marked at (tip, load) and labelled with type and both loads.
+  EXPECT_NE(bifurcation.find("set label 'pitchfork, p = 8 (A = 474.83 m/s²)' at 0, 8 point pt 7"), std::string::npos)
+      << bifurcation;
+}
+
+TEST(PlotScript, FrequencyDiagramDrawsAMirrorImageOnceWithItsSource) {
+  const std::string text = MakePlotScript(Translation(), PlotOptions()).text;
+  const std::string frequencies = text.substr(text.find("# ---- 2."));
+  EXPECT_EQ(Count(frequencies, "'branch_2_bif1m.csv'"), 0) << "a mirror image has its source's frequencies";
+  EXPECT_EQ(Count(frequencies, "title 'bif1+ (= bif1-, mirror image)' noenhanced"), 1);
+  EXPECT_EQ(Count(frequencies, "column('varpi_1')"), 3) << "primary: stable and unstable runs; bif1+: stable";
+  EXPECT_EQ(Count(frequencies, "column('varpi_2')"), 3) << "two frequencies are available, so both are drawn";
+  EXPECT_EQ(Count(frequencies, "set arrow from 8, graph 0 to 8, graph 1"), 1) << "the pitchfork's load is marked";
+}
+
+TEST(PlotScript, PhysicalLoadAxisUsesThePhysicalColumnAndUnit) {
+  PlotOptions options;
+  options.load = PlotLoad::kPhysical;
+  options.formats = {PictureFormat::kSvg};
+  const PlotScript script = MakePlotScript(Translation(), options);
+  EXPECT_NE(script.text.find("set ylabel 'hub acceleration A [m/s²]' noenhanced"), std::string::npos);
+  EXPECT_NE(script.text.find("on_stable_run(column('lambda_physical'))"), std::string::npos);
+  EXPECT_NE(script.text.find("set label 'pitchfork, A = 474.83 m/s² (p = 8)' at 0, 474.8"), std::string::npos);
+  EXPECT_EQ(script.outputs, (std::vector<std::string>{"bifurcation.svg", "frequencies.svg"}));
+  EXPECT_NE(script.text.find("formats = 'svg'"), std::string::npos);
+}
+
+TEST(PlotScript, CampbellChartOfARotationSceneInHertzAndRpm) {
+  DiagramFiles files = Translation();
+  files.scene_kind = "rotation";
+  files.parameter = "gamma2";
+  files.physical_parameter = "Omega";
+  files.physical_parameter_unit = "rad/s";
+  PlotOptions options;
+  options.campbell = true;
+  const PlotScript script = MakePlotScript(files, options);
+  EXPECT_EQ(script.outputs.size(), 6u);
+  EXPECT_EQ(script.outputs.back(), "campbell.svg");
+  const std::string campbell = script.text.substr(script.text.find("# ---- 3."));
+  EXPECT_NE(campbell.find("using (rpm(column('lambda_physical'))):(on_stable_run(column('hz_1')))"), std::string::npos);
+  EXPECT_NE(campbell.find("1 * x / 60 with lines"), std::string::npos) << "the 1 x Omega excitation line";
+  EXPECT_NE(campbell.find("set xlabel 'spin rate Ω [rpm]' noenhanced"), std::string::npos);
+  EXPECT_NE(script.text.find("set ylabel 'γ² = ρhΩ²a⁴/D' noenhanced"), std::string::npos);
+}
+
+TEST(PlotScript, DimensionlessCampbellChartUsesGammaAndVarpi) {
+  DiagramFiles files = Translation();
+  files.scene_kind = "rotation";
+  files.physical_plate = false;
+  files.parameter = "gamma2";
+  PlotOptions options;
+  options.campbell = true;
+  const std::string campbell = MakePlotScript(files, options).text;
+  EXPECT_NE(campbell.find("using (sqrt(column('lambda'))):(on_stable_run(column('varpi_1')))"), std::string::npos);
+  EXPECT_NE(campbell.find("1 * x with lines"), std::string::npos) << "varpi = n gamma";
+}
+
+TEST(PlotScript, OptionsThatDoNotFitTheDiagramAreUsageErrors) {
+  DiagramFiles dimensionless = Translation();
+  dimensionless.physical_plate = false;
+  PlotOptions physical;
+  physical.load = PlotLoad::kPhysical;
+  EXPECT_EQ(UsageErrorOf(dimensionless, physical),
+            "--load physical: the diagram in runs/t has no physical plate (scene.physical_plate = false); use "
+            "--load dimensionless, or trace a scene with plate.a, b, h, E and rho");
+  PlotOptions campbell;
+  campbell.campbell = true;
+  EXPECT_EQ(UsageErrorOf(Translation(), campbell),
+            "--campbell: the diagram in runs/t is a translation scene; a Campbell chart needs a rotation scene");
+  PlotOptions seven;
+  seven.frequency_count = 7;
+  EXPECT_EQ(UsageErrorOf(Translation(), seven),
+            "--frequencies 7: the branch files in runs/t hold varpi_1..varpi_2; give 1 to 2 (trace with "
+            "--modes.count 7 for more)");
+}
+
+TEST(PlotScript, InvalidOptionsNameTheFieldAndTheRule) {
+  std::string error;
+  PlotOptions options;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+  options.width = 10;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "PlotOptions::width = 10. Violated: 200 <= width <= 10000");
+  options = PlotOptions();
+  options.formats = {PictureFormat::kPng, PictureFormat::kPng};
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "PlotOptions::formats lists png twice. Violated: each once");
+  options.formats.clear();
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "PlotOptions::formats is empty. Violated: at least one format");
+  EXPECT_THROW(MakePlotScript(Translation(), options), std::invalid_argument);
+}
+
+TEST(PlotScript, LoadAndFormatNamesRoundTrip) {
+  for (const PlotLoad load : {PlotLoad::kDimensionless, PlotLoad::kPhysical}) {
+    PlotLoad parsed;
+    ASSERT_TRUE(FromString(ToString(load), &parsed));
+    EXPECT_EQ(parsed, load);
+  }
+  for (const PictureFormat format : {PictureFormat::kPng, PictureFormat::kSvg}) {
+    PictureFormat parsed;
+    ASSERT_TRUE(FromString(ToString(format), &parsed));
+    EXPECT_EQ(parsed, format);
+  }
+  PlotLoad load;
+  EXPECT_FALSE(FromString("Physical", &load));
+  PictureFormat format;
+  EXPECT_FALSE(FromString("pdf", &format));
+}
+
+TEST(PlotScript, LabelsFromTheFilesCannotBreakTheScript) {
+  DiagramFiles files = Translation();
+  files.branches[1].label = "it's_{odd}";
+  const std::string text = MakePlotScript(files, PlotOptions()).text;
+  EXPECT_NE(text.find("title 'it''s_{odd}' noenhanced"), std::string::npos)
+      << "a quote is doubled inside a gnuplot single-quoted string and markup is switched off";
+}
+
+}  // namespace
+}  // namespace platebif
