@@ -14,6 +14,7 @@
 #include "cli/gnuplot_runner.h"
 #include "core/atomic_file.h"
 #include "problems/diagram_files.h"
+#include "problems/locus_plot_script.h"
 #include "problems/usage_error.h"
 
 namespace platebif {
@@ -187,7 +188,9 @@ std::string Indented(const std::string& text) {
 int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command) {
   PlotScript script;
   try {
-    script = MakePlotScript(ReadDiagramFiles(directory), options);
+    // A locus directory (platebif locus) gets its own picture; a trace directory the diagrams.
+    script = IsLocusDirectory(directory) ? MakeLocusPlotScript(directory, options)
+                                         : MakePlotScript(ReadDiagramFiles(directory), options);
   } catch (const UsageError& error) {
     std::cerr << command << ": " << error.what() << "\n";
     return 2;

@@ -53,6 +53,20 @@ TEST_F(LocusCli, OneModeRotationLocusWritesCsvAndThreshold) {
   EXPECT_NE(result.out.find("threshold         at r = -0.11111111111"), std::string::npos) << result.out;
 }
 
+TEST_F(LocusCli, PlotDrawsTheLocusFromItsCsvOnly) {
+  ASSERT_EQ(Run("locus --scene.kind rotation --motion.r -2 --ritz.nx 8 --vary r --from -5 --to 0 --out '" +
+                Path("out") + "'").exit_code, 0);
+  const auto plot = Run("plot '" + Path("out") + "'");
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  const std::filesystem::path out = Path("out");
+  EXPECT_GT(std::filesystem::file_size(out / "locus.png"), 1000u);
+  EXPECT_GT(std::filesystem::file_size(out / "locus.svg"), 1000u);
+  const std::string script = ReadFile(out / "plot.gp");
+  EXPECT_NE(script.find("'locus.csv'"), std::string::npos);
+  EXPECT_EQ(script.find("branch_"), std::string::npos) << "a locus script reads only locus.csv";
+  EXPECT_NE(script.find("threshold, r = "), std::string::npos) << "the located threshold is marked";
+}
+
 TEST_F(LocusCli, VaryingRInTranslationIsAUsageError) {
   const auto result = Run("locus --scene.kind translation --vary r --from -1 --to 0 --out '" + Path("out") + "'");
   EXPECT_EQ(result.exit_code, 2);
