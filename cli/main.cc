@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "cli/converge_command.h"
 #include "cli/modes_command.h"
+#include "cli/plot_command.h"
+#include "cli/locus_command.h"
 #include "cli/trace_command.h"
 
 namespace {
@@ -25,6 +28,12 @@ std::vector<Command> Commands() {
        platebif::RunModesCommand},
       {"trace", "continuation of the equilibria in the load: branches, special points, diagram files",
        platebif::RunTraceCommand},
+      {"locus", "the pitchfork's critical load continued in r, c or nu: softening threshold, mode interactions",
+       platebif::RunLocusCommand},
+      {"plot", "pictures of a trace's output directory with gnuplot: bifurcation and frequency diagrams",
+       platebif::RunPlotCommand},
+      {"converge", "speed against accuracy: critical loads, frequency, buckled tip over a refinement sequence",
+       platebif::RunConvergeCommand},
   };
 }
 

@@ -4,6 +4,7 @@
 
 #include "cli/modes_report.h"
 #include "cli/option_parsing.h"
+#include "problems/discretization_choice.h"
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
 #include "problems/scene_file.h"
@@ -34,10 +35,17 @@ int RunModesCommand(int argc, char** argv) {
   try {
     boost::program_options::options_description options;
     AddSceneOptions(&options);
+    AddToleranceOption(&options);
     const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ModesCommandSpec(), options, std::cout);
     if (parsed.help_printed) return 0;
     json = parsed.json;
     report.setup = SceneSetupFromOptions(parsed.values);
+    if (const std::optional<double> tolerance = ToleranceFromOptions(parsed.values, report.setup)) {
+      // --tol (problems/discretization_choice.h) replaces ritz.nx and ritz.ny.
+      const DiscretizationChoice choice = ChooseDiscretization(report.setup, *tolerance);
+      report.setup.ritz = choice.ritz;
+      std::cerr << "platebif modes: --tol " << *tolerance << ": " << choice.Describe() << "\n";
+    }
   } catch (const UsageError& error) {
     std::cerr << "platebif modes: " << error.what() << "\n";
     return 2;

@@ -1,15 +1,22 @@
 #include "cli/trace_command.h"
 
+#include <sys/ioctl.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
 
+#include "cli/gnuplot_runner.h"
 #include "cli/option_parsing.h"
+#include "cli/plot_command.h"
+#include "cli/progress_reporter.h"
 #include "continuation/bifurcation_diagram.h"
 #include "continuation/diagram_writer.h"
 #include "core/atomic_file.h"
+#include "problems/discretization_choice.h"
 #include "problems/option_values.h"
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
@@ -27,13 +34,37 @@ namespace po = boost::program_options;
 
 CommandLineSpec TraceCommandSpec() {
   CommandLineSpec spec;
-  spec.usage = "platebif trace --scene FILE --out DIR [--force] [--section.key value ...]";
+  spec.usage =
+      "platebif trace --scene FILE --out DIR [--force] [--plot] [--quiet | --verbose] [--section.key value ...]";
   spec.summary =
       "Pseudo-arclength continuation of the plate's equilibria in the load (p or A in translation,\n"
       "gamma2 or Omega in rotation): the trivial branch W = 0, every change of its Morse index\n"
       "located and classified, both buckled halves of each pitchfork, and the lowest natural\n"
-      "frequencies along every branch. Writes branch CSVs, summary.json and an AUTO-style table.";
+      "frequencies along every branch. Writes branch CSVs, summary.json and an AUTO-style table;\n"
+      "with --plot also the pictures of platebif plot. Progress goes to stderr when it is a terminal.";
   return spec;
+}
+
+// Progress on stderr: a status line on a terminal, nothing on a pipe unless --verbose.
+ProgressReporter::Options ProgressOptions(const Scene& scene, bool quiet, bool verbose) {
+  ProgressReporter::Options options;
+  options.verbosity = quiet     ? ProgressReporter::Verbosity::kQuiet
+                      : verbose ? ProgressReporter::Verbosity::kVerbose
+                                : ProgressReporter::Verbosity::kNormal;
+  options.terminal = isatty(STDERR_FILENO) == 1;
+  struct winsize size;
+  if (options.terminal && ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) {
+    options.columns = size.ws_col;
+  } else {
+    options.columns = 80;
+  }
+  options.load_name = scene.LoadName();
+  if (scene.has_physical_plate) {
+    options.physical_load = [scene](double lambda) { return scene.PhysicalLoad(lambda); };
+    options.physical_name = scene.PhysicalLoadName();
+    options.physical_unit = scene.PhysicalLoadUnit();
+  }
+  return options;
 }
 
 void WriteSceneHeader(const SceneSetup& setup, const TraceSettings& settings, const PlateModel& model,
@@ -128,25 +159,47 @@ void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBui
 int RunTraceCommand(int argc, char** argv) {
   SceneSetup setup;
   std::string out_directory;
-  bool force = false;
+  bool force = false, plot = false, quiet = false, verbose = false;
   po::variables_map values;
+  std::optional<DiscretizationChoice> choice;
   try {
     po::options_description options;
     AddSceneOptions(&options);
     AddTraceOptions(&options);
+    AddToleranceOption(&options);
     options.add_options()
         ("out", po::value<std::string>(), "output directory (same as output.dir); must not exist unless --force")
-        ("force", po::bool_switch(), "replace an existing output directory");
+        ("force", po::bool_switch(), "replace an existing output directory")
+        ("plot", po::bool_switch(), "then draw the pictures into DIR with gnuplot (as platebif plot DIR)")
+        ("quiet", po::bool_switch(), "no progress on stderr")
+        ("verbose", po::bool_switch(),
+         "progress of every continuation step on stderr (corrector iterations, residual, why a step was "
+         "rejected), also when stderr is not a terminal");
     const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), options, std::cout);
     if (parsed.help_printed) return 0;
     values = parsed.values;
     setup = SceneSetupFromOptions(values);
+    if (const std::optional<double> tolerance = ToleranceFromOptions(values, setup)) {
+      // --tol (problems/discretization_choice.h) replaces ritz.nx and ritz.ny.
+      choice = ChooseDiscretization(setup, *tolerance);
+      setup.ritz = choice->ritz;
+      std::cerr << "platebif trace: --tol " << *tolerance << ": " << choice->Describe() << "\n";
+    }
     out_directory = OptionOr<std::string>(values, "out", OptionOr<std::string>(values, "output.dir", ""));
     force = OptionOr<bool>(values, "force", false);
+    plot = OptionOr<bool>(values, "plot", false);
+    quiet = OptionOr<bool>(values, "quiet", false);
+    verbose = OptionOr<bool>(values, "verbose", false);
     if (out_directory.empty()) throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
+    if (quiet && verbose) throw UsageError("--quiet and --verbose: give at most one");
   } catch (const UsageError& error) {
     std::cerr << "platebif trace: " << error.what() << "\n";
     return 2;
+  }
+  // Before the work, not after it: a run must not end without its pictures.
+  if (plot && FindGnuplot().empty()) {
+    std::cerr << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
+    return 1;
   }
 
   const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz));
@@ -172,10 +225,15 @@ int RunTraceCommand(int argc, char** argv) {
     return 2;
   }
   const PlateSystem system(model);
+  ProgressReporter progress(stderr, ProgressOptions(setup.scene, quiet, verbose));
+  if (progress.Active()) {
+    settings.builder.continuation.on_step = [&progress](const StepReport& step) { progress.OnStep(step); };
+  }
   BifurcationDiagramBuilder builder(system, settings.builder);
   BifurcationDiagram diagram;
   const BifurcationDiagramBuilder::Summary summary =
       builder.Build(Eigen::VectorXd::Zero(model.Size()), settings.lambda_start, &diagram);
+  progress.Finish();
   if (!summary.IsUsable()) {
     std::cerr << "platebif trace: numerical failure, no diagram written: " << summary.message << "\n";
     return 1;
@@ -183,12 +241,21 @@ int RunTraceCommand(int argc, char** argv) {
   const DiagramWriter writer(system, MakePlatePresentation(setup.scene, settings.frequency_count));
   const auto header = [&](JsonWriter* json) {
     WriteSceneHeader(setup, settings, model, direct, direct_seconds, json);
+    if (choice) {
+      json->Key("discretization_choice");
+      WriteJson(*choice, json);
+    }
   };
   if (!writer.Write(staging.path(), diagram, summary, header, &error) || !staging.Commit(&error)) {
     std::cerr << "platebif trace: cannot write the diagram: " << error << "\n";
     return 1;
   }
   PrintSummary(diagram, summary, setup.scene, model, staging.target());
+  if (plot) {
+    std::fflush(stdout);
+    const int plotted = RenderPictures(staging.target(), PlotOptions(), "platebif trace --plot");
+    if (plotted != 0) return plotted;
+  }
   return summary.status == BifurcationDiagramBuilder::Summary::Status::kCompleted ? 0 : 3;
 }
 

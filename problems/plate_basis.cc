@@ -1,6 +1,7 @@
 #include "problems/plate_basis.h"
 
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 namespace platebif {
@@ -9,12 +10,13 @@ std::string ToString(RitzBasisKind kind) {
   switch (kind) {
     case RitzBasisKind::kLegendre: return "legendre";
     case RitzBasisKind::kPaper: return "paper";
+    case RitzBasisKind::kGraded: return "graded";
   }
   return "unknown";
 }
 
 bool FromString(const std::string& name, RitzBasisKind* kind) {
-  for (const RitzBasisKind candidate : {RitzBasisKind::kLegendre, RitzBasisKind::kPaper}) {
+  for (const RitzBasisKind candidate : {RitzBasisKind::kLegendre, RitzBasisKind::kPaper, RitzBasisKind::kGraded}) {
     if (name == ToString(candidate)) {
       *kind = candidate;
       return true;
@@ -36,6 +38,26 @@ bool RitzSettings::IsValid(std::string* error) const {
     return fail("ritz.nx = " + std::to_string(nx) +
                 ": the paper basis is the single assumed mode, so ritz.nx must be 1");
   }
+  if (degree != 0 && (degree < 2 || degree > 20)) {
+    return fail("ritz.degree = " + std::to_string(degree) + ": must be 0 (default) or 2..20");
+  }
+  if (!(grading == 0.0 || (grading > 0.0 && grading < 1.0))) {
+    std::ostringstream value;
+    value.precision(17);
+    value << grading;
+    return fail("ritz.grading = " + value.str() + ": must be 0 (default) or 0 < grading < 1");
+  }
+  if (basis == RitzBasisKind::kGraded) {
+    const int p = GradedDegree();
+    if (nx < p - 1) {
+      return fail("ritz.nx = " + std::to_string(nx) + ": the graded basis of degree " + std::to_string(p) +
+                  " needs ritz.nx >= degree - 1 = " + std::to_string(p - 1));
+    }
+    if (ny != 1 && ny < p + 2) {
+      return fail("ritz.ny = " + std::to_string(ny) + ": the graded basis of degree " + std::to_string(p) +
+                  " needs ritz.ny = 1 (strip) or ritz.ny >= degree + 2 = " + std::to_string(p + 2));
+    }
+  }
   if (symmetry == ParitySubspace::kAntisymmetric && ny < 2) {
     return fail("ritz.ny = " + std::to_string(ny) +
                 ": the antisymmetric subspace needs ritz.ny >= 2 (g_1 is the first odd eta function)");
@@ -50,7 +72,13 @@ std::string RitzSettings::Describe() const {
       ++selected;
     }
   }
-  return ToString(basis) + " " + std::to_string(nx) + "x" + std::to_string(ny) + " " +
+  std::string graded;
+  if (basis == RitzBasisKind::kGraded) {
+    std::ostringstream out;
+    out << " p" << GradedDegree() << " sigma " << GradedGrading();
+    graded = out.str();
+  }
+  return ToString(basis) + graded + " " + std::to_string(nx) + "x" + std::to_string(ny) + " " +
          ToString(symmetry) + " (n = " + std::to_string(nx * selected) + ")";
 }
 
@@ -58,13 +86,55 @@ TensorProductBasis MakePlateBasis(const RitzSettings& settings) {
   std::string error;
   if (!settings.IsValid(&error)) throw std::invalid_argument(error);
   std::shared_ptr<const RitzFamily1D> x_family;
+  std::shared_ptr<const RitzFamily1D> y_family;
   if (settings.basis == RitzBasisKind::kPaper) {
     x_family = std::make_shared<PolynomialFamily>(PaperAssumedModeFamily());
+  } else if (settings.basis == RitzBasisKind::kGraded) {
+    x_family = std::make_shared<BSplineFamily>(
+        GradedClampedFreeOptions(settings.nx, settings.GradedDegree(), settings.GradedGrading()));
   } else {
     x_family = std::make_shared<PolynomialFamily>(ClampedFreeLegendreFamily(settings.nx));
   }
-  auto y_family = std::make_shared<PolynomialFamily>(FreeFreeLegendreFamily(settings.ny));
+  if (settings.basis == RitzBasisKind::kGraded && settings.ny > 1) {
+    y_family = std::make_shared<BSplineFamily>(
+        GradedFreeFreeOptions(settings.ny, settings.GradedDegree(), settings.GradedGrading()));
+  } else {
+    y_family = std::make_shared<PolynomialFamily>(FreeFreeLegendreFamily(settings.ny));
+  }
   return TensorProductBasis(x_family, y_family, settings.symmetry);
+}
+
+BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading) {
+  BSplineFamily::Options options;
+  options.degree = degree;
+  const int layers = size - degree + 1;
+  if (layers < 0) {
+    throw std::invalid_argument("GradedClampedFreeOptions: size = " + std::to_string(size) +
+                                ". Violated: size >= degree - 1 = " + std::to_string(degree - 1));
+  }
+  options.breakpoints = GeometricBreakpoints(1, layers, grading, GradedEnds::kLeft);
+  options.left_clamp_order = 2;  // W = W_xi = 0 on the clamped edge
+  options.representation = BSplineFamily::Options::Representation::kModal;
+  options.name = "graded-clamped-free";
+  return options;
+}
+
+BSplineFamily::Options GradedFreeFreeOptions(int size, int degree, double grading) {
+  BSplineFamily::Options options;
+  options.degree = degree;
+  const int spans = (size - degree) % 2 == 0 ? 2 : 3;
+  const int layers = (size - degree - spans) / 2;
+  if (size < degree + 2) {
+    throw std::invalid_argument("GradedFreeFreeOptions: size = " + std::to_string(size) +
+                                ". Violated: size >= degree + 2 = " + std::to_string(degree + 2));
+  }
+  options.breakpoints = GeometricBreakpoints(spans, 0, grading, GradedEnds::kBoth);
+  options.left_refinement = GeometricLayers(1.0 / spans, layers, grading, GradedEnds::kLeft);
+  options.right_refinement = GeometricLayers(1.0 / spans, layers, grading, GradedEnds::kRight);
+  options.symmetrize = true;
+  options.representation = BSplineFamily::Options::Representation::kModal;
+  options.name = "graded-free-free";
+  return options;
 }
 
 }  // namespace platebif

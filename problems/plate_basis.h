@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "core/bspline_family.h"
 #include "core/tensor_product_basis.h"
 
 namespace platebif {
@@ -11,17 +12,48 @@ namespace platebif {
 enum class RitzBasisKind {
   kLegendre,  // clamped-free integrated Legendre in xi (core/ritz_family.h), the default
   kPaper,     // the paper's single assumed mode xi^4 - 4 xi^3 + 6 xi^2 (MODEL.md 4); nx = 1
+  // "graded": splines on meshes graded geometrically towards the clamped-free
+  // corners (docs/graded_basis.md), in both xi and eta; for the corner
+  // singularity (Williams) that limits the Legendre basis to algebraic convergence.
+  kGraded,
 };
 std::string ToString(RitzBasisKind kind);
 bool FromString(const std::string& name, RitzBasisKind* kind);
 
+// Defaults of the graded basis, chosen by measurement (docs/graded_basis.md).
+inline constexpr int kGradedDefaultDegree = 8;
+inline constexpr double kGradedDefaultGrading = 0.6;
+
 // The Ritz discretization of the plate: W = sum_{i < nx, j in subspace(ny)} q_ij f_i(xi) g_j(eta),
 // g_j the free-free Legendre family in eta (g_0 = 1: ny = 1 is the strip).
+//
+// The graded basis (kGraded; core/bspline_family.h, docs/graded_basis.md),
+// with p = degree and sigma = grading:
+//  - xi: clamped-free splines of degree p, C^{p-1}, on [0, 1] with the
+//    breakpoints sigma^k, k = 1..L_x (geometric layers towards the clamped
+//    edge xi = 0), W = W' = 0 at xi = 0: nx = L_x + p - 1 functions, so
+//    nx >= p - 1 (nx = p - 1: one polynomial span, no layers);
+//  - eta: free-free splines of degree p on 2 equal spans (3 when ny - p is
+//    odd) plus L_y geometric layers next to each free edge (knots
+//    h sigma^k and 1 - h sigma^k, h = the span length), symmetrized about
+//    eta = 1/2: ny = S_y + p + 2 L_y functions, so ny >= p + 2. ny = 1 keeps
+//    the single constant function (the strip), as for legendre;
+//  - both as the modes of the 1D beam pencil (BSplineFamily kModal), so the
+//    plate's matrices stay well conditioned on these meshes.
+// Raising nx (ny) adds layers: the mesh reaches further into the corner.
 struct RitzSettings {
   RitzBasisKind basis = RitzBasisKind::kLegendre;
   int nx = 12;  // functions along xi, >= 1 (exactly 1 for the paper basis)
   int ny = 1;   // eta functions before the symmetry selection, >= 1
   ParitySubspace symmetry = ParitySubspace::kAll;
+  // Graded basis only: spline degree p, 2 <= p <= 20 (0 = kGradedDefaultDegree).
+  int degree = 0;
+  // Graded basis only: length ratio sigma of neighbouring spans in the graded
+  // layers, 0 < sigma < 1 (0 = kGradedDefaultGrading).
+  double grading = 0.0;
+  // The graded basis's degree and grading with the defaults resolved.
+  int GradedDegree() const { return degree == 0 ? kGradedDefaultDegree : degree; }
+  double GradedGrading() const { return grading == 0.0 ? kGradedDefaultGrading : grading; }
   // Messages name the option (ritz.nx, ...), the value and the rule.
   bool IsValid(std::string* error) const;
   // "legendre 12x1 all (n = 12)".
@@ -30,6 +62,11 @@ struct RitzSettings {
 
 // Throws std::invalid_argument when !settings.IsValid().
 TensorProductBasis MakePlateBasis(const RitzSettings& settings);
+
+// The graded basis's 1D families (see RitzSettings), for tests and benchmarks.
+// Throw std::invalid_argument below the minimum sizes.
+BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading);
+BSplineFamily::Options GradedFreeFreeOptions(int size, int degree, double grading);
 
 }  // namespace platebif
 

@@ -184,9 +184,11 @@ Scene BuildScene(const po::variables_map& values) {
 RitzSettings BuildRitzSettings(const po::variables_map& values) {
   RitzSettings ritz;
   const std::string basis = OptionOr<std::string>(values, "ritz.basis", "legendre");
-  if (!FromString(basis, &ritz.basis)) Fail("ritz.basis", basis, "must be one of legendre, paper");
+  if (!FromString(basis, &ritz.basis)) Fail("ritz.basis", basis, "must be one of legendre, paper, graded");
   ritz.nx = GivenOption<int>(values, "ritz.nx").value_or(ritz.basis == RitzBasisKind::kPaper ? 1 : 12);
   ritz.ny = OptionOr(values, "ritz.ny", 1);
+  ritz.degree = OptionOr(values, "ritz.degree", 0);
+  ritz.grading = OptionOr(values, "ritz.grading", 0.0);
   const std::string symmetry = OptionOr<std::string>(values, "ritz.symmetry", "all");
   if (!FromString(symmetry, &ritz.symmetry)) {
     Fail("ritz.symmetry", symmetry, "must be one of all, symmetric, antisymmetric");
@@ -236,14 +238,20 @@ void AddSceneOptions(po::options_description* description) {
   ritz.add_options()
       ("ritz.basis", po::value<std::string>()->default_value("legendre"),
        "xi family: legendre (clamped-free integrated Legendre polynomials) | paper (the single "
-       "assumed mode xi^4 - 4 xi^3 + 6 xi^2 of MODEL.md 4)")
+       "assumed mode xi^4 - 4 xi^3 + 6 xi^2 of MODEL.md 4) | graded (splines graded towards the "
+       "clamped-free corners, docs/graded_basis.md)")
       ("ritz.nx", po::value<int>(),
        "functions along xi (root to tip), 1 to 200; default 12 (legendre), must be 1 (paper)")
       ("ritz.ny", po::value<int>()->default_value(1),
        "Legendre functions along eta before the symmetry selection, 1 to 200; 1 is the strip (beam) "
        "limit")
       ("ritz.symmetry", po::value<std::string>()->default_value("all"),
-       "eta-parity subspace: all | symmetric | antisymmetric (needs ritz.ny >= 2)");
+       "eta-parity subspace: all | symmetric | antisymmetric (needs ritz.ny >= 2)")
+      ("ritz.degree", po::value<int>()->default_value(0),
+       "graded basis: spline degree, 2 to 20; 0 is the default (8)")
+      ("ritz.grading", po::value<double>()->default_value(0.0),
+       "graded basis: length ratio of neighbouring spans towards the corners, 0 < ratio < 1; 0 is the "
+       "default (0.6)");
 
   po::options_description modes("Modes");
   modes.add_options()

@@ -1,0 +1,129 @@
+#include "cli/converge_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "cli/converge_report.h"
+#include "cli/gnuplot_runner.h"
+#include "cli/option_parsing.h"
+#include "core/atomic_file.h"
+#include "problems/convergence_study.h"
+#include "problems/discretization_choice.h"
+#include "problems/option_values.h"
+#include "problems/scene_file.h"
+#include "problems/usage_error.h"
+
+namespace platebif {
+namespace {
+
+namespace po = boost::program_options;
+
+constexpr double kGnuplotTimeoutSeconds = 120.0;
+
+CommandLineSpec ConvergeCommandSpec() {
+  CommandLineSpec spec;
+  spec.usage =
+      "platebif converge --scene FILE [--tol T] [--json] [--plot DIR] [--load-factor F] [--section.key value ...]";
+  spec.summary =
+      "Speed against accuracy: for the sequence of discretizations the scene's ritz section implies\n"
+      "(ritz.ny = 1: the strip, nx = 4, 6, ..., 24; ritz.ny >= 2: the plate, nx = ny = 4 .. 32 in the\n"
+      "eta-symmetric subspace, and 4 .. 16 in the full basis), the first critical loads, the lowest\n"
+      "varpi^2 at the scene's load and the post-buckled tip deflection at F x p_c, each with its\n"
+      "error (difference to the most accurate run, and an estimate from successive refinements),\n"
+      "the problem size n, cond(M), cond(K_b) and the time. The scene's own ritz.nx is not used.";
+  spec.accepts_json = true;
+  spec.ignored_file_sections = {"continuation", "output"};
+  return spec;
+}
+
+// Writes the data and the script into `directory` (created if missing) and runs gnuplot there.
+bool WritePlot(const ConvergeReport& report, const std::string& directory, std::string* error) {
+  std::error_code code;
+  std::filesystem::create_directories(directory, code);
+  if (code) {
+    *error = "cannot create " + directory + ": " + code.message();
+    return false;
+  }
+  const std::filesystem::path root(directory);
+  if (!WriteFileAtomically((root / "convergence.dat").string(), ConvergePlotData(report), error)) return false;
+  if (!WriteFileAtomically((root / "convergence.gp").string(),
+                           ConvergePlotScript(report, "convergence.dat", "convergence"), error)) {
+    return false;
+  }
+  const std::string gnuplot = FindGnuplot();
+  if (gnuplot.empty()) {
+    *error = GnuplotMissingMessage() + "; the data and script are in " + directory;
+    return false;
+  }
+  std::string messages;
+  if (!RunGnuplot(gnuplot, directory, "convergence.gp", "", kGnuplotTimeoutSeconds, &messages, error)) {
+    if (!messages.empty()) *error += ": " + messages;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int RunConvergeCommand(int argc, char** argv) {
+  ConvergeReport report;
+  bool json = false;
+  std::string plot_directory;
+  ConvergenceStudy::Options options;
+  try {
+    po::options_description described;
+    AddSceneOptions(&described);
+    AddToleranceOption(&described);
+    described.add_options()
+        ("plot", po::value<std::string>()->value_name("DIR"),
+         "also write the error-against-time picture: DIR/convergence.png and .svg (gnuplot), with its data "
+         "convergence.dat and script convergence.gp; DIR is created if missing")
+        ("load-factor", po::value<double>()->default_value(1.5, "1.5"),
+         "the tip deflection is computed at load-factor x the reference's first critical load; 0 skips it, "
+         "otherwise > 1");
+    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ConvergeCommandSpec(), described, std::cout);
+    if (parsed.help_printed) return 0;
+    json = parsed.json;
+    report.setup = SceneSetupFromOptions(parsed.values);
+    if (report.setup.ritz.basis == RitzBasisKind::kPaper) {
+      throw UsageError("ritz.basis = paper: has one function, nothing to converge; use ritz.basis = legendre");
+    }
+    if (const std::optional<double> tolerance = ToleranceFromOptions(parsed.values, report.setup)) {
+      report.tolerance = *tolerance;
+      options.tolerance = *tolerance;
+    }
+    options.post_load_factor = OptionOr<double>(parsed.values, "load-factor", 1.5);
+    if (!(options.post_load_factor == 0.0 ||
+          (options.post_load_factor > 1.0 && std::isfinite(options.post_load_factor)))) {
+      throw UsageError("--load-factor " + FormatOptionValue(options.post_load_factor) +
+                       ": must be 0 (no post-buckled state) or finite and > 1");
+    }
+    plot_directory = OptionOr<std::string>(parsed.values, "plot", "");
+  } catch (const UsageError& error) {
+    std::cerr << "platebif converge: " << error.what() << "\n";
+    return 2;
+  }
+  const ConvergenceStudy study(options);
+  report.summary = study.Run(report.setup);
+  if (!report.summary.IsUsable()) {
+    std::cerr << "platebif converge: numerical failure: " << report.summary.message << "\n";
+    return 1;
+  }
+  if (json) {
+    WriteConvergeJson(report, std::cout);
+  } else {
+    WriteConvergeText(report, std::cout);
+  }
+  if (!plot_directory.empty()) {
+    std::string error;
+    if (!WritePlot(report, plot_directory, &error)) {
+      std::cerr << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
+      return 1;
+    }
+    if (!json) std::cout << "picture written to " << plot_directory << "/convergence.png and .svg\n";
+  }
+  return report.summary.status == ConvergenceStudy::Summary::Status::kCompleted ? 0 : 3;
+}
+
+}  // namespace platebif

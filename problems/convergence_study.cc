@@ -1,0 +1,291 @@
+#include "problems/convergence_study.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+
+#include "problems/plate_model.h"
+
+namespace platebif {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string Text(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+// Largest over smallest eigenvalue of a symmetric positive definite matrix;
+// +inf if the smallest computed eigenvalue is not positive.
+double ConditionNumber(const Eigen::MatrixXd& matrix) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(matrix, Eigen::EigenvaluesOnly);
+  if (solver.info() != Eigen::Success) return std::nan("");
+  const double smallest = solver.eigenvalues()(0), largest = solver.eigenvalues()(matrix.rows() - 1);
+  return smallest > 0.0 ? largest / smallest : std::numeric_limits<double>::infinity();
+}
+
+// Refinement estimates of one quantity along one series (indices into runs).
+void EstimateAlongSeries(const std::vector<int>& members, std::vector<ConvergenceRun>* runs,
+                         StudiedValue ConvergenceRun::*field, bool upper_bound, bool nested,
+                         RefinementEstimate* last_triple) {
+  std::vector<int> usable;
+  for (const int index : members) {
+    if ((*runs)[index].success && std::isfinite(((*runs)[index].*field).value)) usable.push_back(index);
+  }
+  for (size_t k = 0; k + 2 < usable.size(); ++k) {
+    const double sizes[3] = {static_cast<double>((*runs)[usable[k]].ritz.nx),
+                             static_cast<double>((*runs)[usable[k + 1]].ritz.nx),
+                             static_cast<double>((*runs)[usable[k + 2]].ritz.nx)};
+    const double values[3] = {((*runs)[usable[k]].*field).value, ((*runs)[usable[k + 1]].*field).value,
+                              ((*runs)[usable[k + 2]].*field).value};
+    const RefinementEstimate estimate = EstimateFromRefinements(sizes, values);
+    ((*runs)[usable[k]].*field).estimate = estimate.errors[0];
+    if (k + 3 == usable.size()) {
+      ((*runs)[usable[k + 1]].*field).estimate = estimate.errors[1];
+      ((*runs)[usable[k + 2]].*field).estimate = estimate.errors[2];
+      *last_triple = estimate;
+    }
+  }
+  if (!(upper_bound && nested)) return;
+  for (size_t k = 1; k < usable.size(); ++k) {
+    StudiedValue& current = (*runs)[usable[k]].*field;
+    const double previous = ((*runs)[usable[k - 1]].*field).value;
+    current.increased = current.value - previous > kRoundingFloor * std::abs(previous);
+  }
+}
+
+}  // namespace
+
+bool ConvergenceStudy::Options::IsValid(std::string* error) const {
+  if (!(post_load_factor == 0.0 || (post_load_factor > 1.0 && std::isfinite(post_load_factor)))) {
+    if (error) {
+      *error = "ConvergenceStudy::Options::post_load_factor = " + Text(post_load_factor) +
+               ". Violated: post_load_factor = 0 or post_load_factor > 1";
+    }
+    return false;
+  }
+  if (!std::isnan(tolerance) && !(tolerance >= 1e-14 && tolerance < 1.0)) {
+    if (error) {
+      *error = "ConvergenceStudy::Options::tolerance = " + Text(tolerance) + ". Violated: 1e-14 <= tolerance < 1";
+    }
+    return false;
+  }
+  return post_buckling.IsValid(error);
+}
+
+std::string ConvergenceStudy::ToString(Summary::Status status) {
+  switch (status) {
+    case Summary::Status::kNotRun: return "not_run";
+    case Summary::Status::kCompleted: return "completed";
+    case Summary::Status::kIncomplete: return "incomplete";
+    case Summary::Status::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+std::string ConvergenceStudy::Summary::BriefReport() const {
+  std::ostringstream out;
+  out << ConvergenceStudy::ToString(status) << ": " << runs.size() << " runs in " << Text(seconds_total) << " s";
+  if (reference >= 0) out << ", reference " << runs[reference].ritz.Describe();
+  if (!warnings.empty()) out << ", " << warnings.size() << " warning(s)";
+  return out.str();
+}
+
+ConvergenceStudy::ConvergenceStudy(const Options& options) : options_(options) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+}
+
+ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
+  const Clock::time_point start = Clock::now();
+  Summary summary;
+  const std::vector<DiscretizationSeries> sequence = ConvergenceSequence(setup);
+  if (sequence.empty()) {
+    summary.status = Summary::Status::kFailed;
+    summary.message = "ritz.basis = " + platebif::ToString(setup.ritz.basis) +
+                      " has no refinement sequence (one function); use ritz.basis = legendre";
+    return summary;
+  }
+  std::vector<std::vector<int>> members(sequence.size());
+  std::vector<std::string> failures;
+
+  // Pass 1: the direct route for every run.
+  for (size_t s = 0; s < sequence.size(); ++s) {
+    for (const RitzSettings& ritz : sequence[s].steps) {
+      ConvergenceRun run;
+      run.series = sequence[s].name;
+      run.ritz = ritz;
+      Clock::time_point phase = Clock::now();
+      const PlateModel model(setup.scene.model, MakePlateBasis(ritz));
+      run.size = model.Size();
+      const TrivialStateModes modes = ComputeTrivialStateModes(model, setup.scene.load, 2);
+      run.seconds_direct = SecondsSince(phase);
+      run.success = modes.success;
+      run.message = modes.message;
+      if (modes.success) {
+        if (!modes.critical_loads.empty()) {
+          run.critical_load.value = modes.critical_loads[0].load;
+          run.critical_symmetry = modes.critical_loads[0].symmetry;
+        }
+        if (modes.critical_loads.size() > 1) run.second_critical_load.value = modes.critical_loads[1].load;
+        run.varpi_squared.value = modes.frequencies.front().varpi_squared;
+        run.varpi = modes.frequencies.front().Varpi().value_or(std::nan(""));
+      } else {
+        failures.push_back(ritz.Describe() + ": " + modes.message);
+      }
+      phase = Clock::now();
+      run.mass_condition = ConditionNumber(model.MassMatrix());
+      run.bending_condition = ConditionNumber(model.BendingMatrix());
+      run.seconds_condition = SecondsSince(phase);
+      members[s].push_back(static_cast<int>(summary.runs.size()));
+      summary.runs.push_back(std::move(run));
+    }
+  }
+
+  // The reference: the lowest upper bound; among runs equal to it within
+  // rounding, the largest.
+  const auto reference_value = [&](const ConvergenceRun& run) {
+    return summary.has_critical_load ? run.critical_load.value : run.varpi_squared.value;
+  };
+  for (const ConvergenceRun& run : summary.runs) {
+    summary.has_critical_load = summary.has_critical_load || (run.success && std::isfinite(run.critical_load.value));
+  }
+  for (size_t i = 0; i < summary.runs.size(); ++i) {
+    const ConvergenceRun& run = summary.runs[i];
+    if (!run.success || !std::isfinite(reference_value(run))) continue;
+    if (summary.reference < 0 || reference_value(run) < reference_value(summary.runs[summary.reference])) {
+      summary.reference = static_cast<int>(i);
+    }
+  }
+  if (summary.reference >= 0) {
+    const double lowest = reference_value(summary.runs[summary.reference]);
+    for (size_t i = 0; i < summary.runs.size(); ++i) {
+      const ConvergenceRun& run = summary.runs[i];
+      if (run.success && reference_value(run) - lowest <= kRoundingFloor * std::abs(lowest) &&
+          run.size > summary.runs[summary.reference].size) {
+        summary.reference = static_cast<int>(i);
+      }
+    }
+  }
+  if (summary.reference < 0) {
+    summary.status = Summary::Status::kFailed;
+    summary.message = "no run succeeded: " + failures.front();
+    summary.seconds_total = SecondsSince(start);
+    return summary;
+  }
+
+  // Pass 2: the buckled state at one load for every run.
+  if (summary.has_critical_load && options_.post_load_factor > 0.0) {
+    summary.post_load_factor = options_.post_load_factor;
+    summary.post_load = options_.post_load_factor * summary.runs[summary.reference].critical_load.value;
+    const PostBuckledSolver solver(options_.post_buckling);
+    for (ConvergenceRun& run : summary.runs) {
+      if (!run.success || !std::isfinite(run.critical_load.value)) continue;
+      const Clock::time_point phase = Clock::now();
+      const PlateModel model(setup.scene.model, MakePlateBasis(run.ritz));
+      run.post_buckling = solver.Solve(model, summary.post_load);
+      run.seconds_post = SecondsSince(phase);
+      if (run.post_buckling.IsUsable()) {
+        run.tip.value = run.post_buckling.tip;
+      } else {
+        failures.push_back(run.ritz.Describe() + ": post-buckled state: " + run.post_buckling.BriefReport());
+      }
+    }
+  }
+
+  // Errors: against the reference, and from successive refinements.
+  const ConvergenceRun& reference = summary.runs[summary.reference];
+  for (ConvergenceRun& run : summary.runs) {
+    for (StudiedValue ConvergenceRun::*field : {&ConvergenceRun::critical_load, &ConvergenceRun::second_critical_load,
+                                                &ConvergenceRun::varpi_squared, &ConvergenceRun::tip}) {
+      const double target = (reference.*field).value;
+      if (&run != &reference && std::isfinite((run.*field).value) && std::isfinite(target) && target != 0.0) {
+        (run.*field).difference = std::abs((run.*field).value - target) / std::abs(target);
+      }
+    }
+  }
+  for (size_t s = 0; s < sequence.size(); ++s) {
+    SeriesReport report;
+    report.name = sequence[s].name;
+    RefinementEstimate ignored;
+    EstimateAlongSeries(members[s], &summary.runs, &ConvergenceRun::critical_load, true, sequence[s].nested,
+                        &report.critical_load);
+    EstimateAlongSeries(members[s], &summary.runs, &ConvergenceRun::second_critical_load, true, sequence[s].nested,
+                        &ignored);
+    EstimateAlongSeries(members[s], &summary.runs, &ConvergenceRun::varpi_squared, true, sequence[s].nested,
+                        &report.varpi_squared);
+    EstimateAlongSeries(members[s], &summary.runs, &ConvergenceRun::tip, false, sequence[s].nested, &report.tip);
+    summary.series.push_back(report);
+  }
+  for (const ConvergenceRun& run : summary.runs) {
+    for (const auto& [field, name] : {std::pair<StudiedValue ConvergenceRun::*, const char*>{
+                                          &ConvergenceRun::critical_load, "first critical load"},
+                                      {&ConvergenceRun::second_critical_load, "second critical load"},
+                                      {&ConvergenceRun::varpi_squared, "lowest varpi^2"}}) {
+      if ((run.*field).increased) {
+        summary.warnings.push_back(run.ritz.Describe() + ": the " + name + " " + Text((run.*field).value) +
+                                   " increased over the previous run of " + run.series +
+                                   " (Ritz values of nested spaces must not: ill-conditioning?)");
+      }
+    }
+    if (run.success && run.ritz.symmetry == ParitySubspace::kAll && std::isfinite(run.critical_load.value) &&
+        run.ritz.ny > 1 && run.critical_symmetry != ModeSymmetry::kSymmetric) {
+      summary.warnings.push_back(run.ritz.Describe() + ": the first critical mode is " +
+                                 platebif::ToString(run.critical_symmetry) +
+                                 ", so the symmetric subspace does not hold it");
+    }
+  }
+
+  // --tol on the study's own runs.
+  if (std::isfinite(options_.tolerance)) {
+    const std::vector<DiscretizationSeries> tolerance_series = ToleranceSequence(setup);
+    const auto quantity = [&](const RitzSettings& ritz) {
+      for (const ConvergenceRun& run : summary.runs) {
+        if (run.ritz.basis == ritz.basis && run.ritz.nx == ritz.nx && run.ritz.ny == ritz.ny &&
+            run.ritz.symmetry == ritz.symmetry && run.success) {
+          return summary.has_critical_load ? run.critical_load.value : run.varpi_squared.value;
+        }
+      }
+      return std::nan("");
+    };
+    summary.choice = ApplyToleranceRule(tolerance_series, quantity, options_.tolerance);
+    summary.choice.quantity = summary.has_critical_load ? setup.scene.LoadName() : "varpi2";
+    for (size_t i = 0; i < summary.runs.size(); ++i) {
+      const RitzSettings& ritz = summary.runs[i].ritz;
+      const RitzSettings& picked = summary.choice.estimated_in;
+      if (ritz.basis == picked.basis && ritz.nx == picked.nx && ritz.ny == picked.ny &&
+          ritz.symmetry == picked.symmetry) {
+        summary.tolerance_pick = static_cast<int>(i);
+        break;
+      }
+    }
+    // As ChooseDiscretization applies it: nx and ny in the scene's own family and subspace.
+    summary.choice.ritz = setup.ritz;
+    summary.choice.ritz.basis = summary.choice.estimated_in.basis;
+    summary.choice.ritz.nx = summary.choice.estimated_in.nx;
+    summary.choice.ritz.ny = summary.choice.estimated_in.ny;
+    summary.choice.size = MakePlateBasis(summary.choice.ritz).Size();
+  }
+
+  summary.status = failures.empty() ? Summary::Status::kCompleted : Summary::Status::kIncomplete;
+  if (failures.empty()) {
+    summary.message = "every run succeeded";
+  } else {
+    summary.message.clear();
+    for (const std::string& failure : failures) summary.message += (summary.message.empty() ? "" : "; ") + failure;
+  }
+  summary.seconds_total = SecondsSince(start);
+  return summary;
+}
+
+}  // namespace platebif

@@ -1,0 +1,171 @@
+#include "problems/post_buckled_state.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "continuation/arclength_corrector.h"
+#include "core/generalized_eigen.h"
+#include "core/symmetric_inertia.h"
+#include "problems/plate_system.h"
+
+namespace platebif {
+namespace {
+
+constexpr int kMaxRetriesPerStep = 8;
+
+std::string Text(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+bool PostBuckledSolver::Options::IsValid(std::string* error) const {
+  if (!(growth > 1.0 && std::isfinite(growth))) {
+    if (error) *error = "PostBuckledSolver::Options::growth = " + Text(growth) + ". Violated: growth > 1";
+    return false;
+  }
+  if (max_load_steps < 1) {
+    if (error) {
+      *error = "PostBuckledSolver::Options::max_load_steps = " + std::to_string(max_load_steps) +
+               ". Violated: max_load_steps >= 1";
+    }
+    return false;
+  }
+  return newton.IsValid(error);
+}
+
+std::string PostBuckledSolver::ToString(Summary::Status status) {
+  switch (status) {
+    case Summary::Status::kNotRun: return "not_run";
+    case Summary::Status::kConverged: return "converged";
+    case Summary::Status::kNoCriticalLoad: return "no_critical_load";
+    case Summary::Status::kBelowCritical: return "below_critical";
+    case Summary::Status::kSubcritical: return "subcritical";
+    case Summary::Status::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+std::string PostBuckledSolver::Summary::BriefReport() const {
+  std::ostringstream out;
+  out << PostBuckledSolver::ToString(status) << ": " << message;
+  if (status == Status::kConverged) {
+    out << " (tip W/h = " << Text(tip) << " at lambda = " << Text(load) << ", " << load_steps << " load steps, "
+        << newton_iterations << " Newton iterations, Morse index " << morse_index << ")";
+  }
+  return out.str();
+}
+
+PostBuckledSolver::PostBuckledSolver(const Options& options) : options_(options) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+}
+
+PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, double load) const {
+  if (!std::isfinite(load)) throw std::invalid_argument("PostBuckledSolver::Solve: load not finite");
+  const auto start_time = std::chrono::steady_clock::now();
+  Summary summary;
+  summary.load = load;
+  const auto finish = [&](Summary::Status status, const std::string& message) {
+    summary.status = status;
+    summary.message = message;
+    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+    return summary;
+  };
+
+  const SymmetricEigenResult buckling = SolveBucklingEigenproblem(model.BendingMatrix(), model.LoadMatrix(), true);
+  if (!buckling.success) return finish(Summary::Status::kFailed, "critical loads: " + buckling.message);
+  int first = -1;
+  for (int j = 0; j < buckling.eigenvalues.size(); ++j) {
+    if (buckling.eigenvalues(j) > 0.0) {
+      first = j;
+      break;
+    }
+  }
+  if (first < 0) return finish(Summary::Status::kNoCriticalLoad, "the trivial branch has no positive critical load");
+  const double critical = buckling.eigenvalues(first);
+  summary.critical_load = critical;
+  if (!(load > critical)) {
+    return finish(Summary::Status::kBelowCritical,
+                  "lambda = " + Text(load) + " is not above the first critical load " + Text(critical));
+  }
+  Eigen::VectorXd mode = buckling.eigenvectors.col(first).normalized();
+  if (model.TipDeflection(mode) < 0.0) mode = -mode;
+
+  // 3/2 Q[v] = PiBar(v, 0) - 1/2 v^T K_b v; G[v] = v^T G v (MODEL.md 3).
+  const double quartic = (model.Energy(mode, 0.0) - 0.5 * mode.dot(model.BendingMatrix() * mode)) / 1.5;
+  const double load_form = mode.dot(model.LoadMatrix() * mode);
+  summary.kappa = -6.0 * quartic / load_form;
+  if (!(summary.kappa > 0.0) || !std::isfinite(summary.kappa)) {
+    return finish(Summary::Status::kSubcritical,
+                  "Koiter's coefficient kappa = " + Text(summary.kappa) + " <= 0: no buckled state above lambda_c");
+  }
+  const double target_offset = load - critical;
+  summary.predicted_tip = std::sqrt(target_offset / summary.kappa) * model.TipDeflection(mode);
+
+  const PlateSystem system(model);
+  const int n = model.Size();
+  double offset = std::min(target_offset, critical);
+  Eigen::VectorXd guess = std::sqrt(offset / summary.kappa) * mode;
+  Eigen::VectorXd accepted;
+  double accepted_offset = 0.0;
+  int retries = 0;
+  for (int step = 0; step < options_.max_load_steps; ++step) {
+    const double lambda = critical + offset;
+    KinsolNewton::Options newton = options_.newton;
+    const double balance = (lambda * (model.LoadMatrix() * guess)).lpNorm<Eigen::Infinity>();
+    newton.residual_tolerance *= std::max(1.0, balance);
+    ArclengthCorrector corrector(system, newton);
+    Eigen::VectorXd y(n + 1);
+    y.head(n) = guess;
+    y(n) = lambda;
+    const KinsolNewton::Summary solve = corrector.CorrectAtParameter(lambda, &y);
+    summary.newton_iterations += solve.iterations;
+    const Eigen::VectorXd state = y.head(n);
+    const bool on_branch = solve.IsUsable() && model.TipDeflection(state) * model.TipDeflection(guess) > 0.0 &&
+                           state.norm() >= 0.25 * guess.norm();
+    if (on_branch) {
+      ++summary.load_steps;
+      retries = 0;
+      accepted = state;
+      accepted_offset = offset;
+      summary.residual_norm = solve.residual_norm;
+      if (offset >= target_offset) break;
+      const double next = std::min(target_offset, options_.growth * offset);
+      guess = accepted * std::sqrt(next / offset);
+      offset = next;
+      continue;
+    }
+    ++summary.rejected_steps;
+    if (++retries > kMaxRetriesPerStep) {
+      return finish(Summary::Status::kFailed,
+                    "the corrector did not converge on the buckled branch near lambda = " + Text(lambda) + " (" +
+                        solve.BriefReport() + ")");
+    }
+    // Retry with the square root of the step factor; a first step that fails
+    // from the Koiter predictor starts closer to lambda_c instead.
+    if (accepted.size() == 0) {
+      offset *= 0.25;
+      guess = std::sqrt(offset / summary.kappa) * mode;
+    } else {
+      offset = std::sqrt(offset * accepted_offset);
+      guess = accepted * std::sqrt(offset / accepted_offset);
+    }
+  }
+  if (accepted.size() == 0 || accepted_offset < target_offset) {
+    return finish(Summary::Status::kFailed, "the load " + Text(load) + " was not reached in " +
+                                                std::to_string(options_.max_load_steps) + " load steps");
+  }
+  summary.state = accepted;
+  summary.tip = model.TipDeflection(accepted);
+  summary.morse_index = ComputeInertia(model.Hessian(accepted, load)).negative;
+  return finish(Summary::Status::kConverged, "buckled state of the first pitchfork");
+}
+
+}  // namespace platebif

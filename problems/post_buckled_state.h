@@ -1,0 +1,93 @@
+#ifndef PLATEBIF_PROBLEMS_POST_BUCKLED_STATE_H_
+#define PLATEBIF_PROBLEMS_POST_BUCKLED_STATE_H_
+
+#include <limits>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "core/kinsol_newton.h"
+#include "problems/plate_model.h"
+
+namespace platebif {
+
+// The buckled equilibrium of the first pitchfork of the trivial branch at one
+// load above it, by the engine's corrector (ArclengthCorrector at fixed
+// lambda, exact Newton by KINSOL) started from Koiter's normal-form
+// predictor, without tracing the whole diagram:
+//
+//   1. lambda_c, v: the first positive critical load and mode of
+//      (K_b + lambda G) v = 0, v scaled to ||v||_2 = 1 with tip W(1, 1/2) >= 0.
+//   2. kappa = -D4 PiBar[v^4] / (6 v^T G v) = -6 Q[v] / G[v] (MODEL.md 3:
+//      D4 PiBar[v^4] = 36 Q[v]), so lambda - lambda_c = kappa eps^2 along
+//      q = eps v (Koiter; the paper's one-mode basis has kappa = 8 * 2592 / 91
+//      = 227.87, i.e. Z^2 = (91/2592)(p/8 - 1) of MODEL.md 4). The plate
+//      is odd in q, so the
+//      quadratic term of the predictor vanishes. kappa <= 0 (a subcritical or
+//      degenerate pitchfork) has no buckled state just above lambda_c: status
+//      kSubcritical.
+//   3. Load stepping in delta = lambda - lambda_c: delta_1 = min(delta_target,
+//      lambda_c), delta_{k+1} = min(delta_target, growth delta_k), each solve
+//      from q_k sqrt(delta_{k+1} / delta_k) (exact along the Koiter parabola
+//      and along the large-load asymptote q ~ sqrt(lambda)); a failed solve is
+//      retried with the step factor's square root, at most 8 times per step.
+//      The residual tolerance of each solve is residual_tolerance *
+//      max(1, ||lambda G q_pred||_inf): relative to the terms that balance at
+//      large loads, where the residual grows like lambda^(3/2).
+//   4. A converged state must keep the sign of the predictor's tip deflection
+//      and at least a quarter of its norm (not the trivial state); its Morse
+//      index (negative eigenvalues of K_T, Bunch-Kaufman inertia) is reported.
+class PostBuckledSolver {
+ public:
+  struct Options {
+    // delta_{k+1} / delta_k at most, > 1.
+    double growth = 4.0;
+    // Load steps allowed (accepted and retried together), >= 1.
+    int max_load_steps = 200;
+    // Newton per solve: residual_tolerance is scaled as in step 3 above.
+    KinsolNewton::Options newton;
+    bool IsValid(std::string* error) const;
+  };
+
+  struct Summary {
+    enum class Status {
+      kNotRun,
+      kConverged,       // `state` is the buckled equilibrium at `load`
+      kNoCriticalLoad,  // the pencil (K_b, G) has no positive eigenvalue (rest, stiffening rotation)
+      kBelowCritical,   // the load is not above lambda_c: no buckled state of this pitchfork there
+      kSubcritical,     // kappa <= 0
+      kFailed,          // the corrector did not converge (message says where)
+    };
+    static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    Status status = Status::kNotRun;
+    std::string message = "not run";
+    double load = kNaN;            // the target lambda
+    double critical_load = kNaN;   // lambda_c
+    double kappa = kNaN;           // lambda - lambda_c = kappa eps^2, ||v||_2 = 1
+    Eigen::VectorXd state;         // q at `load` (converged only)
+    double tip = kNaN;             // W(1, 1/2) / h = tip functional . q, >= 0
+    double predicted_tip = kNaN;   // the Koiter predictor's tip at `load`
+    double residual_norm = kNaN;   // ||dPiBar/dq||_inf at the returned state
+    int morse_index = -1;          // negative eigenvalues of K_T there (0: stable)
+    int load_steps = 0;            // solves that converged
+    int rejected_steps = 0;        // solves retried with a smaller step
+    int newton_iterations = 0;     // over all solves
+    double seconds = 0.0;          // wall clock, the eigensolve included
+    bool IsUsable() const { return status == Status::kConverged; }
+    std::string BriefReport() const;
+  };
+  static std::string ToString(Summary::Status status);
+
+  // Throws std::invalid_argument for invalid options.
+  explicit PostBuckledSolver(const Options& options);
+
+  // `load` finite. The model is not modified.
+  Summary Solve(const PlateModel& model, double load) const;
+
+ private:
+  Options options_;
+};
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_PROBLEMS_POST_BUCKLED_STATE_H_

@@ -1,0 +1,184 @@
+// `platebif converge` and `--tol` on modes and trace, run as a user would.
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/json_reader.h"
+#include "tests/cli/cli_test_support.h"
+
+namespace platebif {
+namespace {
+
+using testing_cli::CliTest;
+using testing_cli::ReadFile;
+using testing_cli::RunResult;
+
+constexpr double kGreenhill = 7.8373474389434839;  // (9/4) j^2, j the first zero of J_{-1/3}
+
+std::string Scene(const std::string& name) { return "--scene '" + testing_cli::ShippedScene(name) + "'"; }
+
+double RelativeError(double actual, double expected) { return std::abs(actual - expected) / std::abs(expected); }
+
+JsonValue Parse(const std::string& text) {
+  JsonValue value;
+  std::string error;
+  EXPECT_TRUE(ParseJson(text, &value, &error)) << error << "\n" << text.substr(0, 400);
+  return value;
+}
+
+// The number at a path of object keys, NaN if absent or null.
+double NumberAt(const JsonValue& root, std::initializer_list<const char*> path) {
+  const JsonValue* value = &root;
+  for (const char* key : path) {
+    value = value->Find(key);
+    if (value == nullptr) return std::nan("");
+  }
+  return value->AsNumber(std::nan(""));
+}
+
+class ConvergeCli : public CliTest {
+ protected:
+  void ExpectUsageError(const std::string& arguments, const std::string& message) const {
+    const RunResult result = Run(arguments);
+    EXPECT_EQ(result.exit_code, 2) << "platebif " << arguments;
+    EXPECT_EQ(result.err, message + "\n") << "platebif " << arguments;
+    EXPECT_EQ(result.out, "");
+  }
+};
+
+// Acceptance (issue 5): the strip's p_c reaches 1e-12 relative against
+// Greenhill with at most 16 functions and stays there; the table decreases.
+TEST_F(ConvergeCli, StripConvergesToGreenhillWithAtMostSixteenFunctions) {
+  const RunResult result = Run("converge " + Scene("paper_translation.ini") + " --tol 1e-12 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const JsonValue json = Parse(result.out);
+  const JsonValue* runs = json.Find("runs");
+  ASSERT_NE(runs, nullptr);
+  ASSERT_EQ(runs->Elements().size(), 11u);
+  double previous = INFINITY;
+  int first_within = 0;
+  for (const JsonValue& run : runs->Elements()) {
+    const int nx = static_cast<int>(NumberAt(run, {"discretization", "nx"}));
+    const double critical = NumberAt(run, {"critical_load", "value"});
+    EXPECT_LE(critical, previous * (1.0 + 1e-14)) << "nx = " << nx << ": Ritz values decrease";
+    EXPECT_FALSE(run.Find("critical_load")->Find("increased")->AsBool(true)) << "nx = " << nx;
+    previous = critical;
+    if (RelativeError(critical, kGreenhill) <= 1e-12) {
+      if (first_within == 0) first_within = nx;
+    } else {
+      EXPECT_EQ(first_within, 0) << "nx = " << nx << " left Greenhill's value after nx = " << first_within;
+    }
+    EXPECT_EQ(run.Find("post_buckling")->Find("status")->AsString(), "converged") << "nx = " << nx;
+  }
+  EXPECT_GT(first_within, 0);
+  EXPECT_LE(first_within, 16);
+  EXPECT_TRUE(json.Find("warnings")->Elements().empty());
+  const JsonValue* tolerance = json.Find("tolerance");
+  ASSERT_NE(tolerance, nullptr);
+  EXPECT_TRUE(tolerance->Find("reached")->AsBool());
+  EXPECT_LE(NumberAt(*tolerance, {"pick", "size"}), 16);
+  EXPECT_LT(RelativeError(NumberAt(*tolerance, {"value"}), kGreenhill), 1e-12);
+  EXPECT_NEAR(NumberAt(json, {"post_buckling", "load"}), 1.5 * kGreenhill, 1e-12);
+}
+
+// Acceptance (issue 5): `converge --tol 1e-6` on the c = 1 plate picks a
+// discretization whose p_c is within 1e-6 of a much finer run.
+TEST_F(ConvergeCli, PlateToleranceOneInAMillionHoldsAgainstAMuchFinerRun) {
+  const std::string plate = Scene("paper_translation.ini") + " --plate.b 1";
+  const RunResult converge = Run("converge " + plate + " --ritz.ny 8 --tol 1e-6 --load-factor 0 --json");
+  ASSERT_EQ(converge.exit_code, 0) << converge.err;
+  const JsonValue json = Parse(converge.out);
+  const JsonValue* tolerance = json.Find("tolerance");
+  ASSERT_NE(tolerance, nullptr);
+  ASSERT_TRUE(tolerance->Find("reached")->AsBool()) << converge.out.substr(0, 2000);
+  const double picked = NumberAt(*tolerance, {"value"});
+  const int nx = static_cast<int>(NumberAt(*tolerance, {"pick", "nx"}));
+  EXPECT_EQ(tolerance->Find("pick")->Find("symmetry")->AsString(), "all") << "the scene's own subspace";
+  EXPECT_LE(NumberAt(*tolerance, {"estimate"}), 1e-6);
+  EXPECT_LT(NumberAt(*tolerance, {"estimated_in", "size"}), 392) << "cheaper than the polynomial 28 x 28";
+  ASSERT_LE(nx, 32);
+
+  const RunResult fine = Run("modes " + plate + " --ritz.nx 40 --ritz.ny 40 --ritz.symmetry symmetric --modes.count 1 --json");
+  ASSERT_EQ(fine.exit_code, 0) << fine.err;
+  const double finer = Parse(fine.out).Find("critical_loads")->Elements().front().Find("lambda")->AsNumber(0.0);
+  EXPECT_LT(finer, picked) << "Ritz upper bounds";
+  EXPECT_LE(RelativeError(picked, finer), 1e-6)
+      << "picked " << tolerance->Find("pick")->Find("basis")->AsString() << " nx = " << nx << ": " << picked
+      << ", legendre 40 x 40: " << finer;
+}
+
+TEST_F(ConvergeCli, TextTableMarksTheReferenceAndThePick) {
+  const RunResult result = Run("converge " + Scene("internal_rotation.ini") + " --tol 1e-10");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("legendre strip\n"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("<- reference"), std::string::npos);
+  EXPECT_NE(result.out.find("<- --tol 1e-10"), std::string::npos);
+  EXPECT_NE(result.out.find("gamma_c^2"), std::string::npos);
+  EXPECT_EQ(result.out.find("warning:"), std::string::npos) << "no Ritz value may increase";
+  EXPECT_NE(result.out.find("completed: 11 runs"), std::string::npos);
+}
+
+TEST_F(ConvergeCli, PlotWritesTheErrorAgainstTimePicture) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  const RunResult result = Run("converge " + Scene("paper_translation.ini") + " --plot '" + Path("pictures") + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* name : {"convergence.dat", "convergence.gp", "convergence.png", "convergence.svg"}) {
+    const std::filesystem::path file = std::filesystem::path(Path("pictures")) / name;
+    EXPECT_TRUE(std::filesystem::exists(file) && std::filesystem::file_size(file) > 0) << name;
+  }
+  EXPECT_NE(ReadFile(Path("pictures") + "/convergence.dat").find("# legendre strip"), std::string::npos);
+}
+
+TEST_F(ConvergeCli, RejectsBadInput) {
+  const std::string scene = Scene("paper_translation.ini");
+  ExpectUsageError("converge " + scene + " --tol 0", "platebif converge: --tol 0: must satisfy 1e-14 <= tol < 1");
+  ExpectUsageError("converge " + scene + " --load-factor 0.5",
+                   "platebif converge: --load-factor 0.5: must be 0 (no post-buckled state) or finite and > 1");
+  ExpectUsageError("converge " + scene + " --ritz.basis paper --ritz.nx 1",
+                   "platebif converge: ritz.basis = paper: has one function, nothing to converge; use ritz.basis = "
+                   "legendre");
+  ExpectUsageError("modes " + scene + " --ritz.basis paper --ritz.nx 1 --tol 1e-6",
+                   "platebif modes: --tol 1e-06: ritz.basis = paper has one function; --tol needs ritz.basis = "
+                   "legendre");
+  ExpectUsageError("trace " + scene + " --tol 2 --out '" + Path("x") + "'",
+                   "platebif trace: --tol 2: must satisfy 1e-14 <= tol < 1");
+}
+
+TEST_F(ConvergeCli, ModesToleranceChoosesTheStripAndSaysSo) {
+  const RunResult result = Run("modes " + Scene("paper_translation.ini") + " --tol 1e-12 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err.rfind("platebif modes: --tol 1e-12: legendre 10x1 all (n = 10): estimated relative error ", 0),
+            0u)
+      << result.err;
+  const JsonValue json = Parse(result.out);
+  EXPECT_EQ(NumberAt(json, {"discretization", "nx"}), 10);
+  EXPECT_EQ(NumberAt(json, {"discretization", "ny"}), 1);
+  const double critical = json.Find("critical_loads")->Elements().front().Find("lambda")->AsNumber(0.0);
+  EXPECT_LT(RelativeError(critical, kGreenhill), 1e-12);
+}
+
+TEST_F(ConvergeCli, TraceToleranceIsRecordedInTheSummary) {
+  const RunResult result =
+      Run("trace " + Scene("internal_rotation.ini") + " --tol 1e-10 --quiet --out '" + Path("diagram") + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("platebif trace: --tol 1e-10: legendre "), std::string::npos) << result.err;
+  const JsonValue summary = Parse(ReadFile(Path("diagram") + "/summary.json"));
+  const JsonValue* choice = summary.Find("discretization_choice");
+  ASSERT_NE(choice, nullptr);
+  EXPECT_TRUE(choice->Find("reached")->AsBool());
+  EXPECT_EQ(choice->Find("quantity")->AsString(), "gamma2");
+  EXPECT_LE(NumberAt(*choice, {"estimate"}), 1e-10);
+  const int nx = static_cast<int>(NumberAt(*choice, {"chosen", "nx"}));
+  EXPECT_EQ(NumberAt(summary, {"discretization", "nx"}), nx);
+  EXPECT_LE(nx, 12);
+  // The located gamma_c^2 agrees with the direct one at the converged value (r = -2).
+  const double located = summary.Find("special_points")->Elements().front().Find("lambda")->AsNumber(0.0);
+  EXPECT_LT(RelativeError(located, 4.18866219566106), 1e-10);
+}
+
+}  // namespace
+}  // namespace platebif
