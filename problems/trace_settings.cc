@@ -66,6 +66,7 @@ void AddTraceOptions(po::options_description* description) {
        "globalize the corrector with KINSOL's line search (true | false)")
       ("continuation.depth", po::value<int>()->default_value(defaults.max_depth),
        "pitchfork generations to switch onto: 0 trivial branch only, 1 its pitchforks, 2 also secondary ones")
+      ("depth", po::value<int>(), "same as continuation.depth (the command line's short form)")
       ("continuation.mirror", po::value<bool>()->default_value(defaults.mirror_symmetric_halves),
        "produce the second half of a symmetric pitchfork as the verified mirror image (true | false)")
       ("continuation.switch_amplitude", po::value<double>()->default_value(defaults.switch_amplitude, FormatOptionValue(defaults.switch_amplitude)),
@@ -143,6 +144,12 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
   builder.continuation.newton.line_search = OptionOr<bool>(values, "continuation.line_search", false);
   builder.location.tolerance = OptionOr<double>(values, "continuation.tol", builder.location.tolerance);
   builder.max_depth = OptionOr<int>(values, "continuation.depth", builder.max_depth);
+  if (const auto depth = GivenOption<int>(values, "depth")) {
+    if (GivenOption<int>(values, "continuation.depth")) {
+      throw UsageError("--depth = " + std::to_string(*depth) + ": give --depth or continuation.depth, not both");
+    }
+    builder.max_depth = *depth;
+  }
   builder.mirror_symmetric_halves = OptionOr<bool>(values, "continuation.mirror", true);
   builder.switch_amplitude = OptionOr<double>(values, "continuation.switch_amplitude", builder.switch_amplitude);
 
@@ -169,7 +176,10 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
   if (c.newton.max_iterations < 1) {
     throw UsageError("continuation.max_iterations = " + std::to_string(c.newton.max_iterations) + ": must be >= 1");
   }
-  if (builder.max_depth < 0) throw UsageError("continuation.depth = " + std::to_string(builder.max_depth) + ": must be >= 0");
+  if (builder.max_depth < 0) {
+    throw UsageError(std::string(GivenOption<int>(values, "depth") ? "--depth" : "continuation.depth") + " = " +
+                     std::to_string(builder.max_depth) + ": must be >= 0");
+  }
   if (!(builder.switch_amplitude > 0.0 && std::isfinite(builder.switch_amplitude))) {
     throw UsageError("continuation.switch_amplitude = " + FormatOptionValue(builder.switch_amplitude) +
                      ": must be finite and > 0");

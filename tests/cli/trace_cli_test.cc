@@ -135,6 +135,17 @@ TEST_F(TraceCli, UnreachableResidualToleranceEndsIncompleteWithReason) {
   EXPECT_NE(summary.find("not started"), std::string::npos) << summary.substr(0, 2000);
 }
 
+TEST_F(TraceCli, DepthZeroTracesOnlyTheTrivialBranch) {
+  // --depth bounds the recursion of branch switching (issue 6): 0 = no switching.
+  const auto result = Run("trace --scene '" + StripScene() + "' --depth 0 --out '" + Path("out") + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(Path("out")) / "branch_0_primary.csv"));
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(Path("out")) / "branch_1_bif1p.csv"));
+  const auto negative = Run("trace --scene '" + StripScene() + "' --depth -1 --out '" + Path("out2") + "'");
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_EQ(negative.err, "platebif trace: --depth = -1: must be >= 0\n");
+}
+
 TEST_F(TraceCli, HelpListsContinuationOptionsWithDefaults) {
   const auto result = Run("trace --help");
   EXPECT_EQ(result.exit_code, 0);
