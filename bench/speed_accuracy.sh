@@ -5,11 +5,12 @@
 #      cantilever in rotation (r = -2) as a c = 0.5 plate;
 #   2. what `--tol T` picks for T = 1e-4 .. 1e-10 on those scenes
 #      (`platebif modes --tol T --json`: the pick, its estimate, its cost);
-#   3. the cost of one continuation step on the plate against n^3
-#      (bench/continuation_step_benchmark.cc, fastest CPU time of the repetitions).
+#   3. the cost of one continuation step on the plate against n^3, in the
+#      Legendre and the graded basis (bench/continuation_step_benchmark.cc,
+#      fastest CPU time of the repetitions).
 # bench/SPEED_ACCURACY.md holds a run of it with the machine described.
 #
-#   bench/speed_accuracy.sh                      # builds build/ if needed; ~2 min
+#   bench/speed_accuracy.sh                      # builds build/ if needed; ~5 min
 #   BUILD_DIR=/tmp/b NO_BUILD=1 bench/speed_accuracy.sh
 #   SKIP_BENCH=1 bench/speed_accuracy.sh         # tables 1 and 2 only
 #   REPETITIONS=3 MIN_TIME=0.5 bench/speed_accuracy.sh
@@ -52,7 +53,7 @@ for entry in "${SCENES[@]}"; do
 done
 
 if [[ -z "${SKIP_BENCH:-}" ]]; then
-  "$BUILD_DIR/platebif_bench" --benchmark_filter='BM_PlateStep|BM_PlateJacobian|BM_DenseLU' \
+  "$BUILD_DIR/platebif_bench" --benchmark_filter='BM_PlateStep|BM_GradedPlateStep|BM_PlateJacobian|BM_DenseLU' \
     --benchmark_min_time="$MIN_TIME" --benchmark_repetitions="$REPETITIONS" \
     --benchmark_format=json >"$OUT_DIR/bench.json" 2>/dev/null
 fi
@@ -65,6 +66,10 @@ names = [entry.split("|")[0] for entry in sys.argv[2:]]
 
 def fmt(value, spec):
     return "-" if value is None else format(value, spec)
+
+def condition(value):
+    # Beyond 1/eps the smallest eigenvalue is rounding, and so is the number.
+    return "-" if value is None else (">1e16" if value > 1e16 else format(value, ".1e"))
 
 def error_text(value):
     if value.get("difference") is not None:
@@ -97,7 +102,7 @@ for index, name in enumerate(names):
             run["series"], d["nx"], d["ny"], d["size"], fmt(run["critical_load"]["value"], ".13g"), flag, mark,
             error_text(run["critical_load"]), fmt(run["critical_load"]["estimate"], ".1e"),
             error_text(run["varpi2"]), fmt(run["tip"]["value"], ".10g"), error_text(run["tip"]),
-            fmt(run["cond_mass"], ".1e"), run["seconds_direct"], run["seconds_post"]))
+            condition(run["cond_mass"]), run["seconds_direct"], run["seconds_post"]))
     for series in study["series"]:
         print("\n%s: %s %s; varpi_1^2 %s; tip %s." % (series["name"], symbol, series["critical_load"]["description"],
                                                     series["varpi2"]["description"], series["tip"]["description"]))
@@ -165,4 +170,14 @@ if os.path.exists(bench_file):
         mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
         slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
         print("\nLeast-squares slope of log(step time, eigs 0) against log n: %.2f (n^3 would be 3)." % slope)
+    graded = [(name, value) for name, value in best.items() if name.startswith("BM_GradedPlateStep/")]
+    if graded:
+        print("\nThe same step in the graded basis (eigs 0):\n")
+        print("| nx x ny | n | nq | step [ms] | / n^3 [ns] | Jacobians per step |")
+        print("|---|---|---|---|---|---|")
+        for name, value in sorted(graded, key=lambda item: item[1]["n"]):
+            nx, ny = re.findall(r"nx:(\d+)/ny:(\d+)", name)[0]
+            n = int(value["n"])
+            print("| %s x %s | %d | %d | %.4g | %.3g | %.0f |" % (nx, ny, n, int(value["nq"]), 1e3 * value["seconds"],
+                                                               1e9 * value["seconds"] / n**3, value["jacobians"]))
 PYTHON

@@ -27,11 +27,13 @@ CommandLineSpec ConvergeCommandSpec() {
       "platebif converge --scene FILE [--tol T] [--json] [--plot DIR] [--load-factor F] [--section.key value ...]";
   spec.summary =
       "Speed against accuracy: for the sequence of discretizations the scene's ritz section implies\n"
-      "(ritz.ny = 1: the strip, nx = 4, 6, ..., 24; ritz.ny >= 2: the plate, nx = ny = 4 .. 32 in the\n"
-      "eta-symmetric subspace, and 4 .. 16 in the full basis), the first critical loads, the lowest\n"
-      "varpi^2 at the scene's load and the post-buckled tip deflection at F x p_c, each with its\n"
-      "error (difference to the most accurate run, and an estimate from successive refinements),\n"
-      "the problem size n, cond(M), cond(K_b) and the time. The scene's own ritz.nx is not used.";
+      "(ritz.ny = 1: the strip, nx = 4, 6, ..., 24; ritz.ny >= 2: the plate, Legendre nx = ny = 4 .. 32\n"
+      "and graded 10 x 18 .. 20 x 32 in the eta-symmetric subspace, Legendre 4 .. 16 in the full\n"
+      "basis), the first critical loads, the lowest varpi^2 at the scene's load and the post-buckled\n"
+      "tip deflection at F x p_c, each with its error (difference to the most accurate run, and an\n"
+      "estimate from successive refinements), the problem size n, cond(M), cond(K_b) and the time.\n"
+      "The scene's own ritz.nx is not used. On a plate the post-buckled solves of the graded basis\n"
+      "take most of the time (about 40 s in all); --load-factor 0 skips them (about 4 s).";
   spec.accepts_json = true;
   spec.ignored_file_sections = {"continuation", "output"};
   return spec;

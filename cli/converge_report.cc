@@ -292,7 +292,7 @@ void WriteConvergeJson(const ConvergeReport& report, std::ostream& out) {
     json.Field("model", ToString(choice.refinement.model));
     json.Field("rate", Finite(choice.refinement.rate));
     json.Field("rule",
-               "the run of smallest n whose estimate (from it and the next two runs of its series) is <= tol");
+               "the run of least work n^2 nq (one Jacobian) whose estimate (from it and the next two runs of its series) is <= tol");
     json.EndObject();
   } else {
     json.Null();

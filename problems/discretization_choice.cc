@@ -19,7 +19,7 @@ namespace {
 namespace po = boost::program_options;
 
 constexpr double kMaxAlgebraicRate = 60.0;
-// nx = ny of the plate's Legendre series, and of the graded one (if any).
+// nx = ny of the plate's Legendre series.
 const std::vector<int> kLegendrePlateSizes = {4, 6, 8, 10, 12, 14, 16, 20, 24, 28, 32};
 // The graded basis needs more functions across the free edges than along
 // xi: at c = 1, nu = 0.3 the eta layers saturate at about ny = nx + 10
@@ -68,6 +68,20 @@ int BasisSize(const RitzSettings& ritz) {
   if (!ritz.IsValid(nullptr)) return std::numeric_limits<int>::max();
   return MakePlateBasis(ritz).Size();
 }
+
+}  // namespace
+
+double DiscretizationWork(const RitzSettings& ritz) {
+  if (!ritz.IsValid(nullptr)) return std::numeric_limits<double>::infinity();
+  const TensorProductBasis basis = MakePlateBasis(ritz);
+  // The quartic's grid, as PlateModel builds it.
+  const double points = static_cast<double>(basis.x_family().ExactRule(4, 0).points.size()) *
+                        static_cast<double>(basis.y_family().ExactRule(4, 0).points.size());
+  const double n = basis.Size();
+  return n * n * points;
+}
+
+namespace {
 
 // Solves f(alpha) = ratio for f(alpha) = (a^-alpha - b^-alpha) / (b^-alpha - c^-alpha),
 // a < b < c, which increases from log(b/a) / log(c/b) (alpha -> 0) to infinity.
@@ -246,11 +260,11 @@ DiscretizationChoice ApplyToleranceRule(const std::vector<DiscretizationSeries>&
   choice.series = sequence.front().name;
   choice.estimated_in = sequence.front().steps.back();
   double best_estimate = std::numeric_limits<double>::infinity();
-  int chosen_size = std::numeric_limits<int>::max();
+  double chosen_work = std::numeric_limits<double>::infinity();
   for (const DiscretizationSeries& series : sequence) {
     std::vector<double> values;
     for (size_t k = 0; k < series.steps.size(); ++k) {
-      if (k >= 2 && BasisSize(series.steps[k - 2]) >= chosen_size) break;
+      if (k >= 2 && DiscretizationWork(series.steps[k - 2]) >= chosen_work) break;
       values.push_back(quantity(series.steps[k]));
       ++choice.solves;
       if (k < 2) continue;
@@ -268,10 +282,10 @@ DiscretizationChoice ApplyToleranceRule(const std::vector<DiscretizationSeries>&
       };
       if (refinement.errors[0] <= tolerance) {
         take(0, true);
-        chosen_size = BasisSize(series.steps[k - 2]);
+        chosen_work = DiscretizationWork(series.steps[k - 2]);
         break;
       }
-      if (chosen_size == std::numeric_limits<int>::max()) {
+      if (!choice.reached) {
         for (int offset = 0; offset < 3; ++offset) {
           if (refinement.errors[offset] < best_estimate) {
             best_estimate = refinement.errors[offset];
@@ -283,9 +297,10 @@ DiscretizationChoice ApplyToleranceRule(const std::vector<DiscretizationSeries>&
       // estimates come from the last three runs.
       if (k + 1 == series.steps.size()) {
         for (int offset = 1; offset < 3; ++offset) {
-          if (refinement.errors[offset] <= tolerance && BasisSize(series.steps[k - 2 + offset]) < chosen_size) {
+          const double work = DiscretizationWork(series.steps[k - 2 + offset]);
+          if (refinement.errors[offset] <= tolerance && work < chosen_work) {
             take(offset, true);
-            chosen_size = BasisSize(series.steps[k - 2 + offset]);
+            chosen_work = work;
             break;
           }
         }
@@ -351,7 +366,7 @@ void WriteJson(const DiscretizationChoice& choice, JsonWriter* json) {
   json->Field("solves", choice.solves);
   json->Field("seconds", choice.seconds);
   json->Field("rule",
-              "the run of smallest n whose relative error, estimated from it and the next two runs of its series "
+              "the run of least work n^2 nq whose relative error, estimated from it and the next two runs of its series "
               "(Q = Q_inf + C nx^-alpha), is <= tol");
   json->EndObject();
 }

@@ -81,6 +81,14 @@ inline constexpr double kRoundingFloor = 1e-14;
 
 RefinementEstimate EstimateFromRefinements(const double sizes[3], const double values[3]);
 
+// The work of one Jacobian (tangent stiffness) evaluation, n^2 nq, with nq
+// the points of the tensor Gauss grid PlateModel evaluates the quartic Q on:
+// what one continuation step pays about four times, and the measure by which
+// --tol calls one discretization smaller than another (a graded basis has far
+// more quadrature points per function than a polynomial one). +inf for
+// settings that are not valid.
+double DiscretizationWork(const RitzSettings& ritz);
+
 // What --tol picked.
 struct DiscretizationChoice {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -106,9 +114,9 @@ struct DiscretizationChoice {
 // supplied by `quantity` (called lazily, smallest run first, at most once per
 // run; NaN for a failed run): for each run k, estimate the error of the
 // quantity at run k from runs k, k+1, k+2 by EstimateFromRefinements (the
-// last two runs of a series: from its last three); pick,
-// over all series, the run of smallest n whose estimate is <= tolerance;
-// series are cut short once their runs are larger than a pick. If no run
+// last two runs of a series: from its last three); pick, over all series,
+// the run of least DiscretizationWork whose estimate is <= tolerance; series
+// are cut short once their runs are more work than a pick. If no run
 // qualifies, the estimated run with the smallest estimate, reached = false.
 // Fills everything but quantity; ritz = estimated_in.
 DiscretizationChoice ApplyToleranceRule(const std::vector<DiscretizationSeries>& sequence,
@@ -119,7 +127,8 @@ DiscretizationChoice ApplyToleranceRule(const std::vector<DiscretizationSeries>&
 // run k (smallest first), estimate the error of the quantity at run k from
 // runs k, k+1, k+2 by EstimateFromRefinements (the last two runs of a
 // series: from its last three); pick, over all series, the run
-// of smallest n whose estimate is <= tolerance. Its basis family, nx and ny
+// of least work n^2 nq (DiscretizationWork) whose estimate is <= tolerance.
+// Its basis family, nx and ny
 // are applied in the scene's own subspace (the first critical load is that
 // of the symmetric subspace whenever the first mode is symmetric, which the
 // plate's is). If no run qualifies, the estimated run with the smallest

@@ -99,7 +99,6 @@ TEST_F(ConvergeCli, PlateToleranceOneInAMillionHoldsAgainstAMuchFinerRun) {
   const int nx = static_cast<int>(NumberAt(*tolerance, {"pick", "nx"}));
   EXPECT_EQ(tolerance->Find("pick")->Find("symmetry")->AsString(), "all") << "the scene's own subspace";
   EXPECT_LE(NumberAt(*tolerance, {"estimate"}), 1e-6);
-  EXPECT_LT(NumberAt(*tolerance, {"estimated_in", "size"}), 392) << "cheaper than the polynomial 28 x 28";
   ASSERT_LE(nx, 32);
 
   const RunResult fine = Run("modes " + plate + " --ritz.nx 40 --ritz.ny 40 --ritz.symmetry symmetric --modes.count 1 --json");
