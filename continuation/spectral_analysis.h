@@ -24,7 +24,7 @@ struct SpectralAnalysis {
 // J is the system's Jacobian at the state. With use_mass the pencil (J, M)
 // with the system's mass matrix (eigenvalues = squared frequencies); without,
 // J alone. Both have the same inertia (Sylvester), but J alone is better
-// conditioned near a zero eigenvalue: a Ritz mass matrix has cond(M) ~ n^4,
+// conditioned near a zero eigenvalue: a Ritz mass matrix is ill-conditioned (~nx^7.6),
 // and the reduction L^{-1} J L^{-T} amplifies the absolute error of a small
 // eigenvalue by ||M^{-1}||, so zeros are located on J alone.
 SpectralAnalysis AnalyzeSpectrum(const ParameterizedSystem& system,

@@ -25,7 +25,8 @@ struct SymmetricEigenResult {
 // K v = mu M v with K symmetric and M symmetric positive definite.
 // Accuracy for the lowest modes: the textbook reduction L^{-1} K L^{-T} with
 // M = L L^T has absolute eigenvalue errors ~ eps mu_max, which for a Ritz
-// mass matrix (cond(M) ~ n^4) costs the lowest frequencies digits. So the
+// mass matrix (cond(M) grows like nx^7.6, measured: 8.8e6 at 12, 1.4e12 at 60)
+// costs the lowest frequencies digits. So the
 // reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s), is solved
 // instead, with s = 0 when K is positive definite and otherwise s = 2 |mu_min|
 // (estimated by the plain reduction, one extra eigensolve): the lowest mu are

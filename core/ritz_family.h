@@ -57,7 +57,8 @@ class PolynomialFamily final : public RitzFamily1D {
 // f_k'' = sqrt(2k + 1) P_k(2x - 1), k = 0..n-1, integrated twice from 0.
 // Second derivatives are orthonormal on [0, 1], so a beam's bending matrix
 // int f_i'' f_j'' is the identity: the family stays well conditioned at high
-// order (cond(K) = 1, cond(M) grows only like n^4 from the physics).
+// order: cond(K) = 1; cond(M) grows like nx^7.6 (measured, tests/problems/extremes_test.cc),
+// which the eigensolves are built to tolerate (core/generalized_eigen.h).
 PolynomialFamily ClampedFreeLegendreFamily(int size);
 
 // Pinned-free family on [0, 1] (f(0) = 0 only): f_k' = sqrt(2k + 1) P_k(2x - 1),
