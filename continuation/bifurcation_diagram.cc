@@ -1,5 +1,7 @@
 #include "continuation/bifurcation_diagram.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,18 +11,9 @@
 namespace platebif {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+std::string Report(double value) { return FormatForReport(value, 12); }
 
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string Text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+using Clock = ReportClock;
 
 bool RegularEnd(BranchEnd end) {
   return end == BranchEnd::kParameterBound || end == BranchEnd::kStateNormBound ||
@@ -57,7 +50,7 @@ std::string BifurcationDiagramBuilder::ToString(Summary::Status status) {
 std::string BifurcationDiagramBuilder::Summary::BriefReport() const {
   std::ostringstream out;
   out << BifurcationDiagramBuilder::ToString(status) << ": " << branches << " branches, " << points
-      << " points, " << special_points << " special points in " << Text(seconds_total) << " s";
+      << " points, " << special_points << " special points in " << Report(seconds_total) << " s";
   return out.str();
 }
 
@@ -67,16 +60,16 @@ std::string BifurcationDiagramBuilder::Summary::FullReport() const {
       << "message: " << message << "\n"
       << "branches: " << branches << "\npoints: " << points << "\nspecial points: " << special_points
       << "\ncorrector iterations: " << corrector_iterations << "\nrejected steps: " << rejected_steps
-      << "\nlocation eigensolves: " << location_eigensolves << "\ntime [s]: total " << Text(seconds_total)
-      << ", continuation " << Text(seconds_continuation) << ", location " << Text(seconds_location)
-      << ", switching " << Text(seconds_switching) << "\n";
+      << "\nlocation eigensolves: " << location_eigensolves << "\ntime [s]: total " << Report(seconds_total)
+      << ", continuation " << Report(seconds_continuation) << ", location " << Report(seconds_location)
+      << ", switching " << Report(seconds_switching) << "\n";
   return out.str();
 }
 
 bool BifurcationDiagramBuilder::Options::IsValid(std::string* error) const {
   if (!continuation.IsValid(error) || !location.IsValid(error)) return false;
   if (!(switch_amplitude > 0.0 && std::isfinite(switch_amplitude))) {
-    if (error) *error = "BifurcationDiagramBuilder::Options::switch_amplitude = " + Text(switch_amplitude) +
+    if (error) *error = "BifurcationDiagramBuilder::Options::switch_amplitude = " + Report(switch_amplitude) +
                         ". Violated: switch_amplitude > 0";
     return false;
   }
@@ -216,7 +209,7 @@ PseudoArclength::StopCondition BifurcationDiagramBuilder::ConnectionStop(const B
           connection_target_ = static_cast<int>(j);
           connection_image_ = static_cast<int>(k);
           return "reached special point " + std::to_string(j) + " (" + platebif::ToString(known.type) +
-                 " at lambda = " + Text(known.parameter) + ") of branch " + std::to_string(known.branch);
+                 " at lambda = " + Report(known.parameter) + ") of branch " + std::to_string(known.branch);
         }
       }
     }
@@ -238,7 +231,7 @@ void BifurcationDiagramBuilder::LocateEvents(int branch_index, BifurcationDiagra
     summary->location_eigensolves += point.evaluations;
     if (!point.converged) {
       problems->push_back(branch.label + ": " + platebif::ToString(point.type) + " near lambda = " +
-                          Text(point.parameter) + " not converged: " + point.status);
+                          Report(point.parameter) + " not converged: " + point.status);
     }
     if (point.type == SpecialPointType::kPitchfork && point.null_vector.size() > 0) {
       const Eigen::VectorXd tangent = (before.tangent + after.tangent).normalized();
@@ -281,17 +274,17 @@ bool BifurcationDiagramBuilder::StartOnBifurcatingBranch(const SpecialPoint& poi
     Eigen::VectorXd y = predicted;
     const KinsolNewton::Summary summary = corrector.Correct(direction, predicted, &y);
     if (!summary.IsUsable()) {
-      *message = "corrector failed on the bifurcating branch at eps = " + Text(eps) + ": " + summary.message;
+      *message = "corrector failed on the bifurcating branch at eps = " + Report(eps) + ": " + summary.message;
       continue;
     }
     // It must not have fallen back onto the primary branch.
     if (sign * v.dot(y.head(n) - point.state) < 0.5 * amplitude) {
-      *message = "the corrected point fell back onto the primary branch at eps = " + Text(eps);
+      *message = "the corrected point fell back onto the primary branch at eps = " + Report(eps);
       continue;
     }
     Eigen::VectorXd tangent;
     if (!corrector.Tangent(y, direction, &tangent)) {
-      *message = "singular tangent on the bifurcating branch at eps = " + Text(eps);
+      *message = "singular tangent on the bifurcating branch at eps = " + Report(eps);
       continue;
     }
     start->state = y.head(n);
@@ -337,7 +330,7 @@ void BifurcationDiagramBuilder::SwitchAt(int special_index, BifurcationDiagram* 
   const Eigen::VectorXd tangent = (before.tangent + after.tangent).normalized();
   const BranchPointNormalForm form = locator_.NormalFormAt(point, tangent);
   if (!form.success) {
-    problems->push_back("no branch switch at lambda = " + Text(point.parameter) + ": " + form.message);
+    problems->push_back("no branch switch at lambda = " + Report(point.parameter) + ": " + form.message);
     return;
   }
   // The bifurcation point itself opens each half.

@@ -1,5 +1,7 @@
 #include "continuation/bifurcation_locator.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,19 +15,14 @@
 namespace platebif {
 namespace {
 
+std::string Report(double value) { return FormatForReport(value, 12); }
 
-std::string Text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
 
 }  // namespace
 
 bool BifurcationLocator::Options::IsValid(std::string* error) const {
   auto fail = [&](const std::string& field, double value, const std::string& rule) {
-    if (error) *error = "BifurcationLocator::Options::" + field + " = " + Text(value) + ". Violated: " + rule;
+    if (error) *error = "BifurcationLocator::Options::" + field + " = " + Report(value) + ". Violated: " + rule;
     return false;
   };
   if (!(tolerance > 0.0 && tolerance <= 1e-2)) return fail("tolerance", tolerance, "0 < tolerance <= 1e-2");

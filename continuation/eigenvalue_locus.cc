@@ -1,5 +1,7 @@
 #include "continuation/eigenvalue_locus.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,18 +15,9 @@
 namespace platebif {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+std::string Report(double value) { return FormatForReport(value, 12); }
 
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string Text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+using Clock = ReportClock;
 
 // F(v, sigma; mu) = [(sigma A + B) v; (v^T v - 1) / 2].
 class LocusSystem final : public ParameterizedSystem {
@@ -99,7 +92,7 @@ std::string EigenvalueLocus::ToString(Summary::Status status) {
 
 std::string EigenvalueLocus::Summary::BriefReport() const {
   return EigenvalueLocus::ToString(status) + ": " + std::to_string(points) + " locus points in " +
-         Text(seconds_total) + " s";
+         Report(seconds_total) + " s";
 }
 
 bool EigenvalueLocus::Options::IsValid(std::string* error) const {
@@ -108,7 +101,7 @@ bool EigenvalueLocus::Options::IsValid(std::string* error) const {
     return false;
   }
   if (!(tolerance > 0.0 && tolerance <= 1e-2)) {
-    if (error) *error = "EigenvalueLocus::Options::tolerance = " + Text(tolerance) + ". Violated: 0 < tolerance <= 1e-2";
+    if (error) *error = "EigenvalueLocus::Options::tolerance = " + Report(tolerance) + ". Violated: 0 < tolerance <= 1e-2";
     return false;
   }
   return continuation.IsValid(error);
@@ -138,7 +131,7 @@ EigenvalueLocus::Result EigenvalueLocus::Trace(double mu0) {
   }
   if (static_cast<int>(positive.size()) < options_.mode) {
     result.summary.status = Summary::Status::kFailed;
-    result.summary.message = "at the start mu = " + Text(mu0) + " the pencil has " + std::to_string(positive.size()) +
+    result.summary.message = "at the start mu = " + Report(mu0) + " the pencil has " + std::to_string(positive.size()) +
                              " positive critical load(s); mode " + std::to_string(options_.mode) + " was asked for";
     return result;
   }
@@ -206,7 +199,7 @@ EigenvalueLocus::Result EigenvalueLocus::Trace(double mu0) {
       event.converged = root.converged;
       event.status = root.status;
       event.point_before = static_cast<int>(i - 1);
-      if (!root.converged) problems.push_back(platebif::ToString(type) + " near mu = " + Text(event.mu) + ": " + root.status);
+      if (!root.converged) problems.push_back(platebif::ToString(type) + " near mu = " + Report(event.mu) + ": " + root.status);
       result.events.push_back(event);
     };
     if ((p0.sigma > 0.0) != (p1.sigma > 0.0)) {

@@ -1,5 +1,7 @@
 #include "continuation/pseudo_arclength.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -10,12 +12,7 @@
 namespace platebif {
 namespace {
 
-std::string Text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+std::string Report(double value) { return FormatForReport(value, 12); }
 
 }  // namespace
 
@@ -48,7 +45,7 @@ void RecomputeArclength(std::vector<BranchPoint>* points) {
 
 bool PseudoArclength::Options::IsValid(std::string* error) const {
   auto fail = [&](const std::string& field, double value, const std::string& rule) {
-    if (error) *error = "PseudoArclength::Options::" + field + " = " + Text(value) + ". Violated: " + rule;
+    if (error) *error = "PseudoArclength::Options::" + field + " = " + Report(value) + ". Violated: " + rule;
     return false;
   };
   if (!(ds_min > 0.0 && std::isfinite(ds_min))) return fail("ds_min", ds_min, "ds_min > 0");
@@ -113,14 +110,14 @@ bool PseudoArclength::MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, 
   y << x0, lambda0;
   const KinsolNewton::Summary summary = corrector_.CorrectAtParameter(lambda0, &y);
   if (!summary.IsUsable()) {
-    if (message) *message = "no solution at lambda = " + Text(lambda0) + " from the given start: " + summary.message;
+    if (message) *message = "no solution at lambda = " + Report(lambda0) + " from the given start: " + summary.message;
     return false;
   }
   Eigen::VectorXd orientation = Eigen::VectorXd::Zero(n + 1);
   orientation(n) = direction >= 0.0 ? 1.0 : -1.0;
   Eigen::VectorXd tangent;
   if (!corrector_.Tangent(y, orientation, &tangent)) {
-    if (message) *message = "the start point at lambda = " + Text(lambda0) + " is singular (no unique tangent)";
+    if (message) *message = "the start point at lambda = " + Report(lambda0) + " is singular (no unique tangent)";
     return false;
   }
   start->state = y.head(n);
@@ -151,7 +148,7 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
     if ((lambda >= options_.parameter_max && t(n) > 0.0) ||
         (lambda <= options_.parameter_min && t(n) < 0.0)) {
       result.end = BranchEnd::kParameterBound;
-      result.message = "reached lambda = " + Text(lambda);
+      result.message = "reached lambda = " + Report(lambda);
       return result;
     }
     const auto report = [&](bool accepted, double tried_lambda, int iterations, double residual,
@@ -174,7 +171,7 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
       ds *= 0.5;
       if (ds < options_.ds_min) {
         result.end = BranchEnd::kStepTooSmall;
-        result.message = "step below ds_min = " + Text(options_.ds_min) + " at lambda = " + Text(lambda) +
+        result.message = "step below ds_min = " + Report(options_.ds_min) + " at lambda = " + Report(lambda) +
                          ": " + why;
         return true;
       }
@@ -216,7 +213,7 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
     const double chord = (y - y_current).norm();
     if (angle > options_.max_tangent_angle && ds > 2.0 * options_.ds_min) {
       report(false, y(n), summary.iterations, summary.residual_norm, current.morse_index,
-             "tangent turned by " + Text(angle) + " rad");
+             "tangent turned by " + Report(angle) + " rad");
       ++result.rejected_steps;
       ds = std::max(0.5 * std::min(ds, chord), options_.ds_min);
       continue;
@@ -253,13 +250,13 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
     }
     if (at_bound) {
       result.end = BranchEnd::kParameterBound;
-      result.message = "reached lambda = " + Text(bound);
+      result.message = "reached lambda = " + Report(bound);
       return result;
     }
     if (point.state.norm() > options_.max_state_norm) {
       result.end = BranchEnd::kStateNormBound;
-      result.message = "||x|| = " + Text(point.state.norm()) + " exceeds max_state_norm = " +
-                       Text(options_.max_state_norm);
+      result.message = "||x|| = " + Report(point.state.norm()) + " exceeds max_state_norm = " +
+                       Report(options_.max_state_norm);
       return result;
     }
     if (summary.iterations <= options_.easy_iterations) {

@@ -1,5 +1,7 @@
 #include "continuation/segment_root.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,19 +12,14 @@
 namespace platebif {
 namespace {
 
+std::string Report(double value) { return FormatForReport(value, 12); }
+
 struct Sample {
   double s = 0.0;
   Eigen::VectorXd y;
   double g = 0.0;
   bool ok = false;
 };
-
-std::string Text(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
 
 }  // namespace
 
@@ -95,7 +92,7 @@ SegmentRoot FindRootOnSegment(ArclengthCorrector* corrector, const BranchPoint& 
     const double half = 0.5 * (c.s - b.s);
     if (std::abs(half) <= s_tolerance) {
       converged = std::abs(b.y(n) - c.y(n)) <= tolerance * parameter_scale;
-      if (!converged) failure = "s bracket exhausted at width " + Text(std::abs(c.s - b.s));
+      if (!converged) failure = "s bracket exhausted at width " + Report(std::abs(c.s - b.s));
       break;
     }
     if (std::abs(e) >= s_tolerance && std::abs(a.g) > std::abs(b.g)) {
@@ -130,7 +127,7 @@ SegmentRoot FindRootOnSegment(ArclengthCorrector* corrector, const BranchPoint& 
       b = sample_at(s_next + std::pow(1e-3, 4 - nudge) * (c.s - s_next));
     }
     if (!b.ok) {
-      failure = "no point at s = " + Text(s_next) + ": " + last_failure;
+      failure = "no point at s = " + Report(s_next) + ": " + last_failure;
       b = a;
       break;
     }

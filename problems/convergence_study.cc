@@ -1,5 +1,7 @@
 #include "problems/convergence_study.h"
 
+#include "core/report_format.h"
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -12,18 +14,9 @@
 namespace platebif {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+std::string Report(double value) { return FormatForReport(value, 10); }
 
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string Text(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+using Clock = ReportClock;
 
 // Largest over smallest eigenvalue of a symmetric positive definite matrix;
 // +inf if the smallest computed eigenvalue is not positive.
@@ -69,14 +62,14 @@ void EstimateAlongSeries(const std::vector<int>& members, std::vector<Convergenc
 bool ConvergenceStudy::Options::IsValid(std::string* error) const {
   if (!(post_load_factor == 0.0 || (post_load_factor > 1.0 && std::isfinite(post_load_factor)))) {
     if (error) {
-      *error = "ConvergenceStudy::Options::post_load_factor = " + Text(post_load_factor) +
+      *error = "ConvergenceStudy::Options::post_load_factor = " + Report(post_load_factor) +
                ". Violated: post_load_factor = 0 or post_load_factor > 1";
     }
     return false;
   }
   if (!std::isnan(tolerance) && !(tolerance >= 1e-14 && tolerance < 1.0)) {
     if (error) {
-      *error = "ConvergenceStudy::Options::tolerance = " + Text(tolerance) + ". Violated: 1e-14 <= tolerance < 1";
+      *error = "ConvergenceStudy::Options::tolerance = " + Report(tolerance) + ". Violated: 1e-14 <= tolerance < 1";
     }
     return false;
   }
@@ -95,7 +88,7 @@ std::string ConvergenceStudy::ToString(Summary::Status status) {
 
 std::string ConvergenceStudy::Summary::BriefReport() const {
   std::ostringstream out;
-  out << ConvergenceStudy::ToString(status) << ": " << runs.size() << " runs in " << Text(seconds_total) << " s";
+  out << ConvergenceStudy::ToString(status) << ": " << runs.size() << " runs in " << Report(seconds_total) << " s";
   if (reference >= 0) out << ", reference " << runs[reference].ritz.Describe();
   if (!warnings.empty()) out << ", " << warnings.size() << " warning(s)";
   return out.str();
@@ -233,7 +226,7 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
                                       {&ConvergenceRun::second_critical_load, "second critical load"},
                                       {&ConvergenceRun::varpi_squared, "lowest varpi^2"}}) {
       if ((run.*field).increased) {
-        summary.warnings.push_back(run.ritz.Describe() + ": the " + name + " " + Text((run.*field).value) +
+        summary.warnings.push_back(run.ritz.Describe() + ": the " + name + " " + Report((run.*field).value) +
                                    " increased over the previous run of " + run.series +
                                    " (Ritz values of nested spaces must not: ill-conditioning?)");
       }

@@ -1,5 +1,7 @@
 #include "problems/post_buckled_state.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,20 +16,15 @@
 namespace platebif {
 namespace {
 
-constexpr int kMaxRetriesPerStep = 8;
+std::string Report(double value) { return FormatForReport(value, 10); }
 
-std::string Text(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+constexpr int kMaxRetriesPerStep = 8;
 
 }  // namespace
 
 bool PostBuckledSolver::Options::IsValid(std::string* error) const {
   if (!(growth > 1.0 && std::isfinite(growth))) {
-    if (error) *error = "PostBuckledSolver::Options::growth = " + Text(growth) + ". Violated: growth > 1";
+    if (error) *error = "PostBuckledSolver::Options::growth = " + Report(growth) + ". Violated: growth > 1";
     return false;
   }
   if (max_load_steps < 1) {
@@ -56,7 +53,7 @@ std::string PostBuckledSolver::Summary::BriefReport() const {
   std::ostringstream out;
   out << PostBuckledSolver::ToString(status) << ": " << message;
   if (status == Status::kConverged) {
-    out << " (tip W/h = " << Text(tip) << " at lambda = " << Text(load) << ", " << load_steps << " load steps, "
+    out << " (tip W/h = " << Report(tip) << " at lambda = " << Report(load) << ", " << load_steps << " load steps, "
         << newton_iterations << " Newton iterations, Morse index " << morse_index << ")";
   }
   return out.str();
@@ -93,7 +90,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
   summary.critical_load = critical;
   if (!(load > critical)) {
     return finish(Summary::Status::kBelowCritical,
-                  "lambda = " + Text(load) + " is not above the first critical load " + Text(critical));
+                  "lambda = " + Report(load) + " is not above the first critical load " + Report(critical));
   }
   Eigen::VectorXd mode = buckling.eigenvectors.col(first).normalized();
   if (model.TipDeflection(mode) < 0.0) mode = -mode;
@@ -104,7 +101,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
   summary.kappa = -6.0 * quartic / load_form;
   if (!(summary.kappa > 0.0) || !std::isfinite(summary.kappa)) {
     return finish(Summary::Status::kSubcritical,
-                  "Koiter's coefficient kappa = " + Text(summary.kappa) + " <= 0: no buckled state above lambda_c");
+                  "Koiter's coefficient kappa = " + Report(summary.kappa) + " <= 0: no buckled state above lambda_c");
   }
   const double target_offset = load - critical;
   summary.predicted_tip = std::sqrt(target_offset / summary.kappa) * model.TipDeflection(mode);
@@ -145,7 +142,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
     ++summary.rejected_steps;
     if (++retries > kMaxRetriesPerStep) {
       return finish(Summary::Status::kFailed,
-                    "the corrector did not converge on the buckled branch near lambda = " + Text(lambda) + " (" +
+                    "the corrector did not converge on the buckled branch near lambda = " + Report(lambda) + " (" +
                         solve.BriefReport() + ")");
     }
     // Retry with the square root of the step factor; a first step that fails
@@ -159,7 +156,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
     }
   }
   if (accepted.size() == 0 || accepted_offset < target_offset) {
-    return finish(Summary::Status::kFailed, "the load " + Text(load) + " was not reached in " +
+    return finish(Summary::Status::kFailed, "the load " + Report(load) + " was not reached in " +
                                                 std::to_string(options_.max_load_steps) + " load steps");
   }
   summary.state = accepted;
