@@ -37,15 +37,7 @@ double DistanceToChord(const Eigen::VectorXd& y, const Eigen::VectorXd& a, const
 
 }  // namespace
 
-std::string BifurcationDiagramBuilder::ToString(Summary::Status status) {
-  switch (status) {
-    case Summary::Status::kNotRun: return "not_run";
-    case Summary::Status::kCompleted: return "completed";
-    case Summary::Status::kIncomplete: return "incomplete";
-    case Summary::Status::kFailed: return "failed";
-  }
-  return "unknown";
-}
+std::string BifurcationDiagramBuilder::ToString(Summary::Status status) { return platebif::ToString(status); }
 
 std::string BifurcationDiagramBuilder::Summary::BriefReport() const {
   std::ostringstream out;

@@ -2,6 +2,8 @@
 #define PLATEBIF_CONTINUATION_BIFURCATION_DIAGRAM_H_
 
 #include <string>
+
+#include "core/run_status.h"
 #include <vector>
 
 #include <Eigen/Dense>
@@ -43,12 +45,7 @@ class BifurcationDiagramBuilder {
   };
 
   struct Summary {
-    enum class Status {
-      kNotRun,
-      kCompleted,   // every branch reached a regular end, every special point converged
-      kIncomplete,  // a diagram exists, but something ended early (see message)
-      kFailed,      // no diagram: the start point could not be computed
-    };
+    using Status = RunStatus;  // core/run_status.h
     Status status = Status::kNotRun;
     std::string message = "not run";
     int branches = 0;

@@ -80,15 +80,7 @@ std::string ToString(LocusEventType type) {
   return "unknown";
 }
 
-std::string EigenvalueLocus::ToString(Summary::Status status) {
-  switch (status) {
-    case Summary::Status::kNotRun: return "not_run";
-    case Summary::Status::kCompleted: return "completed";
-    case Summary::Status::kIncomplete: return "incomplete";
-    case Summary::Status::kFailed: return "failed";
-  }
-  return "unknown";
-}
+std::string EigenvalueLocus::ToString(Summary::Status status) { return platebif::ToString(status); }
 
 std::string EigenvalueLocus::Summary::BriefReport() const {
   return EigenvalueLocus::ToString(status) + ": " + std::to_string(points) + " locus points in " +

@@ -4,6 +4,8 @@
 #include <functional>
 #include <limits>
 #include <string>
+
+#include "core/run_status.h"
 #include <vector>
 
 #include <Eigen/Dense>
@@ -67,7 +69,7 @@ class EigenvalueLocus {
   };
 
   struct Summary {
-    enum class Status { kNotRun, kCompleted, kIncomplete, kFailed };
+    using Status = RunStatus;  // core/run_status.h
     Status status = Status::kNotRun;
     std::string message = "not run";
     int points = 0;

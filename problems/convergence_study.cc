@@ -76,15 +76,7 @@ bool ConvergenceStudy::Options::IsValid(std::string* error) const {
   return post_buckling.IsValid(error);
 }
 
-std::string ConvergenceStudy::ToString(Summary::Status status) {
-  switch (status) {
-    case Summary::Status::kNotRun: return "not_run";
-    case Summary::Status::kCompleted: return "completed";
-    case Summary::Status::kIncomplete: return "incomplete";
-    case Summary::Status::kFailed: return "failed";
-  }
-  return "unknown";
-}
+std::string ConvergenceStudy::ToString(Summary::Status status) { return platebif::ToString(status); }
 
 std::string ConvergenceStudy::Summary::BriefReport() const {
   std::ostringstream out;

@@ -3,6 +3,8 @@
 
 #include <limits>
 #include <string>
+
+#include "core/run_status.h"
 #include <vector>
 
 #include "problems/discretization_choice.h"
@@ -97,12 +99,7 @@ class ConvergenceStudy {
 
   struct Summary {
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    enum class Status {
-      kNotRun,
-      kCompleted,   // every run succeeded (post-buckled solves included, when asked for)
-      kIncomplete,  // some run failed (see message); the others are reported
-      kFailed,      // no run succeeded, or the scene has no sequence (paper basis)
-    };
+    using Status = RunStatus;  // core/run_status.h
     Status status = Status::kNotRun;
     std::string message = "not run";
     std::vector<ConvergenceRun> runs;   // series by series, each by increasing size
