@@ -16,6 +16,15 @@ find_package(benchmark REQUIRED)
 
 set(PLATEBIF_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+# A second, instrumented build (scripts/run_sanitizers.sh): every target of
+# this tree compiled and linked with -fsanitize=<list>, any finding fatal.
+set(PLATEBIF_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined (empty: none)")
+if(PLATEBIF_SANITIZE)
+  add_compile_options(-fsanitize=${PLATEBIF_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${PLATEBIF_SANITIZE})
+endif()
+option(PLATEBIF_BUILD_BENCH "build the benchmarks (bench/)" ON)
+
 # One library for the three layers; the folders keep the dependency direction
 # (core <- continuation <- problems <- cli).
 file(GLOB PLATEBIF_SOURCES CONFIGURE_DEPENDS
@@ -49,7 +58,7 @@ include(GoogleTest)
 gtest_discover_tests(platebif_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB PLATEBIF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_benchmark.cc)
-if(PLATEBIF_BENCH_SOURCES)
+if(PLATEBIF_BENCH_SOURCES AND PLATEBIF_BUILD_BENCH)
   add_executable(platebif_bench ${PLATEBIF_BENCH_SOURCES})
   target_compile_options(platebif_bench PRIVATE ${PLATEBIF_WARNINGS})
   target_link_libraries(platebif_bench PRIVATE platebif_lib benchmark::benchmark benchmark::benchmark_main)

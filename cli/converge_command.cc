@@ -4,6 +4,8 @@
 #include <iostream>
 #include <string>
 
+#include "cli/exit_codes.h"
+#include "cli/interrupt_signal.h"
 #include "cli/converge_report.h"
 #include "cli/gnuplot_runner.h"
 #include "cli/option_parsing.h"
@@ -104,13 +106,21 @@ int RunConvergeCommand(int argc, char** argv) {
     plot_directory = OptionOr<std::string>(parsed.values, "plot", "");
   } catch (const UsageError& error) {
     std::cerr << "platebif converge: " << error.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
+  const InterruptSignal interrupt;
+  options.interrupt_requested = interrupt.Poll();
   const ConvergenceStudy study(options);
   report.summary = study.Run(report.setup);
+  if (report.summary.status == ConvergenceStudy::Summary::Status::kInterrupted) {
+    // The error estimates need the whole sequence: nothing half-done is printed.
+    std::cerr << "platebif converge: interrupted by " << interrupt.SignalName() << " (" << report.summary.message
+              << "); nothing written\n";
+    return kExitInterrupted;
+  }
   if (!report.summary.IsUsable()) {
     std::cerr << "platebif converge: numerical failure: " << report.summary.message << "\n";
-    return 1;
+    return kExitNumerical;
   }
   if (json) {
     WriteConvergeJson(report, std::cout);
@@ -121,11 +131,14 @@ int RunConvergeCommand(int argc, char** argv) {
     std::string error;
     if (!WritePlot(report, plot_directory, &error)) {
       std::cerr << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
-      return 1;
+      return kExitFailure;
     }
     if (!json) std::cout << "picture written to " << plot_directory << "/convergence.png and .svg\n";
   }
-  return report.summary.status == ConvergenceStudy::Summary::Status::kCompleted ? 0 : 3;
+  if (report.summary.status == ConvergenceStudy::Summary::Status::kIncomplete) {
+    std::cerr << "platebif converge: warning: some runs failed: " << report.summary.message << "\n";
+  }
+  return kExitSuccess;
 }
 
 }  // namespace platebif

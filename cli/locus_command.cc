@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/exit_codes.h"
+#include "cli/interrupt_signal.h"
 #include "cli/option_parsing.h"
 #include "continuation/eigenvalue_locus.h"
 #include "continuation/locus_writer.h"
@@ -133,7 +135,7 @@ int RunLocusCommand(int argc, char** argv) {
     settings = ReadSettings(parsed.values, setup.scene);
   } catch (const UsageError& error) {
     std::cerr << "platebif locus: " << error.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
 
   const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz));
@@ -150,8 +152,9 @@ int RunLocusCommand(int argc, char** argv) {
   std::string error;
   if (!staging.Open(settings.force, &error)) {
     std::cerr << "platebif locus: " << error << "\n";
-    return 2;
+    return kExitBadInput;
   }
+  const InterruptSignal interrupt;
   EigenvalueLocus::Options options;
   options.mode = settings.mode;
   options.tolerance = settings.tolerance;
@@ -161,12 +164,14 @@ int RunLocusCommand(int argc, char** argv) {
   options.continuation.ds_initial = settings.ds_max / 4.0;
   options.continuation.ds_min = 1e-10 * (settings.to - settings.from);
   options.continuation.max_points = 100000;
+  options.continuation.max_steps = 20 * options.continuation.max_points;
+  options.continuation.interrupt_requested = interrupt.Poll();
   options.kappa = [&family](const Eigen::VectorXd& v, double lambda, double mu) { return family.Kappa(v, lambda, mu); };
   EigenvalueLocus locus(family, options);
   const EigenvalueLocus::Result result = locus.Trace(start);
   if (!result.summary.IsUsable()) {
     std::cerr << "platebif locus: numerical failure, nothing written: " << result.summary.message << "\n";
-    return 1;
+    return kExitNumerical;
   }
 
   const Scene& scene = setup.scene;
@@ -269,7 +274,7 @@ int RunLocusCommand(int argc, char** argv) {
   if (!WriteFileAtomically(staging.path() + "/locus.csv", LocusCsv(result, presentation), &error) ||
       !WriteFileAtomically(staging.path() + "/summary.json", summary.str(), &error) || !staging.Commit(&error)) {
     std::cerr << "platebif locus: cannot write: " << error << "\n";
-    return 1;
+    return kExitFailure;
   }
   std::printf("%s\n", result.summary.BriefReport().c_str());
   for (const LocusEvent& event : result.events) {
@@ -278,7 +283,16 @@ int RunLocusCommand(int argc, char** argv) {
   }
   for (const std::string& line : report) std::printf("  %s\n", line.c_str());
   std::printf("locus written to %s\n", staging.target().c_str());
-  return result.summary.status == EigenvalueLocus::Summary::Status::kCompleted ? 0 : 3;
+  if (result.summary.status == EigenvalueLocus::Summary::Status::kInterrupted) {
+    std::cerr << "platebif locus: interrupted by " << interrupt.SignalName() << ": the locus traced until then is in "
+              << staging.target() << " (summary.json status \"interrupted\")\n";
+    return kExitInterrupted;
+  }
+  if (result.summary.status == EigenvalueLocus::Summary::Status::kIncomplete) {
+    std::cerr << "platebif locus: warning: the locus ended early (summary.json status \"incomplete\"): "
+              << result.summary.message << "\n";
+  }
+  return kExitSuccess;
 }
 
 }  // namespace platebif

@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "cli/converge_command.h"
+#include "cli/exit_codes.h"
 #include "cli/modes_command.h"
 #include "cli/plot_command.h"
 #include "cli/locus_command.h"
 #include "cli/trace_command.h"
+#include "problems/usage_error.h"
 
 namespace {
 
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     // Nothing asked for: a usage error, so scripts notice.
     PrintUsage(std::cerr);
-    return 2;
+    return platebif::kExitBadInput;
   }
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
@@ -72,13 +74,16 @@ int main(int argc, char** argv) {
     for (const Command& command : Commands()) {
       if (name == command.name) return command.run(argc - 1, argv + 1);
     }
+  } catch (const platebif::UsageError& error) {
+    std::cerr << "platebif " << name << ": " << error.what() << "\n";
+    return platebif::kExitBadInput;
   } catch (const std::exception& error) {
     // A broken invariant (STYLE.md tier 1): not the user's fault, so not exit code 2.
     std::cerr << "platebif " << name << ": internal error: " << error.what() << "\n";
-    return 1;
+    return platebif::kExitFailure;
   }
   std::cerr << "platebif: unknown command '" << name << "'; commands are:";
   for (const Command& command : Commands()) std::cerr << " " << command.name;
   std::cerr << " (see platebif --help)\n";
-  return 2;
+  return platebif::kExitBadInput;
 }

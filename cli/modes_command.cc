@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cli/exit_codes.h"
 #include "cli/modes_report.h"
 #include "cli/option_parsing.h"
 #include "problems/discretization_choice.h"
@@ -48,14 +49,14 @@ int RunModesCommand(int argc, char** argv) {
     }
   } catch (const UsageError& error) {
     std::cerr << "platebif modes: " << error.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
   const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz));
   report.basis_size = model.Size();
   report.modes = ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count);
   if (!report.modes.success) {
     std::cerr << "platebif modes: numerical failure: " << report.modes.message << "\n";
-    return 1;
+    return kExitNumerical;
   }
   if (json) {
     WriteModesJson(report, std::cout);

@@ -9,7 +9,9 @@
 #include <iostream>
 #include <string>
 
+#include "cli/exit_codes.h"
 #include "cli/gnuplot_runner.h"
+#include "cli/interrupt_signal.h"
 #include "cli/option_parsing.h"
 #include "cli/plot_command.h"
 #include "cli/progress_reporter.h"
@@ -108,6 +110,8 @@ void WriteSceneHeader(const SceneSetup& setup, const TraceSettings& settings, co
   json->Field("ds", settings.builder.continuation.ds_initial);
   json->Field("ds_min", settings.builder.continuation.ds_min);
   json->Field("ds_max", settings.builder.continuation.ds_max);
+  json->Field("max_points", settings.builder.continuation.max_points);
+  json->Field("max_steps", settings.builder.continuation.max_steps);
   json->Field("depth", settings.builder.max_depth);
   json->Field("mirror", settings.builder.mirror_symmetric_halves);
   json->EndObject();
@@ -149,7 +153,7 @@ void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBui
                 model.TipDeflection(last.state), branch.mirrored ? " (mirror image, verified)" : "");
   }
   if (summary.status != BifurcationDiagramBuilder::Summary::Status::kCompleted) {
-    std::printf("  incomplete: %s\n", summary.message.c_str());
+    std::printf("  %s: %s\n", ToString(summary.status).c_str(), summary.message.c_str());
   }
   std::printf("diagram written to %s\n", directory.c_str());
 }
@@ -194,12 +198,12 @@ int RunTraceCommand(int argc, char** argv) {
     if (quiet && verbose) throw UsageError("--quiet and --verbose: give at most one");
   } catch (const UsageError& error) {
     std::cerr << "platebif trace: " << error.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
   // Before the work, not after it: a run must not end without its pictures.
   if (plot && FindGnuplot().empty()) {
     std::cerr << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
-    return 1;
+    return kExitFailure;
   }
 
   const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz));
@@ -215,15 +219,19 @@ int RunTraceCommand(int argc, char** argv) {
     settings = TraceSettingsFromOptions(values, setup.scene, setup.mode_count, first_critical);
   } catch (const UsageError& error) {
     std::cerr << "platebif trace: " << error.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
 
   StagingDirectory staging(out_directory);
   std::string error;
   if (!staging.Open(force, &error)) {
     std::cerr << "platebif trace: " << error << "\n";
-    return 2;
+    return kExitBadInput;
   }
+  // From here on Ctrl-C (or SIGTERM) ends the continuation at its next step
+  // and the diagram found so far is written, marked interrupted.
+  const InterruptSignal interrupt;
+  settings.builder.continuation.interrupt_requested = interrupt.Poll();
   const PlateSystem system(model);
   ProgressReporter progress(stderr, ProgressOptions(setup.scene, quiet, verbose));
   if (progress.Active()) {
@@ -236,7 +244,7 @@ int RunTraceCommand(int argc, char** argv) {
   progress.Finish();
   if (!summary.IsUsable()) {
     std::cerr << "platebif trace: numerical failure, no diagram written: " << summary.message << "\n";
-    return 1;
+    return kExitNumerical;
   }
   const DiagramWriter writer(system, MakePlatePresentation(setup.scene, settings.frequency_count));
   const auto header = [&](JsonWriter* json) {
@@ -248,15 +256,26 @@ int RunTraceCommand(int argc, char** argv) {
   };
   if (!writer.Write(staging.path(), diagram, summary, header, &error) || !staging.Commit(&error)) {
     std::cerr << "platebif trace: cannot write the diagram: " << error << "\n";
-    return 1;
+    return kExitFailure;
   }
   PrintSummary(diagram, summary, setup.scene, model, staging.target());
+  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
+    std::cerr << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
+              << " branch(es) traced until then are written to " << staging.target()
+              << " (summary.json status \"interrupted\")\n";
+    return kExitInterrupted;
+  }
+  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kIncomplete) {
+    // Valid data with a numerical reason for an early end: a result (exit 0), said loudly.
+    std::cerr << "platebif trace: warning: some branches ended early (summary.json status \"incomplete\"): "
+              << summary.message << "\n";
+  }
   if (plot) {
     std::fflush(stdout);
     const int plotted = RenderPictures(staging.target(), PlotOptions(), "platebif trace --plot");
     if (plotted != 0) return plotted;
   }
-  return summary.status == BifurcationDiagramBuilder::Summary::Status::kCompleted ? 0 : 3;
+  return kExitSuccess;
 }
 
 }  // namespace platebif

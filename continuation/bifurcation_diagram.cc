@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,9 +16,10 @@ std::string Report(double value) { return FormatForReport(value, 12); }
 
 using Clock = ReportClock;
 
+// An interrupted branch is not a numerical problem: the summary's status says it.
 bool RegularEnd(BranchEnd end) {
   return end == BranchEnd::kParameterBound || end == BranchEnd::kStateNormBound ||
-         end == BranchEnd::kNotRun || end == BranchEnd::kConnected;
+         end == BranchEnd::kNotRun || end == BranchEnd::kConnected || end == BranchEnd::kInterrupted;
 }
 
 // Images of a state under the identity and each symmetry.
@@ -103,6 +105,7 @@ BifurcationDiagramBuilder::Summary BifurcationDiagramBuilder::Build(const Eigen:
   const PseudoArclength::Result forward = continuation_.Trace(start);
   BranchPoint backward_start = start;
   backward_start.tangent = -start.tangent;
+  // After an interrupt this returns at once (kInterrupted, the start only).
   const PseudoArclength::Result backward = continuation_.Trace(backward_start);
   summary.seconds_continuation += SecondsSince(phase);
 
@@ -121,19 +124,22 @@ BifurcationDiagramBuilder::Summary BifurcationDiagramBuilder::Build(const Eigen:
   // Generation by generation: first every event of every branch of one depth
   // (so a connecting branch of the next depth can recognize where it ends),
   // then the switches at their pitchforks.
+  // An interrupt ends the work at the next safe point (between steps, events
+  // and switches); everything in the diagram by then is valid and is kept.
+  const auto interrupted = [this] { return options_.continuation.InterruptRequested(); };
   size_t generation_begin = 0;
-  while (generation_begin < diagram->branches.size()) {
+  while (generation_begin < diagram->branches.size() && !interrupted()) {
     const size_t generation_end = diagram->branches.size();
     const size_t first_new = diagram->special_points.size();
     phase = Clock::now();
-    for (size_t branch = generation_begin; branch < generation_end; ++branch) {
+    for (size_t branch = generation_begin; branch < generation_end && !interrupted(); ++branch) {
       if (!diagram->branches[branch].mirrored) {
         LocateEvents(static_cast<int>(branch), diagram, &summary, &problems);
       }
     }
     summary.seconds_location += SecondsSince(phase);
     const size_t last_new = diagram->special_points.size();
-    for (size_t special = first_new; special < last_new; ++special) {
+    for (size_t special = first_new; special < last_new && !interrupted(); ++special) {
       const SpecialPoint& point = diagram->special_points[special];
       if (point.type != SpecialPointType::kPitchfork || point.same_as >= 0 ||
           diagram->branches[point.branch].depth >= options_.max_depth) {
@@ -150,7 +156,11 @@ BifurcationDiagramBuilder::Summary BifurcationDiagramBuilder::Build(const Eigen:
   for (const Branch& branch : diagram->branches) summary.points += static_cast<int>(branch.points.size());
   summary.special_points = static_cast<int>(diagram->special_points.size());
   summary.status = problems.empty() ? Summary::Status::kCompleted : Summary::Status::kIncomplete;
-  if (problems.empty()) {
+  if (interrupted()) {
+    summary.status = Summary::Status::kInterrupted;
+    summary.message = "interrupted: the diagram holds the branches and special points found until then";
+    for (const std::string& problem : problems) summary.message += "; " + problem;
+  } else if (problems.empty()) {
     summary.message = "every branch reached the end of the parameter range";
   } else {
     summary.message.clear();
@@ -302,7 +312,8 @@ bool BifurcationDiagramBuilder::Mirror(const Branch& source, const Symmetry& sym
     point.state = symmetry.signs.cwiseProduct(point.state);
     point.tangent.head(n) = symmetry.signs.cwiseProduct(point.tangent.head(n));
     system_.Residual(point.state, point.parameter, residual);
-    point.residual_norm = residual.cwiseAbs().maxCoeff();
+    point.residual_norm = residual.allFinite() ? residual.cwiseAbs().maxCoeff()
+                                               : std::numeric_limits<double>::infinity();
     largest = std::max(largest, point.residual_norm);
   }
   mirror->mirror_max_residual = largest;

@@ -59,7 +59,7 @@ class BifurcationDiagramBuilder {
     double seconds_location = 0.0;       // refining events
     double seconds_switching = 0.0;      // normal forms, branch switching, mirroring
     // A diagram that exists is usable for plotting; only kCompleted is complete.
-    bool IsUsable() const { return status == Status::kCompleted || status == Status::kIncomplete; }
+    bool IsUsable() const { return HasResult(status); }
     std::string BriefReport() const;
     std::string FullReport() const;
   };

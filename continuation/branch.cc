@@ -11,6 +11,8 @@ std::string ToString(BranchEnd end) {
     case BranchEnd::kStepTooSmall: return "step_too_small";
     case BranchEnd::kStartFailed: return "start_failed";
     case BranchEnd::kConnected: return "connected";
+    case BranchEnd::kMaxSteps: return "max_steps";
+    case BranchEnd::kInterrupted: return "interrupted";
   }
   return "unknown";
 }

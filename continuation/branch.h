@@ -35,6 +35,8 @@ enum class BranchEnd {
   kStepTooSmall,     // the corrector failed at ds_min: reason recorded
   kStartFailed,      // the first point could not be computed
   kConnected,        // reached a special point already known from another branch
+  kMaxSteps,         // Options::max_steps steps tried (accepted and rejected)
+  kInterrupted,      // Options::interrupt_requested said stop (its points are valid)
 };
 std::string ToString(BranchEnd end);
 

@@ -142,13 +142,16 @@ EigenvalueLocus::Result EigenvalueLocus::Trace(double mu0) {
   const PseudoArclength::Result forward = continuation.Trace(start);
   BranchPoint backward_start = start;
   backward_start.tangent = -start.tangent;
+  // After an interrupt this returns at once (kInterrupted, the start only).
   const PseudoArclength::Result backward = continuation.Trace(backward_start);
   const std::vector<BranchPoint> branch = JoinDirections(backward, forward);
   result.summary.seconds_trace = SecondsSince(phase);
   result.summary.corrector_iterations = forward.corrector_iterations + backward.corrector_iterations;
   std::vector<std::string> problems;
   for (const PseudoArclength::Result* direction : {&forward, &backward}) {
-    if (direction->end != BranchEnd::kParameterBound) problems.push_back(direction->message);
+    if (direction->end != BranchEnd::kParameterBound && direction->end != BranchEnd::kInterrupted) {
+      problems.push_back(direction->message);
+    }
   }
 
   phase = Clock::now();
@@ -231,6 +234,11 @@ EigenvalueLocus::Result EigenvalueLocus::Trace(double mu0) {
     result.summary.message += (result.summary.message.empty() ? "" : "; ") + problem;
   }
   if (problems.empty()) result.summary.message = "the locus reached both ends of the mu range";
+  if (forward.end == BranchEnd::kInterrupted || backward.end == BranchEnd::kInterrupted) {
+    result.summary.status = Summary::Status::kInterrupted;
+    result.summary.message = "interrupted: the locus holds the points traced until then" +
+                             (problems.empty() ? std::string() : "; " + result.summary.message);
+  }
   result.summary.seconds_total = SecondsSince(start_time);
   return result;
 }

@@ -77,7 +77,7 @@ class EigenvalueLocus {
     double seconds_total = 0.0;
     double seconds_trace = 0.0;
     double seconds_events = 0.0;
-    bool IsUsable() const { return status == Status::kCompleted || status == Status::kIncomplete; }
+    bool IsUsable() const { return HasResult(status); }
     std::string BriefReport() const;
   };
   static std::string ToString(Summary::Status status);

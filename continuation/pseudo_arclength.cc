@@ -62,6 +62,7 @@ bool PseudoArclength::Options::IsValid(std::string* error) const {
     return fail("max_tangent_angle", max_tangent_angle, "0 < max_tangent_angle <= pi/2");
   }
   if (max_points < 2) return fail("max_points", max_points, "max_points >= 2");
+  if (max_steps < max_points) return fail("max_steps", max_steps, "max_steps >= max_points");
   if (!(max_state_norm > 0.0)) return fail("max_state_norm", max_state_norm, "max_state_norm > 0");
   if (!(parameter_min < parameter_max)) {
     return fail("parameter_max", parameter_max, "parameter_min < parameter_max");
@@ -135,7 +136,19 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
   Result result;
   result.points.push_back(start);
   double ds = options_.ds_initial;
-  while (true) {
+  for (int steps = 0;; ++steps) {
+    if (options_.InterruptRequested()) {
+      result.end = BranchEnd::kInterrupted;
+      result.message = "interrupted at lambda = " + Report(result.points.back().parameter);
+      return result;
+    }
+    if (steps >= options_.max_steps) {
+      result.end = BranchEnd::kMaxSteps;
+      result.message = "reached max_steps = " + std::to_string(options_.max_steps) + " (" +
+                       std::to_string(result.rejected_steps) + " rejected) at lambda = " +
+                       Report(result.points.back().parameter);
+      return result;
+    }
     if (static_cast<int>(result.points.size()) >= options_.max_points) {
       result.end = BranchEnd::kMaxPoints;
       result.message = "reached max_points = " + std::to_string(options_.max_points);
@@ -184,6 +197,12 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
     result.corrector_iterations += summary.iterations;
     if (!summary.IsUsable()) {
       if (reject("corrector: " + summary.message)) return result;
+      continue;
+    }
+    // A system that returns NaN or inf somewhere KINSOL's norms do not look
+    // (a NaN that cancels, an overflowed parameter) must not become a point.
+    if (!y.allFinite()) {
+      if (reject("corrector returned a non-finite state or parameter")) return result;
       continue;
     }
     bool at_bound = false;

@@ -47,6 +47,11 @@ class PseudoArclength {
     // the step (curvature control). In (0, pi/2].
     double max_tangent_angle = 0.3;
     int max_points = 5000;     // accepted points per traced direction, >= 2
+    // Steps tried per traced direction, accepted and rejected together, >=
+    // max_points: a hard bound on the work of one Trace whatever the step
+    // control does (each rejection halves ds, so ~27 rejections separate
+    // ds_max = 1 from ds_min = 1e-8; 20 per accepted point is generous).
+    int max_steps = 100000;
     double max_state_norm = kInfinity;  // stop once ||x||_2 exceeds it, > 0
     double parameter_min = -kInfinity;  // the branch ends exactly on these bounds
     double parameter_max = kInfinity;   // parameter_min < parameter_max
@@ -60,6 +65,12 @@ class PseudoArclength {
     KinsolNewton::Options newton;  // corrector (defaults: residual 1e-10, 10 iterations)
     // Called after every step (accepted or rejected); may be empty. Must not throw.
     std::function<void(const StepReport&)> on_step;
+    // Polled before every step; may be empty. When it returns true the trace
+    // ends at once with BranchEnd::kInterrupted, keeping its accepted points
+    // (a user's Ctrl-C: the caller sets a flag from its signal handler). Must
+    // be cheap and must not throw.
+    std::function<bool()> interrupt_requested;
+    bool InterruptRequested() const { return interrupt_requested && interrupt_requested(); }
     // Messages name the field, the value and the rule.
     bool IsValid(std::string* error) const;
   };

@@ -1,5 +1,7 @@
 #include "core/atomic_file.h"
 
+#include <signal.h>
+#include <sys/types.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -57,6 +59,32 @@ StagingDirectory::~StagingDirectory() {
   }
 }
 
+namespace {
+
+// A staging directory left by a killed run (SIGKILL, power cut) is named
+// ".NAME.partial-PID" with a PID that no longer runs: removed by the next run
+// into the same target, so leftovers do not accumulate. A live PID's is kept
+// (another run may be writing there right now).
+void RemoveAbandonedStaging(const fs::path& target) {
+  const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string prefix = "." + target.filename().string() + ".partial-";
+  std::error_code code;
+  for (fs::directory_iterator it(parent, code), end; !code && it != end; it.increment(code)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    std::string digits = name.substr(prefix.size());
+    if (digits.size() > 4 && digits.compare(digits.size() - 4, 4, "-old") == 0) digits.resize(digits.size() - 4);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == getpid() || (kill(pid, 0) != 0 && errno == ESRCH)) {
+      std::error_code ignored;
+      fs::remove_all(it->path(), ignored);
+    }
+  }
+}
+
+}  // namespace
+
 bool StagingDirectory::Open(bool replace_existing, std::string* error) {
   replace_existing_ = replace_existing;
   std::error_code code;
@@ -72,6 +100,7 @@ bool StagingDirectory::Open(bool replace_existing, std::string* error) {
       return false;
     }
   }
+  RemoveAbandonedStaging(fs::path(target_));
   fs::remove_all(staging_, code);
   if (!fs::create_directory(staging_, code)) {
     if (error) *error = "cannot create " + staging_ + ": " + code.message();
@@ -82,23 +111,34 @@ bool StagingDirectory::Open(bool replace_existing, std::string* error) {
 
 bool StagingDirectory::Commit(std::string* error) {
   std::error_code code;
+  // The old result is renamed aside, not deleted, before the new one takes
+  // its place: a kill between the two renames leaves the target absent (and
+  // the old one hidden beside it), never half of either.
+  fs::path retired;
   if (fs::exists(target_, code)) {
     if (!replace_existing_) {
       if (error) *error = "output directory " + target_ + " appeared meanwhile; pass --force to replace it";
       return false;
     }
-    fs::remove_all(target_, code);
+    const fs::path target(target_);
+    retired = target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(getpid()) +
+                                      "-old");
+    fs::remove_all(retired, code);
+    fs::rename(target, retired, code);
     if (code) {
-      if (error) *error = "cannot remove the old " + target_ + ": " + code.message();
+      if (error) *error = "cannot move the old " + target_ + " aside: " + code.message();
       return false;
     }
   }
   fs::rename(staging_, target_, code);
   if (code) {
     if (error) *error = "cannot rename " + staging_ + " to " + target_ + ": " + code.message();
+    std::error_code ignored;
+    if (!retired.empty()) fs::rename(retired, target_, ignored);  // put the old result back
     return false;
   }
   committed_ = true;
+  if (!retired.empty()) fs::remove_all(retired, code);
   return true;
 }
 

@@ -12,6 +12,9 @@ enum class RunStatus {
   kCompleted,   // everything reached a regular end
   kIncomplete,  // a result exists, but something ended early (see the message)
   kFailed,      // no result
+  // Stopped on request (SIGINT/SIGTERM) at a safe point: what exists is
+  // valid, but the computation did not finish.
+  kInterrupted,
 };
 
 inline std::string ToString(RunStatus status) {
@@ -20,8 +23,14 @@ inline std::string ToString(RunStatus status) {
     case RunStatus::kCompleted: return "completed";
     case RunStatus::kIncomplete: return "incomplete";
     case RunStatus::kFailed: return "failed";
+    case RunStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
+}
+
+// A status whose Summary comes with a result worth reading or writing.
+inline bool HasResult(RunStatus status) {
+  return status == RunStatus::kCompleted || status == RunStatus::kIncomplete || status == RunStatus::kInterrupted;
 }
 
 }  // namespace platebif

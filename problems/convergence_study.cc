@@ -104,9 +104,17 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
   std::vector<std::vector<int>> members(sequence.size());
   std::vector<std::string> failures;
 
+  const auto interrupted = [&] {
+    if (!options_.interrupt_requested || !options_.interrupt_requested()) return false;
+    summary.status = Summary::Status::kInterrupted;
+    summary.message = "interrupted after " + std::to_string(summary.runs.size()) + " runs";
+    summary.seconds_total = SecondsSince(start);
+    return true;
+  };
   // Pass 1: the direct route for every run.
   for (size_t s = 0; s < sequence.size(); ++s) {
     for (const RitzSettings& ritz : sequence[s].steps) {
+      if (interrupted()) return summary;
       ConvergenceRun run;
       run.series = sequence[s].name;
       run.ritz = ritz;
@@ -176,6 +184,7 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
     const PostBuckledSolver solver(options_.post_buckling);
     for (ConvergenceRun& run : summary.runs) {
       if (!run.success || !std::isfinite(run.critical_load.value)) continue;
+      if (interrupted()) return summary;
       const Clock::time_point phase = Clock::now();
       const PlateModel model(setup.scene.model, MakePlateBasis(run.ritz));
       run.post_buckling = solver.Solve(model, summary.post_load);

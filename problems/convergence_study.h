@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_PROBLEMS_CONVERGENCE_STUDY_H_
 #define PLATEBIF_PROBLEMS_CONVERGENCE_STUDY_H_
 
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -86,6 +87,9 @@ class ConvergenceStudy {
     // on the study's ToleranceSequence runs picks one; see Summary.
     double tolerance = kNaN;
     PostBuckledSolver::Options post_buckling;
+    // Polled before every run; may be empty. True ends the study at once with
+    // status kInterrupted (its runs so far are kept, no reference is chosen).
+    std::function<bool()> interrupt_requested;
     bool IsValid(std::string* error) const;
   };
 
@@ -115,7 +119,7 @@ class ConvergenceStudy {
     // upper-bound quantity, an antisymmetric first critical mode of the full basis.
     std::vector<std::string> warnings;
     double seconds_total = 0.0;
-    bool IsUsable() const { return status == Status::kCompleted || status == Status::kIncomplete; }
+    bool IsUsable() const { return HasResult(status); }
     std::string BriefReport() const;
   };
   static std::string ToString(Summary::Status status);

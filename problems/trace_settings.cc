@@ -58,6 +58,9 @@ void AddTraceOptions(po::options_description* description) {
        "largest step; default (lambda_to - lambda_from) / 20")
       ("continuation.max_points", po::value<int>()->default_value(2000),
        "accepted points per branch and direction, >= 2")
+      ("continuation.max_steps", po::value<int>()->default_value(40000),
+       "steps tried (accepted and rejected) per branch and direction, >= continuation.max_points: "
+       "a hard bound on the work of one branch")
       ("continuation.residual_tol", po::value<double>()->default_value(defaults.continuation.newton.residual_tolerance, FormatOptionValue(defaults.continuation.newton.residual_tolerance)),
        "corrector convergence: max-norm of the residual dPiBar/dq, > 0")
       ("continuation.max_iterations", po::value<int>()->default_value(defaults.continuation.newton.max_iterations),
@@ -136,6 +139,7 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
       std::min(OptionOr<double>(values, "continuation.ds", range / 50.0), builder.continuation.ds_max);
   builder.continuation.ds_min = OptionOr<double>(values, "continuation.ds_min", builder.continuation.ds_min);
   builder.continuation.max_points = OptionOr<int>(values, "continuation.max_points", 2000);
+  builder.continuation.max_steps = OptionOr<int>(values, "continuation.max_steps", 40000);
   builder.continuation.eigenvalue_count = mode_count;
   builder.continuation.newton.residual_tolerance =
       OptionOr<double>(values, "continuation.residual_tol", builder.continuation.newton.residual_tolerance);
@@ -169,6 +173,10 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
     throw UsageError("continuation.ds = " + FormatOptionValue(c.ds_initial) + ": must be >= continuation.ds_min");
   }
   if (c.max_points < 2) throw UsageError("continuation.max_points = " + std::to_string(c.max_points) + ": must be >= 2");
+  if (c.max_steps < c.max_points) {
+    throw UsageError("continuation.max_steps = " + std::to_string(c.max_steps) +
+                     ": must be >= continuation.max_points = " + std::to_string(c.max_points));
+  }
   if (!(c.newton.residual_tolerance > 0.0 && std::isfinite(c.newton.residual_tolerance))) {
     throw UsageError("continuation.residual_tol = " + FormatOptionValue(c.newton.residual_tolerance) +
                      ": must be finite and > 0");

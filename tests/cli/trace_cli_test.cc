@@ -129,7 +129,12 @@ TEST_F(TraceCli, UnreachableResidualToleranceEndsIncompleteWithReason) {
   // The trivial branch is exact (residual 0), the buckled ones cannot reach 1e-30.
   const auto result = Run("trace --scene '" + StripScene() + "' --continuation.residual_tol 1e-30 --out '" +
                           Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 3) << result.out << result.err;
+  // Issue 7: valid data with branches that ended early for a numerical reason is a result (exit 0),
+  // said on stderr and in summary.json.
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  EXPECT_NE(result.err.find("platebif trace: warning: some branches ended early (summary.json status \"incomplete\")"),
+            std::string::npos)
+      << result.err;
   const std::string summary = ReadFile(std::filesystem::path(Path("out")) / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"incomplete\""), std::string::npos);
   EXPECT_NE(summary.find("not started"), std::string::npos) << summary.substr(0, 2000);

@@ -1,0 +1,61 @@
+#include "cli/interrupt_signal.h"
+
+#include <atomic>
+#include <csignal>
+#include <stdexcept>
+
+namespace platebif {
+namespace {
+
+// Lock-free, hence async-signal-safe to store from a handler (C++17 [support.signal]).
+std::atomic<int> g_received_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the interrupt flag must be lock-free");
+std::atomic<bool> g_installed{false};
+struct sigaction g_previous_int, g_previous_term;
+
+extern "C" void OnInterruptSignal(int signal_number) {
+  int expected = 0;
+  if (!g_received_signal.compare_exchange_strong(expected, signal_number)) {
+    // The second request: stop waiting for a safe point.
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+  }
+}
+
+}  // namespace
+
+InterruptSignal::InterruptSignal() {
+  if (g_installed.exchange(true)) throw std::logic_error("InterruptSignal: only one may exist at a time");
+  g_received_signal.store(0);
+  struct sigaction action = {};
+  action.sa_handler = OnInterruptSignal;
+  sigemptyset(&action.sa_mask);
+  // SA_RESTART: a read or write under way (writing the diagram) is resumed, not failed with EINTR.
+  action.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &action, &g_previous_int);
+  sigaction(SIGTERM, &action, &g_previous_term);
+}
+
+InterruptSignal::~InterruptSignal() {
+  sigaction(SIGINT, &g_previous_int, nullptr);
+  sigaction(SIGTERM, &g_previous_term, nullptr);
+  g_installed.store(false);
+}
+
+bool InterruptSignal::Requested() const { return g_received_signal.load(std::memory_order_relaxed) != 0; }
+
+int InterruptSignal::Signal() const { return g_received_signal.load(std::memory_order_relaxed); }
+
+const char* InterruptSignal::SignalName() const {
+  switch (Signal()) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    default: return "no signal";
+  }
+}
+
+std::function<bool()> InterruptSignal::Poll() const {
+  return [] { return g_received_signal.load(std::memory_order_relaxed) != 0; };
+}
+
+}  // namespace platebif

@@ -1,0 +1,38 @@
+#ifndef PLATEBIF_CLI_INTERRUPT_SIGNAL_H_
+#define PLATEBIF_CLI_INTERRUPT_SIGNAL_H_
+
+#include <functional>
+
+namespace platebif {
+
+// SIGINT and SIGTERM as a request to stop at the next safe point: while an
+// InterruptSignal lives, the first such signal only sets a flag that the
+// long computations poll (PseudoArclength::Options::interrupt_requested and
+// the like) and that the command turns into its "interrupted" result and exit
+// code 130. A second signal is not waited for: it restores the default action
+// and re-raises, so an impatient user's second Ctrl-C always ends the process
+// (output stays complete or absent: every file is renamed into place whole).
+//
+// The flag is process-wide by necessity (a signal handler can reach nothing
+// else); at most one InterruptSignal may exist at a time. The previous
+// handlers are restored on destruction.
+class InterruptSignal {
+ public:
+  InterruptSignal();
+  ~InterruptSignal();
+  InterruptSignal(const InterruptSignal&) = delete;
+  InterruptSignal& operator=(const InterruptSignal&) = delete;
+
+  // True once SIGINT or SIGTERM arrived.
+  bool Requested() const;
+  // The signal that arrived (SIGINT, SIGTERM), 0 if none.
+  int Signal() const;
+  // "SIGINT" / "SIGTERM".
+  const char* SignalName() const;
+  // For the options of the computations: polls Requested().
+  std::function<bool()> Poll() const;
+};
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CLI_INTERRUPT_SIGNAL_H_

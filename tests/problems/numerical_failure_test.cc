@@ -1,0 +1,190 @@
+// Issue 7, point 4: numerical failure ends the affected branch with its reason,
+// never an escaping exception, an abort or a hang; an interrupt ends the run
+// at a safe point with everything found so far kept and valid.
+//
+// The plate is the paper's one-mode model (MODEL.md 4): p_c = 8 exactly, so
+// what still works beside an injected failure is checked against a closed form.
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "continuation/bifurcation_diagram.h"
+#include "continuation/diagram_writer.h"
+#include "core/atomic_file.h"
+#include "core/json_reader.h"
+#include "problems/plate_basis.h"
+#include "problems/plate_model.h"
+#include "problems/plate_system.h"
+
+namespace platebif {
+namespace {
+
+PlateModel OneModeTranslation() {
+  PlateModelParameters parameters;
+  parameters.kind = SceneKind::kTranslation;
+  RitzSettings ritz;
+  ritz.basis = RitzBasisKind::kPaper;
+  ritz.nx = 1;
+  return PlateModel(parameters, MakePlateBasis(ritz));
+}
+
+// The plate with a fault injected: for lambda above `poisoned_above`, the
+// residual (and the Jacobian) are NaN, as an overflow or a 0/0 in a model
+// would make them.
+class PoisonedPlateSystem final : public ParameterizedSystem {
+ public:
+  PoisonedPlateSystem(const PlateSystem& plate, double poisoned_above)
+      : plate_(plate), poisoned_above_(poisoned_above) {}
+  int Dimension() const override { return plate_.Dimension(); }
+  void Residual(const Eigen::Ref<const Eigen::VectorXd>& x, double lambda,
+                Eigen::Ref<Eigen::VectorXd> residual) const override {
+    plate_.Residual(x, lambda, residual);
+    if (lambda > poisoned_above_) residual.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+  void Jacobian(const Eigen::Ref<const Eigen::VectorXd>& x, double lambda,
+                Eigen::Ref<Eigen::MatrixXd> jacobian) const override {
+    plate_.Jacobian(x, lambda, jacobian);
+    if (lambda > poisoned_above_) jacobian.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+  void ParameterDerivative(const Eigen::Ref<const Eigen::VectorXd>& x, double lambda,
+                           Eigen::Ref<Eigen::VectorXd> derivative) const override {
+    plate_.ParameterDerivative(x, lambda, derivative);
+  }
+  bool IsJacobianSymmetric() const override { return true; }
+  const Eigen::MatrixXd* MassMatrix() const override { return plate_.MassMatrix(); }
+  std::vector<Symmetry> Symmetries() const override { return plate_.Symmetries(); }
+  double Observable(const Eigen::Ref<const Eigen::VectorXd>& x) const override { return plate_.Observable(x); }
+
+ private:
+  const PlateSystem& plate_;
+  double poisoned_above_;
+};
+
+BifurcationDiagramBuilder::Options RangeOptions(double from, double to) {
+  BifurcationDiagramBuilder::Options options;
+  options.continuation.parameter_min = from;
+  options.continuation.parameter_max = to;
+  options.continuation.ds_max = (to - from) / 20.0;
+  options.continuation.ds_initial = (to - from) / 50.0;
+  return options;
+}
+
+TEST(NumericalFailure, NanInTheModelEndsEachBranchAtTheFaultWithItsReason) {
+  const PlateModel model = OneModeTranslation();
+  const PlateSystem plate(model);
+  const double poisoned_above = 10.0;
+  const PoisonedPlateSystem system(plate, poisoned_above);
+  const BifurcationDiagramBuilder::Options options = RangeOptions(0.0, 12.0);
+  BifurcationDiagramBuilder builder(system, options);
+  BifurcationDiagram diagram;
+  BifurcationDiagramBuilder::Summary summary;
+  ASSERT_NO_THROW(summary = builder.Build(Eigen::VectorXd::Zero(1), 0.0, &diagram));
+
+  // A result with a numerical reason for its early ends: usable, not complete.
+  EXPECT_EQ(summary.status, RunStatus::kIncomplete) << summary.FullReport();
+  ASSERT_GE(diagram.branches.size(), 3u) << summary.FullReport();
+  const Branch& primary = diagram.branches[0];
+  EXPECT_EQ(primary.end_forward, BranchEnd::kStepTooSmall) << primary.end_message;
+  EXPECT_NE(primary.end_message.find("non-finite"), std::string::npos) << primary.end_message;
+  // The branch ends only once a step below ds_min fails, so its last point is
+  // within 2 ds_min of the fault along the arclength (= lambda on W = 0).
+  const double ds_min = options.continuation.ds_min;
+  EXPECT_LE(primary.points.back().parameter, poisoned_above);
+  EXPECT_GT(primary.points.back().parameter, poisoned_above - 2.0 * ds_min - 1e-12);
+  // Below the fault everything still holds: MODEL.md 4, p_c = 8.
+  ASSERT_FALSE(diagram.special_points.empty());
+  EXPECT_NEAR(diagram.special_points[0].parameter, 8.0, 8e-12);
+  for (const Branch& branch : diagram.branches) {
+    for (const BranchPoint& point : branch.points) {
+      ASSERT_TRUE(point.state.allFinite() && std::isfinite(point.parameter)) << branch.label;
+      EXPECT_LE(point.parameter, poisoned_above) << branch.label;
+    }
+    if (!branch.mirrored) {
+      EXPECT_NE(branch.end_message.find("non-finite"), std::string::npos) << branch.label << ": " << branch.end_message;
+    }
+  }
+  // And such a diagram is written whole: every file parses.
+  const std::string directory = ::testing::TempDir() + "/platebif_nan_diagram";
+  StagingDirectory staging(directory);
+  std::string error;
+  ASSERT_TRUE(staging.Open(true, &error)) << error;
+  const DiagramWriter writer(system, DiagramPresentation());
+  ASSERT_TRUE(writer.Write(staging.path(), diagram, summary, nullptr, &error)) << error;
+  ASSERT_TRUE(staging.Commit(&error)) << error;
+  std::ifstream in(directory + "/summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  JsonValue json;
+  ASSERT_TRUE(ParseJson(text, &json, &error)) << error;
+  const JsonValue* status = json.Find("status");
+  ASSERT_NE(status, nullptr);
+  EXPECT_EQ(status->Find("status")->AsString(), "incomplete");
+}
+
+TEST(NumericalFailure, MaxStepsBoundsATraceWhoseStepsAllFail) {
+  // ds_min = 1e-300 would allow ~1000 halvings per point; max_steps stops it first.
+  const PlateModel model = OneModeTranslation();
+  const PlateSystem plate(model);
+  const PoisonedPlateSystem system(plate, 0.5);
+  PseudoArclength::Options options;
+  options.parameter_min = 0.0;
+  options.parameter_max = 12.0;
+  options.ds_min = 1e-300;
+  options.ds_initial = 1.0;
+  options.max_points = 10;
+  options.max_steps = 50;
+  PseudoArclength continuation(system, options);
+  BranchPoint start;
+  std::string message;
+  ASSERT_TRUE(continuation.MakeStartPoint(Eigen::VectorXd::Zero(1), 0.0, +1.0, &start, &message)) << message;
+  const PseudoArclength::Result result = continuation.Trace(start);
+  EXPECT_EQ(result.end, BranchEnd::kMaxSteps) << result.message;
+  EXPECT_EQ(result.message.rfind("reached max_steps = 50", 0), 0u) << result.message;
+  // Every tried step was counted: accepted points - 1 + rejections = max_steps.
+  EXPECT_EQ(static_cast<int>(result.points.size()) - 1 + result.rejected_steps, 50);
+}
+
+TEST(NumericalFailure, MaxStepsBelowMaxPointsIsRejectedWithTheRule) {
+  PseudoArclength::Options options;
+  options.max_points = 100;
+  options.max_steps = 99;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "PseudoArclength::Options::max_steps = 99. Violated: max_steps >= max_points");
+}
+
+TEST(Interrupt, ARequestEndsTheRunAtTheNextStepKeepingValidBranches) {
+  const PlateModel model = OneModeTranslation();
+  const PlateSystem system(model);
+  BifurcationDiagramBuilder::Options options = RangeOptions(0.0, 12.0);
+  // The "signal" arrives while the trivial branch is traced past p_c = 8.
+  int polls = 0;
+  const int polls_before_interrupt = 15;
+  options.continuation.interrupt_requested = [&polls, polls_before_interrupt] {
+    return ++polls > polls_before_interrupt;
+  };
+  BifurcationDiagramBuilder builder(system, options);
+  BifurcationDiagram diagram;
+  const BifurcationDiagramBuilder::Summary summary = builder.Build(Eigen::VectorXd::Zero(1), 0.0, &diagram);
+  EXPECT_EQ(summary.status, RunStatus::kInterrupted) << summary.FullReport();
+  EXPECT_TRUE(summary.IsUsable());
+  ASSERT_EQ(diagram.branches.size(), 1u) << "no switching after the interrupt";
+  const Branch& primary = diagram.branches[0];
+  EXPECT_EQ(primary.end_forward, BranchEnd::kInterrupted);
+  // One poll per tried step: the 15 steps before the request were all taken.
+  EXPECT_EQ(static_cast<int>(primary.points.size()), polls_before_interrupt + 1);
+  EXPECT_LT(primary.points.back().parameter, 12.0);
+  Eigen::VectorXd residual(1);
+  for (const BranchPoint& point : primary.points) {
+    system.Residual(point.state, point.parameter, residual);
+    EXPECT_LE(residual.cwiseAbs().maxCoeff(), options.continuation.newton.residual_tolerance);
+  }
+  EXPECT_TRUE(diagram.special_points.empty()) << "events are not located after the interrupt";
+}
+
+}  // namespace
+}  // namespace platebif
