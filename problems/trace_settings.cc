@@ -1,6 +1,7 @@
 #include "problems/trace_settings.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "problems/option_values.h"
@@ -58,9 +59,9 @@ void AddTraceOptions(po::options_description* description) {
        "largest step; default (lambda_to - lambda_from) / 20")
       ("continuation.max_points", po::value<int>()->default_value(2000),
        "accepted points per branch and direction, >= 2")
-      ("continuation.max_steps", po::value<int>()->default_value(40000),
+      ("continuation.max_steps", po::value<int>(),
        "steps tried (accepted and rejected) per branch and direction, >= continuation.max_points: "
-       "a hard bound on the work of one branch")
+       "a hard bound on the work of one branch; default 20 x continuation.max_points (40000)")
       ("continuation.residual_tol", po::value<double>()->default_value(defaults.continuation.newton.residual_tolerance, FormatOptionValue(defaults.continuation.newton.residual_tolerance)),
        "corrector convergence: max-norm of the residual dPiBar/dq, > 0")
       ("continuation.max_iterations", po::value<int>()->default_value(defaults.continuation.newton.max_iterations),
@@ -139,7 +140,10 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
       std::min(OptionOr<double>(values, "continuation.ds", range / 50.0), builder.continuation.ds_max);
   builder.continuation.ds_min = OptionOr<double>(values, "continuation.ds_min", builder.continuation.ds_min);
   builder.continuation.max_points = OptionOr<int>(values, "continuation.max_points", 2000);
-  builder.continuation.max_steps = OptionOr<int>(values, "continuation.max_steps", 40000);
+  // 20 tries per point: far more than the ~log2(ds_max / ds_min) halvings a hard point needs.
+  builder.continuation.max_steps = OptionOr<int>(
+      values, "continuation.max_steps",
+      static_cast<int>(std::min<long long>(20LL * builder.continuation.max_points, std::numeric_limits<int>::max())));
   builder.continuation.eigenvalue_count = mode_count;
   builder.continuation.newton.residual_tolerance =
       OptionOr<double>(values, "continuation.residual_tol", builder.continuation.newton.residual_tolerance);
