@@ -20,6 +20,7 @@
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
 #include "problems/plate_system.h"
+#include "tests/continuation/test_systems.h"
 
 namespace platebif {
 namespace {
@@ -146,6 +147,45 @@ TEST(NumericalFailure, MaxStepsBoundsATraceWhoseStepsAllFail) {
   EXPECT_EQ(result.message.rfind("reached max_steps = 50", 0), 0u) << result.message;
   // Every tried step was counted: accepted points - 1 + rejections = max_steps.
   EXPECT_EQ(static_cast<int>(result.points.size()) - 1 + result.rejected_steps, 50);
+}
+
+// F = x for lambda < 1 and F = 0 (with J = 0, dF/dlambda = 0) beyond: there
+// every (x, lambda) solves F = 0 and the bordered matrix [J, F_lambda; t^T] has
+// rank 1 < 2, so no tangent exists.
+testing_systems::LambdaSystem DegenerateBeyondOne() {
+  using testing_systems::Vec;
+  return testing_systems::LambdaSystem(
+      1, [](const Eigen::VectorXd& x, double l) { return Vec({l < 1.0 ? x(0) : 0.0}); },
+      [](const Eigen::VectorXd&, double l) { return Eigen::MatrixXd::Constant(1, 1, l < 1.0 ? 1.0 : 0.0); },
+      [](const Eigen::VectorXd&, double) { return Vec({0.0}); }, true);
+}
+
+TEST(NumericalFailure, SingularBorderedMatrixEndsTheBranchWithItsReason) {
+  const testing_systems::LambdaSystem system = DegenerateBeyondOne();
+  BifurcationDiagramBuilder::Options options = RangeOptions(0.0, 2.0);
+  BifurcationDiagramBuilder builder(system, options);
+  BifurcationDiagram diagram;
+  BifurcationDiagramBuilder::Summary summary;
+  ASSERT_NO_THROW(summary = builder.Build(Eigen::VectorXd::Zero(1), 0.0, &diagram));
+  EXPECT_EQ(summary.status, RunStatus::kIncomplete) << summary.FullReport();
+  ASSERT_EQ(diagram.branches.size(), 1u);
+  const Branch& branch = diagram.branches[0];
+  EXPECT_EQ(branch.end_forward, BranchEnd::kStepTooSmall) << branch.end_message;
+  EXPECT_NE(branch.end_message.find("singular tangent system"), std::string::npos) << branch.end_message;
+  // It stops within 2 ds_min of lambda = 1, where the matrix becomes singular.
+  EXPECT_LT(branch.points.back().parameter, 1.0);
+  EXPECT_GT(branch.points.back().parameter, 1.0 - 2.0 * options.continuation.ds_min - 1e-12);
+}
+
+TEST(NumericalFailure, SingularStartIsAFailureWithItsReasonNotAThrow) {
+  const testing_systems::LambdaSystem system = DegenerateBeyondOne();
+  BifurcationDiagramBuilder builder(system, RangeOptions(1.5, 2.0));
+  BifurcationDiagram diagram;
+  BifurcationDiagramBuilder::Summary summary;
+  ASSERT_NO_THROW(summary = builder.Build(Eigen::VectorXd::Zero(1), 1.5, &diagram));
+  EXPECT_EQ(summary.status, RunStatus::kFailed);
+  EXPECT_FALSE(summary.IsUsable());
+  EXPECT_EQ(summary.message, "the start point at lambda = 1.5 is singular (no unique tangent)");
 }
 
 TEST(NumericalFailure, MaxStepsBelowMaxPointsIsRejectedWithTheRule) {
