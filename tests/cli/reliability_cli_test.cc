@@ -26,6 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing_cli::CliTest;
 using testing_cli::ReadFile;
+using testing_cli::SplitCsvLine;
 
 // A running `platebif trace`, its stdout and stderr going to files.
 class RunningTrace {
@@ -57,14 +58,6 @@ class RunningTrace {
  private:
   pid_t pid_ = -1;
 };
-
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) cells.push_back(cell);
-  return cells;
-}
 
 // A branch CSV parses completely: a header starting with "point", then rows
 // with as many cells as the header, every cell a number (strtod consumes it

@@ -15,15 +15,8 @@ namespace {
 
 using testing_cli::CliTest;
 using testing_cli::ReadFile;
+using testing_cli::SplitCsvLine;
 using testing_cli::ShippedScene;
-
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) cells.push_back(cell);
-  return cells;
-}
 
 // The first number after "key": in a JSON text (the writer prints 17 digits).
 double FirstNumber(const std::string& json, const std::string& key) {
