@@ -277,5 +277,17 @@ TEST_F(ReliabilityCli, TwoRunsOfOneSceneWriteByteIdenticalDataFiles) {
   EXPECT_EQ(without_timing(a), without_timing(b));
 }
 
+TEST_F(ReliabilityCli, NumericalFailureWithoutAResultExits3AndWritesNothing) {
+  // An external hub (r > 0) stiffens every mode: over r in [0.2, 1] the pencil
+  // has no positive critical load to follow (MODEL.md 6, Theorem 2), so no locus starts.
+  const auto result = Run("locus --scene '" + testing_cli::ShippedScene("external_rotation.ini") +
+                          "' --vary r --from 0.2 --to 1 --out '" + Path("locus") + "'");
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_EQ(result.err,
+            "platebif locus: numerical failure, nothing written: at the start mu = 0.5 the pencil has 0 positive "
+            "critical load(s); mode 1 was asked for\n");
+  EXPECT_FALSE(fs::exists(Path("locus")));
+}
+
 }  // namespace
 }  // namespace platebif
