@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# Fresh machine to a tested build: installs what is missing, builds, runs every test.
+# Fresh machine to a tested build: installs what is missing, builds, runs every
+# test; then the same suite under AddressSanitizer + UndefinedBehaviorSanitizer
+# (build-sanitize/). SKIP_SANITIZERS=1 skips the second pass for a quick look.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+if [ "${SKIP_SANITIZERS:-0}" != 1 ]; then
+  scripts/run_sanitizers.sh
+fi
