@@ -54,3 +54,23 @@ if(PLATEBIF_BENCH_SOURCES)
   target_compile_options(platebif_bench PRIVATE ${PLATEBIF_WARNINGS})
   target_link_libraries(platebif_bench PRIVATE platebif_lib benchmark::benchmark benchmark::benchmark_main)
 endif()
+
+# libFuzzer target on the scene parser and option validation (issue 7, point
+# 5; fuzz/scene_parser_fuzzer.cc, run by scripts/run_fuzz.sh). Needs clang++:
+#   cmake -S . -B build-fuzz -DPLATEBIF_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
+# The project's code is instrumented (address, undefined, fuzzer coverage);
+# Boost, SUNDIALS and the C++ library come from Debian uninstrumented.
+option(PLATEBIF_FUZZ "Build the libFuzzer target scene_parser_fuzzer (clang++ only)" OFF)
+if(PLATEBIF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PLATEBIF_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(PLATEBIF_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_compile_options(platebif_lib PRIVATE ${PLATEBIF_SANITIZERS} -fsanitize=fuzzer-no-link)
+  add_executable(scene_parser_fuzzer ${CMAKE_SOURCE_DIR}/fuzz/scene_parser_fuzzer.cc
+    ${CMAKE_SOURCE_DIR}/cli/option_parsing.cc)
+  target_include_directories(scene_parser_fuzzer PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_options(scene_parser_fuzzer PRIVATE ${PLATEBIF_WARNINGS} ${PLATEBIF_SANITIZERS} -fsanitize=fuzzer)
+  target_link_libraries(scene_parser_fuzzer PRIVATE platebif_lib)
+  target_link_options(scene_parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()

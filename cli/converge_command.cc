@@ -73,6 +73,7 @@ int RunConvergeCommand(int argc, char** argv) {
   bool json = false;
   std::string plot_directory;
   ConvergenceStudy::Options options;
+  OptionSources sources;  // names the scene file line in a message about its value
   try {
     po::options_description described;
     AddSceneOptions(&described);
@@ -86,6 +87,7 @@ int RunConvergeCommand(int argc, char** argv) {
          "otherwise > 1");
     const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ConvergeCommandSpec(), described, std::cout);
     if (parsed.help_printed) return 0;
+    sources = parsed.sources;
     json = parsed.json;
     report.setup = SceneSetupFromOptions(parsed.values);
     if (report.setup.ritz.basis == RitzBasisKind::kPaper) {
@@ -103,7 +105,7 @@ int RunConvergeCommand(int argc, char** argv) {
     }
     plot_directory = OptionOr<std::string>(parsed.values, "plot", "");
   } catch (const UsageError& error) {
-    std::cerr << "platebif converge: " << error.what() << "\n";
+    std::cerr << "platebif converge: " << sources.Describe(error) << "\n";
     return 2;
   }
   const ConvergenceStudy study(options);

@@ -85,14 +85,14 @@ LocusSettings ReadSettings(const po::variables_map& values, const Scene& scene) 
                      ": nu must stay in -1 < nu < 0.5");
   }
   settings.mode = OptionOr<int>(values, "locus.mode", 1);
-  if (settings.mode < 1) throw UsageError("locus.mode = " + std::to_string(settings.mode) + ": must be >= 1");
+  if (settings.mode < 1) throw UsageError("locus.mode", "locus.mode = " + std::to_string(settings.mode) + ": must be >= 1");
   settings.tolerance = OptionOr<double>(values, "locus.tol", 1e-12);
   if (!(settings.tolerance >= 1e-14 && settings.tolerance <= 1e-2)) {
-    throw UsageError("locus.tol = " + FormatOptionValue(settings.tolerance) + ": must satisfy 1e-14 <= tol <= 1e-2");
+    throw UsageError("locus.tol", "locus.tol = " + FormatOptionValue(settings.tolerance) + ": must satisfy 1e-14 <= tol <= 1e-2");
   }
   settings.ds_max = OptionOr<double>(values, "locus.ds_max", (settings.to - settings.from) / 100.0);
   if (!(settings.ds_max > 0.0 && std::isfinite(settings.ds_max))) {
-    throw UsageError("locus.ds_max = " + FormatOptionValue(settings.ds_max) + ": must be finite and > 0");
+    throw UsageError("locus.ds_max", "locus.ds_max = " + FormatOptionValue(settings.ds_max) + ": must be finite and > 0");
   }
   const double current = CurrentValue(scene, settings.vary);
   settings.start = (current >= settings.from && current <= settings.to) ? current : settings.from;
@@ -114,6 +114,7 @@ int CountPositiveLoads(const PencilFamily& family, double mu) {
 int RunLocusCommand(int argc, char** argv) {
   SceneSetup setup;
   LocusSettings settings;
+  OptionSources sources;  // names the scene file line in a message about its value
   try {
     po::options_description options;
     AddSceneOptions(&options);
@@ -129,10 +130,11 @@ int RunLocusCommand(int argc, char** argv) {
         ("force", po::bool_switch(), "replace an existing output directory");
     const ParsedCommandLine parsed = ParseCommandLine(argc, argv, LocusCommandSpec(), options, std::cout);
     if (parsed.help_printed) return 0;
+    sources = parsed.sources;
     setup = SceneSetupFromOptions(parsed.values);
     settings = ReadSettings(parsed.values, setup.scene);
   } catch (const UsageError& error) {
-    std::cerr << "platebif locus: " << error.what() << "\n";
+    std::cerr << "platebif locus: " << sources.Describe(error) << "\n";
     return 2;
   }
 

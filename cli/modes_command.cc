@@ -32,12 +32,14 @@ CommandLineSpec ModesCommandSpec() {
 int RunModesCommand(int argc, char** argv) {
   ModesReport report;
   bool json = false;
+  OptionSources sources;  // names the scene file line in a message about its value
   try {
     boost::program_options::options_description options;
     AddSceneOptions(&options);
     AddToleranceOption(&options);
     const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ModesCommandSpec(), options, std::cout);
     if (parsed.help_printed) return 0;
+    sources = parsed.sources;
     json = parsed.json;
     report.setup = SceneSetupFromOptions(parsed.values);
     if (const std::optional<double> tolerance = ToleranceFromOptions(parsed.values, report.setup)) {
@@ -47,7 +49,7 @@ int RunModesCommand(int argc, char** argv) {
       std::cerr << "platebif modes: --tol " << *tolerance << ": " << choice.Describe() << "\n";
     }
   } catch (const UsageError& error) {
-    std::cerr << "platebif modes: " << error.what() << "\n";
+    std::cerr << "platebif modes: " << sources.Describe(error) << "\n";
     return 2;
   }
   const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz));

@@ -1,10 +1,14 @@
 #include "cli/option_parsing.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
-#include "problems/usage_error.h"
+#include "core/edit_distance.h"
+#include "core/ini_text.h"
+#include "core/number_text.h"
+#include "core/text_file.h"
 
 namespace platebif {
 namespace {
@@ -28,6 +32,18 @@ std::string StripDashes(const std::string& name) {
   return first == std::string::npos ? name : name.substr(first);
 }
 
+std::string Shown(const std::string& value) { return value.empty() ? "''" : value; }
+
+std::string Lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// "plate.nu = abc" for a section.key option, "--tol abc" for a command-line one.
+std::string NameAndValue(const std::string& name, const std::string& value) {
+  return name.find('.') == std::string::npos ? "--" + name + " " + Shown(value) : name + " = " + Shown(value);
+}
+
 // "not a number" / "not an integer" by the declared type of the option.
 std::string ExpectedKind(const po::options_description& options, const std::string& name) {
   const po::option_description* option = options.find_nothrow(name, false);
@@ -39,15 +55,96 @@ std::string ExpectedKind(const po::options_description& options, const std::stri
   return "not a valid value";
 }
 
-// One line for a Boost parse error, in the form of problems/usage_error.h.
+// Why `text` is no value of a number option, or "" when it is one (or the
+// option takes text). Boost's lexical_cast would take "nan", "inf" and
+// "1e999" (as inf) for a double, so every number is read here first.
+std::string ValueTextProblem(const po::option_description& option, const std::string& name, const std::string& text) {
+  const po::value_semantic* semantic = option.semantic().get();
+  std::string problem;
+  if (dynamic_cast<const po::typed_value<double>*>(semantic)) {
+    double value = 0.0;
+    switch (ReadFiniteDouble(text, &value)) {
+      case NumberText::kNumber: return "";
+      case NumberText::kNotANumber: problem = "not a number"; break;
+      case NumberText::kNotFinite: problem = "not a finite number"; break;
+      case NumberText::kOutOfRange: problem = "too large or too small in magnitude for a double"; break;
+    }
+  } else if (dynamic_cast<const po::typed_value<int>*>(semantic)) {
+    int value = 0;
+    switch (ReadInteger(text, &value)) {
+      case NumberText::kNumber: return "";
+      case NumberText::kNotANumber:
+      case NumberText::kNotFinite: problem = "not an integer"; break;
+      case NumberText::kOutOfRange: problem = "too large in magnitude for an int"; break;
+    }
+  } else {
+    return "";
+  }
+  return NameAndValue(name, text) + ": " + problem + " (" + option.description() + ")";
+}
+
+std::string KeyOf(const std::string& name) {
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos ? name : name.substr(dot + 1);
+}
+
+// The registered names a mistyped `name` most likely meant: the same name in
+// another case (motion.omega), the same key in another section (ritz.nu ->
+// plate.nu), or the nearest names by edit distance (plate.nuu -> plate.nu)
+// within the typo threshold of the key, at most three of them.
+std::vector<std::string> SuggestNames(const std::string& name, const std::vector<std::string>& candidates) {
+  // No option is this long: a pasted paragraph is not worth an O(n m) search.
+  if (name.size() > 64) return {};
+  for (const std::string& candidate : candidates) {
+    if (Lower(candidate) == Lower(name)) return {candidate};
+  }
+  std::vector<std::string> moved;
+  for (const std::string& candidate : candidates) {
+    if (candidate.find('.') != std::string::npos && Lower(KeyOf(candidate)) == Lower(KeyOf(name))) {
+      moved.push_back(candidate);
+    }
+  }
+  if (!moved.empty() && moved.size() <= 3) return moved;
+  std::vector<std::string> nearest = NearestCandidates(name, candidates, TypoThreshold(KeyOf(name)));
+  if (nearest.size() > 3) nearest.clear();
+  return nearest;
+}
+
+std::vector<std::string> LongNames(const po::options_description& options, bool sectioned_only) {
+  std::vector<std::string> names;
+  for (const auto& option : options.options()) {
+    const std::string& name = option->long_name();
+    if (name.empty() || (sectioned_only && name.find('.') == std::string::npos)) continue;
+    names.push_back(name);
+  }
+  return names;
+}
+
+// "; did you mean 'plate.nu'?" or "".
+std::string DidYouMean(const std::vector<std::string>& suggestions, const std::string& prefix) {
+  if (suggestions.empty()) return "";
+  std::vector<std::string> shown;
+  for (const std::string& suggestion : suggestions) shown.push_back(prefix + suggestion);
+  return "; did you mean " + QuotedAlternatives(shown) + "?";
+}
+
+// One line for a Boost parse error of the command line, in the form of
+// problems/usage_error.h.
 std::string DescribeBoostError(const po::error& error, const po::options_description& options) {
   if (const auto* unknown = dynamic_cast<const po::unknown_option*>(&error)) {
-    return "unrecognised option '" + unknown->get_option_name() + "'";
+    const std::string given = unknown->get_option_name();
+    std::string message = "unrecognised option '" + given + "'";
+    if (given.rfind("--", 0) == 0) message += DidYouMean(SuggestNames(StripDashes(given), LongNames(options, false)), "--");
+    return message;
   }
   if (const auto* invalid = dynamic_cast<const po::invalid_option_value*>(&error)) {
     const std::string name = StripDashes(invalid->get_option_name());
-    const std::string value = ErrorSubstitutions::Find(*invalid, "value");
-    return name + " = " + (value.empty() ? "''" : value) + ": " + ExpectedKind(options, name);
+    return NameAndValue(name, ErrorSubstitutions::Find(*invalid, "value")) + ": " + ExpectedKind(options, name);
+  }
+  if (const auto* syntax = dynamic_cast<const po::invalid_command_line_syntax*>(&error)) {
+    const std::string name = syntax->get_option_name();
+    if (syntax->kind() == po::invalid_syntax::missing_parameter) return name + ": missing its value";
+    if (syntax->kind() == po::invalid_syntax::extra_parameter) return name + " takes no value";
   }
   return error.what();
 }
@@ -80,38 +177,133 @@ void PrintHelp(const CommandLineSpec& spec, const po::options_description& all, 
       << "The command line wins over the file. Unknown options are errors.\n";
 }
 
-bool InIgnoredSection(const std::string& name, const CommandLineSpec& spec) {
-  const std::string section = name.substr(0, name.find('.'));
-  for (const std::string& ignored : spec.ignored_file_sections) {
-    if (section == ignored && name.size() > section.size()) return true;
+bool InIgnoredSection(const std::string& section, const CommandLineSpec& spec) {
+  return std::find(spec.ignored_file_sections.begin(), spec.ignored_file_sections.end(), section) !=
+         spec.ignored_file_sections.end();
+}
+
+// Checks the command line's options before store(): each given once, each
+// number well formed.
+void CheckCommandLineOptions(const po::parsed_options& given, const po::options_description& all) {
+  std::map<std::string, std::string> first_value;
+  for (const po::option& option : given.options) {
+    if (option.string_key.empty()) continue;
+    const std::string value = option.value.empty() ? "" : option.value.front();
+    const auto [previous, inserted] = first_value.emplace(option.string_key, value);
+    if (!inserted) {
+      const bool has_values = !previous->second.empty() || !value.empty();
+      throw UsageError("--" + option.string_key + " is given twice" +
+                       (has_values ? " (" + Shown(previous->second) + ", then " + Shown(value) + ")" : "") +
+                       "; give it once");
+    }
+    const po::option_description* description = all.find_nothrow(option.string_key, false);
+    if (description == nullptr || option.value.size() != 1) continue;
+    const std::string problem = ValueTextProblem(*description, option.string_key, value);
+    if (!problem.empty()) throw UsageError(option.string_key, problem);
   }
-  return false;
+}
+
+// "scene file x.ini: no such file", with the nearest file of that directory
+// when the name looks mistyped (paper_translaton.ini).
+std::string NoSuchFileMessage(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::string message = "scene file " + path + ": no such file";
+  const fs::path given(path);
+  const std::string name = given.filename().string();
+  if (name.empty() || name.size() > 255) return message;
+  std::error_code code;
+  const fs::path directory = given.has_parent_path() ? given.parent_path() : fs::path(".");
+  std::vector<std::string> names;
+  fs::directory_iterator entry(directory, code), end;
+  for (int seen = 0; !code && entry != end && seen < 1000; entry.increment(code), ++seen) {
+    if (entry->is_regular_file(code)) names.push_back(entry->path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  std::vector<std::string> nearest = NearestCandidates(name, names, TypoThreshold(name));
+  if (nearest.empty() || nearest.size() > 3) return message;
+  for (std::string& candidate : nearest) candidate = (given.parent_path() / candidate).string();
+  return message + "; did you mean " + QuotedAlternatives(nearest) + "?";
 }
 
 void StoreSceneFile(const std::string& path, const CommandLineSpec& spec, const po::options_description& options,
-                    po::variables_map* values) {
-  const std::string where = "scene file " + path + ": ";
-  std::error_code code;
-  if (!std::filesystem::exists(path, code)) throw UsageError(where + "no such file");
-  if (std::filesystem::is_directory(path, code)) throw UsageError(where + "is a directory, not a file");
-  std::ifstream in(path);
-  if (!in) throw UsageError(where + "cannot be read");
-  try {
-    // Unregistered options are let through only to skip the ignored
-    // sections; any other is rejected below exactly as Boost would.
-    const po::parsed_options parsed = po::parse_config_file(in, options, !spec.ignored_file_sections.empty());
-    for (const po::option& option : parsed.options) {
-      if (option.unregistered && !InIgnoredSection(option.string_key, spec)) {
-        throw UsageError(where + "unrecognised option '" + option.string_key + "'");
-      }
-    }
-    po::store(parsed, *values);
-  } catch (const po::error& error) {
-    throw UsageError(where + DescribeBoostError(error, options));
+                    po::variables_map* values, OptionSources* sources) {
+  std::string text, error;
+  if (!ReadSmallFile(path, kMaxSceneFileBytes, &text, &error)) {
+    if (error == "no such file") throw UsageError(NoSuchFileMessage(path));
+    if (error.rfind("is larger than", 0) == 0) error += "; a scene file is a few lines of text";
+    throw UsageError("scene file " + path + ": " + error);
   }
+  StoreSceneText(text, path, spec, options, values, sources);
 }
 
 }  // namespace
+
+std::string OptionSources::Describe(const UsageError& error) const {
+  const auto found = file_lines.find(error.option());
+  if (error.option().empty() || found == file_lines.end()) return error.what();
+  return "scene file " + scene_file + ", line " + std::to_string(found->second) + ": " + error.what();
+}
+
+void StoreSceneText(const std::string& text, const std::string& path, const CommandLineSpec& spec,
+                    const po::options_description& options, po::variables_map* values, OptionSources* sources) {
+  const std::string file = "scene file " + path;
+  const auto at = [&](int line) { return file + ", line " + std::to_string(line) + ": "; };
+  std::vector<IniEntry> entries;
+  IniError syntax;
+  if (!ParseIniText(text, &entries, &syntax)) {
+    throw UsageError((syntax.line == 0 ? file + ": " : at(syntax.line)) + syntax.message);
+  }
+  if (entries.empty()) {
+    const bool blank = text.find_first_not_of(" \t\r\n") == std::string::npos;
+    throw UsageError(file + ": " +
+                     (blank ? std::string("is empty") : "holds no options, only comments or section headers") +
+                     "; give at least one [section] and key = value, or leave out --scene for the documented "
+                     "defaults");
+  }
+  const std::vector<std::string> known = LongNames(options, true);
+  std::map<std::string, int> first_line;
+  std::vector<const IniEntry*> taken;
+  for (const IniEntry& entry : entries) {
+    const std::string name = entry.Name();
+    if (entry.section.empty()) {
+      throw UsageError(at(entry.line) + "'" + entry.key +
+                       "' is outside any section (a scene file needs [section] before key = value)" +
+                       DidYouMean(SuggestNames(name, known), ""));
+    }
+    const po::option_description* option = options.find_nothrow(name, false);
+    if (option == nullptr && InIgnoredSection(entry.section, spec)) continue;
+    if (option == nullptr) {
+      throw UsageError(at(entry.line) + "unrecognised option '" + name + "'" + DidYouMean(SuggestNames(name, known), ""));
+    }
+    const auto [previous, inserted] = first_line.emplace(name, entry.line);
+    if (!inserted) {
+      throw UsageError(at(entry.line) + name + " is given twice (first on line " + std::to_string(previous->second) +
+                       "); give it once");
+    }
+    const std::string problem = ValueTextProblem(*option, name, entry.value);
+    if (!problem.empty()) throw UsageError(at(entry.line) + problem);
+    taken.push_back(&entry);
+  }
+  sources->scene_file = path;
+  for (const IniEntry* entry : taken) {
+    const std::string name = entry->Name();
+    // The command line's value stands (store() skips this one).
+    const auto existing = values->find(name);
+    const bool overridden = existing != values->end() && !existing->second.defaulted() && !existing->second.empty();
+    po::parsed_options parsed(&options);
+    po::option option(name, {entry->value});
+    option.original_tokens = {name, entry->value};
+    parsed.options.push_back(option);
+    try {
+      po::store(parsed, *values);
+    } catch (const po::invalid_option_value& error) {
+      throw UsageError(at(entry->line) + NameAndValue(name, entry->value) + ": " + ExpectedKind(options, name));
+    } catch (const po::error& error) {
+      throw UsageError(at(entry->line) + name + ": " + error.what());
+    }
+    if (!overridden) sources->file_lines[name] = entry->line;
+  }
+}
 
 ParsedCommandLine ParseCommandLine(int argc, const char* const argv[], const CommandLineSpec& spec,
                                    const po::options_description& options, std::ostream& help_output) {
@@ -133,13 +325,14 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const argv[], const Com
     if (!stray.empty()) {
       throw UsageError("unexpected argument '" + stray.front() + "'; options are --section.key value");
     }
+    CheckCommandLineOptions(options_given, all);
     po::store(options_given, parsed.values);
   } catch (const po::error& error) {
     throw UsageError(DescribeBoostError(error, all));
   }
   if (parsed.values.count("scene")) {
     parsed.scene_file = parsed.values["scene"].as<std::string>();
-    StoreSceneFile(parsed.scene_file, spec, options, &parsed.values);
+    StoreSceneFile(parsed.scene_file, spec, options, &parsed.values, &parsed.sources);
   }
   try {
     po::notify(parsed.values);

@@ -161,6 +161,7 @@ int RunTraceCommand(int argc, char** argv) {
   std::string out_directory;
   bool force = false, plot = false, quiet = false, verbose = false;
   po::variables_map values;
+  OptionSources sources;  // names the scene file line in a message about its value
   std::optional<DiscretizationChoice> choice;
   try {
     po::options_description options;
@@ -178,6 +179,7 @@ int RunTraceCommand(int argc, char** argv) {
     const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), options, std::cout);
     if (parsed.help_printed) return 0;
     values = parsed.values;
+    sources = parsed.sources;
     setup = SceneSetupFromOptions(values);
     if (const std::optional<double> tolerance = ToleranceFromOptions(values, setup)) {
       // --tol (problems/discretization_choice.h) replaces ritz.nx and ritz.ny.
@@ -193,7 +195,7 @@ int RunTraceCommand(int argc, char** argv) {
     if (out_directory.empty()) throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
     if (quiet && verbose) throw UsageError("--quiet and --verbose: give at most one");
   } catch (const UsageError& error) {
-    std::cerr << "platebif trace: " << error.what() << "\n";
+    std::cerr << "platebif trace: " << sources.Describe(error) << "\n";
     return 2;
   }
   // Before the work, not after it: a run must not end without its pictures.
@@ -214,7 +216,7 @@ int RunTraceCommand(int argc, char** argv) {
   try {
     settings = TraceSettingsFromOptions(values, setup.scene, setup.mode_count, first_critical);
   } catch (const UsageError& error) {
-    std::cerr << "platebif trace: " << error.what() << "\n";
+    std::cerr << "platebif trace: " << sources.Describe(error) << "\n";
     return 2;
   }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/edit_distance.h"
 #include "problems/option_values.h"
 #include "problems/usage_error.h"
 
@@ -20,7 +21,17 @@ std::vector<std::string> PhysicalPlateOptions() {
 }
 
 [[noreturn]] void Fail(const std::string& name, const std::string& value, const std::string& rule) {
-  throw UsageError(name + " = " + value + ": " + rule);
+  throw UsageError(name, name + " = " + (value.empty() ? "''" : value) + ": " + rule);
+}
+
+// "must be one of rest, translation, rotation", with the nearest name when
+// `value` looks like a typo of one ("translaton", "Rotation").
+std::string OneOf(const std::string& value, const std::vector<std::string>& names) {
+  std::string rule = "must be one of ";
+  for (std::size_t i = 0; i < names.size(); ++i) rule += (i > 0 ? ", " : "") + names[i];
+  const std::vector<std::string> nearest = NearestCandidates(value, names, TypoThreshold(value));
+  if (!nearest.empty()) rule += "; did you mean " + QuotedAlternatives(nearest) + "?";
+  return rule;
 }
 
 void RequirePositive(const po::variables_map& values, const std::string& name) {
@@ -51,7 +62,7 @@ void CheckValueRanges(const po::variables_map& values) {
 SceneKind ParseSceneKind(const po::variables_map& values) {
   const std::string name = OptionOr<std::string>(values, "scene.kind", "rest");
   SceneKind kind = SceneKind::kRest;
-  if (!FromString(name, &kind)) Fail("scene.kind", name, "must be one of rest, translation, rotation");
+  if (!FromString(name, &kind)) Fail("scene.kind", name, OneOf(name, {"rest", "translation", "rotation"}));
   return kind;
 }
 
@@ -184,17 +195,18 @@ Scene BuildScene(const po::variables_map& values) {
 RitzSettings BuildRitzSettings(const po::variables_map& values) {
   RitzSettings ritz;
   const std::string basis = OptionOr<std::string>(values, "ritz.basis", "legendre");
-  if (!FromString(basis, &ritz.basis)) Fail("ritz.basis", basis, "must be one of legendre, paper, graded");
+  if (!FromString(basis, &ritz.basis)) Fail("ritz.basis", basis, OneOf(basis, {"legendre", "paper", "graded"}));
   ritz.nx = GivenOption<int>(values, "ritz.nx").value_or(ritz.basis == RitzBasisKind::kPaper ? 1 : 12);
   ritz.ny = OptionOr(values, "ritz.ny", 1);
   ritz.degree = OptionOr(values, "ritz.degree", 0);
   ritz.grading = OptionOr(values, "ritz.grading", 0.0);
   const std::string symmetry = OptionOr<std::string>(values, "ritz.symmetry", "all");
   if (!FromString(symmetry, &ritz.symmetry)) {
-    Fail("ritz.symmetry", symmetry, "must be one of all, symmetric, antisymmetric");
+    Fail("ritz.symmetry", symmetry, OneOf(symmetry, {"all", "symmetric", "antisymmetric"}));
   }
   std::string error;
-  if (!ritz.IsValid(&error)) throw UsageError(error);
+  // RitzSettings::IsValid names the option first ("ritz.nx = 0: ...").
+  if (!ritz.IsValid(&error)) throw UsageError(error.substr(0, error.find(" = ")), error);
   return ritz;
 }
 

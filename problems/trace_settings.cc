@@ -78,41 +78,41 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
                                        double first_critical_load) {
   TraceSettings settings;
   if (scene.kind == SceneKind::kRest) {
-    throw UsageError("scene.kind = rest: has no load to continue in; use translation or rotation");
+    throw UsageError("scene.kind", "scene.kind = rest: has no load to continue in; use translation or rotation");
   }
   const bool translation = scene.kind == SceneKind::kTranslation;
   settings.parameter = translation ? LoadParameter::kP : LoadParameter::kGamma2;
   if (const auto name = GivenOption<std::string>(values, "continuation.parameter")) {
     if (!FromString(*name, &settings.parameter)) {
-      throw UsageError("continuation.parameter = " + *name + ": must be one of p, A, gamma2, Omega");
+      throw UsageError("continuation.parameter", "continuation.parameter = " + *name + ": must be one of p, A, gamma2, Omega");
     }
     const bool fits = translation ? (settings.parameter == LoadParameter::kP || settings.parameter == LoadParameter::kA)
                                   : (settings.parameter == LoadParameter::kGamma2 ||
                                      settings.parameter == LoadParameter::kOmega);
     if (!fits) {
-      throw UsageError("continuation.parameter = " + *name + ": a " + ToString(scene.kind) +
+      throw UsageError("continuation.parameter", "continuation.parameter = " + *name + ": a " + ToString(scene.kind) +
                        " scene continues in " + (translation ? "p or A" : "gamma2 or Omega"));
     }
   }
   const bool physical = settings.parameter == LoadParameter::kA || settings.parameter == LoadParameter::kOmega;
   if (physical && !scene.has_physical_plate) {
-    throw UsageError("continuation.parameter = " + ToString(settings.parameter) +
+    throw UsageError("continuation.parameter", "continuation.parameter = " + ToString(settings.parameter) +
                      ": needs a physical plate (plate.a, plate.b, plate.h, plate.E, plate.rho)");
   }
   auto to_lambda = [&](double value) { return physical ? scene.DimensionlessLoad(value) : value; };
   settings.from = OptionOr<double>(values, "continuation.from", 0.0);
-  if (!std::isfinite(settings.from)) throw UsageError("continuation.from = " + FormatOptionValue(settings.from) + ": must be finite");
+  if (!std::isfinite(settings.from)) throw UsageError("continuation.from", "continuation.from = " + FormatOptionValue(settings.from) + ": must be finite");
   if (settings.parameter == LoadParameter::kOmega && settings.from < 0.0) {
-    throw UsageError("continuation.from = " + FormatOptionValue(settings.from) +
+    throw UsageError("continuation.from", "continuation.from = " + FormatOptionValue(settings.from) +
                      ": Omega ranges must be >= 0 (the sense of spin does not matter)");
   }
   if (settings.parameter == LoadParameter::kGamma2 && settings.from < 0.0) {
-    throw UsageError("continuation.from = " + FormatOptionValue(settings.from) + ": gamma2 = Omega^2 a^4 rho h / D must be >= 0");
+    throw UsageError("continuation.from", "continuation.from = " + FormatOptionValue(settings.from) + ": gamma2 = Omega^2 a^4 rho h / D must be >= 0");
   }
   settings.lambda_from = to_lambda(settings.from);
   if (const auto to = GivenOption<double>(values, "continuation.to")) {
     settings.to = *to;
-    if (!std::isfinite(settings.to)) throw UsageError("continuation.to = " + FormatOptionValue(settings.to) + ": must be finite");
+    if (!std::isfinite(settings.to)) throw UsageError("continuation.to", "continuation.to = " + FormatOptionValue(settings.to) + ": must be finite");
     settings.lambda_to = to_lambda(settings.to);
   } else {
     settings.to_defaulted = true;
@@ -120,7 +120,7 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
     settings.to = physical ? scene.PhysicalLoad(settings.lambda_to) : settings.lambda_to;
   }
   if (!(settings.lambda_to > settings.lambda_from)) {
-    throw UsageError("continuation.to = " + FormatOptionValue(settings.to) +
+    throw UsageError("continuation.to", "continuation.to = " + FormatOptionValue(settings.to) +
                      ": the load range is empty; continuation.to must exceed continuation.from = " +
                      FormatOptionValue(settings.from));
   }
@@ -156,32 +156,34 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
   // Each option's own rule, named as the user spells it.
   const double tol = builder.location.tolerance;
   if (!(tol >= 1e-14 && tol <= 1e-2)) {
-    throw UsageError("continuation.tol = " + FormatOptionValue(tol) + ": must satisfy 1e-14 <= tol <= 1e-2");
+    throw UsageError("continuation.tol", "continuation.tol = " + FormatOptionValue(tol) + ": must satisfy 1e-14 <= tol <= 1e-2");
   }
   const auto& c = builder.continuation;
   if (!(c.ds_min > 0.0 && std::isfinite(c.ds_min))) {
-    throw UsageError("continuation.ds_min = " + FormatOptionValue(c.ds_min) + ": must be finite and > 0");
+    throw UsageError("continuation.ds_min", "continuation.ds_min = " + FormatOptionValue(c.ds_min) + ": must be finite and > 0");
   }
   if (!(c.ds_max >= c.ds_min && std::isfinite(c.ds_max))) {
-    throw UsageError("continuation.ds_max = " + FormatOptionValue(c.ds_max) + ": must be finite and >= continuation.ds_min");
+    throw UsageError("continuation.ds_max", "continuation.ds_max = " + FormatOptionValue(c.ds_max) + ": must be finite and >= continuation.ds_min");
   }
   if (!(c.ds_initial >= c.ds_min)) {
-    throw UsageError("continuation.ds = " + FormatOptionValue(c.ds_initial) + ": must be >= continuation.ds_min");
+    throw UsageError("continuation.ds", "continuation.ds = " + FormatOptionValue(c.ds_initial) + ": must be >= continuation.ds_min");
   }
-  if (c.max_points < 2) throw UsageError("continuation.max_points = " + std::to_string(c.max_points) + ": must be >= 2");
+  if (c.max_points < 2) throw UsageError("continuation.max_points", "continuation.max_points = " + std::to_string(c.max_points) + ": must be >= 2");
   if (!(c.newton.residual_tolerance > 0.0 && std::isfinite(c.newton.residual_tolerance))) {
-    throw UsageError("continuation.residual_tol = " + FormatOptionValue(c.newton.residual_tolerance) +
+    throw UsageError("continuation.residual_tol", "continuation.residual_tol = " + FormatOptionValue(c.newton.residual_tolerance) +
                      ": must be finite and > 0");
   }
   if (c.newton.max_iterations < 1) {
-    throw UsageError("continuation.max_iterations = " + std::to_string(c.newton.max_iterations) + ": must be >= 1");
+    throw UsageError("continuation.max_iterations", "continuation.max_iterations = " + std::to_string(c.newton.max_iterations) + ": must be >= 1");
   }
   if (builder.max_depth < 0) {
-    throw UsageError(std::string(GivenOption<int>(values, "depth") ? "--depth" : "continuation.depth") + " = " +
+    const bool short_form = GivenOption<int>(values, "depth").has_value();
+    throw UsageError(short_form ? "depth" : "continuation.depth",
+                     std::string(short_form ? "--depth" : "continuation.depth") + " = " +
                      std::to_string(builder.max_depth) + ": must be >= 0");
   }
   if (!(builder.switch_amplitude > 0.0 && std::isfinite(builder.switch_amplitude))) {
-    throw UsageError("continuation.switch_amplitude = " + FormatOptionValue(builder.switch_amplitude) +
+    throw UsageError("continuation.switch_amplitude", "continuation.switch_amplitude = " + FormatOptionValue(builder.switch_amplitude) +
                      ": must be finite and > 0");
   }
   std::string error;

@@ -2,6 +2,7 @@
 #define PLATEBIF_PROBLEMS_USAGE_ERROR_H_
 
 #include <stdexcept>
+#include <string>
 
 namespace platebif {
 
@@ -12,7 +13,19 @@ namespace platebif {
 // command reports it on stderr and exits with code 2.
 class UsageError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit UsageError(const std::string& message) : std::runtime_error(message) {}
+  // A message about one option ("plate.nu"), so the command line parser can
+  // say where its value came from (cli/option_parsing.h, OptionSources):
+  // the message itself does not name the scene file.
+  UsageError(std::string option, const std::string& message)
+      : std::runtime_error(message), option_(std::move(option)) {}
+
+  // The section.key option the message is about; empty when it is about
+  // several or none.
+  const std::string& option() const { return option_; }
+
+ private:
+  std::string option_;
 };
 
 }  // namespace platebif

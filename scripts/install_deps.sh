@@ -3,7 +3,8 @@
 # Skips apt entirely when everything is already present, so repeated runs are fast.
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libsundials-dev
-          libboost-program-options-dev libgtest-dev libbenchmark-dev gnuplot-nox)
+          libboost-program-options-dev libgtest-dev libbenchmark-dev gnuplot-nox
+          clang libclang-rt-14-dev)  # clang, libFuzzer: scripts/run_fuzz.sh
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -213,34 +213,43 @@ TEST_F(ModesCli, OutOfRangeValuesAreUsageErrors) {
   ExpectUsageError("modes --plate.nu -1", "platebif modes: plate.nu = -1: must satisfy -1 < nu < 0.5");
   ExpectUsageError(panel + " --plate.a -1", "platebif modes: plate.a = -1: must be finite and > 0");
   ExpectUsageError(panel + " --plate.E 0", "platebif modes: plate.E = 0: must be finite and > 0");
-  ExpectUsageError(panel + " --plate.rho nan", "platebif modes: plate.rho = nan: must be finite and > 0");
+  // NaN and infinities are refused as they are read (tests/cli/scene_file_errors_test.cc).
+  ExpectUsageError(panel + " --plate.rho nan",
+                   "platebif modes: plate.rho = nan: not a finite number (density rho [kg/m^3]; finite, > 0)");
   ExpectUsageError("modes --ritz.nx 0", "platebif modes: ritz.nx = 0: must be an integer >= 1");
   ExpectUsageError("modes --ritz.ny 0", "platebif modes: ritz.ny = 0: must be an integer >= 1");
   ExpectUsageError("modes --scene '" + Scene("internal_rotation.ini") + "' --motion.R inf",
-                   "platebif modes: motion.R = inf: must be finite");
+                   "platebif modes: motion.R = inf: not a finite number (signed hub radius R [m] (rotation; needs a "
+                   "physical plate): > 0 external, < 0 internal cantilever; finite)");
   ExpectUsageError("modes --scene.kind rotation --motion.gamma2 -1",
                    "platebif modes: motion.gamma2 = -1: must be finite and >= 0 (gamma^2 = rho h Omega^2 a^4 / D)");
 }
 
 TEST_F(ModesCli, UnknownOptionsAreUsageErrors) {
-  ExpectUsageError("modes --plate.nuu 0.3", "platebif modes: unrecognised option '--plate.nuu'");
+  ExpectUsageError("modes --plate.nuu 0.3",
+                   "platebif modes: unrecognised option '--plate.nuu'; did you mean '--plate.nu'?");
   // No prefix guessing: a truncated name is not silently completed.
   ExpectUsageError("modes --plate.n 0.3", "platebif modes: unrecognised option '--plate.n'");
   const std::string scene = WriteScene("typo.ini", "[plate]\nnu = 0.3\nnuu = 0.3\n");
   ExpectUsageError("modes --scene '" + scene + "'",
-                   "platebif modes: scene file " + scene + ": unrecognised option 'plate.nuu'");
+                   "platebif modes: scene file " + scene + ", line 3: unrecognised option 'plate.nuu'; did you "
+                   "mean 'plate.nu'?");
   const std::string stray = WriteScene("stray.ini", "[plate]\nc = 1\n[solver]\ntolerance = 1\n");
   ExpectUsageError("modes --scene '" + stray + "'",
-                   "platebif modes: scene file " + stray + ": unrecognised option 'solver.tolerance'");
+                   "platebif modes: scene file " + stray + ", line 4: unrecognised option 'solver.tolerance'");
   ExpectUsageError("modes extra", "platebif modes: unexpected argument 'extra'; options are --section.key value");
 }
 
 TEST_F(ModesCli, MalformedValuesAreUsageErrors) {
-  ExpectUsageError("modes --plate.nu abc", "platebif modes: plate.nu = abc: not a number");
-  ExpectUsageError("modes --ritz.nx 1.5", "platebif modes: ritz.nx = 1.5: not an integer");
+  ExpectUsageError("modes --plate.nu abc",
+                   "platebif modes: plate.nu = abc: not a number (Poisson's ratio nu [-]; -1 < nu < 0.5)");
+  ExpectUsageError("modes --ritz.nx 1.5",
+                   "platebif modes: ritz.nx = 1.5: not an integer (functions along xi (root to tip), 1 to 200; "
+                   "default 12 (legendre), must be 1 (paper))");
   const std::string scene = WriteScene("malformed.ini", "[plate]\nnu = 0.3x\n");
   ExpectUsageError("modes --scene '" + scene + "'",
-                   "platebif modes: scene file " + scene + ": plate.nu = 0.3x: not a number");
+                   "platebif modes: scene file " + scene +
+                       ", line 2: plate.nu = 0.3x: not a number (Poisson's ratio nu [-]; -1 < nu < 0.5)");
 }
 
 TEST_F(ModesCli, MissingSceneFileIsAUsageError) {

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer target on the scene parser and option validation
+# (fuzz/scene_parser_fuzzer.cc) with clang++ and AddressSanitizer +
+# UndefinedBehaviorSanitizer into build-fuzz/, then fuzzes for FUZZ_SECONDS
+# (default 60) from a copy of the seed corpus tests/fuzz/corpus/ (the seeds
+# stay as committed). Exit 0: no finding. Any crash, leak, UB report, timeout
+# (FUZZ_TIMEOUT seconds for one input, default 10) or excess memory
+# (FUZZ_RSS_MB, default 2048) makes libFuzzer write the input to
+# build-fuzz/findings/ and this script exit non-zero; add the input to the
+# corpus once it is fixed.
+#
+#   bash scripts/run_fuzz.sh                 # 60 s
+#   FUZZ_SECONDS=600 bash scripts/run_fuzz.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+FUZZ_SECONDS="${FUZZ_SECONDS:-60}"
+FUZZ_TIMEOUT="${FUZZ_TIMEOUT:-10}"
+FUZZ_RSS_MB="${FUZZ_RSS_MB:-2048}"
+FUZZ_JOBS="${FUZZ_JOBS:-$(nproc)}"
+
+scripts/install_deps.sh
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPLATEBIF_FUZZ=ON \
+  "${launcher[@]}" >/dev/null
+cmake --build build-fuzz -j"$FUZZ_JOBS" --target scene_parser_fuzzer
+
+work=build-fuzz/corpus
+findings=build-fuzz/findings
+rm -rf "$work" "$findings"
+mkdir -p "$work" "$findings"
+cp tests/fuzz/corpus/* "$work"/
+
+# detect_leaks: LeakSanitizer at the end of every run; a UB report aborts
+# (-fno-sanitize-recover), so libFuzzer sees it as a crash.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+status=0
+build-fuzz/scene_parser_fuzzer "$work" \
+  -max_total_time="$FUZZ_SECONDS" -timeout="$FUZZ_TIMEOUT" -rss_limit_mb="$FUZZ_RSS_MB" \
+  -max_len=4096 -print_final_stats=1 -artifact_prefix="$findings/" -dict=tests/fuzz/scene.dict \
+  || status=$?
+if [ "$status" -ne 0 ] || [ -n "$(ls -A "$findings")" ]; then
+  echo "run_fuzz.sh: finding(s) in $findings (exit $status):" >&2
+  ls -l "$findings" >&2
+  exit 1
+fi
+echo "run_fuzz.sh: no findings in ${FUZZ_SECONDS} s"

@@ -1,0 +1,363 @@
+// The malformed-input table of issue 7, point 2: one test per row, each
+// pinning the exact message on stderr and exit code 2 of the real executable.
+// The expected strings are the documented messages (README.md, "Bad input";
+// cli/option_parsing.h, core/ini_text.h, core/text_file.h); positions (line,
+// column) are counted by hand in the scene text each test writes.
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/cli/cli_test_support.h"
+
+namespace platebif {
+namespace {
+
+using testing_cli::CliTest;
+using testing_cli::RunResult;
+
+class SceneFileErrors : public CliTest {
+ protected:
+  // Writes `text` byte for byte (NULs included) as scene file `name`.
+  std::string Scene(const std::string& name, const std::string& text) const {
+    const std::string path = Path(name);
+    std::ofstream(path, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
+    return path;
+  }
+
+  // `platebif COMMAND --scene PATH EXTRA` exits 2 with exactly `message`
+  // (after the "platebif COMMAND: " prefix) and nothing on stdout.
+  void ExpectError(const std::string& command, const std::string& path, const std::string& message,
+                   const std::string& extra = "") const {
+    const std::string arguments = command + " --scene '" + path + "'" + extra;
+    const RunResult result = Run(arguments);
+    EXPECT_EQ(result.exit_code, 2) << "platebif " << arguments << ": expected exit code 2";
+    EXPECT_EQ(result.err, "platebif " + command + ": " + message + "\n") << "platebif " << arguments;
+    EXPECT_EQ(result.out, "") << "platebif " << arguments << ": expected nothing on stdout";
+  }
+
+  // The same for a command line without a scene file.
+  void ExpectCommandLineError(const std::string& arguments, const std::string& message) const {
+    const RunResult result = Run(arguments);
+    EXPECT_EQ(result.exit_code, 2) << "platebif " << arguments << ": expected exit code 2";
+    EXPECT_EQ(result.err, message + "\n") << "platebif " << arguments;
+  }
+
+  // `platebif trace` refuses the scene before it creates anything: neither
+  // the output directory nor its hidden staging sibling (core/atomic_file.h)
+  // appears in the scratch directory.
+  void ExpectTraceErrorCreatesNothing(const std::string& path, const std::string& message) const {
+    ExpectError("trace", path, message, " --out '" + Path("diagram") + "'");
+    for (const auto& entry : std::filesystem::directory_iterator(directory_)) {
+      EXPECT_EQ(entry.path().filename().string().find("diagram"), std::string::npos)
+          << "platebif trace created " << entry.path();
+    }
+  }
+};
+
+const char kNuHelp[] = "Poisson's ratio nu [-]; -1 < nu < 0.5";
+const char kNxHelp[] = "functions along xi (root to tip), 1 to 200; default 12 (legendre), must be 1 (paper)";
+
+TEST_F(SceneFileErrors, DuplicateKeyNamesTheKeyAndBothLines) {
+  const std::string path = Scene("duplicate.ini", "[plate]\nnu = 0.3\nc = 1\nnu = 0.2\n");
+  ExpectError("modes", path, "scene file " + path + ", line 4: plate.nu is given twice (first on line 2); give it once");
+  // A second [plate] header does not make the key new.
+  const std::string again = Scene("again.ini", "[plate]\nnu = 0.3\n[ritz]\nnx = 4\n[plate]\nnu = 0.2\n");
+  ExpectError("modes", again, "scene file " + again + ", line 6: plate.nu is given twice (first on line 2); give it once");
+}
+
+TEST_F(SceneFileErrors, DuplicateOptionOnTheCommandLineShowsBothValues) {
+  ExpectCommandLineError("modes --plate.nu 0.3 --plate.nu 0.4",
+                         "platebif modes: --plate.nu is given twice (0.3, then 0.4); give it once");
+}
+
+TEST_F(SceneFileErrors, KeyOutsideAnySectionSuggestsItsSection) {
+  const std::string path = Scene("no_section.ini", "nu = 0.3\n[plate]\nc = 1\n");
+  ExpectError("modes", path,
+              "scene file " + path + ", line 1: 'nu' is outside any section (a scene file needs [section] before "
+              "key = value); did you mean 'plate.nu'?");
+}
+
+TEST_F(SceneFileErrors, NonNumericTextSaysWhatIsAllowed) {
+  const std::string path = Scene("word.ini", "[plate]\nnu = abc\n");
+  ExpectError("modes", path, "scene file " + path + ", line 2: plate.nu = abc: not a number (" + kNuHelp + ")");
+  const std::string empty = Scene("empty_value.ini", "[plate]\nnu =\n");
+  ExpectError("modes", empty, "scene file " + empty + ", line 2: plate.nu = '': not a number (" + kNuHelp + ")");
+  ExpectCommandLineError("modes --plate.nu abc", std::string("platebif modes: plate.nu = abc: not a number (") +
+                                                     kNuHelp + ")");
+}
+
+TEST_F(SceneFileErrors, NanIsNotAFiniteNumber) {
+  const std::string path = Scene("nan.ini", "[plate]\nc = 1\nnu = nan\n");
+  ExpectError("modes", path, "scene file " + path + ", line 3: plate.nu = nan: not a finite number (" + kNuHelp + ")");
+  // Boost's lexical_cast would take these; strtod would take "NaN(1)".
+  ExpectCommandLineError("modes --plate.nu NaN",
+                         std::string("platebif modes: plate.nu = NaN: not a finite number (") + kNuHelp + ")");
+}
+
+TEST_F(SceneFileErrors, InfinityIsNotAFiniteNumber) {
+  const std::string path = Scene("inf.ini", "[scene]\nkind = translation\n[motion]\np = inf\n");
+  ExpectError("modes", path,
+              "scene file " + path + ", line 4: motion.p = inf: not a finite number (dimensionless acceleration "
+              "p = rho h A a^3 / D [-] (translation); finite; default 0)");
+  const std::string spelled = Scene("infinity.ini", "[scene]\nkind = translation\n[motion]\np = Infinity\n");
+  ExpectError("modes", spelled,
+              "scene file " + spelled + ", line 4: motion.p = Infinity: not a finite number (dimensionless "
+              "acceleration p = rho h A a^3 / D [-] (translation); finite; default 0)");
+}
+
+TEST_F(SceneFileErrors, MinusInfinityIsNotAFiniteNumber) {
+  const std::string path = Scene("minus_inf.ini", "[scene]\nkind = rotation\n[motion]\nr = -inf\n");
+  ExpectError("modes", path,
+              "scene file " + path + ", line 4: motion.r = -inf: not a finite number (hub radius ratio r = R / a "
+              "[-] (rotation); finite; default 0)");
+}
+
+// Every option's own range, each value read from the file: the message names
+// the file and the line of the value. The rules are the documented ones
+// (README.md scene file reference, problems/scene_file.h, trace_settings.h).
+TEST_F(SceneFileErrors, OutOfRangeValuesNameFileLineAndRule) {
+  struct Row {
+    std::string command, text, message;
+  };
+  const std::string rotation = "[scene]\nkind = rotation\n";
+  const std::string translation = "[scene]\nkind = translation\n";
+  const std::vector<Row> rows = {
+      {"modes", "[plate]\na = 0\n", "line 2: plate.a = 0: must be finite and > 0"},
+      {"modes", "[plate]\nb = -0.5\n", "line 2: plate.b = -0.5: must be finite and > 0"},
+      {"modes", "[plate]\nh = 0\n", "line 2: plate.h = 0: must be finite and > 0"},
+      {"modes", "[plate]\nE = -7e10\n", "line 2: plate.E = -7e+10: must be finite and > 0"},
+      {"modes", "[plate]\nrho = 0\n", "line 2: plate.rho = 0: must be finite and > 0"},
+      {"modes", "[plate]\nnu = 0.5\n", "line 2: plate.nu = 0.5: must satisfy -1 < nu < 0.5"},
+      {"modes", "[plate]\nnu = -1\n", "line 2: plate.nu = -1: must satisfy -1 < nu < 0.5"},
+      {"modes", "[plate]\nc = 0\n", "line 2: plate.c = 0: must be finite and > 0"},
+      {"modes", rotation + "[motion]\ngamma2 = -1\n",
+       "line 4: motion.gamma2 = -1: must be finite and >= 0 (gamma^2 = rho h Omega^2 a^4 / D)"},
+      {"modes", "[ritz]\nnx = 0\n", "line 2: ritz.nx = 0: must be an integer >= 1"},
+      {"modes", "[ritz]\nnx = 201\n", "line 2: ritz.nx = 201: must be <= 200"},
+      {"modes", "[ritz]\nny = 0\n", "line 2: ritz.ny = 0: must be an integer >= 1"},
+      {"modes", "[ritz]\nny = 201\n", "line 2: ritz.ny = 201: must be <= 200"},
+      {"modes", "[ritz]\nbasis = graded\ndegree = 1\n", "line 3: ritz.degree = 1: must be 0 (default) or 2..20"},
+      {"modes", "[ritz]\ngrading = 1\n", "line 2: ritz.grading = 1: must be 0 (default) or 0 < grading < 1"},
+      {"modes", "[modes]\ncount = 0\n", "line 2: modes.count = 0: must be an integer >= 1"},
+      {"trace", translation + "[continuation]\ntol = 0.1\n",
+       "line 4: continuation.tol = 0.1: must satisfy 1e-14 <= tol <= 1e-2"},
+      {"trace", translation + "[continuation]\nds_min = 0\n", "line 4: continuation.ds_min = 0: must be finite and > 0"},
+      {"trace", translation + "[continuation]\nds_min = 0.01\nds_max = 0.001\n",
+       "line 5: continuation.ds_max = 0.001: must be finite and >= continuation.ds_min"},
+      {"trace", translation + "[continuation]\nmax_points = 1\n", "line 4: continuation.max_points = 1: must be >= 2"},
+      {"trace", translation + "[continuation]\nresidual_tol = 0\n",
+       "line 4: continuation.residual_tol = 0: must be finite and > 0"},
+      {"trace", translation + "[continuation]\nmax_iterations = 0\n",
+       "line 4: continuation.max_iterations = 0: must be >= 1"},
+      {"trace", translation + "[continuation]\ndepth = -1\n", "line 4: continuation.depth = -1: must be >= 0"},
+      {"trace", translation + "[continuation]\nswitch_amplitude = 0\n",
+       "line 4: continuation.switch_amplitude = 0: must be finite and > 0"},
+      {"trace", rotation + "[continuation]\nfrom = -1\n",
+       "line 4: continuation.from = -1: gamma2 = Omega^2 a^4 rho h / D must be >= 0"},
+      {"trace", translation + "[continuation]\nfrom = 5\nto = 5\n",
+       "line 5: continuation.to = 5: the load range is empty; continuation.to must exceed continuation.from = 5"},
+  };
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string path = Scene("range_" + std::to_string(i) + ".ini", rows[i].text);
+    const std::string message = "scene file " + path + ", " + rows[i].message;
+    if (rows[i].command == "trace") {
+      ExpectTraceErrorCreatesNothing(path, message);
+    } else {
+      ExpectError("modes", path, message);
+    }
+  }
+  // The command line wins over the file, and its own value is not the file's.
+  const std::string path = Scene("override.ini", "[plate]\nnu = 0.2\n");
+  ExpectError("modes", path, "plate.nu = 0.7: must satisfy -1 < nu < 0.5", " --plate.nu 0.7");
+}
+
+// An empty scene file is an error, not silently the defaults: a demanding user
+// who names a file means its contents, and an empty one is a truncated write
+// or the wrong path. Without --scene the defaults apply (README.md).
+TEST_F(SceneFileErrors, EmptyFileIsRefused) {
+  const std::string path = Scene("empty.ini", "");
+  ExpectError("modes", path,
+              "scene file " + path + ": is empty; give at least one [section] and key = value, or leave out "
+              "--scene for the documented defaults");
+  const std::string comments = Scene("comments.ini", "# nothing yet\n[plate]\n\n");
+  ExpectError("modes", comments,
+              "scene file " + comments + ": holds no options, only comments or section headers; give at least "
+              "one [section] and key = value, or leave out --scene for the documented defaults");
+}
+
+TEST_F(SceneFileErrors, BinaryFileWithNulIsNotText) {
+  const char with_nul[] = "[plate]\nnu = 0.3\0\n";
+  const std::string path = Scene("nul.ini", std::string(with_nul, sizeof(with_nul) - 1));
+  ExpectError("modes", path, "scene file " + path + ": is not a text file (NUL byte on line 2, column 9)");
+  const std::string escape = Scene("escape.ini", "[plate]\n\x1b[31mnu = 0.3\n");
+  ExpectError("modes", escape, "scene file " + escape + ": is not a text file (control character 0x1b on line 2, column 1)");
+}
+
+TEST_F(SceneFileErrors, InvalidUtf8IsNotText) {
+  // "café" in Latin-1: 0xe9 starts a 3-byte UTF-8 sequence that '\n' breaks.
+  const std::string path = Scene("latin1.ini", "[plate]\n# caf\xe9\nnu = 0.3\n");
+  ExpectError("modes", path, "scene file " + path + ": is not UTF-8 text (byte 0xe9 on line 2, column 6)");
+}
+
+TEST_F(SceneFileErrors, Utf8CommentsByteOrderMarkAndCrlfAreFine) {
+  const std::string path = Scene("windows.ini", "\xEF\xBB\xBF# \xCE\xBD = Poisson\r\n[plate]\r\nnu = 0.25\r\n");
+  const RunResult result = Run("modes --json --scene '" + path + "'");
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("\"nu\": 0.25"), std::string::npos) << result.out;
+}
+
+TEST_F(SceneFileErrors, DirectoryIsNotAFile) {
+  const std::string path = Path("scenes.ini");
+  std::filesystem::create_directory(path);
+  ExpectError("modes", path, "scene file " + path + ": is a directory, not a file");
+}
+
+TEST_F(SceneFileErrors, UnreadableFileGivesTheSystemsReason) {
+  const std::string path = Scene("secret.ini", "[plate]\nnu = 0.3\n");
+  ASSERT_EQ(::chmod(path.c_str(), 0), 0);
+  const std::string message = "platebif modes: scene file " + path + ": cannot be read (Permission denied)\n";
+  const int probe = ::open(path.c_str(), O_RDONLY);
+  if (probe < 0) {
+    ExpectError("modes", path, "scene file " + path + ": cannot be read (Permission denied)");
+    return;
+  }
+  ::close(probe);
+  // Root (CAP_DAC_OVERRIDE) reads a mode-000 file, and CI runs as root: run
+  // the command as user nobody instead, which the mode does keep out.
+  if (::geteuid() != 0 || !std::filesystem::exists("/usr/bin/setpriv")) {
+    GTEST_SKIP() << "privileged to read a mode-000 file, and cannot drop to user nobody (setpriv)";
+  }
+  const std::string err = Path("stderr_nobody");
+  const std::string command = "/usr/bin/setpriv --reuid=65534 --regid=65534 --clear-groups '" +
+                              std::string(PLATEBIF_EXECUTABLE) + "' modes --scene '" + path + "' >/dev/null 2>'" +
+                              err + "' </dev/null";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << command;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << command;
+  EXPECT_EQ(testing_cli::ReadFile(err), message) << command;
+}
+
+TEST_F(SceneFileErrors, ReadErrorGivesTheSystemsReason) {
+  // Reading /proc/self/mem at offset 0 fails with EIO for every user, root
+  // included: the address is never mapped (proc(5)).
+  if (!std::filesystem::exists("/proc/self/mem")) GTEST_SKIP() << "no /proc on this system";
+  ExpectError("modes", "/proc/self/mem", "scene file /proc/self/mem: cannot be read (Input/output error)");
+}
+
+TEST_F(SceneFileErrors, NonexistentFileSuggestsTheNearestName) {
+  const std::string missing = Path("nothing_like_it.ini");
+  ExpectError("modes", missing, "scene file " + missing + ": no such file");
+  const std::string shipped = std::string(PLATEBIF_SOURCE_DIR) + "/scenes/paper_translaton.ini";
+  ExpectError("modes", shipped,
+              "scene file " + shipped + ": no such file; did you mean '" + PLATEBIF_SOURCE_DIR +
+                  "/scenes/paper_translation.ini'?");
+}
+
+TEST_F(SceneFileErrors, DanglingSymbolicLinkNamesItsTarget) {
+  const std::string link = Path("link.ini");
+  std::filesystem::create_symlink("gone.ini", link);
+  ExpectError("modes", link, "scene file " + link + ": is a dangling symbolic link (to 'gone.ini', which does not exist)");
+}
+
+TEST_F(SceneFileErrors, FifoWithoutWriterReadsAsEmptyInsteadOfHanging) {
+  const std::string fifo = Path("pipe.ini");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectError("modes", fifo,
+              "scene file " + fifo + ": is empty; give at least one [section] and key = value, or leave out "
+              "--scene for the documented defaults");
+}
+
+TEST_F(SceneFileErrors, HugeFileIsRefusedUnread) {
+  // 1 MiB of comment plus a line: one byte past kMaxSceneFileBytes.
+  const std::string path = Scene("huge.ini", "#" + std::string(1 << 20, 'x') + "\n");
+  ExpectError("modes", path, "scene file " + path + ": is larger than 1048576 bytes; a scene file is a few lines of text");
+}
+
+TEST_F(SceneFileErrors, LineWithoutEqualsIsNeitherSectionNorKey) {
+  const std::string path = Scene("no_equals.ini", "[plate]\nnu 0.3\n");
+  ExpectError("modes", path, "scene file " + path + ", line 2: 'nu 0.3' is neither a [section] header nor key = value");
+  const std::string header = Scene("open_header.ini", "[plate\nnu = 0.3\n");
+  ExpectError("modes", header, "scene file " + header + ", line 1: '[plate' is neither a [section] header nor key = value");
+  const std::string keyless = Scene("keyless.ini", "[plate]\n= 0.3\n");
+  ExpectError("modes", keyless, "scene file " + keyless + ", line 2: '= 0.3' has no key before '='");
+}
+
+TEST_F(SceneFileErrors, TrailingGarbageAfterANumber) {
+  const std::string path = Scene("garbage.ini", "[plate]\nnu = 0.3abc\n");
+  ExpectError("modes", path, "scene file " + path + ", line 2: plate.nu = 0.3abc: not a number (" + kNuHelp + ")");
+}
+
+TEST_F(SceneFileErrors, HugeExponentIsOutOfRange) {
+  const std::string path = Scene("big.ini", "[plate]\nnu = 1e999\n");
+  ExpectError("modes", path,
+              "scene file " + path + ", line 2: plate.nu = 1e999: too large or too small in magnitude for a double (" +
+                  kNuHelp + ")");
+  // A nonzero value below the least subnormal is not silently zero.
+  const std::string tiny = Scene("tiny.ini", "[plate]\nnu = 1e-999\n");
+  ExpectError("modes", tiny,
+              "scene file " + tiny + ", line 2: plate.nu = 1e-999: too large or too small in magnitude for a double (" +
+                  kNuHelp + ")");
+}
+
+TEST_F(SceneFileErrors, IntegerOptionGivenAFraction) {
+  const std::string path = Scene("fraction.ini", "[ritz]\nnx = 12.5\n");
+  ExpectError("modes", path, "scene file " + path + ", line 2: ritz.nx = 12.5: not an integer (" + kNxHelp + ")");
+  ExpectCommandLineError("modes --ritz.nx 1e3",
+                         std::string("platebif modes: ritz.nx = 1e3: not an integer (") + kNxHelp + ")");
+}
+
+TEST_F(SceneFileErrors, IntegerOptionOutOfIntRange) {
+  // 2^31 = 2147483648 is one past INT_MAX.
+  const std::string path = Scene("wide.ini", "[ritz]\nnx = 2147483648\n");
+  ExpectError("modes", path,
+              "scene file " + path + ", line 2: ritz.nx = 2147483648: too large in magnitude for an int (" + kNxHelp + ")");
+}
+
+TEST_F(SceneFileErrors, UnknownOptionSuggestsTheNearestOne) {
+  const std::string typo = Scene("typo.ini", "[ritz]\nsymetry = all\n");
+  ExpectError("modes", typo, "scene file " + typo + ", line 2: unrecognised option 'ritz.symetry'; did you mean 'ritz.symmetry'?");
+  const std::string moved = Scene("moved.ini", "[ritz]\nnu = 0.3\n");
+  ExpectError("modes", moved, "scene file " + moved + ", line 2: unrecognised option 'ritz.nu'; did you mean 'plate.nu'?");
+  const std::string cased = Scene("cased.ini", "[Plate]\nnu = 0.3\n");
+  ExpectError("modes", cased, "scene file " + cased + ", line 2: unrecognised option 'Plate.nu'; did you mean 'plate.nu'?");
+  const std::string far = Scene("far.ini", "[solver]\ntolerance = 1\n");
+  ExpectError("modes", far, "scene file " + far + ", line 2: unrecognised option 'solver.tolerance'");
+  ExpectCommandLineError("modes --motion.omega 3", "platebif modes: unrecognised option '--motion.omega'; did you mean '--motion.Omega'?");
+  ExpectCommandLineError("modes --jsno", "platebif modes: unrecognised option '--jsno'; did you mean '--json'?");
+}
+
+TEST_F(SceneFileErrors, UnknownNameOfAValueSuggestsTheNearestOne) {
+  const std::string path = Scene("kind.ini", "[scene]\nkind = translaton\n");
+  ExpectError("modes", path,
+              "scene file " + path + ", line 2: scene.kind = translaton: must be one of rest, translation, rotation; "
+              "did you mean 'translation'?");
+}
+
+// Exit code 2 and the file's name and line for every command that reads a
+// scene; trace refuses it before creating its output directory.
+TEST_F(SceneFileErrors, EveryCommandReportsTheFileAndExitsWith2) {
+  const std::string path = Scene("bad.ini", "[scene]\nkind = translation\n[plate]\nnu = 0.7\n");
+  const std::string message = "scene file " + path + ", line 4: plate.nu = 0.7: must satisfy -1 < nu < 0.5";
+  ExpectError("modes", path, message);
+  ExpectTraceErrorCreatesNothing(path, message);
+  ExpectError("converge", path, message);
+  ExpectError("locus", path, message, " --vary c --from 0.5 --to 1 --out '" + Path("locus") + "'");
+  EXPECT_FALSE(std::filesystem::exists(Path("locus")));
+  const std::string unknown = Scene("unknown.ini", "[plate]\nnuu = 0.3\n");
+  const std::string unknown_message = "scene file " + unknown + ", line 2: unrecognised option 'plate.nuu'; did you mean 'plate.nu'?";
+  ExpectTraceErrorCreatesNothing(unknown, unknown_message);
+  ExpectError("converge", unknown, unknown_message);
+}
+
+}  // namespace
+}  // namespace platebif
