@@ -18,8 +18,9 @@
 //
 // Discretization arguments are {nx, ny}; `eigs` is
 // PseudoArclength::Options::eigenvalue_count: 5 (the CLI's default, modes.count)
-// stores frequencies per point by a generalized eigensolve; 0 keeps only the
-// Morse index, by Bunch-Kaufman inertia. Builder options mimic `platebif trace`
+// stores frequencies per point (certified shift-invert subspace iteration,
+// core/lowest_eigenpairs.h, for n >= 48; the dense generalized eigensolve
+// below); 0 keeps only the Morse index, by Bunch-Kaufman inertia. Builder options mimic `platebif trace`
 // (bench/plate_bench_support.h: TraceDefaults). The trace counters (points,
 // corrector_iterations, location_eigensolves, s_continuation, s_location,
 // s_switching, ...) are per-build averages from BifurcationDiagramBuilder::Summary;
@@ -291,9 +292,10 @@ BENCHMARK(BM_CorrectorStep)
     ->Unit(benchmark::kMicrosecond);
 
 // The per-point analysis of every accepted point at the (stable) buckled
-// point: eigs = 5 solves (K_T, M) for all eigenvalues (a Cholesky test plus the
-// reversed-pencil eigensolve; an unstable point pays one more eigensolve for
-// the shift); eigs = 0 counts negative pivots of one Bunch-Kaufman factorization.
+// point: eigs = 5 computes the lowest eigenvalues of (K_T, M) (n >= 48: two
+// Bunch-Kaufman factorizations and a few block iterations; smaller n: the
+// dense reversed-pencil eigensolve, its shift hinted by the previous point);
+// eigs = 0 counts negative pivots of one Bunch-Kaufman factorization.
 void BM_PointAnalysis(benchmark::State& state) {
   const BuckledCase& buckled = Buckled(FromArgs(state));
   if (!buckled.ok) {

@@ -59,7 +59,7 @@ KinsolNewton::Summary ArclengthCorrector::CorrectAtParameter(double lambda, Eige
 }
 
 bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd& orientation,
-                                 Eigen::VectorXd* tangent) const {
+                                 Eigen::VectorXd* tangent, Eigen::MatrixXd* jacobian) const {
   const int n = system_.Dimension();
   Eigen::MatrixXd bordered(n + 1, n + 1);
   system_.Jacobian(y.head(n), y(n), bordered.topLeftCorner(n, n));
@@ -67,6 +67,7 @@ bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd
   system_.ParameterDerivative(y.head(n), y(n), derivative);
   bordered.col(n).head(n) = derivative;
   bordered.row(n) = orientation.transpose();
+  if (jacobian != nullptr) *jacobian = bordered.topLeftCorner(n, n);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
   rhs(n) = 1.0;
   // Partial pivoting suffices: the bordered matrix is regular on a smooth

@@ -29,9 +29,11 @@ class ArclengthCorrector {
 
   // Unit tangent of the solution curve at y: [J, F_lambda; o^T] t = [0; 1],
   // normalized and oriented so that o^T t > 0. False if the bordered matrix is
-  // singular (e.g. exactly at a branch point).
+  // singular (e.g. exactly at a branch point). If `jacobian` is not null it
+  // receives J at y (evaluated here anyway), so that the per-point analysis
+  // need not evaluate it again.
   bool Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd& orientation,
-               Eigen::VectorXd* tangent) const;
+               Eigen::VectorXd* tangent, Eigen::MatrixXd* jacobian = nullptr) const;
 
   // ||F(x, lambda)||_inf at y.
   double ResidualNorm(const Eigen::VectorXd& y) const;

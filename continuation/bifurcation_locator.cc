@@ -11,11 +11,39 @@
 #include "continuation/pseudo_arclength.h"
 #include "continuation/segment_root.h"
 #include "continuation/spectral_analysis.h"
+#include "core/bunch_kaufman.h"
 
 namespace platebif {
 namespace {
 
 std::string Report(double value) { return FormatForReport(value, 12); }
+
+// The eigenpair of smallest |mu| of a symmetric J by inverse iteration with
+// its Bunch-Kaufman factorization (one n^3 / 3 factorization, then 2 n^2 per
+// iteration instead of a ~9 n^3 eigensolve). Near a crossing that eigenvalue
+// is the crossing one and the iteration converges at the rate
+// |mu_m| / |mu_next|, i.e. in one or two steps close to the root. The
+// Rayleigh quotient uses J w = v (w = J^{-1} v): theta = w^T v / w^T w.
+// `vector` is the start on entry (any non-zero vector) and the unit
+// eigenvector on return.
+double SmallestMagnitudeEigenvalue(const BunchKaufman& factorization, Eigen::VectorXd* vector) {
+  Eigen::VectorXd v = vector->normalized();
+  double theta = 0.0;
+  // Far from the root a few digits steer the interpolation well enough (the
+  // bracket is decided by the inertia); near it the rate is tiny and 1e-13
+  // is reached in one or two steps.
+  for (int iteration = 0; iteration < 12; ++iteration) {
+    Eigen::VectorXd w = v;
+    factorization.SolveInPlace(w);
+    const double next = w.dot(v) / w.squaredNorm();
+    v = w.normalized();
+    const bool converged = iteration > 0 && std::abs(next - theta) <= 1e-13 * std::abs(next);
+    theta = next;
+    if (converged) break;
+  }
+  *vector = v;
+  return theta;
+}
 
 
 }  // namespace
@@ -58,8 +86,39 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
     ++evaluations;
     return AnalyzeSpectrum(system, jacobian, vectors, /*use_mass=*/false);
   };
+  // Symmetric J: the test function is mu_m with its sign from the exact
+  // inertia (Bunch-Kaufman: mu_m < 0 iff more than m pivots are negative) and
+  // its magnitude from inverse iteration on the same factorization, warm
+  // started from the previous probe's vector. The bracket is therefore
+  // decided by the inertia alone; the magnitudes only steer the
+  // interpolation. The crossing eigenvalue is the smallest in magnitude once
+  // the bracket is small, so the magnitude is mu_m's where it matters.
+  const bool symmetric = system.IsJacobianSymmetric();
+  Eigen::VectorXd probe_vector = Eigen::VectorXd::Ones(n);
+  for (int i = 0; i < n; ++i) probe_vector(i) += 0.1 * std::sin(1.0 + i);  // generic, fixed
+  auto inertia_test = [&](const Eigen::VectorXd& y, double* g, int* count) {
+    system.Jacobian(y.head(n), y(n), jacobian);
+    ++evaluations;
+    const BunchKaufman factorization(jacobian);
+    *count = factorization.Negative();
+    if (factorization.SmallestPivotMagnitude() == 0.0) {
+      *g = 0.0;  // singular in floating point: a root to rounding
+      return true;
+    }
+    const double theta = SmallestMagnitudeEigenvalue(factorization, &probe_vector);
+    if (!std::isfinite(theta)) return false;
+    *g = (*count > m ? -1.0 : 1.0) * std::abs(theta);
+    return true;
+  };
   // g = the m-th eigenvalue of J, and the (m+1)-th to see a double crossing.
   auto eigenvalues_at = [&](const Eigen::VectorXd& y, double* g, double* g_next) {
+    if (symmetric) {
+      int count = 0;
+      if (!inertia_test(y, g, &count)) return false;
+      // Sign of mu_{m+1}: negative iff more than m + 1 pivots are negative.
+      *g_next = count > m + 1 ? -1.0 : 1.0;
+      return true;
+    }
     const SpectralAnalysis spectrum = spectrum_at(y, false);
     if (!spectrum.success || spectrum.eigenvalues.size() <= m) return false;
     *g = spectrum.eigenvalues(m);
@@ -97,16 +156,30 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
   point.converged = root.converged;
   point.status = root.status;
 
-  // Null vector and classification at the best point.
-  const SpectralAnalysis spectrum = spectrum_at(root.best, true);
-  point.evaluations = evaluations + root.evaluations;
-  if (!spectrum.success || spectrum.eigenvectors.cols() <= m) {
-    point.status += "; eigenvectors unavailable: " + spectrum.message;
-    point.converged = false;
-    return point;
+  // Null vector and classification at the best point: inverse iteration
+  // (symmetric J, warm from the last probe) or the dense eigenvectors.
+  Eigen::VectorXd v;
+  if (symmetric) {
+    system.Jacobian(root.best.head(n), root.best(n), jacobian);
+    ++evaluations;
+    const BunchKaufman factorization(jacobian);
+    if (factorization.SmallestPivotMagnitude() > 0.0) {
+      point.crossing_eigenvalue = SmallestMagnitudeEigenvalue(factorization, &probe_vector);
+      if (std::isfinite(point.crossing_eigenvalue)) v = probe_vector;
+    }
   }
-  point.crossing_eigenvalue = spectrum.eigenvalues(m);
-  Eigen::VectorXd v = spectrum.eigenvectors.col(m);
+  if (v.size() == 0) {
+    const SpectralAnalysis spectrum = spectrum_at(root.best, true);
+    if (!spectrum.success || spectrum.eigenvectors.cols() <= m) {
+      point.evaluations = evaluations + root.evaluations;
+      point.status += "; eigenvectors unavailable: " + spectrum.message;
+      point.converged = false;
+      return point;
+    }
+    point.crossing_eigenvalue = spectrum.eigenvalues(m);
+    v = spectrum.eigenvectors.col(m);
+  }
+  point.evaluations = evaluations + root.evaluations;
   v.normalize();
   // Sign convention: positive observable, else a positive largest entry.
   const double observable = system.Observable(v);

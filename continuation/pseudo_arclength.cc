@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "continuation/spectral_analysis.h"
+#include "core/generalized_eigen.h"
+#include "core/lowest_eigenpairs.h"
 
 namespace platebif {
 namespace {
@@ -76,7 +78,8 @@ PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Option
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
 }
 
-void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point) const {
+void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
+                              const Eigen::MatrixXd* given_jacobian) const {
   const int n = system_.Dimension();
   point->residual_norm = corrector_.ResidualNorm(y);
   if (!options_.monitor_eigenvalues) {
@@ -84,12 +87,39 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point) cons
     point->eigenvalues.resize(0);
     return;
   }
-  Eigen::MatrixXd jacobian(n, n);
-  system_.Jacobian(y.head(n), y(n), jacobian);
+  Eigen::MatrixXd evaluated;
+  if (given_jacobian == nullptr) {
+    evaluated.resize(n, n);
+    system_.Jacobian(y.head(n), y(n), evaluated);
+  }
+  const Eigen::MatrixXd& jacobian = given_jacobian != nullptr ? *given_jacobian : evaluated;
   if (options_.eigenvalue_count == 0) {
     point->morse_index = NegativeEigenvalueCount(system_, jacobian);
     point->eigenvalues.resize(0);
     return;
+  }
+  const Eigen::MatrixXd* mass = system_.MassMatrix();
+  if (system_.IsJacobianSymmetric() && mass != nullptr) {
+    // Certified or not used: the dense solve below is the fallback (small n,
+    // J singular in floating point, a count the Ritz values do not explain).
+    const LowestEigenpairs lowest = ComputeLowestEigenpairs(jacobian, *mass, options_.eigenvalue_count, warm_basis_);
+    if (lowest.success) {
+      warm_basis_ = lowest.basis;
+      point->morse_index = lowest.negative_count;
+      point->eigenvalues = lowest.eigenvalues;
+      return;
+    }
+    warm_basis_.resize(0, 0);
+    // Dense, with the previous point's lowest eigenvalue as the shift hint
+    // (no second eigensolve for an indefinite J; core/generalized_eigen.h).
+    const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, *mass, false, previous_lowest_);
+    if (dense.success && dense.eigenvalues.size() > 0) {
+      point->morse_index = NegativeEigenvalueCount(system_, jacobian);
+      const int kept = std::min<int>(n, std::max(options_.eigenvalue_count, point->morse_index + 2));
+      point->eigenvalues = dense.eigenvalues.head(kept);
+      previous_lowest_ = dense.eigenvalues(0);
+      return;
+    }
   }
   const SpectralAnalysis spectrum = AnalyzeSpectrum(system_, jacobian, false);
   if (!spectrum.success) {
@@ -205,7 +235,8 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
       at_bound = true;
     }
     Eigen::VectorXd tangent;
-    if (!corrector_.Tangent(y, t, &tangent)) {
+    Eigen::MatrixXd jacobian;
+    if (!corrector_.Tangent(y, t, &tangent, &jacobian)) {
       if (reject("singular tangent system")) return result;
       continue;
     }
@@ -225,7 +256,7 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
     point.iterations = summary.iterations;
     point.step = chord;
     point.arclength = current.arclength + chord;
-    Analyze(y, &point);
+    Analyze(y, &point, &jacobian);
     // Never step over two crossings at once: refine until one, or ds_min.
     if (std::abs(point.morse_index - current.morse_index) > 1 && chord > 2.0 * options_.ds_min) {
       report(false, y(n), summary.iterations, summary.residual_norm, point.morse_index,

@@ -91,7 +91,11 @@ class PseudoArclength {
   Result Trace(const BranchPoint& start, const StopCondition& stop = nullptr);
 
   // Fills morse_index, eigenvalues and residual_norm of a point at y.
-  void Analyze(const Eigen::VectorXd& y, BranchPoint* point) const;
+  // `jacobian`, if given, is J at y (saves evaluating it again).
+  // The lowest eigenvalues come from ComputeLowestEigenpairs (core/lowest_eigenpairs.h),
+  // warm-started from the previous analyzed point's Ritz basis, where it
+  // certifies its result, and from the dense solve otherwise.
+  void Analyze(const Eigen::VectorXd& y, BranchPoint* point, const Eigen::MatrixXd* jacobian = nullptr) const;
 
   ArclengthCorrector& corrector() { return corrector_; }
   const Options& options() const { return options_; }
@@ -100,6 +104,12 @@ class PseudoArclength {
   const ParameterizedSystem& system_;
   Options options_;
   ArclengthCorrector corrector_;
+  // Ritz basis of the last point analyzed by the iterative eigensolver (the
+  // start for the next; empty after a dense solve). A cache only: results
+  // do not depend on it beyond rounding.
+  mutable Eigen::MatrixXd warm_basis_;
+  // Lowest eigenvalue of the last dense solve: its shift hint.
+  mutable double previous_lowest_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // y = (x, lambda) of a point.

@@ -100,35 +100,8 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
   return result;
 }
 
-}  // namespace
-
-SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
-                                               const Eigen::Ref<const Eigen::MatrixXd>& mass,
-                                               bool compute_vectors) {
-  CheckShapes("SolveGeneralizedSymmetric", "stiffness", stiffness, "mass", mass);
-  const char* kName = "SolveGeneralizedSymmetric";
-  if (!LowerTriangleFinite(stiffness) || !LowerTriangleFinite(mass)) {
-    return SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
-  }
-  // A shift s >= 0 that makes K + s M positive definite: 0 if K already is,
-  // else twice the most negative mu, estimated by the M-side reduction.
-  double shift = 0.0;
-  if (Eigen::LLT<Eigen::MatrixXd>(stiffness.selfadjointView<Eigen::Lower>()).info() != Eigen::Success) {
-    const SymmetricEigenResult estimate = SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass");
-    if (!estimate.success || estimate.eigenvalues.size() == 0) return estimate;
-    const double scale = estimate.eigenvalues.cwiseAbs().maxCoeff();
-    shift = 2.0 * std::abs(std::min(estimate.eigenvalues(0), 0.0)) + 1e-8 * scale + 1e-300;
-  }
-  const Eigen::MatrixXd shifted = stiffness + shift * mass;
-  // Reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s).
-  SymmetricEigenResult reversed =
-      SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass");
-  if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
-    // Not definite after all (rounding at the edge): the plain reduction.
-    SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
-    if (result.success && compute_vectors) FixSigns(&result.eigenvectors);
-    return result;
-  }
+// mu = 1 / sigma - s from the reversed pencil M v = sigma (K + s M) v.
+SymmetricEigenResult FromReversedPencil(const SymmetricEigenResult& reversed, double shift, bool compute_vectors) {
   const Eigen::Index n = reversed.eigenvalues.size();
   SymmetricEigenResult result;
   result.eigenvalues.resize(n);
@@ -144,6 +117,50 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   result.success = true;
   result.message = "ok";
   return result;
+}
+
+}  // namespace
+
+SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
+                                               const Eigen::Ref<const Eigen::MatrixXd>& mass,
+                                               bool compute_vectors, double lowest_estimate) {
+  CheckShapes("SolveGeneralizedSymmetric", "stiffness", stiffness, "mass", mass);
+  const char* kName = "SolveGeneralizedSymmetric";
+  if (!LowerTriangleFinite(stiffness) || !LowerTriangleFinite(mass)) {
+    return SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
+  }
+  // A shift s >= 0 that makes K + s M positive definite: 0 if K already is,
+  // else twice the most negative mu, estimated by the M-side reduction.
+  double shift = 0.0;
+  if (Eigen::LLT<Eigen::MatrixXd>(stiffness.selfadjointView<Eigen::Lower>()).info() != Eigen::Success) {
+    if (std::isfinite(lowest_estimate) && lowest_estimate < 0.0) {
+      // A nearby mu_min: try s = 3 |mu_min|, then 4x larger, each try one
+      // Cholesky (a failed factorization stops early), instead of the estimate eigensolve.
+      double trial = 3.0 * std::abs(lowest_estimate);
+      for (int attempt = 0; attempt < 4; ++attempt, trial *= 4.0) {
+        const Eigen::MatrixXd shifted = stiffness + trial * mass;
+        SymmetricEigenResult reversed =
+            SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass");
+        if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) continue;
+        return FromReversedPencil(reversed, trial, compute_vectors);
+      }
+    }
+    const SymmetricEigenResult estimate = SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass");
+    if (!estimate.success || estimate.eigenvalues.size() == 0) return estimate;
+    const double scale = estimate.eigenvalues.cwiseAbs().maxCoeff();
+    shift = 2.0 * std::abs(std::min(estimate.eigenvalues(0), 0.0)) + 1e-8 * scale + 1e-300;
+  }
+  const Eigen::MatrixXd shifted = stiffness + shift * mass;
+  // Reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s).
+  SymmetricEigenResult reversed =
+      SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass");
+  if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
+    // Not definite after all (rounding at the edge): the plain reduction.
+    SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
+    if (result.success && compute_vectors) FixSigns(&result.eigenvectors);
+    return result;
+  }
+  return FromReversedPencil(reversed, shift, compute_vectors);
 }
 
 SymmetricEigenResult SolveBucklingEigenproblem(

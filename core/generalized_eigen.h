@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_CORE_GENERALIZED_EIGEN_H_
 #define PLATEBIF_CORE_GENERALIZED_EIGEN_H_
 
+#include <limits>
 #include <string>
 
 #include <Eigen/Dense>
@@ -29,7 +30,10 @@ struct SymmetricEigenResult {
 // costs the lowest frequencies digits. So the
 // reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s), is solved
 // instead, with s = 0 when K is positive definite and otherwise s = 2 |mu_min|
-// (estimated by the plain reduction, one extra eigensolve): the lowest mu are
+// (estimated by the plain reduction, one extra eigensolve, unless
+// lowest_estimate, e.g. mu_min at a nearby point, is given: then
+// s = 3 |lowest_estimate|, enlarged 4x until K + s M is positive definite,
+// and Cholesky is the only extra cost): the lowest mu are
 // the largest sigma, accurate to a few eps relative. High modes lose relative
 // accuracy instead (eps mu / mu_min), which no caller here needs.
 // Eigenvectors are M-orthonormal: V^T M V = I, V^T K V = diag(mu).
@@ -39,7 +43,8 @@ struct SymmetricEigenResult {
 // Throws std::invalid_argument if the matrices are not square of equal size.
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass,
-                                               bool compute_vectors);
+                                               bool compute_vectors,
+                                               double lowest_estimate = std::numeric_limits<double>::quiet_NaN());
 
 // Linear buckling (A + lambda B) v = 0 with A symmetric positive definite (the
 // stiffness at the reference state) and B symmetric, possibly indefinite (the
