@@ -9,6 +9,7 @@
 #include "core/ini_text.h"
 #include "core/number_text.h"
 #include "core/text_file.h"
+#include "problems/scene_file.h"
 
 namespace platebif {
 namespace {
@@ -92,7 +93,30 @@ std::string KeyOf(const std::string& name) {
 // another case (motion.omega), the same key in another section (ritz.nu ->
 // plate.nu), or the nearest names by edit distance (plate.nuu -> plate.nu)
 // within the typo threshold of the key, at most three of them.
+std::vector<std::string> SuggestNamesAmong(const std::string& name, const std::vector<std::string>& candidates);
+
+// As SuggestNamesAmong, with the scene's descriptive aliases (plate.thickness)
+// as further candidates, each answered by the option it stands for (plate.h).
 std::vector<std::string> SuggestNames(const std::string& name, const std::vector<std::string>& candidates) {
+  std::vector<std::string> extended = candidates;
+  for (const OptionAlias& alias : SceneOptionAliases()) {
+    if (std::find(candidates.begin(), candidates.end(), alias.option) != candidates.end()) {
+      extended.push_back(alias.alias);
+    }
+  }
+  std::vector<std::string> suggestions;
+  for (std::string suggestion : SuggestNamesAmong(name, extended)) {
+    for (const OptionAlias& alias : SceneOptionAliases()) {
+      if (suggestion == alias.alias) suggestion = alias.option;
+    }
+    if (std::find(suggestions.begin(), suggestions.end(), suggestion) == suggestions.end()) {
+      suggestions.push_back(suggestion);
+    }
+  }
+  return suggestions;
+}
+
+std::vector<std::string> SuggestNamesAmong(const std::string& name, const std::vector<std::string>& candidates) {
   // No option is this long: a pasted paragraph is not worth an O(n m) search.
   if (name.size() > 64) return {};
   for (const std::string& candidate : candidates) {

@@ -1,6 +1,9 @@
 #ifndef PLATEBIF_PROBLEMS_SCENE_FILE_H_
 #define PLATEBIF_PROBLEMS_SCENE_FILE_H_
 
+#include <string>
+#include <vector>
+
 #include <boost/program_options.hpp>
 
 #include "problems/plate_basis.h"
@@ -43,6 +46,15 @@ void AddSceneOptions(boost::program_options::options_description* description);
 // physical motion without a physical plate; a motion option the scene kind
 // does not take (motion.A in a rotation scene).
 SceneSetup SceneSetupFromOptions(const boost::program_options::variables_map& values);
+
+// The descriptive names a user reaches for instead of the short symbols
+// (plate.thickness for plate.h): not options, but what a did-you-mean
+// suggestion for an unknown option also matches, and answers with the option.
+struct OptionAlias {
+  const char* alias;
+  const char* option;
+};
+const std::vector<OptionAlias>& SceneOptionAliases();
 
 }  // namespace platebif
 

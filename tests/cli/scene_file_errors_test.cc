@@ -336,6 +336,17 @@ TEST_F(SceneFileErrors, UnknownOptionSuggestsTheNearestOne) {
   ExpectCommandLineError("modes --jsno", "platebif modes: unrecognised option '--jsno'; did you mean '--json'?");
 }
 
+TEST_F(SceneFileErrors, DescriptiveNameSuggestsTheOptionItMeans) {
+  // The example: a misspelt plate.thickness is the option plate.h
+  // (problems/scene_file.h SceneOptionAliases, MODEL.md 1 symbols).
+  const std::string typo = Scene("thick.ini", "[plate]\nthiknes = 0.005\n");
+  ExpectError("modes", typo, "scene file " + typo + ", line 2: unrecognised option 'plate.thiknes'; did you mean 'plate.h'?");
+  const std::string spelled = Scene("spelled.ini", "[plate]\ndensity = 2700\n");
+  ExpectError("modes", spelled, "scene file " + spelled + ", line 2: unrecognised option 'plate.density'; did you mean 'plate.rho'?");
+  ExpectCommandLineError("modes --plate.thickness 0.005",
+                         "platebif modes: unrecognised option '--plate.thickness'; did you mean '--plate.h'?");
+}
+
 TEST_F(SceneFileErrors, UnknownNameOfAValueSuggestsTheNearestOne) {
   const std::string path = Scene("kind.ini", "[scene]\nkind = translaton\n");
   ExpectError("modes", path,
