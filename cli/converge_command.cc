@@ -28,7 +28,8 @@ CommandLineSpec ConvergeCommandSpec() {
   spec.summary =
       "Speed against accuracy: for the sequence of discretizations the scene's ritz section implies\n"
       "(ritz.ny = 1: the strip, nx = 4, 6, ..., 24; ritz.ny >= 2: the plate, Legendre nx = ny = 4 .. 32\n"
-      "and graded 10 x 18 .. 20 x 32 in the eta-symmetric subspace, Legendre 4 .. 16 in the full\n"
+      "graded 10 x 18 .. 20 x 32 and enriched (Legendre + Williams corner functions) 6 x 6 .. 14 x 14\n"
+      "in the eta-symmetric subspace, Legendre 4 .. 16 in the full\n"
       "basis), the first critical loads, the lowest varpi^2 at the scene's load and the post-buckled\n"
       "tip deflection at F x p_c, each with its error (difference to the most accurate run, and an\n"
       "estimate from successive refinements), the problem size n, cond(M), cond(K_b) and the time.\n"

@@ -136,7 +136,7 @@ int RunLocusCommand(int argc, char** argv) {
     return 2;
   }
 
-  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz));
+  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
   const PlatePencilFamily family(model, settings.vary);
   // Start where the mode exists: the scene's value, else the ends, else the middle.
   double start = settings.start;

@@ -50,7 +50,7 @@ int RunModesCommand(int argc, char** argv) {
     std::cerr << "platebif modes: " << error.what() << "\n";
     return 2;
   }
-  const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz));
+  const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz, report.setup.scene.model));
   report.basis_size = model.Size();
   report.modes = ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count);
   if (!report.modes.success) {

@@ -202,7 +202,7 @@ int RunTraceCommand(int argc, char** argv) {
     return 1;
   }
 
-  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz));
+  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
   const auto direct_start = std::chrono::steady_clock::now();
   const TrivialStateModes direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count);
   const double direct_seconds =

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/enrichment_functions.h"
 #include "core/ritz_family.h"
 
 namespace platebif {
@@ -33,25 +34,50 @@ struct TensorGridTables {
   Eigen::MatrixXd d_y;      // d/dy of each basis function
 };
 
+// One Gram matrix int w(x) D_a N_i D_b N_j over the unit square (EnrichmentGram).
+struct GramTerm {
+  Derivative2D a = Derivative2D::kValue;  // on the row function N_i
+  Derivative2D b = Derivative2D::kValue;  // on the column function N_j
+  std::function<double(double)> x_weight = [](double) { return 1.0; };  // w(x)
+};
+
 // Basis functions N_k(x, y) = f_i(x) g_j(y) on the unit square, with i over the
-// whole x family and j over the selected y functions. k = i * ny_selected + jj.
+// whole x family and j over the selected y functions, k = i * ny_selected + jj
+// (the tensor part, k < TensorSize()); then, optionally, the selected
+// functions of an enrichment (core/enrichment_functions.h),
+// k = TensorSize() + kk: those of the subspace's parity (all for kAll).
 class TensorProductBasis {
  public:
-  // Throws std::invalid_argument if the selection leaves no y function.
+  // Throws std::invalid_argument if the selection leaves no y function, or if
+  // a symmetric/antisymmetric subspace is asked of an enrichment whose
+  // functions lack a parity.
   TensorProductBasis(std::shared_ptr<const RitzFamily1D> x_family,
-                     std::shared_ptr<const RitzFamily1D> y_family, ParitySubspace subspace);
+                     std::shared_ptr<const RitzFamily1D> y_family, ParitySubspace subspace,
+                     std::shared_ptr<const EnrichmentFunctions> enrichment = nullptr);
 
-  int Size() const { return x_size() * y_selected_size(); }
+  int Size() const { return TensorSize() + EnrichmentSize(); }
+  int TensorSize() const { return x_size() * y_selected_size(); }
+  int EnrichmentSize() const { return static_cast<int>(enrichment_indices_.size()); }
   int x_size() const { return x_family_->Size(); }
   int y_selected_size() const { return static_cast<int>(y_indices_.size()); }
   const std::vector<int>& y_indices() const { return y_indices_; }
   ParitySubspace subspace() const { return subspace_; }
   const RitzFamily1D& x_family() const { return *x_family_; }
   const RitzFamily1D& y_family() const { return *y_family_; }
+  // Null without enrichment.
+  const EnrichmentFunctions* enrichment() const { return enrichment_.get(); }
 
   // A (x) B restricted to the selected y functions; A is x_size^2, B is the
-  // full y-family square matrix.
+  // full y-family square matrix: the tensor block (TensorSize()^2) of a Gram matrix.
   Eigen::MatrixXd Kronecker(const Eigen::MatrixXd& x_matrix, const Eigen::MatrixXd& y_matrix) const;
+
+  // The enrichment columns of Gram matrices: entry (i, kk) of result t is
+  // int w_t(x) D_a N_i D_b N_{TensorSize() + kk} for all Size() functions i,
+  // by the enrichment's rule (sum-factorized over its tensor blocks; a
+  // lower-half rule uses the parities). Empty matrices (Size() x 0) without
+  // enrichment. The tensor block itself comes from Kronecker products of
+  // exact 1D Gram matrices.
+  std::vector<Eigen::MatrixXd> EnrichmentGram(const std::vector<GramTerm>& terms) const;
 
   // Row vector of d^(ox+oy) N_k / dx^ox dy^oy at (x, y): a linear functional
   // on the coefficient vector.
@@ -60,7 +86,8 @@ class TensorProductBasis {
   // Parity of basis function k under y -> 1 - y (+1, -1 or 0).
   int YParity(int k) const;
 
-  // First derivatives on the tensor grid of the given 1D rules.
+  // First derivatives on the tensor grid of the given 1D rules (enrichment
+  // functions included, evaluated pointwise).
   TensorGridTables Tabulate(const QuadratureRule& x_rule, const QuadratureRule& y_rule) const;
 
  private:
@@ -68,6 +95,8 @@ class TensorProductBasis {
   std::shared_ptr<const RitzFamily1D> y_family_;
   ParitySubspace subspace_;
   std::vector<int> y_indices_;
+  std::shared_ptr<const EnrichmentFunctions> enrichment_;
+  std::vector<int> enrichment_indices_;
 };
 
 }  // namespace platebif

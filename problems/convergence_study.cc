@@ -111,7 +111,7 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
       run.series = sequence[s].name;
       run.ritz = ritz;
       Clock::time_point phase = Clock::now();
-      const PlateModel model(setup.scene.model, MakePlateBasis(ritz));
+      const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
       run.size = model.Size();
       const TrivialStateModes modes = ComputeTrivialStateModes(model, setup.scene.load, 2);
       run.seconds_direct = SecondsSince(phase);
@@ -177,7 +177,7 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
     for (ConvergenceRun& run : summary.runs) {
       if (!run.success || !std::isfinite(run.critical_load.value)) continue;
       const Clock::time_point phase = Clock::now();
-      const PlateModel model(setup.scene.model, MakePlateBasis(run.ritz));
+      const PlateModel model(setup.scene.model, MakePlateBasis(run.ritz, setup.scene.model));
       run.post_buckling = solver.Solve(model, summary.post_load);
       run.seconds_post = SecondsSince(phase);
       if (run.post_buckling.IsUsable()) {
@@ -259,7 +259,7 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
     summary.choice.ritz.basis = summary.choice.estimated_in.basis;
     summary.choice.ritz.nx = summary.choice.estimated_in.nx;
     summary.choice.ritz.ny = summary.choice.estimated_in.ny;
-    summary.choice.size = MakePlateBasis(summary.choice.ritz).Size();
+    summary.choice.size = MakePlateBasis(summary.choice.ritz, setup.scene.model).Size();
   }
 
   summary.status = failures.empty() ? Summary::Status::kCompleted : Summary::Status::kIncomplete;

@@ -25,6 +25,10 @@ const std::vector<int> kLegendrePlateSizes = {4, 6, 8, 10, 12, 14, 16, 20, 24, 2
 // xi: at c = 1, nu = 0.3 the eta layers saturate at about ny = nx + 10
 // (measured: 16 x 26 = 16 x 28 to 3e-11, 12 x 20 = 12 x 24 to 2e-11).
 const std::vector<std::pair<int, int>> kGradedSizes = {{10, 18}, {12, 20}, {14, 24}, {16, 26}, {20, 32}};
+// nx = ny of the enriched series (Legendre + Williams corner functions): up to
+// the basis's limit kEnrichedMaxSize. At c = 1, nu = 0.3 (symmetric): 6.0e-6,
+// 1.4e-7, 7.9e-9, 1.2e-9, 3.3e-10 at 6 .. 14 (docs/graded_basis.md).
+const std::vector<int> kEnrichedPlateSizes = {6, 8, 10, 12, 14};
 // No run of a series beyond this many functions (dense solves of n^3).
 constexpr int kMaxSeriesSize = 1200;
 
@@ -63,17 +67,19 @@ ParitySubspace EstimationSubspace(const SceneSetup& setup) {
                                                               : ParitySubspace::kSymmetric;
 }
 
-// n of a discretization (the family decides how nx and ny map to functions).
-int BasisSize(const RitzSettings& ritz) {
+// n of a discretization (the family decides how nx and ny map to functions;
+// the enriched basis's corner count depends on nu: the default plate's
+// unless `plate` is given).
+int BasisSize(const RitzSettings& ritz, const PlateModelParameters& plate = PlateModelParameters()) {
   if (!ritz.IsValid(nullptr)) return std::numeric_limits<int>::max();
-  return MakePlateBasis(ritz).Size();
+  return MakePlateBasis(ritz, plate).Size();
 }
 
 }  // namespace
 
 double DiscretizationWork(const RitzSettings& ritz) {
   if (!ritz.IsValid(nullptr)) return std::numeric_limits<double>::infinity();
-  const TensorProductBasis basis = MakePlateBasis(ritz);
+  const TensorProductBasis basis = MakePlateBasis(ritz, PlateModelParameters());
   // The quartic's grid, as PlateModel builds it.
   const double points = static_cast<double>(basis.x_family().ExactRule(4, 0).points.size()) *
                         static_cast<double>(basis.y_family().ExactRule(4, 0).points.size());
@@ -114,7 +120,7 @@ struct ControlledValues {
 };
 
 ControlledValues ComputeControlledValues(const SceneSetup& setup, const RitzSettings& ritz) {
-  const PlateModel model(setup.scene.model, MakePlateBasis(ritz));
+  const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
   const TrivialStateModes modes = ComputeTrivialStateModes(model, setup.scene.load, 1);
   ControlledValues values;
   if (!modes.success) return values;
@@ -210,11 +216,21 @@ std::optional<DiscretizationSeries> GradedSeries(ParitySubspace subspace) {
   return series;
 }
 
+// The corner-enriched basis (the fast route for plates): Legendre plus the
+// same Williams corner functions at every size, so its spaces are nested.
+DiscretizationSeries EnrichedSeries(ParitySubspace subspace) {
+  DiscretizationSeries series;
+  series.name = "enriched " + ToString(subspace);
+  for (const int n : kEnrichedPlateSizes) series.steps.push_back(Settings(RitzBasisKind::kEnriched, n, n, subspace));
+  return series;
+}
+
 std::vector<DiscretizationSeries> PlateSequence(const SceneSetup& setup, bool with_full_basis) {
   std::vector<DiscretizationSeries> sequence;
   const ParitySubspace subspace = EstimationSubspace(setup);
   sequence.push_back(PlateSeries("legendre " + ToString(subspace), kLegendrePlateSizes, subspace));
   if (const std::optional<DiscretizationSeries> graded = GradedSeries(subspace)) sequence.push_back(*graded);
+  sequence.push_back(EnrichedSeries(subspace));
   if (with_full_basis && setup.ritz.symmetry == ParitySubspace::kAll) {
     sequence.push_back(PlateSeries("legendre all", {4, 6, 8, 10, 12, 16}, ParitySubspace::kAll));
   }
@@ -232,7 +248,11 @@ std::vector<DiscretizationSeries> ConvergenceSequence(const SceneSetup& setup) {
 std::vector<DiscretizationSeries> ToleranceSequence(const SceneSetup& setup) {
   if (setup.ritz.basis == RitzBasisKind::kPaper) return {};
   if (setup.ritz.ny == 1) return {StripSeries()};
-  return PlateSequence(setup, false);
+  // The enriched series first: its pick is the least work, so the others
+  // are cut short after their first runs (ApplyToleranceRule).
+  std::vector<DiscretizationSeries> sequence = PlateSequence(setup, false);
+  std::rotate(sequence.begin(), sequence.end() - 1, sequence.end());
+  return sequence;
 }
 
 std::string DiscretizationChoice::Describe() const {
@@ -331,7 +351,7 @@ DiscretizationChoice ChooseDiscretization(const SceneSetup& setup, double tolera
   choice.ritz.basis = choice.estimated_in.basis;
   choice.ritz.nx = choice.estimated_in.nx;
   choice.ritz.ny = choice.estimated_in.ny;
-  choice.size = BasisSize(choice.ritz);
+  choice.size = BasisSize(choice.ritz, setup.scene.model);
   choice.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return choice;
 }

@@ -46,6 +46,14 @@ std::vector<DiscretizationSeries> ConvergenceSequence(const SceneSetup& setup);
 // RitzSettings accept, up to n = 1200), in both sequences. It is not taken
 // as nested (a graded mesh need not contain the previous one): its values
 // are not flagged when they increase.
+//
+// Plates also get the series `enriched symmetric` (or antisymmetric): the
+// Legendre basis plus the Williams corner functions (ritz.basis = enriched,
+// problems/corner_enrichment.h), nx = ny = 6, 8, ..., 14, nested, in both
+// sequences: after the legendre and graded series in ConvergenceSequence,
+// first in ToleranceSequence. Its runs are the least
+// work (n^2 nq) at every accuracy it reaches (3e-10 at 14 x 14 for
+// c = 1, nu = 0.3), so --tol picks it whenever it qualifies.
 std::vector<DiscretizationSeries> ToleranceSequence(const SceneSetup& setup);
 
 // The error of one run estimated from three successive runs of a series,

@@ -1,5 +1,8 @@
 #include "problems/plate_basis.h"
 
+#include "problems/corner_enrichment.h"
+
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -11,12 +14,14 @@ std::string ToString(RitzBasisKind kind) {
     case RitzBasisKind::kLegendre: return "legendre";
     case RitzBasisKind::kPaper: return "paper";
     case RitzBasisKind::kGraded: return "graded";
+    case RitzBasisKind::kEnriched: return "enriched";
   }
   return "unknown";
 }
 
 bool FromString(const std::string& name, RitzBasisKind* kind) {
-  for (const RitzBasisKind candidate : {RitzBasisKind::kLegendre, RitzBasisKind::kPaper, RitzBasisKind::kGraded}) {
+  for (const RitzBasisKind candidate : {RitzBasisKind::kLegendre, RitzBasisKind::kPaper, RitzBasisKind::kGraded,
+                                         RitzBasisKind::kEnriched}) {
     if (name == ToString(candidate)) {
       *kind = candidate;
       return true;
@@ -58,6 +63,20 @@ bool RitzSettings::IsValid(std::string* error) const {
                   " needs ritz.ny = 1 (strip) or ritz.ny >= degree + 2 = " + std::to_string(p + 2));
     }
   }
+  if (basis == RitzBasisKind::kEnriched) {
+    if (ny < 2) {
+      return fail("ritz.ny = " + std::to_string(ny) +
+                  ": the enriched basis is for plates (its corner functions vary along eta); it needs ritz.ny >= 2");
+    }
+    for (const auto& [name, value] : {std::pair<const char*, int>{"nx", nx}, {"ny", ny}}) {
+      if (value > kEnrichedMaxSize) {
+        return fail(std::string("ritz.") + name + " = " + std::to_string(value) + ": the enriched basis needs ritz." +
+                    name + " <= " + std::to_string(kEnrichedMaxSize) +
+                    " (beyond, its corner functions are within rounding of the polynomials and the mass matrix "
+                    "loses definiteness)");
+      }
+    }
+  }
   if (symmetry == ParitySubspace::kAntisymmetric && ny < 2) {
     return fail("ritz.ny = " + std::to_string(ny) +
                 ": the antisymmetric subspace needs ritz.ny >= 2 (g_1 is the first odd eta function)");
@@ -72,17 +91,38 @@ std::string RitzSettings::Describe() const {
       ++selected;
     }
   }
-  std::string graded;
+  std::string graded, enriched;
+  int size = nx * selected;
   if (basis == RitzBasisKind::kGraded) {
     std::ostringstream out;
     out << " p" << GradedDegree() << " sigma " << GradedGrading();
     graded = out.str();
   }
+  // The corner functions' number depends on nu (2 per parity for nu = 0.3): not known here.
+  if (basis == RitzBasisKind::kEnriched) enriched = " + corners";
   return ToString(basis) + graded + " " + std::to_string(nx) + "x" + std::to_string(ny) + " " +
-         ToString(symmetry) + " (n = " + std::to_string(nx * selected) + ")";
+         ToString(symmetry) + " (n = " + std::to_string(size) + enriched + ")";
 }
 
 TensorProductBasis MakePlateBasis(const RitzSettings& settings) {
+  if (settings.basis == RitzBasisKind::kEnriched) {
+    throw std::invalid_argument("MakePlateBasis: the enriched basis needs the plate's nu and c; "
+                                "call MakePlateBasis(settings, plate)");
+  }
+  return MakePlateBasis(settings, PlateModelParameters());
+}
+
+CornerEnrichment::Options EnrichedCornerOptions(const RitzSettings& settings, const PlateModelParameters& plate) {
+  CornerEnrichment::Options options;
+  options.poisson_ratio = plate.poisson_ratio;
+  options.aspect_ratio = plate.aspect_ratio;
+  // The outer blocks pair the corner functions with polynomials of degree
+  // ~ nx + 1 in xi and ny in eta over half the plate.
+  options.outer_points = std::max(options.outer_points, std::max(settings.nx, settings.ny) / 2 + 10);
+  return options;
+}
+
+TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate) {
   std::string error;
   if (!settings.IsValid(&error)) throw std::invalid_argument(error);
   std::shared_ptr<const RitzFamily1D> x_family;
@@ -101,7 +141,12 @@ TensorProductBasis MakePlateBasis(const RitzSettings& settings) {
   } else {
     y_family = std::make_shared<PolynomialFamily>(FreeFreeLegendreFamily(settings.ny));
   }
-  return TensorProductBasis(x_family, y_family, settings.symmetry);
+  std::shared_ptr<const EnrichmentFunctions> enrichment;
+  if (settings.basis == RitzBasisKind::kEnriched) {
+    if (!plate.IsValid(&error)) throw std::invalid_argument(error);
+    enrichment = std::make_shared<CornerEnrichment>(EnrichedCornerOptions(settings, plate));
+  }
+  return TensorProductBasis(x_family, y_family, settings.symmetry, enrichment);
 }
 
 BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading) {

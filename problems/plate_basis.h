@@ -5,6 +5,8 @@
 
 #include "core/bspline_family.h"
 #include "core/tensor_product_basis.h"
+#include "problems/corner_enrichment.h"
+#include "problems/plate_model.h"
 
 namespace platebif {
 
@@ -16,6 +18,11 @@ enum class RitzBasisKind {
   // corners (docs/graded_basis.md), in both xi and eta; for the corner
   // singularity (Williams) that limits the Legendre basis to algebraic convergence.
   kGraded,
+  // "enriched": the legendre tensor basis plus the Williams corner functions
+  // of the clamped-free corners (problems/corner_enrichment.h,
+  // docs/graded_basis.md): the singular terms the polynomials converge to only
+  // algebraically are in the space, so p_c converges much faster per function.
+  kEnriched,
 };
 std::string ToString(RitzBasisKind kind);
 bool FromString(const std::string& name, RitzBasisKind* kind);
@@ -23,6 +30,13 @@ bool FromString(const std::string& name, RitzBasisKind* kind);
 // Defaults of the graded basis, chosen by measurement (docs/graded_basis.md).
 inline constexpr int kGradedDefaultDegree = 8;
 inline constexpr double kGradedDefaultGrading = 0.6;
+// The enriched basis allows nx, ny up to this: beyond, its corner functions
+// come within rounding of the polynomial space in L2 (relative distance
+// ~1e-6 at 16 x 16) and the mass matrix loses definiteness in floating point
+// (measured: 16 x 16 fails the frequency solve for 12 of 160 plates with
+// -0.9 <= nu <= 0.49, 0.25 <= c <= 4; 14 x 14 for none); 14 x 14 is at
+// 3e-10 in p_c (c = 1, nu = 0.3; docs/graded_basis.md).
+inline constexpr int kEnrichedMaxSize = 14;
 
 // The Ritz discretization of the plate: W = sum_{i < nx, j in subspace(ny)} q_ij f_i(xi) g_j(eta),
 // g_j the free-free Legendre family in eta (g_0 = 1: ny = 1 is the strip).
@@ -51,22 +65,29 @@ struct RitzSettings {
   // Graded basis only: length ratio sigma of neighbouring spans in the graded
   // layers, 0 < sigma < 1 (0 = kGradedDefaultGrading).
   double grading = 0.0;
+
   // The graded basis's degree and grading with the defaults resolved.
   int GradedDegree() const { return degree == 0 ? kGradedDefaultDegree : degree; }
   double GradedGrading() const { return grading == 0.0 ? kGradedDefaultGrading : grading; }
   // Messages name the option (ritz.nx, ...), the value and the rule.
   bool IsValid(std::string* error) const;
-  // "legendre 12x1 all (n = 12)".
+  // "legendre 12x1 all (n = 12)"; "enriched 10x10 symmetric (n = 50 + corners)".
   std::string Describe() const;
 };
 
-// Throws std::invalid_argument when !settings.IsValid().
+// Throws std::invalid_argument when !settings.IsValid(). The enriched basis's
+// corner functions depend on the plate (Poisson's ratio, aspect ratio):
+// `plate` gives them; the one-argument form throws std::invalid_argument for
+// the enriched basis.
+TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate);
 TensorProductBasis MakePlateBasis(const RitzSettings& settings);
 
 // The graded basis's 1D families (see RitzSettings), for tests and benchmarks.
 // Throw std::invalid_argument below the minimum sizes.
 BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading);
 BSplineFamily::Options GradedFreeFreeOptions(int size, int degree, double grading);
+// The enriched basis's corner functions for a plate (nu, c from `plate`).
+CornerEnrichment::Options EnrichedCornerOptions(const RitzSettings& settings, const PlateModelParameters& plate);
 
 }  // namespace platebif
 

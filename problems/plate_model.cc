@@ -1,6 +1,7 @@
 #include "problems/plate_model.h"
 
 #include <cmath>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -43,6 +44,18 @@ namespace {
 
 Eigen::MatrixXd Symmetrized(const Eigen::MatrixXd& matrix) { return 0.5 * (matrix + matrix.transpose()); }
 
+// The full Gram matrix from its tensor block (Kronecker products of exact 1D
+// Gram matrices) and its enrichment columns (all functions x enrichment).
+Eigen::MatrixXd Assembled(const Eigen::MatrixXd& tensor_block, const Eigen::MatrixXd& enrichment_columns) {
+  const Eigen::Index nt = tensor_block.rows(), ne = enrichment_columns.cols(), n = nt + ne;
+  if (ne == 0) return Symmetrized(tensor_block);
+  Eigen::MatrixXd full(n, n);
+  full.topLeftCorner(nt, nt) = tensor_block;
+  full.rightCols(ne) = enrichment_columns;
+  full.bottomLeftCorner(ne, nt) = enrichment_columns.topRows(nt).transpose();
+  return Symmetrized(full);
+}
+
 PlateLinearTerms ComputeLinearTerms(const TensorProductBasis& basis) {
   const RitzFamily1D& fx = basis.x_family();
   const RitzFamily1D& fy = basis.y_family();
@@ -50,17 +63,27 @@ PlateLinearTerms ComputeLinearTerms(const TensorProductBasis& basis) {
   const Eigen::MatrixXd x22 = GramMatrix(fx, 2, 2, One, 0), x20 = GramMatrix(fx, 2, 0, One, 0);
   const Eigen::MatrixXd y00 = GramMatrix(fy, 0, 0, One, 0), y11 = GramMatrix(fy, 1, 1, One, 0);
   const Eigen::MatrixXd y22 = GramMatrix(fy, 2, 2, One, 0), y20 = GramMatrix(fy, 2, 0, One, 0);
+  const auto translation_weight = [](double x) { return x - 1.0; };
+  const auto rotation_weight = [](double x) { return 0.5 * (1.0 - x * x); };
+  const auto hub_weight = [](double x) { return 1.0 - x; };
+  // The same integrals over the enrichment columns (none without enrichment):
+  // xx, mixed (two halves), yy, twist, mass, translation, rotation, hub.
+  using D = Derivative2D;
+  const std::vector<Eigen::MatrixXd> columns = basis.EnrichmentGram({
+      {D::kXX, D::kXX, One}, {D::kXX, D::kYY, One}, {D::kYY, D::kXX, One}, {D::kYY, D::kYY, One},
+      {D::kXY, D::kXY, One}, {D::kValue, D::kValue, One}, {D::kX, D::kX, translation_weight},
+      {D::kX, D::kX, rotation_weight}, {D::kX, D::kX, hub_weight}});
   PlateLinearTerms terms;
-  terms.xx = Symmetrized(basis.Kronecker(x22, y00));
-  terms.mixed = Symmetrized(basis.Kronecker(x20, y20.transpose()) + basis.Kronecker(x20.transpose(), y20));
-  terms.yy = Symmetrized(basis.Kronecker(x00, y22));
-  terms.twist = Symmetrized(basis.Kronecker(x11, y11));
-  terms.mass = Symmetrized(basis.Kronecker(x00, y00));
+  terms.xx = Assembled(basis.Kronecker(x22, y00), columns[0]);
+  terms.mixed = Assembled(basis.Kronecker(x20, y20.transpose()) + basis.Kronecker(x20.transpose(), y20),
+                          columns[1] + columns[2]);
+  terms.yy = Assembled(basis.Kronecker(x00, y22), columns[3]);
+  terms.twist = Assembled(basis.Kronecker(x11, y11), columns[4]);
+  terms.mass = Assembled(basis.Kronecker(x00, y00), columns[5]);
   terms.translation_prestress =
-      Symmetrized(basis.Kronecker(GramMatrix(fx, 1, 1, [](double x) { return x - 1.0; }, 1), y00));
-  terms.rotation_prestress =
-      Symmetrized(basis.Kronecker(GramMatrix(fx, 1, 1, [](double x) { return 0.5 * (1.0 - x * x); }, 2), y00));
-  terms.hub_prestress = Symmetrized(basis.Kronecker(GramMatrix(fx, 1, 1, [](double x) { return 1.0 - x; }, 1), y00));
+      Assembled(basis.Kronecker(GramMatrix(fx, 1, 1, translation_weight, 1), y00), columns[6]);
+  terms.rotation_prestress = Assembled(basis.Kronecker(GramMatrix(fx, 1, 1, rotation_weight, 2), y00), columns[7]);
+  terms.hub_prestress = Assembled(basis.Kronecker(GramMatrix(fx, 1, 1, hub_weight, 1), y00), columns[8]);
   return terms;
 }
 
@@ -96,22 +119,33 @@ PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasi
   load_matrix_ = terms_.Load(parameters_.kind, parameters_.hub_radius_ratio);
   mass_matrix_ = terms_.mass;
   tip_functional_ = basis_.PointFunctional(1.0, 0.5, 0, 0);
-  grid_ = basis_.Tabulate(basis_.x_family().ExactRule(4, 0), basis_.y_family().ExactRule(4, 0));
-  has_eta_derivatives_ = grid_.d_y.cwiseAbs().maxCoeff() > 0.0;
+  quartic_ = std::make_shared<QuarticGrid>();
+}
+
+const PlateModel::QuarticGrid& PlateModel::Quartic() const {
+  // Built on first use: the linear (eigenvalue) route never needs it, and it
+  // is the largest table of the model (nq x n, twice).
+  std::call_once(quartic_->once, [this] {
+    quartic_->tables = basis_.Tabulate(basis_.x_family().ExactRule(4, 0), basis_.y_family().ExactRule(4, 0));
+    quartic_->has_eta_derivatives = quartic_->tables.d_y.cwiseAbs().maxCoeff() > 0.0;
+  });
+  return *quartic_;
 }
 
 Eigen::Vector3d PlateModel::QuarticParts(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  const Eigen::VectorXd w_xi = grid_.d_x * q, w_eta = grid_.d_y * q;
+  const TensorGridTables& grid = Quartic().tables;
+  const Eigen::VectorXd w_xi = grid.d_x * q, w_eta = grid.d_y * q;
   const Eigen::ArrayXd xi2 = w_xi.array().square(), eta2 = w_eta.array().square();
-  return Eigen::Vector3d(grid_.weights.dot((xi2 * xi2).matrix()), grid_.weights.dot((xi2 * eta2).matrix()),
-                         grid_.weights.dot((eta2 * eta2).matrix()));
+  return Eigen::Vector3d(grid.weights.dot((xi2 * xi2).matrix()), grid.weights.dot((xi2 * eta2).matrix()),
+                         grid.weights.dot((eta2 * eta2).matrix()));
 }
 
 void PlateModel::MembraneFields(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd* w_xi,
                                 Eigen::VectorXd* w_eta, Eigen::VectorXd* a) const {
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
-  w_xi->noalias() = grid_.d_x * q;
-  w_eta->noalias() = grid_.d_y * q;
+  const TensorGridTables& grid = Quartic().tables;
+  w_xi->noalias() = grid.d_x * q;
+  w_eta->noalias() = grid.d_y * q;
   *a = w_xi->array().square() + inverse_c2 * w_eta->array().square();
 }
 
@@ -119,21 +153,23 @@ double PlateModel::Energy(const Eigen::Ref<const Eigen::VectorXd>& q, double lam
   Eigen::VectorXd w_xi, w_eta, a;
   MembraneFields(q, &w_xi, &w_eta, &a);
   return 0.5 * q.dot(bending_matrix_ * q) + 0.5 * lambda * q.dot(load_matrix_ * q) +
-         1.5 * grid_.weights.dot(a.cwiseProduct(a));
+         1.5 * Quartic().tables.weights.dot(a.cwiseProduct(a));
 }
 
 Eigen::VectorXd PlateModel::Gradient(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const {
   Eigen::VectorXd gradient = bending_matrix_ * q + lambda * (load_matrix_ * q);
   // The quartic's gradient vanishes at W = 0: the trivial branch pays only O(n^2).
   if (q.cwiseAbs().maxCoeff() == 0.0) return gradient;
+  const TensorGridTables& grid = Quartic().tables;
+  const bool has_eta_derivatives = Quartic().has_eta_derivatives;
   Eigen::VectorXd w_xi, w_eta, a;
   MembraneFields(q, &w_xi, &w_eta, &a);
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
   // d(3/2 Q)/dq = 6 int a (W_xi dN/dxi + W_eta dN/deta / c^2).
-  const Eigen::VectorXd weighted_a = 6.0 * grid_.weights.cwiseProduct(a);
-  gradient.noalias() += grid_.d_x.transpose() * weighted_a.cwiseProduct(w_xi);
-  if (has_eta_derivatives_) {
-    gradient.noalias() += grid_.d_y.transpose() * (inverse_c2 * weighted_a.cwiseProduct(w_eta));
+  const Eigen::VectorXd weighted_a = 6.0 * grid.weights.cwiseProduct(a);
+  gradient.noalias() += grid.d_x.transpose() * weighted_a.cwiseProduct(w_xi);
+  if (has_eta_derivatives) {
+    gradient.noalias() += grid.d_y.transpose() * (inverse_c2 * weighted_a.cwiseProduct(w_eta));
   }
   return gradient;
 }
@@ -142,6 +178,8 @@ Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, 
   Eigen::MatrixXd hessian = bending_matrix_ + lambda * load_matrix_;
   // The quartic's Hessian vanishes at W = 0: the trivial branch pays only O(n^2).
   if (q.cwiseAbs().maxCoeff() == 0.0) return hessian;
+  const TensorGridTables& grid = Quartic().tables;
+  const bool has_eta_derivatives = Quartic().has_eta_derivatives;
   Eigen::VectorXd w_xi, w_eta, a;
   MembraneFields(q, &w_xi, &w_eta, &a);
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
@@ -149,16 +187,16 @@ Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, 
   // g = W_xi N_xi + W_eta N_eta / c^2 (half the gradient of a): one symmetric
   // rank update X^T X with X stacking the weighted rows of g, N_xi and N_eta
   // (a strip, whose N_eta vanish, stacks only g and N_xi).
-  const Eigen::Index nq = grid_.weights.size();
-  const Eigen::VectorXd sqrt_w = grid_.weights.cwiseSqrt();
+  const Eigen::Index nq = grid.weights.size();
+  const Eigen::VectorXd sqrt_w = grid.weights.cwiseSqrt();
   const Eigen::VectorXd root_a = (6.0 * a).cwiseSqrt().cwiseProduct(sqrt_w);
-  Eigen::MatrixXd stacked(has_eta_derivatives_ ? 3 * nq : 2 * nq, Size());
+  Eigen::MatrixXd stacked(has_eta_derivatives ? 3 * nq : 2 * nq, Size());
   auto g = stacked.topRows(nq);
-  g.noalias() = (std::sqrt(12.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid_.d_x;
-  stacked.middleRows(nq, nq).noalias() = root_a.asDiagonal() * grid_.d_x;
-  if (has_eta_derivatives_) {
-    g.noalias() += (std::sqrt(12.0) * inverse_c2 * sqrt_w.cwiseProduct(w_eta)).asDiagonal() * grid_.d_y;
-    stacked.bottomRows(nq).noalias() = (std::sqrt(inverse_c2) * root_a).asDiagonal() * grid_.d_y;
+  g.noalias() = (std::sqrt(12.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid.d_x;
+  stacked.middleRows(nq, nq).noalias() = root_a.asDiagonal() * grid.d_x;
+  if (has_eta_derivatives) {
+    g.noalias() += (std::sqrt(12.0) * inverse_c2 * sqrt_w.cwiseProduct(w_eta)).asDiagonal() * grid.d_y;
+    stacked.bottomRows(nq).noalias() = (std::sqrt(inverse_c2) * root_a).asDiagonal() * grid.d_y;
   }
   hessian.selfadjointView<Eigen::Lower>().rankUpdate(stacked.transpose());
   hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();

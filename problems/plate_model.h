@@ -1,6 +1,8 @@
 #ifndef PLATEBIF_PROBLEMS_PLATE_MODEL_H_
 #define PLATEBIF_PROBLEMS_PLATE_MODEL_H_
 
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include <Eigen/Dense>
@@ -48,7 +50,15 @@ struct PlateLinearTerms {
 // 4 * max degree in each direction (its integrand, and that of its first and
 // second derivatives, are polynomials of at most that degree), so residual and
 // Jacobian are exact up to rounding. A residual costs O(n nq), a Jacobian
-// O(n^2 nq); no n^4 tensor is formed. Immutable after construction.
+// O(n^2 nq); no n^4 tensor is formed. The grid is tabulated on the first
+// nonlinear evaluation (Energy, Gradient, Hessian, QuarticParts at q != 0),
+// so the eigenvalue route (trivial state) never pays for it.
+// With a corner enrichment (basis().enrichment(), problems/corner_enrichment.h)
+// the rows and columns of the enrichment functions in B, G, M come from the
+// enrichment's corner-graded rule; on the quartic grid the enrichment
+// functions are sampled like the rest (their W_xi, W_eta ~ rho^1.07 are
+// smooth enough for the Gauss grid to integrate the quartic closely, though not exactly).
+// Immutable after construction (the lazy grid is built once, thread-safely).
 class PlateModel {
  public:
   PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis);
@@ -98,8 +108,15 @@ class PlateModel {
   Eigen::MatrixXd load_matrix_;
   Eigen::MatrixXd mass_matrix_;
   Eigen::VectorXd tip_functional_;
-  TensorGridTables grid_;
-  bool has_eta_derivatives_ = true;  // false for the strip (ny = 1): N_eta = 0
+  // The quartic's grid, tabulated on first use (Quartic()); shared by copies
+  // of the model, which have the same basis.
+  struct QuarticGrid {
+    std::once_flag once;
+    TensorGridTables tables;
+    bool has_eta_derivatives = true;  // false for the strip (ny = 1): N_eta = 0
+  };
+  const QuarticGrid& Quartic() const;
+  std::shared_ptr<QuarticGrid> quartic_;
 };
 
 }  // namespace platebif

@@ -184,7 +184,7 @@ Scene BuildScene(const po::variables_map& values) {
 RitzSettings BuildRitzSettings(const po::variables_map& values) {
   RitzSettings ritz;
   const std::string basis = OptionOr<std::string>(values, "ritz.basis", "legendre");
-  if (!FromString(basis, &ritz.basis)) Fail("ritz.basis", basis, "must be one of legendre, paper, graded");
+  if (!FromString(basis, &ritz.basis)) Fail("ritz.basis", basis, "must be one of legendre, paper, graded, enriched");
   ritz.nx = GivenOption<int>(values, "ritz.nx").value_or(ritz.basis == RitzBasisKind::kPaper ? 1 : 12);
   ritz.ny = OptionOr(values, "ritz.ny", 1);
   ritz.degree = OptionOr(values, "ritz.degree", 0);
@@ -239,7 +239,8 @@ void AddSceneOptions(po::options_description* description) {
       ("ritz.basis", po::value<std::string>()->default_value("legendre"),
        "xi family: legendre (clamped-free integrated Legendre polynomials) | paper (the single "
        "assumed mode xi^4 - 4 xi^3 + 6 xi^2 of MODEL.md 4) | graded (splines graded towards the "
-       "clamped-free corners, docs/graded_basis.md)")
+       "clamped-free corners, docs/graded_basis.md) | enriched (legendre plus the Williams corner "
+       "functions of the clamped-free corners, nx, ny <= 14; the fast route to p_c, docs/graded_basis.md)")
       ("ritz.nx", po::value<int>(),
        "functions along xi (root to tip), 1 to 200; default 12 (legendre), must be 1 (paper)")
       ("ritz.ny", po::value<int>()->default_value(1),

@@ -103,5 +103,27 @@ TEST(ChooseDiscretization, RestSceneControlsTheLowestFrequency) {
   EXPECT_NEAR(std::sqrt(choice.value), 3.51602, 1e-5) << "MODEL.md 7: clamped-free beam";
 }
 
+// Acceptance (issue 5): --tol 1e-8 on the c = 1, nu = 0.3 plate takes the
+// corner-enriched route, and the value it certifies is within 1e-8 of the
+// reference 7.62158561908 (docs/graded_basis.md, "Reference value").
+TEST(ChooseDiscretization, PlateToleranceTakesTheCornerEnrichedRoute) {
+  SceneSetup setup;
+  setup.scene.kind = SceneKind::kTranslation;
+  setup.scene.model.kind = SceneKind::kTranslation;
+  setup.scene.model.aspect_ratio = 1.0;
+  setup.ritz.nx = 12;
+  setup.ritz.ny = 12;
+  setup.ritz.symmetry = ParitySubspace::kSymmetric;
+  const DiscretizationChoice choice = ChooseDiscretization(setup, 1e-8);
+  ASSERT_TRUE(choice.reached) << choice.Describe();
+  EXPECT_EQ(choice.ritz.basis, RitzBasisKind::kEnriched) << choice.Describe();
+  EXPECT_EQ(choice.series, "enriched symmetric");
+  constexpr double kPlateCriticalLoad = 7.62158561908;
+  EXPECT_LT(std::abs(choice.value - kPlateCriticalLoad) / kPlateCriticalLoad, 1e-8) << choice.Describe();
+  // Measured: 10 x 10 + 2 corner functions (n = 52), estimated 7.8e-9, true 7.9e-9.
+  EXPECT_LE(choice.size, 52) << choice.Describe();
+  EXPECT_EQ(choice.ritz.symmetry, ParitySubspace::kSymmetric) << "the scene's subspace is kept";
+}
+
 }  // namespace
 }  // namespace platebif
