@@ -53,7 +53,7 @@ int RunModesCommand(int argc, char** argv) {
     std::cerr << "platebif modes: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
-  const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz));
+  const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz, report.setup.scene.model));
   report.basis_size = model.Size();
   report.modes = ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count);
   if (!report.modes.success) {
