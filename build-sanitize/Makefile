@@ -814,6 +814,78 @@ core/bspline_family.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/bspline_family.cc.s
 .PHONY : core/bspline_family.cc.s
 
+core/bunch_kaufman.o: core/bunch_kaufman.cc.o
+.PHONY : core/bunch_kaufman.o
+
+# target to build an object file
+core/bunch_kaufman.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/bunch_kaufman.cc.o
+.PHONY : core/bunch_kaufman.cc.o
+
+core/bunch_kaufman.i: core/bunch_kaufman.cc.i
+.PHONY : core/bunch_kaufman.i
+
+# target to preprocess a source file
+core/bunch_kaufman.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/bunch_kaufman.cc.i
+.PHONY : core/bunch_kaufman.cc.i
+
+core/bunch_kaufman.s: core/bunch_kaufman.cc.s
+.PHONY : core/bunch_kaufman.s
+
+# target to generate assembly for a file
+core/bunch_kaufman.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/bunch_kaufman.cc.s
+.PHONY : core/bunch_kaufman.cc.s
+
+core/edit_distance.o: core/edit_distance.cc.o
+.PHONY : core/edit_distance.o
+
+# target to build an object file
+core/edit_distance.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/edit_distance.cc.o
+.PHONY : core/edit_distance.cc.o
+
+core/edit_distance.i: core/edit_distance.cc.i
+.PHONY : core/edit_distance.i
+
+# target to preprocess a source file
+core/edit_distance.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/edit_distance.cc.i
+.PHONY : core/edit_distance.cc.i
+
+core/edit_distance.s: core/edit_distance.cc.s
+.PHONY : core/edit_distance.s
+
+# target to generate assembly for a file
+core/edit_distance.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/edit_distance.cc.s
+.PHONY : core/edit_distance.cc.s
+
+core/enrichment_functions.o: core/enrichment_functions.cc.o
+.PHONY : core/enrichment_functions.o
+
+# target to build an object file
+core/enrichment_functions.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/enrichment_functions.cc.o
+.PHONY : core/enrichment_functions.cc.o
+
+core/enrichment_functions.i: core/enrichment_functions.cc.i
+.PHONY : core/enrichment_functions.i
+
+# target to preprocess a source file
+core/enrichment_functions.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/enrichment_functions.cc.i
+.PHONY : core/enrichment_functions.cc.i
+
+core/enrichment_functions.s: core/enrichment_functions.cc.s
+.PHONY : core/enrichment_functions.s
+
+# target to generate assembly for a file
+core/enrichment_functions.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/enrichment_functions.cc.s
+.PHONY : core/enrichment_functions.cc.s
+
 core/gauss_legendre.o: core/gauss_legendre.cc.o
 .PHONY : core/gauss_legendre.o
 
@@ -861,6 +933,30 @@ core/generalized_eigen.s: core/generalized_eigen.cc.s
 core/generalized_eigen.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/generalized_eigen.cc.s
 .PHONY : core/generalized_eigen.cc.s
+
+core/ini_text.o: core/ini_text.cc.o
+.PHONY : core/ini_text.o
+
+# target to build an object file
+core/ini_text.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/ini_text.cc.o
+.PHONY : core/ini_text.cc.o
+
+core/ini_text.i: core/ini_text.cc.i
+.PHONY : core/ini_text.i
+
+# target to preprocess a source file
+core/ini_text.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/ini_text.cc.i
+.PHONY : core/ini_text.cc.i
+
+core/ini_text.s: core/ini_text.cc.s
+.PHONY : core/ini_text.s
+
+# target to generate assembly for a file
+core/ini_text.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/ini_text.cc.s
+.PHONY : core/ini_text.cc.s
 
 core/json_reader.o: core/json_reader.cc.o
 .PHONY : core/json_reader.o
@@ -934,6 +1030,54 @@ core/kinsol_newton.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/kinsol_newton.cc.s
 .PHONY : core/kinsol_newton.cc.s
 
+core/lowest_eigenpairs.o: core/lowest_eigenpairs.cc.o
+.PHONY : core/lowest_eigenpairs.o
+
+# target to build an object file
+core/lowest_eigenpairs.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/lowest_eigenpairs.cc.o
+.PHONY : core/lowest_eigenpairs.cc.o
+
+core/lowest_eigenpairs.i: core/lowest_eigenpairs.cc.i
+.PHONY : core/lowest_eigenpairs.i
+
+# target to preprocess a source file
+core/lowest_eigenpairs.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/lowest_eigenpairs.cc.i
+.PHONY : core/lowest_eigenpairs.cc.i
+
+core/lowest_eigenpairs.s: core/lowest_eigenpairs.cc.s
+.PHONY : core/lowest_eigenpairs.s
+
+# target to generate assembly for a file
+core/lowest_eigenpairs.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/lowest_eigenpairs.cc.s
+.PHONY : core/lowest_eigenpairs.cc.s
+
+core/number_text.o: core/number_text.cc.o
+.PHONY : core/number_text.o
+
+# target to build an object file
+core/number_text.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/number_text.cc.o
+.PHONY : core/number_text.cc.o
+
+core/number_text.i: core/number_text.cc.i
+.PHONY : core/number_text.i
+
+# target to preprocess a source file
+core/number_text.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/number_text.cc.i
+.PHONY : core/number_text.cc.i
+
+core/number_text.s: core/number_text.cc.s
+.PHONY : core/number_text.s
+
+# target to generate assembly for a file
+core/number_text.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/number_text.cc.s
+.PHONY : core/number_text.cc.s
+
 core/ritz_family.o: core/ritz_family.cc.o
 .PHONY : core/ritz_family.o
 
@@ -1006,6 +1150,30 @@ core/tensor_product_basis.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/tensor_product_basis.cc.s
 .PHONY : core/tensor_product_basis.cc.s
 
+core/text_file.o: core/text_file.cc.o
+.PHONY : core/text_file.o
+
+# target to build an object file
+core/text_file.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/text_file.cc.o
+.PHONY : core/text_file.cc.o
+
+core/text_file.i: core/text_file.cc.i
+.PHONY : core/text_file.i
+
+# target to preprocess a source file
+core/text_file.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/text_file.cc.i
+.PHONY : core/text_file.cc.i
+
+core/text_file.s: core/text_file.cc.s
+.PHONY : core/text_file.s
+
+# target to generate assembly for a file
+core/text_file.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/core/text_file.cc.s
+.PHONY : core/text_file.cc.s
+
 problems/convergence_study.o: problems/convergence_study.cc.o
 .PHONY : problems/convergence_study.o
 
@@ -1029,6 +1197,30 @@ problems/convergence_study.s: problems/convergence_study.cc.s
 problems/convergence_study.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/problems/convergence_study.cc.s
 .PHONY : problems/convergence_study.cc.s
+
+problems/corner_enrichment.o: problems/corner_enrichment.cc.o
+.PHONY : problems/corner_enrichment.o
+
+# target to build an object file
+problems/corner_enrichment.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/problems/corner_enrichment.cc.o
+.PHONY : problems/corner_enrichment.cc.o
+
+problems/corner_enrichment.i: problems/corner_enrichment.cc.i
+.PHONY : problems/corner_enrichment.i
+
+# target to preprocess a source file
+problems/corner_enrichment.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/problems/corner_enrichment.cc.i
+.PHONY : problems/corner_enrichment.cc.i
+
+problems/corner_enrichment.s: problems/corner_enrichment.cc.s
+.PHONY : problems/corner_enrichment.s
+
+# target to generate assembly for a file
+problems/corner_enrichment.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/problems/corner_enrichment.cc.s
+.PHONY : problems/corner_enrichment.cc.s
 
 problems/diagram_files.o: problems/diagram_files.cc.o
 .PHONY : problems/diagram_files.o
@@ -1438,6 +1630,30 @@ problems/trivial_state_modes.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/problems/trivial_state_modes.cc.s
 .PHONY : problems/trivial_state_modes.cc.s
 
+problems/williams_corner.o: problems/williams_corner.cc.o
+.PHONY : problems/williams_corner.o
+
+# target to build an object file
+problems/williams_corner.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/problems/williams_corner.cc.o
+.PHONY : problems/williams_corner.cc.o
+
+problems/williams_corner.i: problems/williams_corner.cc.i
+.PHONY : problems/williams_corner.i
+
+# target to preprocess a source file
+problems/williams_corner.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/problems/williams_corner.cc.i
+.PHONY : problems/williams_corner.cc.i
+
+problems/williams_corner.s: problems/williams_corner.cc.s
+.PHONY : problems/williams_corner.s
+
+# target to generate assembly for a file
+problems/williams_corner.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_lib.dir/build.make CMakeFiles/platebif_lib.dir/problems/williams_corner.cc.s
+.PHONY : problems/williams_corner.cc.s
+
 tests/cli/converge_cli_test.o: tests/cli/converge_cli_test.cc.o
 .PHONY : tests/cli/converge_cli_test.o
 
@@ -1606,6 +1822,30 @@ tests/cli/reliability_cli_test.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/cli/reliability_cli_test.cc.s
 .PHONY : tests/cli/reliability_cli_test.cc.s
 
+tests/cli/scene_file_errors_test.o: tests/cli/scene_file_errors_test.cc.o
+.PHONY : tests/cli/scene_file_errors_test.o
+
+# target to build an object file
+tests/cli/scene_file_errors_test.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/cli/scene_file_errors_test.cc.o
+.PHONY : tests/cli/scene_file_errors_test.cc.o
+
+tests/cli/scene_file_errors_test.i: tests/cli/scene_file_errors_test.cc.i
+.PHONY : tests/cli/scene_file_errors_test.i
+
+# target to preprocess a source file
+tests/cli/scene_file_errors_test.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/cli/scene_file_errors_test.cc.i
+.PHONY : tests/cli/scene_file_errors_test.cc.i
+
+tests/cli/scene_file_errors_test.s: tests/cli/scene_file_errors_test.cc.s
+.PHONY : tests/cli/scene_file_errors_test.s
+
+# target to generate assembly for a file
+tests/cli/scene_file_errors_test.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/cli/scene_file_errors_test.cc.s
+.PHONY : tests/cli/scene_file_errors_test.cc.s
+
 tests/cli/trace_cli_test.o: tests/cli/trace_cli_test.cc.o
 .PHONY : tests/cli/trace_cli_test.o
 
@@ -1678,6 +1918,54 @@ tests/core/bspline_family_test.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/bspline_family_test.cc.s
 .PHONY : tests/core/bspline_family_test.cc.s
 
+tests/core/edit_distance_test.o: tests/core/edit_distance_test.cc.o
+.PHONY : tests/core/edit_distance_test.o
+
+# target to build an object file
+tests/core/edit_distance_test.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/edit_distance_test.cc.o
+.PHONY : tests/core/edit_distance_test.cc.o
+
+tests/core/edit_distance_test.i: tests/core/edit_distance_test.cc.i
+.PHONY : tests/core/edit_distance_test.i
+
+# target to preprocess a source file
+tests/core/edit_distance_test.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/edit_distance_test.cc.i
+.PHONY : tests/core/edit_distance_test.cc.i
+
+tests/core/edit_distance_test.s: tests/core/edit_distance_test.cc.s
+.PHONY : tests/core/edit_distance_test.s
+
+# target to generate assembly for a file
+tests/core/edit_distance_test.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/edit_distance_test.cc.s
+.PHONY : tests/core/edit_distance_test.cc.s
+
+tests/core/enrichment_functions_test.o: tests/core/enrichment_functions_test.cc.o
+.PHONY : tests/core/enrichment_functions_test.o
+
+# target to build an object file
+tests/core/enrichment_functions_test.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/enrichment_functions_test.cc.o
+.PHONY : tests/core/enrichment_functions_test.cc.o
+
+tests/core/enrichment_functions_test.i: tests/core/enrichment_functions_test.cc.i
+.PHONY : tests/core/enrichment_functions_test.i
+
+# target to preprocess a source file
+tests/core/enrichment_functions_test.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/enrichment_functions_test.cc.i
+.PHONY : tests/core/enrichment_functions_test.cc.i
+
+tests/core/enrichment_functions_test.s: tests/core/enrichment_functions_test.cc.s
+.PHONY : tests/core/enrichment_functions_test.s
+
+# target to generate assembly for a file
+tests/core/enrichment_functions_test.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/enrichment_functions_test.cc.s
+.PHONY : tests/core/enrichment_functions_test.cc.s
+
 tests/core/generalized_eigen_test.o: tests/core/generalized_eigen_test.cc.o
 .PHONY : tests/core/generalized_eigen_test.o
 
@@ -1701,6 +1989,30 @@ tests/core/generalized_eigen_test.s: tests/core/generalized_eigen_test.cc.s
 tests/core/generalized_eigen_test.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/generalized_eigen_test.cc.s
 .PHONY : tests/core/generalized_eigen_test.cc.s
+
+tests/core/ini_text_test.o: tests/core/ini_text_test.cc.o
+.PHONY : tests/core/ini_text_test.o
+
+# target to build an object file
+tests/core/ini_text_test.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/ini_text_test.cc.o
+.PHONY : tests/core/ini_text_test.cc.o
+
+tests/core/ini_text_test.i: tests/core/ini_text_test.cc.i
+.PHONY : tests/core/ini_text_test.i
+
+# target to preprocess a source file
+tests/core/ini_text_test.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/ini_text_test.cc.i
+.PHONY : tests/core/ini_text_test.cc.i
+
+tests/core/ini_text_test.s: tests/core/ini_text_test.cc.s
+.PHONY : tests/core/ini_text_test.s
+
+# target to generate assembly for a file
+tests/core/ini_text_test.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/ini_text_test.cc.s
+.PHONY : tests/core/ini_text_test.cc.s
 
 tests/core/json_reader_test.o: tests/core/json_reader_test.cc.o
 .PHONY : tests/core/json_reader_test.o
@@ -1750,6 +2062,54 @@ tests/core/kinsol_newton_test.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/kinsol_newton_test.cc.s
 .PHONY : tests/core/kinsol_newton_test.cc.s
 
+tests/core/lowest_eigenpairs_test.o: tests/core/lowest_eigenpairs_test.cc.o
+.PHONY : tests/core/lowest_eigenpairs_test.o
+
+# target to build an object file
+tests/core/lowest_eigenpairs_test.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/lowest_eigenpairs_test.cc.o
+.PHONY : tests/core/lowest_eigenpairs_test.cc.o
+
+tests/core/lowest_eigenpairs_test.i: tests/core/lowest_eigenpairs_test.cc.i
+.PHONY : tests/core/lowest_eigenpairs_test.i
+
+# target to preprocess a source file
+tests/core/lowest_eigenpairs_test.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/lowest_eigenpairs_test.cc.i
+.PHONY : tests/core/lowest_eigenpairs_test.cc.i
+
+tests/core/lowest_eigenpairs_test.s: tests/core/lowest_eigenpairs_test.cc.s
+.PHONY : tests/core/lowest_eigenpairs_test.s
+
+# target to generate assembly for a file
+tests/core/lowest_eigenpairs_test.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/lowest_eigenpairs_test.cc.s
+.PHONY : tests/core/lowest_eigenpairs_test.cc.s
+
+tests/core/number_text_test.o: tests/core/number_text_test.cc.o
+.PHONY : tests/core/number_text_test.o
+
+# target to build an object file
+tests/core/number_text_test.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/number_text_test.cc.o
+.PHONY : tests/core/number_text_test.cc.o
+
+tests/core/number_text_test.i: tests/core/number_text_test.cc.i
+.PHONY : tests/core/number_text_test.i
+
+# target to preprocess a source file
+tests/core/number_text_test.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/number_text_test.cc.i
+.PHONY : tests/core/number_text_test.cc.i
+
+tests/core/number_text_test.s: tests/core/number_text_test.cc.s
+.PHONY : tests/core/number_text_test.s
+
+# target to generate assembly for a file
+tests/core/number_text_test.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/core/number_text_test.cc.s
+.PHONY : tests/core/number_text_test.cc.s
+
 tests/core/symmetric_inertia_test.o: tests/core/symmetric_inertia_test.cc.o
 .PHONY : tests/core/symmetric_inertia_test.o
 
@@ -1797,6 +2157,30 @@ tests/problems/convergence_study_test.s: tests/problems/convergence_study_test.c
 tests/problems/convergence_study_test.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/problems/convergence_study_test.cc.s
 .PHONY : tests/problems/convergence_study_test.cc.s
+
+tests/problems/corner_enrichment_test.o: tests/problems/corner_enrichment_test.cc.o
+.PHONY : tests/problems/corner_enrichment_test.o
+
+# target to build an object file
+tests/problems/corner_enrichment_test.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/problems/corner_enrichment_test.cc.o
+.PHONY : tests/problems/corner_enrichment_test.cc.o
+
+tests/problems/corner_enrichment_test.i: tests/problems/corner_enrichment_test.cc.i
+.PHONY : tests/problems/corner_enrichment_test.i
+
+# target to preprocess a source file
+tests/problems/corner_enrichment_test.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/problems/corner_enrichment_test.cc.i
+.PHONY : tests/problems/corner_enrichment_test.cc.i
+
+tests/problems/corner_enrichment_test.s: tests/problems/corner_enrichment_test.cc.s
+.PHONY : tests/problems/corner_enrichment_test.s
+
+# target to generate assembly for a file
+tests/problems/corner_enrichment_test.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/problems/corner_enrichment_test.cc.s
+.PHONY : tests/problems/corner_enrichment_test.cc.s
 
 tests/problems/diagram_files_test.o: tests/problems/diagram_files_test.cc.o
 .PHONY : tests/problems/diagram_files_test.o
@@ -2110,6 +2494,30 @@ tests/problems/trivial_state_modes_test.cc.s:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/problems/trivial_state_modes_test.cc.s
 .PHONY : tests/problems/trivial_state_modes_test.cc.s
 
+tests/problems/williams_corner_test.o: tests/problems/williams_corner_test.cc.o
+.PHONY : tests/problems/williams_corner_test.o
+
+# target to build an object file
+tests/problems/williams_corner_test.cc.o:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/problems/williams_corner_test.cc.o
+.PHONY : tests/problems/williams_corner_test.cc.o
+
+tests/problems/williams_corner_test.i: tests/problems/williams_corner_test.cc.i
+.PHONY : tests/problems/williams_corner_test.i
+
+# target to preprocess a source file
+tests/problems/williams_corner_test.cc.i:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/problems/williams_corner_test.cc.i
+.PHONY : tests/problems/williams_corner_test.cc.i
+
+tests/problems/williams_corner_test.s: tests/problems/williams_corner_test.cc.s
+.PHONY : tests/problems/williams_corner_test.s
+
+# target to generate assembly for a file
+tests/problems/williams_corner_test.cc.s:
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/platebif_tests.dir/build.make CMakeFiles/platebif_tests.dir/tests/problems/williams_corner_test.cc.s
+.PHONY : tests/problems/williams_corner_test.cc.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -2203,12 +2611,24 @@ help:
 	@echo "... core/bspline_family.o"
 	@echo "... core/bspline_family.i"
 	@echo "... core/bspline_family.s"
+	@echo "... core/bunch_kaufman.o"
+	@echo "... core/bunch_kaufman.i"
+	@echo "... core/bunch_kaufman.s"
+	@echo "... core/edit_distance.o"
+	@echo "... core/edit_distance.i"
+	@echo "... core/edit_distance.s"
+	@echo "... core/enrichment_functions.o"
+	@echo "... core/enrichment_functions.i"
+	@echo "... core/enrichment_functions.s"
 	@echo "... core/gauss_legendre.o"
 	@echo "... core/gauss_legendre.i"
 	@echo "... core/gauss_legendre.s"
 	@echo "... core/generalized_eigen.o"
 	@echo "... core/generalized_eigen.i"
 	@echo "... core/generalized_eigen.s"
+	@echo "... core/ini_text.o"
+	@echo "... core/ini_text.i"
+	@echo "... core/ini_text.s"
 	@echo "... core/json_reader.o"
 	@echo "... core/json_reader.i"
 	@echo "... core/json_reader.s"
@@ -2218,6 +2638,12 @@ help:
 	@echo "... core/kinsol_newton.o"
 	@echo "... core/kinsol_newton.i"
 	@echo "... core/kinsol_newton.s"
+	@echo "... core/lowest_eigenpairs.o"
+	@echo "... core/lowest_eigenpairs.i"
+	@echo "... core/lowest_eigenpairs.s"
+	@echo "... core/number_text.o"
+	@echo "... core/number_text.i"
+	@echo "... core/number_text.s"
 	@echo "... core/ritz_family.o"
 	@echo "... core/ritz_family.i"
 	@echo "... core/ritz_family.s"
@@ -2227,9 +2653,15 @@ help:
 	@echo "... core/tensor_product_basis.o"
 	@echo "... core/tensor_product_basis.i"
 	@echo "... core/tensor_product_basis.s"
+	@echo "... core/text_file.o"
+	@echo "... core/text_file.i"
+	@echo "... core/text_file.s"
 	@echo "... problems/convergence_study.o"
 	@echo "... problems/convergence_study.i"
 	@echo "... problems/convergence_study.s"
+	@echo "... problems/corner_enrichment.o"
+	@echo "... problems/corner_enrichment.i"
+	@echo "... problems/corner_enrichment.s"
 	@echo "... problems/diagram_files.o"
 	@echo "... problems/diagram_files.i"
 	@echo "... problems/diagram_files.s"
@@ -2281,6 +2713,9 @@ help:
 	@echo "... problems/trivial_state_modes.o"
 	@echo "... problems/trivial_state_modes.i"
 	@echo "... problems/trivial_state_modes.s"
+	@echo "... problems/williams_corner.o"
+	@echo "... problems/williams_corner.i"
+	@echo "... problems/williams_corner.s"
 	@echo "... tests/cli/converge_cli_test.o"
 	@echo "... tests/cli/converge_cli_test.i"
 	@echo "... tests/cli/converge_cli_test.s"
@@ -2302,6 +2737,9 @@ help:
 	@echo "... tests/cli/reliability_cli_test.o"
 	@echo "... tests/cli/reliability_cli_test.i"
 	@echo "... tests/cli/reliability_cli_test.s"
+	@echo "... tests/cli/scene_file_errors_test.o"
+	@echo "... tests/cli/scene_file_errors_test.i"
+	@echo "... tests/cli/scene_file_errors_test.s"
 	@echo "... tests/cli/trace_cli_test.o"
 	@echo "... tests/cli/trace_cli_test.i"
 	@echo "... tests/cli/trace_cli_test.s"
@@ -2311,21 +2749,39 @@ help:
 	@echo "... tests/core/bspline_family_test.o"
 	@echo "... tests/core/bspline_family_test.i"
 	@echo "... tests/core/bspline_family_test.s"
+	@echo "... tests/core/edit_distance_test.o"
+	@echo "... tests/core/edit_distance_test.i"
+	@echo "... tests/core/edit_distance_test.s"
+	@echo "... tests/core/enrichment_functions_test.o"
+	@echo "... tests/core/enrichment_functions_test.i"
+	@echo "... tests/core/enrichment_functions_test.s"
 	@echo "... tests/core/generalized_eigen_test.o"
 	@echo "... tests/core/generalized_eigen_test.i"
 	@echo "... tests/core/generalized_eigen_test.s"
+	@echo "... tests/core/ini_text_test.o"
+	@echo "... tests/core/ini_text_test.i"
+	@echo "... tests/core/ini_text_test.s"
 	@echo "... tests/core/json_reader_test.o"
 	@echo "... tests/core/json_reader_test.i"
 	@echo "... tests/core/json_reader_test.s"
 	@echo "... tests/core/kinsol_newton_test.o"
 	@echo "... tests/core/kinsol_newton_test.i"
 	@echo "... tests/core/kinsol_newton_test.s"
+	@echo "... tests/core/lowest_eigenpairs_test.o"
+	@echo "... tests/core/lowest_eigenpairs_test.i"
+	@echo "... tests/core/lowest_eigenpairs_test.s"
+	@echo "... tests/core/number_text_test.o"
+	@echo "... tests/core/number_text_test.i"
+	@echo "... tests/core/number_text_test.s"
 	@echo "... tests/core/symmetric_inertia_test.o"
 	@echo "... tests/core/symmetric_inertia_test.i"
 	@echo "... tests/core/symmetric_inertia_test.s"
 	@echo "... tests/problems/convergence_study_test.o"
 	@echo "... tests/problems/convergence_study_test.i"
 	@echo "... tests/problems/convergence_study_test.s"
+	@echo "... tests/problems/corner_enrichment_test.o"
+	@echo "... tests/problems/corner_enrichment_test.i"
+	@echo "... tests/problems/corner_enrichment_test.s"
 	@echo "... tests/problems/diagram_files_test.o"
 	@echo "... tests/problems/diagram_files_test.i"
 	@echo "... tests/problems/diagram_files_test.s"
@@ -2365,6 +2821,9 @@ help:
 	@echo "... tests/problems/trivial_state_modes_test.o"
 	@echo "... tests/problems/trivial_state_modes_test.i"
 	@echo "... tests/problems/trivial_state_modes_test.s"
+	@echo "... tests/problems/williams_corner_test.o"
+	@echo "... tests/problems/williams_corner_test.i"
+	@echo "... tests/problems/williams_corner_test.s"
 .PHONY : help
 
 

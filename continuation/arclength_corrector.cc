@@ -72,13 +72,18 @@ bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
   rhs(n) = 1.0;
   // Partial pivoting suffices: the bordered matrix is regular on a smooth
-  // branch. A zero pivot (Eigen's LU then returns finite garbage, not NaN:
-  // rcond is 0) or a non-finite entry means no tangent. Only exact
-  // singularity is caught (rcond <= eps^2), not ill conditioning: the graded
+  // branch. A zero pivot (Eigen's LU then returns finite garbage, not NaN)
+  // or a non-finite entry means no tangent. Only exact singularity is caught
+  // (a pivot below eps^2 times the largest), not ill conditioning: the graded
   // basis's Jacobians are legitimately ill conditioned (docs/graded_basis.md).
+  // The pivots, not rcond(): its estimate costs as much as the LU at n = 16.
   if (!bordered.allFinite()) return false;
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(bordered);
-  if (!(lu.rcond() > std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon())) return false;
+  const Eigen::ArrayXd pivots = lu.matrixLU().diagonal().array().abs();
+  if (!(pivots.minCoeff() > std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon() *
+                                pivots.maxCoeff())) {
+    return false;
+  }
   Eigen::VectorXd t = lu.solve(rhs);
   const double norm = t.norm();
   if (!std::isfinite(norm) || norm == 0.0) return false;
