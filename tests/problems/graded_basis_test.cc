@@ -6,6 +6,7 @@
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
 #include "problems/trivial_state_modes.h"
+#include "tests/problems/converged_plate_reference.h"
 
 namespace platebif {
 namespace {
@@ -81,14 +82,7 @@ TEST(GradedBasis, UncoupledPlateBucklesAtGreenhillsLoad) {
 TEST(GradedBasis, FrequenciesAtRestMatchTheConvergedPlate) {
   // MODEL.md 7: converged varpi = 3.4710, 8.5062, 21.284, 27.199, 30.954 (c = 1, nu = 0.3).
   const TrivialStateModes modes = Modes(Graded(16, 20, ParitySubspace::kAll), SceneKind::kRest, 0.3);
-  ASSERT_TRUE(modes.success) << modes.message;
-  ASSERT_EQ(modes.frequencies.size(), 5u);
-  const double expected[] = {3.4710, 8.5062, 21.284, 27.199, 30.954};
-  const double digits[] = {5e-5, 5e-5, 5e-4, 5e-4, 5e-4};
-  for (int k = 0; k < 5; ++k) {
-    ASSERT_TRUE(modes.frequencies[k].Varpi().has_value());
-    EXPECT_NEAR(*modes.frequencies[k].Varpi(), expected[k], digits[k]) << "mode " << k;
-  }
+  testing_plate::ExpectConvergedSquarePlateFrequencies(modes);
 }
 
 TEST(GradedBasis, SettingsValidateAndDescribe) {

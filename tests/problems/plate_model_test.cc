@@ -13,6 +13,7 @@
 #include "core/generalized_eigen.h"
 #include "problems/plate_basis.h"
 #include "problems/trivial_state_modes.h"
+#include "tests/problems/converged_plate_reference.h"
 
 namespace platebif {
 namespace {
@@ -193,8 +194,8 @@ TEST(PlateModel, SquarePlateFrequenciesConvergeToModelSection7) {
   // ny = 24 is the smallest measured pair that rounds all five to the digits
   // shown (mode 2 needs varpi < 8.50625; nx = ny = 24 gives 8.506257).
   const std::vector<double> varpi = SquarePlateFrequencies(28, 24);
-  const double expected[] = {3.4710, 8.5062, 21.284, 27.199, 30.954};
-  const double half_unit[] = {5e-5, 5e-5, 5e-4, 5e-4, 5e-4};
+  const auto& expected = testing_plate::kSquarePlateVarpi;
+  const auto& half_unit = testing_plate::kSquarePlateVarpiHalfUnit;
   // Leissa (1973): upper bounds from a short Ritz series, about 0.5% high.
   const double leissa[] = {3.492, 8.525, 21.43, 27.33, 31.11};
   for (int k = 0; k < 5; ++k) {
@@ -211,8 +212,8 @@ TEST(PlateModel, SquarePlateFrequenciesDecreaseAsFunctionsAreAdded) {
   // above the ~1e-7 rounding of the eigensolves (n = 200 per parity subspace), so the comparison
   // is strict. Every value stays above the converged one, which lies within
   // half a unit of the last digit of MODEL.md 7's value.
-  const double converged[] = {3.4710, 8.5062, 21.284, 27.199, 30.954};
-  const double half_unit[] = {5e-5, 5e-5, 5e-4, 5e-4, 5e-4};
+  const auto& converged = testing_plate::kSquarePlateVarpi;
+  const auto& half_unit = testing_plate::kSquarePlateVarpiHalfUnit;
   std::vector<double> previous(5, std::numeric_limits<double>::infinity());
   for (const int n : {8, 12, 16, 20}) {
     const std::vector<double> varpi = SquarePlateFrequencies(n, n);
