@@ -185,19 +185,25 @@ Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, 
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
   // d^2(3/2 Q)/dq^2 = 12 int g g^T + 6 int a (N_xi N_xi^T + N_eta N_eta^T / c^2),
   // g = W_xi N_xi + W_eta N_eta / c^2 (half the gradient of a): one symmetric
-  // rank update X^T X with X stacking the weighted rows of g, N_xi and N_eta
-  // (a strip, whose N_eta vanish, stacks only g and N_xi).
+  // rank update X^T X with X stacking the weighted rows of g, N_xi and N_eta.
+  // A strip, whose N_eta vanish, has g = W_xi N_xi and a = W_xi^2, so both
+  // terms are 18 int W_xi^2 N_xi N_xi^T: one block of nq rows, half the flops
+  // of the n = 128 strip's Jacobian (bench/RESULTS.md table 3).
   const Eigen::Index nq = grid.weights.size();
   const Eigen::VectorXd sqrt_w = grid.weights.cwiseSqrt();
+  if (!has_eta_derivatives) {
+    const Eigen::MatrixXd weighted = (std::sqrt(18.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid.d_x;
+    hessian.selfadjointView<Eigen::Lower>().rankUpdate(weighted.transpose());
+    hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
+    return hessian;
+  }
   const Eigen::VectorXd root_a = (6.0 * a).cwiseSqrt().cwiseProduct(sqrt_w);
-  Eigen::MatrixXd stacked(has_eta_derivatives ? 3 * nq : 2 * nq, Size());
+  Eigen::MatrixXd stacked(3 * nq, Size());
   auto g = stacked.topRows(nq);
   g.noalias() = (std::sqrt(12.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid.d_x;
   stacked.middleRows(nq, nq).noalias() = root_a.asDiagonal() * grid.d_x;
-  if (has_eta_derivatives) {
-    g.noalias() += (std::sqrt(12.0) * inverse_c2 * sqrt_w.cwiseProduct(w_eta)).asDiagonal() * grid.d_y;
-    stacked.bottomRows(nq).noalias() = (std::sqrt(inverse_c2) * root_a).asDiagonal() * grid.d_y;
-  }
+  g.noalias() += (std::sqrt(12.0) * inverse_c2 * sqrt_w.cwiseProduct(w_eta)).asDiagonal() * grid.d_y;
+  stacked.bottomRows(nq).noalias() = (std::sqrt(inverse_c2) * root_a).asDiagonal() * grid.d_y;
   hessian.selfadjointView<Eigen::Lower>().rankUpdate(stacked.transpose());
   hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
   return hessian;

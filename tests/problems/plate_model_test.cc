@@ -302,8 +302,10 @@ TEST(PlateModel, GradientIsTheCentralDifferenceOfEnergy) {
 }
 
 TEST(PlateModel, HessianIsTheCentralDifferenceOfGradient) {
+  // ny = 3: the plate's three stacked blocks; ny = 1: the strip's merged one.
+  for (const int ny : {3, 1})
   for (const FiniteDifferenceCase& scene : EveryScene()) {
-    const PlateModel model = MakeModel(scene.kind, 0.7, 0.3, scene.r, RitzBasisKind::kLegendre, 6, 3);
+    const PlateModel model = MakeModel(scene.kind, 0.7, 0.3, scene.r, RitzBasisKind::kLegendre, 6, ny);
     const Eigen::VectorXd q = SeededRandomState(model.Size());
     const Eigen::MatrixXd hessian = model.Hessian(q, scene.lambda);
     Eigen::MatrixXd difference(model.Size(), model.Size());
@@ -315,7 +317,8 @@ TEST(PlateModel, HessianIsTheCentralDifferenceOfGradient) {
     }
     const double error = (hessian - difference).cwiseAbs().maxCoeff() / hessian.cwiseAbs().maxCoeff();
     EXPECT_LT(error, kFiniteDifferenceTolerance)
-        << scene.name << ": expected Hessian = central difference of Gradient, relative max error " << error;
+        << scene.name << ", ny = " << ny << ": expected Hessian = central difference of Gradient, relative max error "
+        << error;
   }
 }
 
