@@ -55,6 +55,18 @@ bool RunGnuplot(const std::string& executable, const std::string& directory, con
   std::vector<char*> argv;
   for (std::string& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);
+  // The scripts say `set encoding utf8`; under a non-UTF-8 locale (LANG unset:
+  // the C locale of cron jobs and CI) gnuplot then warns "iconv failed to
+  // convert degree sign". C.UTF-8 is on every Debian system and also pins the
+  // decimal point. The rest of the environment is passed on unchanged.
+  std::vector<std::string> environment;
+  for (char** entry = environ; *entry != nullptr; ++entry) {
+    if (std::strncmp(*entry, "LC_ALL=", 7) != 0) environment.emplace_back(*entry);
+  }
+  environment.emplace_back("LC_ALL=C.UTF-8");
+  std::vector<char*> envp;
+  for (std::string& entry : environment) envp.push_back(entry.data());
+  envp.push_back(nullptr);
 
   const pid_t child = fork();
   if (child < 0) {
@@ -77,7 +89,7 @@ bool RunGnuplot(const std::string& executable, const std::string& directory, con
       [[maybe_unused]] const ssize_t written = write(STDERR_FILENO, text, sizeof(text) - 1);
       _exit(126);
     }
-    execv(argv[0], argv.data());
+    execve(argv[0], argv.data(), envp.data());
     _exit(127);
   }
   close(error_pipe[1]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 namespace platebif {
@@ -30,7 +31,7 @@ void SymmetricSwapLower(int p, int q, Eigen::MatrixXd* s) {
 
 }  // namespace
 
-void BunchKaufman::Compute(const Eigen::Ref<const Eigen::MatrixXd>& symmetric) {
+void BunchKaufman::Compute(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, Use use) {
   factor_ = symmetric;
   Eigen::MatrixXd& s = factor_;
   const int n = static_cast<int>(s.rows());
@@ -120,6 +121,10 @@ void BunchKaufman::Compute(const Eigen::Ref<const Eigen::MatrixXd>& symmetric) {
     k += 2;
   }
   // Explicit unit L: the stored columns C are L D, so L = C D^{-1} per block.
+  if (use == Use::kInertiaOnly) {
+    unit_lower_.resize(0, 0);
+    return;
+  }
   unit_lower_ = Eigen::MatrixXd::Identity(n, n);
   for (size_t block = 0; block < block_start_.size(); ++block) {
     const int start = block_start_[block];
@@ -160,6 +165,9 @@ double BunchKaufman::SmallestPivotMagnitude() const {
 }
 
 void BunchKaufman::SolveInPlace(Eigen::Ref<Eigen::MatrixXd> x) const {
+  if (unit_lower_.rows() != factor_.rows()) {
+    throw std::logic_error("BunchKaufman::SolveInPlace: factored with Use::kInertiaOnly");
+  }
   const Eigen::MatrixXd& s = factor_;
   // x <- P x.
   for (const auto& [p, q] : swaps_) {

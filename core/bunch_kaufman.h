@@ -21,10 +21,16 @@ namespace platebif {
 // The caller checks finiteness; non-finite input gives non-finite results.
 class BunchKaufman {
  public:
-  BunchKaufman() = default;
-  explicit BunchKaufman(const Eigen::Ref<const Eigen::MatrixXd>& symmetric) { Compute(symmetric); }
+  // What the factorization will be used for: the inertia alone skips forming
+  // the explicit L (an n x n pass that doubled the inertia-only cost at n = 72).
+  enum class Use { kInertiaAndSolves, kInertiaOnly };
 
-  void Compute(const Eigen::Ref<const Eigen::MatrixXd>& symmetric);
+  BunchKaufman() = default;
+  explicit BunchKaufman(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, Use use = Use::kInertiaAndSolves) {
+    Compute(symmetric, use);
+  }
+
+  void Compute(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, Use use = Use::kInertiaAndSolves);
 
   // Eigenvalue signs of the blocks of D: a pivot d counts as zero when
   // |d| <= zero_threshold (absolute; 0 counts exact zeros only).
@@ -38,7 +44,7 @@ class BunchKaufman {
   double SmallestPivotMagnitude() const;
 
   // Overwrites the columns of rhs with A^{-1} rhs. Requires a non-zero
-  // smallest pivot.
+  // smallest pivot and Use::kInertiaAndSolves (throws std::logic_error otherwise).
   void SolveInPlace(Eigen::Ref<Eigen::MatrixXd> rhs) const;
 
   int Size() const { return static_cast<int>(factor_.rows()); }
@@ -47,7 +53,7 @@ class BunchKaufman {
   Eigen::MatrixXd factor_;
   // L of P A P^T = L D L^T, unit lower triangular, explicit so that solves
   // are two blocked triangular solves (BLAS-3 speed for a block of columns).
-  Eigen::MatrixXd unit_lower_;
+  Eigen::MatrixXd unit_lower_;  // empty for Use::kInertiaOnly
   // One entry per step: the interchange (p, q) made before it (p == q: none).
   std::vector<std::pair<int, int>> swaps_;
   // Start index of every pivot block, and its size (1 or 2).

@@ -107,7 +107,7 @@ LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>
   // eigenvalues below it means none was missed below the wanted ones.
   const double tau = theta(wanted - 1) + 0.3 * (theta(wanted) - theta(wanted - 1));
   const Eigen::MatrixXd shifted = stiffness - tau * mass;
-  const BunchKaufman at_tau(shifted);
+  const BunchKaufman at_tau(shifted, BunchKaufman::Use::kInertiaOnly);
   if (at_tau.Negative() != wanted) {
     result.message = "inertia at tau = " + std::to_string(tau) + " counts " + std::to_string(at_tau.Negative()) +
                      " eigenvalues below it, not " + std::to_string(wanted);

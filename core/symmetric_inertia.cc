@@ -49,7 +49,7 @@ Inertia ComputeInertia(const Eigen::Ref<const Eigen::MatrixXd>& symmetric_matrix
       }
     }
   }
-  const BunchKaufman factorization(symmetric_matrix);
+  const BunchKaufman factorization(symmetric_matrix, BunchKaufman::Use::kInertiaOnly);
   const double zero_threshold = relative_zero_tolerance * factorization.MaxAbsEntry();
   Inertia inertia;
   inertia.negative = factorization.Negative(zero_threshold);

@@ -213,7 +213,9 @@ TEST_F(PlotCli, ScriptReadsOnlyFilesOfTheDirectoryAndRunsOnItsOwn) {
   fs::create_directories(alone);
   fs::copy_file(fs::path(dir) / "plot.gp", alone / "plot.gp");
   for (const std::string& name : branch_files) fs::copy_file(fs::path(dir) / name, alone / name);
-  const std::string command = "cd '" + alone.string() + "' && gnuplot plot.gp 2>'" + (directory_ / "gp.err").string() + "'";
+  // As a user runs it, in a UTF-8 locale (under LANG=C gnuplot warns about the degree sign).
+  const std::string command = "cd '" + alone.string() + "' && LC_ALL=C.UTF-8 gnuplot plot.gp 2>'" +
+                              (directory_ / "gp.err").string() + "'";
   ASSERT_EQ(std::system(command.c_str()), 0) << ReadFile(directory_ / "gp.err");
   EXPECT_EQ(ReadFile(directory_ / "gp.err"), "");
   for (const char* picture : {"bifurcation.png", "bifurcation.svg", "frequencies.png", "frequencies.svg"}) {

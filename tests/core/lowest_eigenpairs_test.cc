@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include <Eigen/Dense>
+
 #include <gtest/gtest.h>
 
 #include "core/bunch_kaufman.h"
@@ -66,6 +68,20 @@ TEST(BunchKaufmanTest, SolvesIndefiniteSystemsToBackwardStability) {
   const double residual = (pencil.stiffness * x - rhs).norm();
   const double bound = 100.0 * n * 2.2e-16 * pencil.stiffness.norm() * x.norm();
   EXPECT_LT(residual, bound) << "Bunch-Kaufman solve is not backward stable";
+}
+
+TEST(BunchKaufmanTest, InertiaOnlyCountsTheSameAndRefusesToSolve) {
+  // Sylvester: the inertia is the eigenvalue signs, 20 of 60 negative here,
+  // whichever use the factorization was made for.
+  const int n = 60;
+  Eigen::VectorXd mu(n);
+  for (int j = 0; j < n; ++j) mu(j) = -10.0 + 30.0 * (j + 0.5) / n;
+  const Pencil pencil = MakePencil(mu, 11u);
+  const BunchKaufman inertia_only(pencil.stiffness, BunchKaufman::Use::kInertiaOnly);
+  EXPECT_EQ(inertia_only.Negative(), 20);
+  EXPECT_EQ(inertia_only.Negative(), BunchKaufman(pencil.stiffness).Negative());
+  Eigen::MatrixXd x = Eigen::MatrixXd::Ones(n, 1);
+  EXPECT_THROW(inertia_only.SolveInPlace(x), std::logic_error);
 }
 
 TEST(BunchKaufmanTest, SolvesAMatrixThatNeedsTwoByTwoPivots) {
