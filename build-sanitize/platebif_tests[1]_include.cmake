@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-sanitize/platebif_tests[1]_tests.cmake")
-  include("/work/main/build-sanitize/platebif_tests[1]_tests.cmake")
-else()
-  add_test(platebif_tests_NOT_BUILT platebif_tests_NOT_BUILT)
-endif()
