@@ -9,6 +9,7 @@
 #include "problems/plate_model.h"
 #include "problems/trivial_state_modes.h"
 #include "tests/problems/converged_plate_reference.h"
+#include "tests/problems/ritz_settings_for_tests.h"
 
 namespace platebif {
 namespace {
@@ -31,12 +32,7 @@ PlateModelParameters Plate(SceneKind kind, double nu, double c = 1.0) {
 }
 
 RitzSettings Enriched(int nx, int ny, ParitySubspace symmetry) {
-  RitzSettings ritz;
-  ritz.basis = RitzBasisKind::kEnriched;
-  ritz.nx = nx;
-  ritz.ny = ny;
-  ritz.symmetry = symmetry;
-  return ritz;
+  return testing_plate::MakeRitz(RitzBasisKind::kEnriched, nx, ny, symmetry);
 }
 
 TrivialStateModes Modes(const RitzSettings& ritz, const PlateModelParameters& plate) {

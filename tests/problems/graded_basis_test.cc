@@ -7,6 +7,7 @@
 #include "problems/plate_model.h"
 #include "problems/trivial_state_modes.h"
 #include "tests/problems/converged_plate_reference.h"
+#include "tests/problems/ritz_settings_for_tests.h"
 
 namespace platebif {
 namespace {
@@ -35,12 +36,7 @@ TrivialStateModes Modes(const RitzSettings& ritz, SceneKind kind, double nu) {
 }
 
 RitzSettings Graded(int nx, int ny, ParitySubspace symmetry) {
-  RitzSettings ritz;
-  ritz.basis = RitzBasisKind::kGraded;
-  ritz.nx = nx;
-  ritz.ny = ny;
-  ritz.symmetry = symmetry;
-  return ritz;
+  return testing_plate::MakeRitz(RitzBasisKind::kGraded, nx, ny, symmetry);
 }
 
 TEST(GradedBasis, PlateCriticalLoadWithinOneInHundredMillion) {
