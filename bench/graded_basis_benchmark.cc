@@ -36,15 +36,6 @@ PlateModelParameters Plate() {
   return parameters;
 }
 
-RitzSettings Ritz(RitzBasisKind kind, int nx, int ny, ParitySubspace symmetry) {
-  RitzSettings ritz;
-  ritz.basis = kind;
-  ritz.nx = nx;
-  ritz.ny = ny;
-  ritz.symmetry = symmetry;
-  return ritz;
-}
-
 // One direct run: returns p_c (NaN on failure, with the reason in *message).
 double CriticalLoad(const PlateModel& model, std::string* message) {
   const TrivialStateModes modes = ComputeTrivialStateModes(model, 0.0, 5);
@@ -97,11 +88,11 @@ ParitySubspace Subspace(int64_t symmetric) { return symmetric ? ParitySubspace::
 // Arguments: nx = ny, symmetric (1) or all (0).
 void BM_LegendrePlateModes(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  RunModes(state, Ritz(RitzBasisKind::kLegendre, n, n, Subspace(state.range(1))));
+  RunModes(state, MakeRitzSettings(RitzBasisKind::kLegendre, n, n, Subspace(state.range(1))));
 }
 void BM_LegendrePlateRun(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  RunWhole(state, Ritz(RitzBasisKind::kLegendre, n, n, Subspace(state.range(1))));
+  RunWhole(state, MakeRitzSettings(RitzBasisKind::kLegendre, n, n, Subspace(state.range(1))));
 }
 // (16, symmetric) is issue 5's yardstick; (16, all) the same basis without the symmetry.
 BENCHMARK(BM_LegendrePlateModes)->Args({16, 1})->Args({16, 0})->Args({24, 1})->Args({32, 1})
@@ -110,11 +101,11 @@ BENCHMARK(BM_LegendrePlateRun)->Args({16, 1})->Args({16, 0})->Unit(benchmark::kM
 
 // Arguments: nx, ny (enriched, symmetric).
 void BM_EnrichedPlateModes(benchmark::State& state) {
-  RunModes(state, Ritz(RitzBasisKind::kEnriched, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+  RunModes(state, MakeRitzSettings(RitzBasisKind::kEnriched, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                        ParitySubspace::kSymmetric));
 }
 void BM_EnrichedPlateRun(benchmark::State& state) {
-  RunWhole(state, Ritz(RitzBasisKind::kEnriched, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+  RunWhole(state, MakeRitzSettings(RitzBasisKind::kEnriched, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                        ParitySubspace::kSymmetric));
 }
 // 10 x 10 (n = 52): the cheapest within 1e-8 (7.9e-9); 12 x 12 (n = 74) with margin (1.2e-9).
@@ -125,11 +116,11 @@ BENCHMARK(BM_EnrichedPlateRun)->Args({8, 8})->Args({10, 10})->Args({12, 12})->Ar
 
 // Arguments: nx, ny (graded, p 8, sigma 0.6, symmetric).
 void BM_GradedPlateModes(benchmark::State& state) {
-  RunModes(state, Ritz(RitzBasisKind::kGraded, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+  RunModes(state, MakeRitzSettings(RitzBasisKind::kGraded, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                        ParitySubspace::kSymmetric));
 }
 void BM_GradedPlateRun(benchmark::State& state) {
-  RunWhole(state, Ritz(RitzBasisKind::kGraded, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+  RunWhole(state, MakeRitzSettings(RitzBasisKind::kGraded, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                        ParitySubspace::kSymmetric));
 }
 // 14 x 20 (n = 140): legendre 16 x 16's cost class, ~1e-7; 20 x 28 (n = 280):

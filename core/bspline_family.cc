@@ -1,5 +1,7 @@
 #include "core/bspline_family.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -10,12 +12,8 @@
 namespace platebif {
 namespace {
 
-std::string Describe(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
+// Every digit: a rejected value must read back as itself.
+std::string Describe(double value) { return FormatForReport(value, 17); }
 
 constexpr int kMaxDegree = 20;
 constexpr double kMirrorTolerance = 1e-14;

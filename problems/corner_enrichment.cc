@@ -1,5 +1,7 @@
 #include "problems/corner_enrichment.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -10,12 +12,7 @@ namespace platebif {
 
 bool CornerEnrichment::Options::IsValid(std::string* error) const {
   auto fail = [&](const std::string& field, double value, const std::string& rule) {
-    if (error) {
-      std::ostringstream out;
-      out.precision(17);
-      out << "CornerEnrichment::Options::" << field << " = " << value << ". Violated: " << rule;
-      *error = out.str();
-    }
+    if (error) *error = "CornerEnrichment::Options::" + field + " = " + FormatForReport(value, 17) + ". Violated: " + rule;
     return false;
   };
   if (!(poisson_ratio > -1.0 && poisson_ratio < 0.5)) return fail("poisson_ratio", poisson_ratio, "-1 < nu < 0.5");

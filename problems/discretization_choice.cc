@@ -38,26 +38,17 @@ std::string Scientific(double value, int digits = 2) {
   return buffer;
 }
 
-RitzSettings Settings(RitzBasisKind basis, int nx, int ny, ParitySubspace symmetry) {
-  RitzSettings ritz;
-  ritz.basis = basis;
-  ritz.nx = nx;
-  ritz.ny = ny;
-  ritz.symmetry = symmetry;
-  return ritz;
-}
-
 DiscretizationSeries PlateSeries(const std::string& name, const std::vector<int>& sizes, ParitySubspace symmetry) {
   DiscretizationSeries series;
   series.name = name;
-  for (const int n : sizes) series.steps.push_back(Settings(RitzBasisKind::kLegendre, n, n, symmetry));
+  for (const int n : sizes) series.steps.push_back(MakeRitzSettings(RitzBasisKind::kLegendre, n, n, symmetry));
   return series;
 }
 
 DiscretizationSeries StripSeries() {
   DiscretizationSeries series;
   series.name = "legendre strip";
-  for (int nx = 4; nx <= 24; nx += 2) series.steps.push_back(Settings(RitzBasisKind::kLegendre, nx, 1, ParitySubspace::kAll));
+  for (int nx = 4; nx <= 24; nx += 2) series.steps.push_back(MakeRitzSettings(RitzBasisKind::kLegendre, nx, 1, ParitySubspace::kAll));
   return series;
 }
 
@@ -209,7 +200,7 @@ std::optional<DiscretizationSeries> GradedSeries(ParitySubspace subspace) {
   // Graded meshes of growing size need not contain one another.
   series.nested = false;
   for (const auto& [nx, ny] : kGradedSizes) {
-    const RitzSettings ritz = Settings(graded, nx, ny, subspace);
+    const RitzSettings ritz = MakeRitzSettings(graded, nx, ny, subspace);
     if (ritz.IsValid(nullptr) && BasisSize(ritz) <= kMaxSeriesSize) series.steps.push_back(ritz);
   }
   if (series.steps.size() < 3) return std::nullopt;
@@ -221,7 +212,7 @@ std::optional<DiscretizationSeries> GradedSeries(ParitySubspace subspace) {
 DiscretizationSeries EnrichedSeries(ParitySubspace subspace) {
   DiscretizationSeries series;
   series.name = "enriched " + ToString(subspace);
-  for (const int n : kEnrichedPlateSizes) series.steps.push_back(Settings(RitzBasisKind::kEnriched, n, n, subspace));
+  for (const int n : kEnrichedPlateSizes) series.steps.push_back(MakeRitzSettings(RitzBasisKind::kEnriched, n, n, subspace));
   return series;
 }
 

@@ -1,5 +1,6 @@
 #include "problems/plate_basis.h"
 
+#include "core/report_format.h"
 #include "problems/corner_enrichment.h"
 
 #include <algorithm>
@@ -47,10 +48,7 @@ bool RitzSettings::IsValid(std::string* error) const {
     return fail("ritz.degree = " + std::to_string(degree) + ": must be 0 (default) or 2..20");
   }
   if (!(grading == 0.0 || (grading > 0.0 && grading < 1.0))) {
-    std::ostringstream value;
-    value.precision(17);
-    value << grading;
-    return fail("ritz.grading = " + value.str() + ": must be 0 (default) or 0 < grading < 1");
+    return fail("ritz.grading = " + FormatForReport(grading, 17) + ": must be 0 (default) or 0 < grading < 1");
   }
   if (basis == RitzBasisKind::kGraded) {
     const int p = GradedDegree();
@@ -102,6 +100,15 @@ std::string RitzSettings::Describe() const {
   if (basis == RitzBasisKind::kEnriched) enriched = " + corners";
   return ToString(basis) + graded + " " + std::to_string(nx) + "x" + std::to_string(ny) + " " +
          ToString(symmetry) + " (n = " + std::to_string(size) + enriched + ")";
+}
+
+RitzSettings MakeRitzSettings(RitzBasisKind basis, int nx, int ny, ParitySubspace symmetry) {
+  RitzSettings ritz;
+  ritz.basis = basis;
+  ritz.nx = nx;
+  ritz.ny = ny;
+  ritz.symmetry = symmetry;
+  return ritz;
 }
 
 TensorProductBasis MakePlateBasis(const RitzSettings& settings) {

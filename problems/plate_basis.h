@@ -75,6 +75,9 @@ struct RitzSettings {
   std::string Describe() const;
 };
 
+// The discretization of a basis kind and size, degree and grading at their defaults.
+RitzSettings MakeRitzSettings(RitzBasisKind basis, int nx, int ny, ParitySubspace symmetry);
+
 // Throws std::invalid_argument when !settings.IsValid(). The enriched basis's
 // corner functions depend on the plate (Poisson's ratio, aspect ratio):
 // `plate` gives them; the one-argument form throws std::invalid_argument for

@@ -1,5 +1,7 @@
 #include "problems/plate_model.h"
 
+#include "core/report_format.h"
+
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -9,12 +11,8 @@
 namespace platebif {
 namespace {
 
-std::string Describe(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
+// Every digit: a rejected value must read back as itself.
+std::string Describe(double value) { return FormatForReport(value, 17); }
 
 double One(double) { return 1.0; }
 

@@ -9,7 +9,6 @@
 #include "problems/plate_model.h"
 #include "problems/trivial_state_modes.h"
 #include "tests/problems/converged_plate_reference.h"
-#include "tests/problems/ritz_settings_for_tests.h"
 
 namespace platebif {
 namespace {
@@ -32,7 +31,7 @@ PlateModelParameters Plate(SceneKind kind, double nu, double c = 1.0) {
 }
 
 RitzSettings Enriched(int nx, int ny, ParitySubspace symmetry) {
-  return testing_plate::MakeRitz(RitzBasisKind::kEnriched, nx, ny, symmetry);
+  return MakeRitzSettings(RitzBasisKind::kEnriched, nx, ny, symmetry);
 }
 
 TrivialStateModes Modes(const RitzSettings& ritz, const PlateModelParameters& plate) {

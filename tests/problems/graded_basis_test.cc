@@ -7,7 +7,6 @@
 #include "problems/plate_model.h"
 #include "problems/trivial_state_modes.h"
 #include "tests/problems/converged_plate_reference.h"
-#include "tests/problems/ritz_settings_for_tests.h"
 
 namespace platebif {
 namespace {
@@ -36,7 +35,7 @@ TrivialStateModes Modes(const RitzSettings& ritz, SceneKind kind, double nu) {
 }
 
 RitzSettings Graded(int nx, int ny, ParitySubspace symmetry) {
-  return testing_plate::MakeRitz(RitzBasisKind::kGraded, nx, ny, symmetry);
+  return MakeRitzSettings(RitzBasisKind::kGraded, nx, ny, symmetry);
 }
 
 TEST(GradedBasis, PlateCriticalLoadWithinOneInHundredMillion) {
