@@ -18,7 +18,8 @@ LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>
     return result;
   }
   if (n < options.min_size) {
-    result.message = "n = " + std::to_string(n) + " below min_size: the dense solve is faster";
+    // Refused at every point of a small system: no formatting on this path.
+    result.message = "n below min_size: the dense solve is faster";
     return result;
   }
   // Shift 0: the factorization that counts the negative mu is also the

@@ -1,5 +1,7 @@
 #include "problems/plot_script.h"
 
+#include "core/report_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,18 +29,10 @@ std::string Quote(const std::string& text) {
 }
 
 // Exact, for coordinates.
-std::string Exact(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  return buffer;
-}
+std::string Exact(double value) { return FormatForReport(value, 17); }
 
 // Short, for labels.
-std::string Short(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-  return buffer;
-}
+std::string Short(double value) { return FormatForReport(value, 6); }
 
 const char* const kSubscriptDigits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
 

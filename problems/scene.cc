@@ -1,5 +1,7 @@
 #include "problems/scene.h"
 
+#include "core/report_format.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -10,18 +12,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 
 // Eight significant digits: enough for a report, short enough to read.
-std::string Format(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.8g", value);
-  return buffer;
-}
+std::string Format(double value) { return FormatForReport(value, 8); }
 
 // Full precision for IsValid messages, which must show the offending value exactly.
-std::string FormatExact(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  return buffer;
-}
+std::string FormatExact(double value) { return FormatForReport(value, 17); }
 
 bool PositiveFinite(double value) { return std::isfinite(value) && value > 0.0; }
 
