@@ -36,7 +36,7 @@ target_include_directories(platebif_lib PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(platebif_lib PRIVATE ${PLATEBIF_WARNINGS})
 target_link_libraries(platebif_lib PUBLIC Eigen3::Eigen
   SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
-  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+  SUNDIALS::sunmatrixdense_shared
   Boost::program_options)
 
 file(GLOB PLATEBIF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cc)
@@ -59,9 +59,9 @@ gtest_discover_tests(platebif_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB PLATEBIF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_benchmark.cc)
 if(PLATEBIF_BENCH_SOURCES AND PLATEBIF_BUILD_BENCH)
-  add_executable(platebif_bench ${PLATEBIF_BENCH_SOURCES})
+  add_executable(platebif_bench ${PLATEBIF_BENCH_SOURCES} ${CMAKE_SOURCE_DIR}/bench/bench_main.cc)
   target_compile_options(platebif_bench PRIVATE ${PLATEBIF_WARNINGS})
-  target_link_libraries(platebif_bench PRIVATE platebif_lib benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(platebif_bench PRIVATE platebif_lib benchmark::benchmark)
 endif()
 
 # libFuzzer target on the scene parser and option validation (issue 7, point

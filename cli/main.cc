@@ -1,7 +1,5 @@
 // platebif <command> [options]: dispatches to one subcommand.
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <cstring>
 #include <exception>
@@ -15,6 +13,7 @@
 #include "cli/plot_command.h"
 #include "cli/locus_command.h"
 #include "cli/trace_command.h"
+#include "core/heap_tuning.h"
 #include "problems/usage_error.h"
 
 namespace {
@@ -55,11 +54,7 @@ void PrintUsage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Keep large temporaries (Jacobian work arrays, Eigen's GEMM buffers) on the
-  // heap instead of fresh mmaps: otherwise every Jacobian pays page faults,
-  // measured as a quarter of the cycles of an n = 128 trace (bench/RESULTS.md).
-  mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  platebif::KeepLargeBlocksOnHeap();
   if (argc < 2) {
     // Nothing asked for: a usage error, so scripts notice.
     PrintUsage(std::cerr);

@@ -16,7 +16,7 @@
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 namespace platebif {
@@ -62,6 +62,89 @@ struct LinearSolverDeleter {
 struct KinsolDeleter {
   void operator()(void* memory) const { KINFree(&memory); }
 };
+
+// KINSOL's linear solver: Eigen's blocked partial-pivoting LU on the dense
+// SUNMatrix, as a SUNDIALS "direct" linear solver. SUNLinSol_Dense factors
+// with an unblocked column loop (SUNDlsMat_denseGETRF), which was 36% of a
+// whole n = 128 strip trace (bench/RESULTS.md); Eigen's blocked LU is ~5x
+// faster there and equal at n = 16. Same mathematics (Gaussian elimination
+// with row pivoting), same contract: an exactly zero or non-finite pivot is
+// the recoverable SUNLS_LUFACT_FAIL, with lastflag = its 1-based column, as
+// SUNDIALS' own dense solver reports it (Eigen's LU would otherwise return
+// finite garbage for a singular matrix).
+struct EigenLuContent {
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  sunindextype last_flag = 0;
+};
+
+EigenLuContent* LuContent(SUNLinearSolver solver) {
+  return static_cast<EigenLuContent*>(solver->content);
+}
+
+SUNLinearSolver_Type EigenLuType(SUNLinearSolver /*solver*/) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID EigenLuId(SUNLinearSolver /*solver*/) { return SUNLINEARSOLVER_CUSTOM; }
+int EigenLuInitialize(SUNLinearSolver solver) {
+  LuContent(solver)->last_flag = 0;
+  return SUNLS_SUCCESS;
+}
+
+int EigenLuSetup(SUNLinearSolver solver, SUNMatrix matrix) {
+  EigenLuContent* content = LuContent(solver);
+  const sunindextype rows = SUNDenseMatrix_Rows(matrix);
+  if (rows != SUNDenseMatrix_Columns(matrix)) return SUNLS_ILL_INPUT;
+  try {
+    content->lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(matrix), rows, rows));
+  } catch (...) {
+    return SUNLS_MEM_FAIL;  // std::bad_alloc: nothing else in Eigen's LU throws
+  }
+  const auto& factors = content->lu.matrixLU();
+  for (sunindextype k = 0; k < rows; ++k) {
+    const double pivot = factors(k, k);
+    if (pivot == 0.0 || !std::isfinite(pivot)) {
+      content->last_flag = k + 1;
+      return SUNLS_LUFACT_FAIL;
+    }
+  }
+  content->last_flag = 0;
+  return SUNLS_SUCCESS;
+}
+
+int EigenLuSolve(SUNLinearSolver solver, SUNMatrix matrix, N_Vector x, N_Vector b,
+                 realtype /*tolerance*/) {
+  const sunindextype rows = SUNDenseMatrix_Rows(matrix);
+  Eigen::Map<Eigen::VectorXd> solution(N_VGetArrayPointer(x), rows);
+  const Eigen::Map<const Eigen::VectorXd> right_side(N_VGetArrayPointer(b), rows);
+  // x and b may be the same vector: solve into a temporary (no aliasing).
+  solution = LuContent(solver)->lu.solve(right_side).eval();
+  LuContent(solver)->last_flag = 0;
+  return SUNLS_SUCCESS;
+}
+
+sunindextype EigenLuLastFlag(SUNLinearSolver solver) { return LuContent(solver)->last_flag; }
+
+int EigenLuFree(SUNLinearSolver solver) {
+  if (solver == nullptr) return SUNLS_SUCCESS;
+  delete LuContent(solver);
+  solver->content = nullptr;
+  SUNLinSolFreeEmpty(solver);
+  return SUNLS_SUCCESS;
+}
+
+// nullptr if SUNDIALS cannot allocate the shell.
+SUNLinearSolver NewEigenLuSolver(SUNContext context) {
+  auto content = std::make_unique<EigenLuContent>();
+  SUNLinearSolver solver = SUNLinSolNewEmpty(context);
+  if (solver == nullptr) return nullptr;
+  solver->ops->gettype = EigenLuType;
+  solver->ops->getid = EigenLuId;
+  solver->ops->initialize = EigenLuInitialize;
+  solver->ops->setup = EigenLuSetup;
+  solver->ops->solve = EigenLuSolve;
+  solver->ops->lastflag = EigenLuLastFlag;
+  solver->ops->free = EigenLuFree;
+  solver->content = content.release();
+  return solver;
+}
 
 using ContextHandle = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
 using VectorHandle = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
@@ -291,9 +374,8 @@ KinsolNewton::KinsolNewton(int size, const Options& options) : impl_(std::make_u
   N_VConst(1.0, impl.unit_scale.get());
   impl.jacobian.reset(SUNDenseMatrix(size, size, context));
   if (!impl.jacobian) throw std::runtime_error("KinsolNewton: SUNDenseMatrix failed");
-  impl.linear_solver.reset(
-      SUNLinSol_Dense(impl.solution.get(), impl.jacobian.get(), context));
-  if (!impl.linear_solver) throw std::runtime_error("KinsolNewton: SUNLinSol_Dense failed");
+  impl.linear_solver.reset(NewEigenLuSolver(context));
+  if (!impl.linear_solver) throw std::runtime_error("KinsolNewton: SUNLinSolNewEmpty failed");
   impl.kinsol.reset(KINCreate(context));
   if (!impl.kinsol) throw std::runtime_error("KinsolNewton: KINCreate failed");
 

@@ -12,7 +12,8 @@
 namespace platebif {
 
 // Exact Newton's method for F(y) = 0 by SUNDIALS KINSOL 6.4 with a dense
-// direct linear solver and the system's own Jacobian, re-evaluated and
+// direct linear solver (Eigen's blocked partial-pivoting LU behind the
+// SUNLinearSolver interface) and the system's own Jacobian, re-evaluated and
 // re-factored at every iteration (KINSetMaxSetupCalls = 1), so the iteration
 // count is that of textbook Newton and converges quadratically near a regular
 // root. Unknowns and residuals are not scaled (uscale = fscale = 1): scale
