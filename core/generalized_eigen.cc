@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/tridiagonal_eigenvalues.h"
+
 namespace platebif {
 
 namespace {
@@ -47,13 +49,42 @@ void FixSigns(Eigen::MatrixXd* vectors) {
   }
 }
 
+// Eigenvalues only of S v = mu B v, B = L L^T already factored: the
+// reduction L^{-1} S L^{-T} of GeneralizedSelfAdjointEigenSolver (without its
+// second Cholesky factorization), Householder tridiagonalization, and the
+// rational QL iteration, 2-3x faster than Eigen's QR on the tridiagonal
+// (core/tridiagonal_eigenvalues.h). The reduced matrix is scaled to unit
+// largest entry first, as SelfAdjointEigenSolver does, against over- and
+// underflow in the squared off-diagonal. False if the iteration fails.
+bool ReducedPencilEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& symmetric,
+                              const Eigen::LLT<Eigen::MatrixXd>& cholesky, Eigen::VectorXd* eigenvalues) {
+  Eigen::MatrixXd reduced = symmetric.selfadjointView<Eigen::Lower>();
+  cholesky.matrixL().solveInPlace(reduced);
+  cholesky.matrixU().solveInPlace<Eigen::OnTheRight>(reduced);
+  const double scale = reduced.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    *eigenvalues = Eigen::VectorXd::Zero(reduced.rows());
+    return scale == 0.0;
+  }
+  reduced /= scale;
+  const Eigen::Tridiagonalization<Eigen::MatrixXd> tridiagonal(reduced);
+  if (!ComputeTridiagonalEigenvalues(tridiagonal.diagonal(), tridiagonal.subDiagonal(), eigenvalues)) {
+    return false;
+  }
+  *eigenvalues *= scale;
+  return true;
+}
+
 // Shared by both public functions, which differ only in how mu is mapped.
 // `definite_name` names the matrix that must be positive definite in messages.
+// `factored`, if given, is the Cholesky factorization of `definite` (saves
+// factoring it again).
 SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric,
                                          const Eigen::Ref<const Eigen::MatrixXd>& definite,
                                          bool compute_vectors, const std::string& function,
                                          const std::string& symmetric_name,
-                                         const std::string& definite_name) {
+                                         const std::string& definite_name,
+                                         const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr) {
   SymmetricEigenResult result;
   if (!LowerTriangleFinite(symmetric) || !LowerTriangleFinite(definite)) {
     result.message = function + ": " + symmetric_name + " or " + definite_name +
@@ -71,10 +102,27 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
   // GeneralizedSelfAdjointEigenSolver ignores a failed Cholesky factorization
   // and returns garbage, so definiteness is checked here first (n^3 / 3 flops,
   // small next to the eigensolve's ~9 n^3).
-  const Eigen::LLT<Eigen::MatrixXd> cholesky(definite);
+  Eigen::LLT<Eigen::MatrixXd> own_cholesky;
+  if (factored == nullptr) own_cholesky.compute(definite);
+  const Eigen::LLT<Eigen::MatrixXd>& cholesky = factored != nullptr ? *factored : own_cholesky;
   if (cholesky.info() != Eigen::Success) {
     result.message = function + ": Cholesky factorization of " + definite_name +
                      " failed: it is not symmetric positive definite";
+    return result;
+  }
+  if (!compute_vectors) {
+    if (!ReducedPencilEigenvalues(symmetric, cholesky, &result.eigenvalues)) {
+      result.eigenvalues.resize(0);
+      result.message = function + ": the rational QL iteration did not converge";
+      return result;
+    }
+    if (!result.eigenvalues.allFinite()) {
+      result.eigenvalues.resize(0);
+      result.message = function + ": non-finite eigenvalues; " + definite_name + " is too close to singular";
+      return result;
+    }
+    result.success = true;
+    result.message = "ok";
     return result;
   }
   const int options =
@@ -132,7 +180,8 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   // A shift s >= 0 that makes K + s M positive definite: 0 if K already is,
   // else twice the most negative mu, estimated by the M-side reduction.
   double shift = 0.0;
-  if (Eigen::LLT<Eigen::MatrixXd>(stiffness.selfadjointView<Eigen::Lower>()).info() != Eigen::Success) {
+  const Eigen::LLT<Eigen::MatrixXd> stiffness_cholesky(stiffness);
+  if (stiffness_cholesky.info() != Eigen::Success) {
     if (std::isfinite(lowest_estimate) && lowest_estimate < 0.0) {
       // A nearby mu_min: try s = 3 |mu_min|, then 4x larger, each try one
       // Cholesky (a failed factorization stops early), instead of the estimate eigensolve.
@@ -151,9 +200,11 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
     shift = 2.0 * std::abs(std::min(estimate.eigenvalues(0), 0.0)) + 1e-8 * scale + 1e-300;
   }
   const Eigen::MatrixXd shifted = stiffness + shift * mass;
-  // Reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s).
+  // Reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s). With s = 0
+  // the factorization of K made above serves.
   SymmetricEigenResult reversed =
-      SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass");
+      SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass",
+                          shift == 0.0 ? &stiffness_cholesky : nullptr);
   if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
     // Not definite after all (rounding at the edge): the plain reduction.
     SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");

@@ -447,10 +447,11 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
     return summary;
   }
   if (summary.residual_norm <= options.residual_tolerance) {
+    // Every point of a trivial branch ends here: a fixed text, no number
+    // formatting (that was 8% of a 16-unknown trace); the norm is in
+    // residual_norm.
     summary.status = Summary::Status::kConverged;
-    summary.message = "converged: the initial guess has ||F||_inf = " +
-                      FormatDouble(summary.residual_norm) +
-                      " <= residual_tolerance = " + FormatDouble(options.residual_tolerance);
+    summary.message = "converged: the initial guess has ||F||_inf <= residual_tolerance";
     impl.system = nullptr;
     return summary;
   }
@@ -482,6 +483,13 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
   ++summary.residual_evaluations;
   summary.residual_norm = MaxNormOrNaN(impl.residual);
 
+  if ((flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) &&
+      summary.residual_norm <= options.residual_tolerance) {
+    // The common case, once per corrector call: no formatting (see above).
+    summary.status = Summary::Status::kConverged;
+    summary.message = "converged: ||F||_inf <= residual_tolerance";
+    return summary;
+  }
   const std::string flag_name = ReturnFlagName(flag);
   const std::string norm_text = "||F||_inf = " + FormatDouble(summary.residual_norm);
   const std::string kinsol_text =
@@ -490,11 +498,8 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
     case KIN_SUCCESS:
     case KIN_INITIAL_GUESS_OK:
     case KIN_STEP_LT_STPTOL:
-      if (summary.residual_norm <= options.residual_tolerance) {
-        summary.status = Summary::Status::kConverged;
-        summary.message = "converged (" + flag_name + "): " + norm_text +
-                          " <= residual_tolerance = " + FormatDouble(options.residual_tolerance);
-      } else if (std::isnan(summary.residual_norm)) {
+      // Converged was handled above: here the residual is too large or NaN.
+      if (std::isnan(summary.residual_norm)) {
         summary.status = Summary::Status::kCallbackFailed;
         summary.message = "KINSOL returned " + flag_name +
                           " but the residual at the returned y has non-finite entries";
