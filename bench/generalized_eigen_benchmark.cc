@@ -11,7 +11,13 @@
 //   BM_EigenvaluesOfJacobian       Eigen::SelfAdjointEigenSolver on K_T alone, values only:
 //                                  one Brent step of the bifurcation locator.
 //   BM_BunchKaufmanInertia         ComputeInertia(K_T): the Morse index alone
-//                                  (eigenvalue_count = 0).
+//                                  (eigenvalue_count = 0). n = 16..200.
+//   BM_BunchKaufmanFactorSolve     BunchKaufman(K_b + 1.5 p_c G) for solves, then one solve with
+//                                  10 right-hand sides: a shift-invert step of
+//                                  core/lowest_eigenpairs.cc. n = 16..200.
+//   BM_PartialPivLUFactorSolve     Eigen::PartialPivLU of the same matrix and the same solve:
+//                                  the yardstick that makes BM_BunchKaufman* times comparable
+//                                  across runs on a shared machine (compare ratios, not times).
 //   BM_CholeskyDefinitenessTest    Eigen::LLT(K_T): decides Morse index = 0 on a stable point,
 //                                  for comparison with the inertia.
 //   BM_BucklingEigenproblem        SolveBucklingEigenproblem(K_b, G) with vectors: half of
@@ -21,6 +27,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/plate_bench_support.h"
+#include "core/bunch_kaufman.h"
 #include "core/generalized_eigen.h"
 #include "core/symmetric_inertia.h"
 #include "problems/plate_model.h"
@@ -51,6 +58,15 @@ void Sizes(benchmark::internal::Benchmark* b) {
   b->ArgNames({"n"});
   for (const int n : {16, 32, 64, 72, 128}) b->Args({n});
 }
+
+// The factorization benchmarks also cover n = 200, above the blocked-factorization
+// crossover of core/bunch_kaufman.h by more than a panel.
+void FactorizationSizes(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"n"});
+  for (const int n : {16, 32, 64, 72, 128, 200}) b->Args({n});
+}
+
+constexpr int kRightHandSides = 10;
 
 void BM_GeneralizedEigenDefinite(benchmark::State& state) {
   const StripMatrices m = MakeStripMatrices(static_cast<int>(state.range(0)));
@@ -86,7 +102,32 @@ void BM_BunchKaufmanInertia(benchmark::State& state) {
     benchmark::DoNotOptimize(inertia.negative);
   }
 }
-BENCHMARK(BM_BunchKaufmanInertia)->Apply(Sizes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BunchKaufmanInertia)->Apply(FactorizationSizes)->Unit(benchmark::kMicrosecond);
+
+void BM_BunchKaufmanFactorSolve(benchmark::State& state) {
+  const StripMatrices m = MakeStripMatrices(static_cast<int>(state.range(0)));
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Ones(m.indefinite.rows(), kRightHandSides);
+  Eigen::MatrixXd x(rhs.rows(), rhs.cols());
+  for (auto _ : state) {
+    const BunchKaufman factorization(m.indefinite);
+    x = rhs;
+    factorization.SolveInPlace(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_BunchKaufmanFactorSolve)->Apply(FactorizationSizes)->Unit(benchmark::kMicrosecond);
+
+void BM_PartialPivLUFactorSolve(benchmark::State& state) {
+  const StripMatrices m = MakeStripMatrices(static_cast<int>(state.range(0)));
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Ones(m.indefinite.rows(), kRightHandSides);
+  Eigen::MatrixXd x(rhs.rows(), rhs.cols());
+  for (auto _ : state) {
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(m.indefinite);
+    x = lu.solve(rhs);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_PartialPivLUFactorSolve)->Apply(FactorizationSizes)->Unit(benchmark::kMicrosecond);
 
 void BM_CholeskyDefinitenessTest(benchmark::State& state) {
   const StripMatrices m = MakeStripMatrices(static_cast<int>(state.range(0)));

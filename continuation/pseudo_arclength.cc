@@ -113,10 +113,10 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
     warm_basis_.resize(0, 0);
     // Dense, with the previous point's lowest eigenvalue as the shift hint
     // (no second eigensolve for an indefinite J; core/generalized_eigen.h).
-    const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, *mass, false, previous_lowest_);
-    if (dense.success && dense.eigenvalues.size() > 0) {
-      point->morse_index = NegativeEigenvalueCount(system_, jacobian);
-      const int kept = std::min<int>(n, std::max(options_.eigenvalue_count, point->morse_index + 2));
+    point->morse_index = NegativeEigenvalueCount(system_, jacobian);
+    const int kept = std::min<int>(n, std::max(options_.eigenvalue_count, point->morse_index + 2));
+    const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, *mass, false, previous_lowest_, kept);
+    if (dense.success && dense.eigenvalues.size() >= kept) {
       point->eigenvalues = dense.eigenvalues.head(kept);
       previous_lowest_ = dense.eigenvalues(0);
       return;

@@ -179,6 +179,13 @@ struct KinsolNewton::Impl {
   int nonfinite_jacobians = 0;
   long jacobian_evaluations = 0;
   Eigen::VectorXd residual;
+  // The last residual KINSOL had evaluated and where: KINSOL's final
+  // evaluation is at the iterate it returns, so the wrapper's check of the
+  // returned y reuses it instead of evaluating F once more (a quarter of the
+  // residual calls of a trace).
+  Eigen::VectorXd last_evaluated_at;
+  Eigen::VectorXd last_residual;
+  bool has_last_residual = false;
 
   void ResetSolveState(const NonlinearSystem* new_system) {
     system = new_system;
@@ -187,6 +194,7 @@ struct KinsolNewton::Impl {
     nonfinite_residuals = 0;
     nonfinite_jacobians = 0;
     jacobian_evaluations = 0;
+    has_last_residual = false;
   }
 
   void Check(int flag, const char* call) const {
@@ -207,6 +215,9 @@ struct KinsolNewton::Impl {
       const Eigen::Map<const Eigen::VectorXd> y_view(N_VGetArrayPointer(y), impl->size);
       Eigen::Map<Eigen::VectorXd> f_view(N_VGetArrayPointer(f), impl->size);
       impl->system->Residual(y_view, f_view);
+      impl->last_evaluated_at = y_view;
+      impl->last_residual = f_view;
+      impl->has_last_residual = true;
       if (!f_view.allFinite()) {
         // Recoverable: in a full Newton step KINSOL halves the step and
         // retries (up to 5 times) instead of iterating on NaN.
@@ -477,10 +488,15 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
   summary.jacobian_evaluations = static_cast<int>(impl.jacobian_evaluations);
   summary.residual_evaluations += static_cast<int>(function_evaluations);
 
-  // Re-evaluated here because KIN_STEP_LT_STPTOL is a positive ("success")
-  // flag that also means a stall: only the residual itself decides.
-  system.Residual(*y, impl.residual);
-  ++summary.residual_evaluations;
+  // Checked here because KIN_STEP_LT_STPTOL is a positive ("success") flag
+  // that also means a stall: only the residual itself decides (KINSOL's own
+  // last evaluation when it was at the returned y, bit for bit).
+  if (impl.has_last_residual && impl.last_evaluated_at == *y) {
+    impl.residual = impl.last_residual;
+  } else {
+    system.Residual(*y, impl.residual);
+    ++summary.residual_evaluations;
+  }
   summary.residual_norm = MaxNormOrNaN(impl.residual);
 
   if ((flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) &&

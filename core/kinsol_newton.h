@@ -87,7 +87,8 @@ class KinsolNewton {
     // Newton iterations KINSOL took (0 if the initial guess already solves).
     int iterations = 0;
     // Every call of system.Residual made by Solve: KINSOL's own plus the
-    // wrapper's check of the initial guess and of the returned y.
+    // wrapper's check of the initial guess and, when KINSOL's last
+    // evaluation was not at the returned y, of the returned y.
     int residual_evaluations = 0;
     // Calls of system.Jacobian.
     int jacobian_evaluations = 0;
