@@ -115,7 +115,7 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
     // (no second eigensolve for an indefinite J; core/generalized_eigen.h).
     point->morse_index = NegativeEigenvalueCount(system_, jacobian);
     const int kept = std::min<int>(n, std::max(options_.eigenvalue_count, point->morse_index + 2));
-    const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, *mass, false, previous_lowest_, kept);
+    const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, *mass, false, previous_lowest_);
     if (dense.success && dense.eigenvalues.size() >= kept) {
       point->eigenvalues = dense.eigenvalues.head(kept);
       previous_lowest_ = dense.eigenvalues(0);

@@ -56,10 +56,8 @@ void FixSigns(Eigen::MatrixXd* vectors) {
 // (core/tridiagonal_eigenvalues.h). The reduced matrix is scaled to unit
 // largest entry first, as SelfAdjointEigenSolver does, against over- and
 // underflow in the squared off-diagonal. False if the iteration fails.
-// largest_wanted as in ComputeTridiagonalEigenvalues.
 bool ReducedPencilEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& symmetric,
-                              const Eigen::LLT<Eigen::MatrixXd>& cholesky, int largest_wanted,
-                              Eigen::VectorXd* eigenvalues) {
+                              const Eigen::LLT<Eigen::MatrixXd>& cholesky, Eigen::VectorXd* eigenvalues) {
   Eigen::MatrixXd reduced = symmetric.selfadjointView<Eigen::Lower>();
   cholesky.matrixL().solveInPlace(reduced);
   cholesky.matrixU().solveInPlace<Eigen::OnTheRight>(reduced);
@@ -70,8 +68,7 @@ bool ReducedPencilEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& symmetric
   }
   reduced /= scale;
   const Eigen::Tridiagonalization<Eigen::MatrixXd> tridiagonal(reduced);
-  if (!ComputeTridiagonalEigenvalues(tridiagonal.diagonal(), tridiagonal.subDiagonal(), eigenvalues,
-                                     largest_wanted)) {
+  if (!ComputeTridiagonalEigenvalues(tridiagonal.diagonal(), tridiagonal.subDiagonal(), eigenvalues)) {
     return false;
   }
   *eigenvalues *= scale;
@@ -81,15 +78,13 @@ bool ReducedPencilEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& symmetric
 // Shared by both public functions, which differ only in how mu is mapped.
 // `definite_name` names the matrix that must be positive definite in messages.
 // `factored`, if given, is the Cholesky factorization of `definite` (saves
-// factoring it again). Without vectors and with 0 < largest_wanted < n, only
-// the largest_wanted largest eigenvalues are returned.
+// factoring it again).
 SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric,
                                          const Eigen::Ref<const Eigen::MatrixXd>& definite,
                                          bool compute_vectors, const std::string& function,
                                          const std::string& symmetric_name,
                                          const std::string& definite_name,
-                                         const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr,
-                                         int largest_wanted = 0) {
+                                         const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr) {
   SymmetricEigenResult result;
   if (!LowerTriangleFinite(symmetric) || !LowerTriangleFinite(definite)) {
     result.message = function + ": " + symmetric_name + " or " + definite_name +
@@ -116,7 +111,7 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
     return result;
   }
   if (!compute_vectors) {
-    if (!ReducedPencilEigenvalues(symmetric, cholesky, largest_wanted, &result.eigenvalues)) {
+    if (!ReducedPencilEigenvalues(symmetric, cholesky, &result.eigenvalues)) {
       result.eigenvalues.resize(0);
       result.message = function + ": the rational QL iteration did not converge";
       return result;
@@ -176,8 +171,7 @@ SymmetricEigenResult FromReversedPencil(const SymmetricEigenResult& reversed, do
 
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass,
-                                               bool compute_vectors, double lowest_estimate,
-                                               int lowest_count) {
+                                               bool compute_vectors, double lowest_estimate) {
   CheckShapes("SolveGeneralizedSymmetric", "stiffness", stiffness, "mass", mass);
   const char* kName = "SolveGeneralizedSymmetric";
   if (!LowerTriangleFinite(stiffness) || !LowerTriangleFinite(mass)) {
@@ -194,8 +188,8 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
       double trial = 3.0 * std::abs(lowest_estimate);
       for (int attempt = 0; attempt < 4; ++attempt, trial *= 4.0) {
         const Eigen::MatrixXd shifted = stiffness + trial * mass;
-        SymmetricEigenResult reversed = SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass",
-                                                            "stiffness + shift * mass", nullptr, lowest_count);
+        SymmetricEigenResult reversed =
+            SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass");
         if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) continue;
         return FromReversedPencil(reversed, trial, compute_vectors);
       }
@@ -210,7 +204,7 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   // the factorization of K made above serves.
   SymmetricEigenResult reversed =
       SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass",
-                          shift == 0.0 ? &stiffness_cholesky : nullptr, lowest_count);
+                          shift == 0.0 ? &stiffness_cholesky : nullptr);
   if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
     // Not definite after all (rounding at the edge): the plain reduction.
     SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");

@@ -41,15 +41,10 @@ struct SymmetricEigenResult {
 // If M is not positive definite in floating point, success = false and the
 // message says so.
 // Throws std::invalid_argument if the matrices are not square of equal size.
-// Without vectors and with 0 < lowest_count < n, only the lowest lowest_count
-// eigenvalues are computed where the rational QL iteration can certify them
-// early (core/tridiagonal_eigenvalues.h); the result then holds lowest_count
-// eigenvalues, otherwise all n. 0: all.
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass,
                                                bool compute_vectors,
-                                               double lowest_estimate = std::numeric_limits<double>::quiet_NaN(),
-                                               int lowest_count = 0);
+                                               double lowest_estimate = std::numeric_limits<double>::quiet_NaN());
 
 // Linear buckling (A + lambda B) v = 0 with A symmetric positive definite (the
 // stiffness at the reference state) and B symmetric, possibly indefinite (the

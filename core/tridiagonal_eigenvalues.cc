@@ -1,6 +1,5 @@
 #include "core/tridiagonal_eigenvalues.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -8,28 +7,9 @@
 
 namespace platebif {
 
-namespace {
-
-// Eigenvalues of the tridiagonal (d, e) above x: positive pivots of the
-// LDL^T factorization of T - x I (Sylvester), with an exact zero pivot
-// replaced by a tiny negative one as in LAPACK's dstebz.
-Eigen::Index CountAbove(const Eigen::Ref<const Eigen::VectorXd>& d, const Eigen::Ref<const Eigen::VectorXd>& e,
-                        double x, double tiny_pivot) {
-  Eigen::Index above = 0;
-  double pivot = 1.0;
-  for (Eigen::Index i = 0; i < d.size(); ++i) {
-    pivot = (d(i) - x) - (i > 0 ? e(i - 1) * e(i - 1) / pivot : 0.0);
-    if (pivot == 0.0) pivot = -tiny_pivot;
-    if (pivot > 0.0) ++above;
-  }
-  return above;
-}
-
-}  // namespace
-
 bool ComputeTridiagonalEigenvalues(const Eigen::Ref<const Eigen::VectorXd>& diagonal,
                                    const Eigen::Ref<const Eigen::VectorXd>& sub_diagonal,
-                                   Eigen::VectorXd* eigenvalues, int largest_wanted) {
+                                   Eigen::VectorXd* eigenvalues) {
   const Eigen::Index n = diagonal.size();
   if (n > 0 && sub_diagonal.size() != n - 1) {
     throw std::invalid_argument("ComputeTridiagonalEigenvalues: " + std::to_string(n) +
@@ -44,14 +24,6 @@ bool ComputeTridiagonalEigenvalues(const Eigen::Ref<const Eigen::VectorXd>& diag
   e2.head(n - 1) = sub_diagonal.cwiseAbs2();
   e2(n - 1) = 0.0;
   constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
-  // ||T||_inf of the input, for the certification margin of a partial solve.
-  double matrix_norm = 0.0;
-  if (largest_wanted > 0 && largest_wanted < n) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      matrix_norm = std::max(matrix_norm, std::abs(diagonal(i)) + (i > 0 ? std::abs(sub_diagonal(i - 1)) : 0.0) +
-                                              (i + 1 < n ? std::abs(sub_diagonal(i)) : 0.0));
-    }
-  }
   constexpr int kMaxIterations = 30;  // per eigenvalue, as EISPACK
   double shift_sum = 0.0;             // f: the accumulated origin shift
   double norm_estimate = 0.0;         // t: the largest |d(l)| + |e(l)| met so far
@@ -110,21 +82,6 @@ bool ComputeTridiagonalEigenvalues(const Eigen::Ref<const Eigen::VectorXd>& diag
       --i;
     }
     d(i) = value;
-    // d(0..l) are converged and ascending; the rest are still being iterated.
-    if (largest_wanted > 0 && largest_wanted < n && l + 1 >= largest_wanted && l + 1 < n) {
-      // Margin: the QL backward error, a few eps ||T|| per sweep (l + 1 sweeps so far, 8x room).
-      const double margin = 8.0 * kEpsilon * static_cast<double>(l + 1) * matrix_norm;
-      if (CountAbove(diagonal, sub_diagonal, d(0) - margin, kEpsilon * matrix_norm) == l + 1 &&
-          std::isfinite(d(0))) {
-        const Eigen::VectorXd largest = d.segment(l + 1 - largest_wanted, largest_wanted);
-        d = largest;
-        return d.allFinite();
-      }
-    }
-  }
-  if (largest_wanted > 0 && largest_wanted < n) {
-    const Eigen::VectorXd largest = d.tail(largest_wanted);
-    d = largest;
   }
   return d.allFinite();
 }

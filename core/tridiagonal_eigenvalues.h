@@ -19,17 +19,9 @@ namespace platebif {
 // Returns false if some eigenvalue needed more than 30 iterations (never seen
 // in practice); *eigenvalues is then unspecified. Non-finite input gives
 // non-finite output or false.
-//
-// With 0 < largest_wanted < n, only the largest_wanted largest eigenvalues
-// are returned (ascending). QL deflates from the top of the matrix, and on a
-// matrix graded large-to-small down the diagonal (the reversed frequency
-// pencil) the large eigenvalues come first: the iteration stops once the
-// converged ones are certified to be the largest by a Sturm count on the
-// original matrix (exactly as many eigenvalues above the smallest converged
-// one, less a rounding margin), and otherwise goes on to the full spectrum.
 bool ComputeTridiagonalEigenvalues(const Eigen::Ref<const Eigen::VectorXd>& diagonal,
                                    const Eigen::Ref<const Eigen::VectorXd>& sub_diagonal,
-                                   Eigen::VectorXd* eigenvalues, int largest_wanted = 0);
+                                   Eigen::VectorXd* eigenvalues);
 
 }  // namespace platebif
 

@@ -125,44 +125,6 @@ TEST(TridiagonalEigenvaluesTest, HandlesZeroCouplingsAndWilkinsonsClosePairs) {
   EXPECT_NEAR(computed(19), 10.746194182903, 1e-11);
 }
 
-TEST(TridiagonalEigenvaluesTest, LargestWantedReturnsExactlyTheTopOnesGradedOrNot) {
-  // Graded large-to-small (the early, certified exit), graded small-to-large
-  // (QL meets the small ones first: the full iteration), random, and a close
-  // pair straddling the cut (the certification must refuse it).
-  std::mt19937 generator(7);
-  std::uniform_real_distribution<double> uniform(0.5, 1.0);
-  for (const int order : {0, 1, 2, 3}) {
-    const int n = 40;
-    Eigen::VectorXd diagonal(n), sub(n - 1);
-    for (int i = 0; i < n; ++i) {
-      const double weight = order == 0 ? std::pow(10.0, -10.0 * i / (n - 1))
-                            : order == 1 ? std::pow(10.0, -10.0 * (n - 1 - i) / (n - 1))
-                                         : 1.0;
-      diagonal(i) = uniform(generator) * weight;
-      if (i + 1 < n) sub(i) = 0.1 * uniform(generator) * weight;
-    }
-    if (order == 3) {
-      // Two decoupled equal blocks: every eigenvalue is double, so any cut
-      // that splits a pair cannot be certified.
-      for (int i = 0; i < n / 2; ++i) diagonal(n / 2 + i) = diagonal(i);
-      for (int i = 0; i + 1 < n / 2; ++i) sub(n / 2 + i) = sub(i);
-      sub(n / 2 - 1) = 0.0;
-    }
-    Eigen::VectorXd all;
-    ASSERT_TRUE(ComputeTridiagonalEigenvalues(diagonal, sub, &all));
-    for (const int wanted : {1, 3, 7}) {
-      Eigen::VectorXd top;
-      ASSERT_TRUE(ComputeTridiagonalEigenvalues(diagonal, sub, &top, wanted));
-      ASSERT_EQ(top.size(), wanted) << "order " << order << ", wanted " << wanted;
-      for (int k = 0; k < wanted; ++k) {
-        const double reference = SturmBisectionReference(diagonal, sub, n - wanted + k);
-        EXPECT_NEAR(top(k), reference, Tolerance(n, all.cwiseAbs().maxCoeff()))
-            << "order " << order << ", wanted " << wanted << ", k " << k;
-      }
-    }
-  }
-}
-
 TEST(TridiagonalEigenvaluesTest, RejectsAMismatchedSubDiagonal) {
   Eigen::VectorXd computed;
   EXPECT_THROW(ComputeTridiagonalEigenvalues(Eigen::VectorXd::Ones(4), Eigen::VectorXd::Ones(4), &computed),
