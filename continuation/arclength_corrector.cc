@@ -60,7 +60,8 @@ KinsolNewton::Summary ArclengthCorrector::CorrectAtParameter(double lambda, Eige
 }
 
 bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd& orientation,
-                                 Eigen::VectorXd* tangent, Eigen::MatrixXd* jacobian) const {
+                                 Eigen::VectorXd* tangent, Eigen::MatrixXd* jacobian,
+                                 BunchKaufman* factorization) const {
   const int n = system_.Dimension();
   Eigen::MatrixXd bordered(n + 1, n + 1);
   system_.Jacobian(y.head(n), y(n), bordered.topLeftCorner(n, n));
@@ -69,6 +70,21 @@ bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd
   bordered.col(n).head(n) = derivative;
   bordered.row(n) = orientation.transpose();
   if (jacobian != nullptr) *jacobian = bordered.topLeftCorner(n, n);
+  if (factorization != nullptr) {
+    *factorization = BunchKaufman();
+    if (system_.IsJacobianSymmetric() && orientation(n) != 0.0 && (derivative.array() == 0.0).all() &&
+        bordered.topLeftCorner(n, n).allFinite()) {
+      factorization->Compute(bordered.topLeftCorner(n, n));
+      if (factorization->SmallestPivotMagnitude() > std::numeric_limits<double>::epsilon() *
+                                                        std::numeric_limits<double>::epsilon() *
+                                                        factorization->MaxAbsEntry()) {
+        *tangent = Eigen::VectorXd::Zero(n + 1);
+        (*tangent)(n) = orientation(n) > 0.0 ? 1.0 : -1.0;
+        return true;
+      }
+      *factorization = BunchKaufman();
+    }
+  }
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
   rhs(n) = 1.0;
   // Partial pivoting suffices: the bordered matrix is regular on a smooth

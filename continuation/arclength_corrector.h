@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 
 #include "continuation/parameterized_system.h"
+#include "core/bunch_kaufman.h"
 #include "core/kinsol_newton.h"
 
 namespace platebif {
@@ -32,8 +33,19 @@ class ArclengthCorrector {
   // singular (e.g. exactly at a branch point). If `jacobian` is not null it
   // receives J at y (evaluated here anyway), so that the per-point analysis
   // need not evaluate it again.
+  //
+  // If `factorization` is not null and the system is symmetric with
+  // F_lambda = 0 exactly at y (a trivial branch of an odd problem), the
+  // bordered system needs no LU: J dx = -F_lambda dlambda = 0 forces dx = 0
+  // wherever J is regular, so the tangent is the lambda axis exactly. J's
+  // Bunch-Kaufman factorization certifies the regularity (no pivot below
+  // eps^2 times the largest entry, the LU test's threshold) and is returned in
+  // *factorization, so that the Morse index and shift-invert solves at this
+  // point reuse it (half the flops of the (n + 1) LU it replaces). Otherwise
+  // *factorization is left empty (Size() == 0) and the LU path runs.
   bool Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd& orientation,
-               Eigen::VectorXd* tangent, Eigen::MatrixXd* jacobian = nullptr) const;
+               Eigen::VectorXd* tangent, Eigen::MatrixXd* jacobian = nullptr,
+               BunchKaufman* factorization = nullptr) const;
 
   // ||F(x, lambda)||_inf at y.
   double ResidualNorm(const Eigen::VectorXd& y) const;

@@ -80,7 +80,7 @@ PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Option
 }
 
 void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
-                              const Eigen::MatrixXd* given_jacobian) const {
+                              const Eigen::MatrixXd* given_jacobian, const BunchKaufman* factorization) const {
   const int n = system_.Dimension();
   point->residual_norm = corrector_.ResidualNorm(y);
   if (!options_.monitor_eigenvalues) {
@@ -94,8 +94,13 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
     system_.Jacobian(y.head(n), y(n), evaluated);
   }
   const Eigen::MatrixXd& jacobian = given_jacobian != nullptr ? *given_jacobian : evaluated;
+  // Sylvester: the pencil (J, M) has J's inertia, whichever factorization reads it.
+  const bool factored = factorization != nullptr && factorization->Size() == n && system_.IsJacobianSymmetric();
+  const auto morse_index = [&]() {
+    return factored ? factorization->Negative() : NegativeEigenvalueCount(system_, jacobian);
+  };
   if (options_.eigenvalue_count == 0) {
-    point->morse_index = NegativeEigenvalueCount(system_, jacobian);
+    point->morse_index = morse_index();
     point->eigenvalues.resize(0);
     return;
   }
@@ -103,7 +108,8 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
   if (system_.IsJacobianSymmetric() && mass != nullptr) {
     // Certified or not used: the dense solve below is the fallback (small n,
     // J singular in floating point, a count the Ritz values do not explain).
-    const LowestEigenpairs lowest = ComputeLowestEigenpairs(jacobian, *mass, options_.eigenvalue_count, warm_basis_);
+    const LowestEigenpairs lowest = ComputeLowestEigenpairs(jacobian, *mass, options_.eigenvalue_count, warm_basis_, {},
+                                                            factored ? factorization : nullptr);
     if (lowest.success) {
       warm_basis_ = lowest.basis;
       point->morse_index = lowest.negative_count;
@@ -113,7 +119,7 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
     warm_basis_.resize(0, 0);
     // Dense, with the previous point's lowest eigenvalue as the shift hint
     // (no second eigensolve for an indefinite J; core/generalized_eigen.h).
-    point->morse_index = NegativeEigenvalueCount(system_, jacobian);
+    point->morse_index = morse_index();
     const int kept = std::min<int>(n, std::max(options_.eigenvalue_count, point->morse_index + 2));
     const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, *mass, false, previous_lowest_);
     if (dense.success && dense.eigenvalues.size() >= kept) {
@@ -255,7 +261,8 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
     }
     Eigen::VectorXd tangent;
     Eigen::MatrixXd jacobian;
-    if (!corrector_.Tangent(y, t, &tangent, &jacobian)) {
+    BunchKaufman factorization;
+    if (!corrector_.Tangent(y, t, &tangent, &jacobian, &factorization)) {
       if (reject("singular tangent system")) return result;
       continue;
     }
@@ -275,7 +282,7 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
     point.iterations = summary.iterations;
     point.step = chord;
     point.arclength = current.arclength + chord;
-    Analyze(y, &point, &jacobian);
+    Analyze(y, &point, &jacobian, &factorization);
     // Never step over two crossings at once: refine until one, or ds_min.
     if (std::abs(point.morse_index - current.morse_index) > 1 && chord > 2.0 * options_.ds_min) {
       report(false, y(n), summary.iterations, summary.residual_norm, point.morse_index,

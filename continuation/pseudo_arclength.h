@@ -106,7 +106,11 @@ class PseudoArclength {
   // The lowest eigenvalues come from ComputeLowestEigenpairs (core/lowest_eigenpairs.h),
   // warm-started from the previous analyzed point's Ritz basis, where it
   // certifies its result, and from the dense solve otherwise.
-  void Analyze(const Eigen::VectorXd& y, BranchPoint* point, const Eigen::MatrixXd* jacobian = nullptr) const;
+  // `factorization`, if given and of J's size, is J's Bunch-Kaufman
+  // factorization (from the tangent of a trivial branch): it gives the Morse
+  // index and the first shift-invert operator without factoring J again.
+  void Analyze(const Eigen::VectorXd& y, BranchPoint* point, const Eigen::MatrixXd* jacobian = nullptr,
+               const BunchKaufman* factorization = nullptr) const;
 
   ArclengthCorrector& corrector() { return corrector_; }
   const Options& options() const { return options_; }

@@ -10,7 +10,8 @@ namespace platebif {
 
 LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                          const Eigen::Ref<const Eigen::MatrixXd>& mass, int count,
-                                         const Eigen::MatrixXd& start, const LowestEigenpairsOptions& options) {
+                                         const Eigen::MatrixXd& start, const LowestEigenpairsOptions& options,
+                                         const BunchKaufman* factored) {
   LowestEigenpairs result;
   const int n = static_cast<int>(stiffness.rows());
   if (count < 1 || mass.rows() != n || mass.cols() != n || stiffness.cols() != n) {
@@ -24,7 +25,10 @@ LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>
   }
   // Shift 0: the factorization that counts the negative mu is also the
   // shift-invert operator.
-  const BunchKaufman factorization(stiffness);
+  BunchKaufman own_factorization;
+  if (factored == nullptr || factored->Size() != n) own_factorization.Compute(stiffness);
+  const BunchKaufman& factorization =
+      factored != nullptr && factored->Size() == n ? *factored : own_factorization;
   result.negative_count = factorization.Negative();
   if (!(factorization.SmallestPivotMagnitude() > 0.0) || !std::isfinite(factorization.SmallestPivotMagnitude())) {
     result.message = "K is singular (or not finite) in floating point";

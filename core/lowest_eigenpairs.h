@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/bunch_kaufman.h"
+
 namespace platebif {
 
 // The lowest eigenvalues of K v = mu M v (K symmetric, possibly indefinite; M
@@ -57,10 +59,14 @@ struct LowestEigenpairs {
 // `start` may be empty (0 columns) or an n x b basis from the previous call
 // (any other shape is ignored). count >= 1. Needs n >= min_size and
 // 2 b <= n (else success = false: the dense solve is then cheaper anyway).
+// `factored`, if not null, is the Bunch-Kaufman factorization of `stiffness`
+// (Use::kInertiaAndSolves), made by the caller anyway: it replaces the first
+// factorization.
 LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                          const Eigen::Ref<const Eigen::MatrixXd>& mass, int count,
                                          const Eigen::MatrixXd& start,
-                                         const LowestEigenpairsOptions& options = {});
+                                         const LowestEigenpairsOptions& options = {},
+                                         const BunchKaufman* factored = nullptr);
 
 }  // namespace platebif
 
