@@ -5,7 +5,7 @@
 //   BM_TraceTrivialAndLocate  the trivial branch from p = 0 to 1.5 p_c (p_c from the direct
 //                             solve), its first pitchfork located to 1e-12, no switching
 //                             (max_depth = 0). Counter ratio_to_direct = this time over a
-//                             direct solve timed in the same benchmark. `steps` = range /
+//                             direct solve timed after every trace, in the same iterations. `steps` = range /
 //                             ds_max: 20 as the CLI, 5 a coarser-step what-if.
 //   BM_FullTrace              the strip, p from 0 to 16: trivial branch, first pitchfork, both
 //                             buckled halves (max_depth = 1; the second half mirrored and
@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -64,19 +65,6 @@ double FirstCriticalLoad(const PlateModel& model) {
   const TrivialStateModes modes = ComputeTrivialStateModes(model, 0.0, 5);
   if (!modes.success || modes.critical_loads.empty()) return std::nan("");
   return modes.critical_loads.front().load;
-}
-
-// Median wall time of `repeats` direct solves (the in-benchmark reference for ratio_to_direct).
-double DirectSolveSeconds(const PlateModel& model, int repeats) {
-  std::vector<double> seconds;
-  for (int k = 0; k < repeats; ++k) {
-    const Clock::time_point start = Clock::now();
-    const TrivialStateModes modes = ComputeTrivialStateModes(model, 0.0, 5);
-    benchmark::DoNotOptimize(modes.critical_loads.data());
-    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-  }
-  std::nth_element(seconds.begin(), seconds.begin() + repeats / 2, seconds.end());
-  return seconds[repeats / 2];
 }
 
 // A model, its system and a point in the middle of the first buckled branch,
@@ -133,9 +121,13 @@ BENCHMARK(BM_DirectSolve)
     ->Unit(benchmark::kMillisecond);
 
 // Builds a diagram from W = 0 at lambda = 0 in every iteration (builder
-// construction included: it is part of what `platebif trace` pays).
+// construction included: it is part of what `platebif trace` pays). `paired`,
+// if given, runs after every build with the benchmark's clock paused: the
+// reference a ratio divides by, interleaved with the builds so that both see
+// the same machine state (this VM's speed drifts by 30% over minutes).
 void RunBuild(benchmark::State& state, const PlateModel& model,
-              const BifurcationDiagramBuilder::Options& options, BifurcationDiagram* last) {
+              const BifurcationDiagramBuilder::Options& options, BifurcationDiagram* last,
+              const std::function<void()>& paired = nullptr) {
   const PlateSystem system(model);
   const bench::CountingSystem counting(system);
   bench::TraceCounters counters;
@@ -146,6 +138,11 @@ void RunBuild(benchmark::State& state, const PlateModel& model,
     const BifurcationDiagramBuilder::Summary summary = builder.Build(zero, 0.0, last);
     benchmark::DoNotOptimize(last->branches.data());
     counters.Add(summary, counting);
+    if (paired) {
+      state.PauseTiming();
+      paired();
+      state.ResumeTiming();
+    }
   }
   counters.Report(state);
   bench::SetSizeCounters(state, model);
@@ -165,9 +162,19 @@ void BM_TraceTrivialAndLocate(benchmark::State& state) {
   const BifurcationDiagramBuilder::Options options =
       bench::TraceDefaults(0.0, 1.5 * critical_load, /*max_depth=*/0, eigenvalue_count,
                            static_cast<int>(state.range(3)));
-  const double direct_seconds = DirectSolveSeconds(model, 21);
+  // The direct solve timed after every trace, in the same iterations.
+  double direct_total = 0.0;
+  int direct_runs = 0;
+  const auto direct_solve = [&]() {
+    const Clock::time_point start = Clock::now();
+    const TrivialStateModes modes = ComputeTrivialStateModes(model, 0.0, 5);
+    benchmark::DoNotOptimize(modes.critical_loads.data());
+    direct_total += std::chrono::duration<double>(Clock::now() - start).count();
+    ++direct_runs;
+  };
   BifurcationDiagram diagram;
-  RunBuild(state, model, options, &diagram);
+  RunBuild(state, model, options, &diagram, direct_solve);
+  const double direct_seconds = direct_runs > 0 ? direct_total / direct_runs : std::nan("");
   // The first located event must be the direct route's p_c.
   double error = std::nan("");
   bool converged = false;
