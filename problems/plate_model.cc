@@ -182,26 +182,38 @@ Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, 
   MembraneFields(q, &w_xi, &w_eta, &a);
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
   // d^2(3/2 Q)/dq^2 = 12 int g g^T + 6 int a (N_xi N_xi^T + N_eta N_eta^T / c^2),
-  // g = W_xi N_xi + W_eta N_eta / c^2 (half the gradient of a): one symmetric
-  // rank update X^T X with X stacking the weighted rows of g, N_xi and N_eta.
-  // A strip, whose N_eta vanish, has g = W_xi N_xi and a = W_xi^2, so both
-  // terms are 18 int W_xi^2 N_xi N_xi^T: one block of nq rows, half the flops
-  // of the n = 128 strip's Jacobian (bench/RESULTS.md table 3).
+  // g = W_xi N_xi + W_eta N_eta / c^2 (half the gradient of a). At a Gauss
+  // point with weight w this is [N_xi N_eta] S [N_xi N_eta]^T with the 2 x 2
+  // positive semidefinite
+  //   S = w (12 u u^T + 6 a diag(1, 1/c^2)),   u = (W_xi, W_eta / c^2),
+  // so with S = R R^T (Cholesky, R lower) it is r1 r1^T + r2 r2^T,
+  //   r1 = R11 N_xi + R21 N_eta,   r2 = R22 N_eta:
+  // one symmetric rank update X^T X with 2 nq rows (three blocks of nq, one
+  // per term, cost 3/2 the flops). A strip, whose N_eta vanish, has
+  // S11 = 18 w W_xi^2 and needs only the r1 block: half the flops of the
+  // n = 128 strip's Jacobian (bench/RESULTS.md table 3).
   const Eigen::Index nq = grid.weights.size();
-  const Eigen::VectorXd sqrt_w = grid.weights.cwiseSqrt();
+  const Eigen::ArrayXd w = grid.weights.array();
   if (!has_eta_derivatives) {
-    const Eigen::MatrixXd weighted = (std::sqrt(18.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid.d_x;
+    const Eigen::MatrixXd weighted = (std::sqrt(18.0) * w.sqrt() * w_xi.array()).matrix().asDiagonal() * grid.d_x;
     hessian.selfadjointView<Eigen::Lower>().rankUpdate(weighted.transpose());
     hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
     return hessian;
   }
-  const Eigen::VectorXd root_a = (6.0 * a).cwiseSqrt().cwiseProduct(sqrt_w);
-  Eigen::MatrixXd stacked(3 * nq, Size());
-  auto g = stacked.topRows(nq);
-  g.noalias() = (std::sqrt(12.0) * sqrt_w.cwiseProduct(w_xi)).asDiagonal() * grid.d_x;
-  stacked.middleRows(nq, nq).noalias() = root_a.asDiagonal() * grid.d_x;
-  g.noalias() += (std::sqrt(12.0) * inverse_c2 * sqrt_w.cwiseProduct(w_eta)).asDiagonal() * grid.d_y;
-  stacked.bottomRows(nq).noalias() = (std::sqrt(inverse_c2) * root_a).asDiagonal() * grid.d_y;
+  const Eigen::ArrayXd u_eta = inverse_c2 * w_eta.array();
+  const Eigen::ArrayXd s11 = w * (12.0 * w_xi.array().square() + 6.0 * a.array());
+  const Eigen::ArrayXd s21 = w * (12.0 * w_xi.array() * u_eta);
+  const Eigen::ArrayXd s22 = w * (12.0 * u_eta.square() + 6.0 * inverse_c2 * a.array());
+  // s11 = 0 only where W_xi = W_eta = 0, i.e. S = 0 there.
+  const Eigen::ArrayXd r11 = s11.sqrt();
+  const Eigen::ArrayXd r21 = (s11 > 0.0).select(s21 / r11, 0.0);
+  // S is positive semidefinite; rounding may leave s22 - r21^2 a few ulps below 0.
+  const Eigen::ArrayXd r22 = (s22 - r21.square()).max(0.0).sqrt();
+  Eigen::MatrixXd stacked(2 * nq, Size());
+  auto first = stacked.topRows(nq);
+  first.noalias() = r11.matrix().asDiagonal() * grid.d_x;
+  first.noalias() += r21.matrix().asDiagonal() * grid.d_y;
+  stacked.bottomRows(nq).noalias() = r22.matrix().asDiagonal() * grid.d_y;
   hessian.selfadjointView<Eigen::Lower>().rankUpdate(stacked.transpose());
   hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
   return hessian;
