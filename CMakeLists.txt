@@ -25,6 +25,29 @@ if(PLATEBIF_SANITIZE)
 endif()
 option(PLATEBIF_BUILD_BENCH "build the benchmarks (bench/)" ON)
 
+# Eigen's dense kernels (the products, factorizations and reductions that are
+# most of a trace's time) are compiled for the build machine's vector units:
+# -march=native enables AVX2/AVX-512 and FMA where the CPU has them, measured
+# 1.3x (n = 32) to 2x (n = 128) on a whole strip trace (bench/RESULTS.md).
+# The README's commands build on the machine that runs platebif; turn this off
+# for a binary meant for other x86-64 machines (e.g. a distribution package).
+option(PLATEBIF_NATIVE "compile for the build machine's CPU (-march=native)" ON)
+if(PLATEBIF_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native PLATEBIF_COMPILER_HAS_MARCH_NATIVE)
+  if(PLATEBIF_COMPILER_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+    # GCC 12 reports its own AVX-512 intrinsics' deliberately undefined
+    # operands (_mm256_undefined_pd) as maybe-uninitialized once Eigen inlines
+    # them: thousands of false positives (GCC bug 105593, fixed in GCC 13).
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      add_compile_options(-Wno-maybe-uninitialized)
+    endif()
+  else()
+    message(STATUS "platebif: the compiler does not accept -march=native; building for its default target")
+  endif()
+endif()
+
 # One library for the three layers; the folders keep the dependency direction
 # (core <- continuation <- problems <- cli).
 file(GLOB PLATEBIF_SOURCES CONFIGURE_DEPENDS
