@@ -7,7 +7,8 @@
 #   3. full traces of the strip (n = 32, 128) with where the time goes (steps,
 #      corrector iterations, location eigensolves, per-phase seconds from
 #      BifurcationDiagramBuilder::Summary, time inside model evaluations), beside
-#      the same traces with a tuned allocator and AUTO-07p on the same equations;
+#      the same traces by a portable (-DPLATEBIF_NATIVE=OFF) build and AUTO-07p on
+#      the same equations;
 #   4. one continuation step and its parts, and the dense kernels behind them.
 #
 # Usage: bench/speed_table.sh            (about 2 minutes on 2 cores)
@@ -18,7 +19,9 @@
 #                repetition, the usual estimator when other jobs share the machine
 #   TIME_FIELD   cpu_time (default: robust when other jobs share the machine) or real_time
 #   OUT_DIR      where the JSON files are kept (default: a new temporary directory)
-#   SKIP_TUNED=1 skip the run with a tuned glibc allocator
+#   GENERIC_BUILD_DIR portable build tree for the comparison columns (default:
+#                <repo>/build-generic, configured with -DPLATEBIF_NATIVE=OFF if missing)
+#   SKIP_GENERIC=1 skip the portable build's run
 #   SKIP_AUTO=1  skip AUTO-07p (it is also skipped, with a note, if not installed)
 #   AUTO_REPEATS runs of AUTO per case, median reported (default 3)
 #   NO_BUILD=1   use the existing binary as is
@@ -53,17 +56,22 @@ echo "speed_table.sh: running $BENCH (min_time $MIN_TIME s, $REPETITIONS repetit
   --benchmark_filter="${BENCH_FILTER:-.}" --benchmark_out="$OUT_DIR/bench.json" \
   --benchmark_out_format=json >"$OUT_DIR/bench.txt"
 
-# The allocator what-if: glibc returns freed blocks >= 128 KiB to the kernel
-# (mmap threshold, heap trimming), so every n x n or nq x n temporary past that
-# size is page-faulted in anew. These tunables keep them in the heap.
-TUNABLES="glibc.malloc.mmap_threshold=268435456:glibc.malloc.trim_threshold=1073741824"
-if [[ "${SKIP_TUNED:-0}" != 1 ]]; then
-  echo "speed_table.sh: continuation benchmarks again with GLIBC_TUNABLES=$TUNABLES ..." >&2
-  GLIBC_TUNABLES="$TUNABLES" "$BENCH" --benchmark_min_time="$MIN_TIME" --benchmark_repetitions="$REPETITIONS" \
+# The portable build's what-if: the same benchmarks compiled without
+# -march=native (SSE2 only), as a distribution package would ship them.
+GENERIC_BUILD_DIR="${GENERIC_BUILD_DIR:-$ROOT/build-generic}"
+if [[ "${SKIP_GENERIC:-0}" != 1 ]]; then
+  if [[ "${NO_BUILD:-0}" != 1 ]]; then
+    if [[ ! -f "$GENERIC_BUILD_DIR/CMakeCache.txt" ]]; then
+      cmake -S "$ROOT" -B "$GENERIC_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DPLATEBIF_NATIVE=OFF >/dev/null
+    fi
+    cmake --build "$GENERIC_BUILD_DIR" -j2 --target platebif_bench >"$OUT_DIR/build_generic.log" 2>&1
+  fi
+  echo "speed_table.sh: continuation benchmarks again with the portable build $GENERIC_BUILD_DIR ..." >&2
+  "$GENERIC_BUILD_DIR/platebif_bench" --benchmark_min_time="$MIN_TIME" --benchmark_repetitions="$REPETITIONS" \
     --benchmark_filter='BM_FullTrace|BM_TraceTrivialAndLocate|BM_DirectSolve|BM_JacobianSweep|BM_ContinuationStep|BM_CorrectorStep|BM_PointAnalysis' \
-    --benchmark_out="$OUT_DIR/bench_tuned.json" --benchmark_out_format=json >/dev/null
+    --benchmark_out="$OUT_DIR/bench_generic.json" --benchmark_out_format=json >/dev/null
 else
-  echo '{"benchmarks": []}' >"$OUT_DIR/bench_tuned.json"
+  echo '{"benchmarks": []}' >"$OUT_DIR/bench_generic.json"
 fi
 
 if [[ "${SKIP_AUTO:-0}" != 1 ]]; then
@@ -109,7 +117,7 @@ def index(report):
 
 main = load("bench.json")
 bench = index(main)
-tuned = index(load("bench_tuned.json"))
+generic = index(load("bench_generic.json"))
 auto = load("auto.json")
 
 
@@ -172,7 +180,7 @@ print()
 print("Growth with n (nq = (2 nx + 3)(2 ny - 1) Gauss points: the rule exact for degree 4 x max degree "
       "per direction). A flat normalized column is the O(.) law holding.\n")
 header(["nx x ny", "n", "nq", "residual [us]", "residual / (n nq) [ns]", "Jacobian [us]",
-        "Jacobian / (n^2 nq) [ns]", "Jacobian, tuned allocator [us]", "modes [us]", "modes / n^3 [ns]"])
+        "Jacobian / (n^2 nq) [ns]", "Jacobian, portable build [us]", "modes [us]", "modes / n^3 [ns]"])
 names = [b["name"] for b in main.get("benchmarks", []) if b["name"].startswith("BM_ResidualSweep/")
          and b.get("run_type", "iteration") == "iteration"]
 names = list(dict.fromkeys(names))
@@ -180,7 +188,7 @@ for name in names:
     suffix = name[len("BM_ResidualSweep"):]
     r = get(bench, name)
     j = get(bench, "BM_JacobianSweep" + suffix)
-    jt = get(tuned, "BM_JacobianSweep" + suffix)
+    jt = get(generic, "BM_JacobianSweep" + suffix)
     m = get(bench, "BM_TrivialModesSweep" + suffix)
     n, nq = r["n"], r["nq"]
     nx, ny = (int(part.split(":")[1]) for part in suffix.strip("/").split("/"))
@@ -226,14 +234,14 @@ for (nx, ny, label), steps in itertools.product(((16, 1, "strip 16"), (12, 6, "p
 print("\neigs = PseudoArclength::Options::eigenvalue_count: 5 (the CLI default, modes.count) stores the lowest "
       "frequencies at every point by a generalized eigensolve; 0 keeps only the Morse index (Bunch-Kaufman "
       "inertia). The CLI's steps are ds_max = range/20; the what-if rows use range/5. The in-run wall ratio "
-      "divides by a direct solve timed inside the same benchmark.")
+      "divides by a direct solve timed after every trace in the same benchmark iterations: the ratio to "
+      "believe on a machine whose speed drifts.")
 for nx, ny, label in ((16, 1, "strip 16"), (12, 6, "plate 12 x 6")):
-    d = get(tuned, "BM_DirectSolve/nx:%d/ny:%d" % (nx, ny))
-    t5 = get(tuned, "BM_TraceTrivialAndLocate/nx:%d/ny:%d/eigs:5/steps:20" % (nx, ny))
-    t0 = get(tuned, "BM_TraceTrivialAndLocate/nx:%d/ny:%d/eigs:0/steps:20" % (nx, ny))
-    if d and t5 and t0:
-        print("With the tuned allocator, %s: ratio %s (eigs 5), %s (eigs 0)." % (
-            label, fmt(seconds(t5) / seconds(d)), fmt(seconds(t0) / seconds(d))))
+    t5 = get(generic, "BM_TraceTrivialAndLocate/nx:%d/ny:%d/eigs:5/steps:20" % (nx, ny))
+    t0 = get(generic, "BM_TraceTrivialAndLocate/nx:%d/ny:%d/eigs:0/steps:20" % (nx, ny))
+    if t5 and t0:
+        print("Portable build, %s: in-run ratio %s (eigs 5), %s (eigs 0)." % (
+            label, fmt(t5["ratio_to_direct"]), fmt(t0["ratio_to_direct"])))
 print()
 
 # 3. Full traces -----------------------------------------------------------------
@@ -243,13 +251,14 @@ auto_runs = {(r["n"], r["ips"]): r for r in auto.get("runs", [])}
 header(["n", "eigs", "time [ms]", "points", "corrector iterations", "rejected steps", "location eigensolves",
         "Jacobian calls", "continuation / location / switching [% of wall]",
         "in model Jacobian / residual [% of wall]",
-        "tuned allocator [ms]", "AUTO-07p [ms]", "AUTO / platebif"])
+        "portable build [ms]", "AUTO-07p [ms]", "AUTO / platebif", "AUTO / portable build",
+        "AUTO's Total Time / platebif"])
 for n in (32, 128):
     for eigs in (5, 0):
         b = get(bench, "BM_FullTrace/nx:%d/eigs:%d" % (n, eigs))
-        bt = get(tuned, "BM_FullTrace/nx:%d/eigs:%d" % (n, eigs))
+        bt = get(generic, "BM_FullTrace/nx:%d/eigs:%d" % (n, eigs))
         if not b:
-            row([n, eigs] + ["-"] * 11)
+            row([n, eigs] + ["-"] * 13)
             continue
         # AUTO's per-point stability (IPS = 1) is the peer of eigs 5, IPS = 0 of eigs 0.
         a = auto_runs.get((n, 1 if eigs else 0))
@@ -259,7 +268,9 @@ for n in (32, 128):
              "%.0f / %.0f / %.0f" % tuple(100 * b[k] / b["s_total"]
                                           for k in ("s_continuation", "s_location", "s_switching")),
              "%.0f / %.0f" % tuple(100 * b[k] / b["s_total"] for k in ("s_jacobian", "s_residual")),
-             ms(bt), fmt(auto_ms), fmt(auto_ms / (seconds(b) * 1e3)) if auto_ms else "-"])
+             ms(bt), fmt(auto_ms), fmt(auto_ms / (seconds(b) * 1e3)) if auto_ms else "-",
+             fmt(auto_ms / (seconds(bt) * 1e3)) if auto_ms and bt else "-",
+             fmt(a["seconds_auto_min"] / seconds(b)) if a else "-"])
 if auto.get("available"):
     print("\nAUTO-07p %s (Debian auto-07p): IPS = 1 (stability eigenvalues at every point) beside eigs 5, "
           "IPS = 0 beside eigs 0; MXBF = 1, EPSS = 1e-12, analytic Jacobian, same matrices (exported from "
@@ -279,7 +290,7 @@ print()
 # 4. One step and its parts ----------------------------------------------------
 print("## 4. One continuation step on the buckled branch and its parts [us]\n")
 header(["discretization", "n", "step, eigs 5", "step, eigs 0", "corrector (iterations)", "point analysis, eigs 5",
-        "point analysis, eigs 0", "Jacobian (sweep)", "tuned allocator: step eigs 5 / corrector / analysis eigs 5"])
+        "point analysis, eigs 0", "Jacobian (sweep)", "portable build: step eigs 5 / corrector / analysis eigs 5"])
 for nx, ny in ((16, 1), (32, 1), (64, 1), (128, 1), (12, 6)):
     s5 = get(bench, "BM_ContinuationStep/nx:%d/ny:%d/eigs:5" % (nx, ny))
     s0 = get(bench, "BM_ContinuationStep/nx:%d/ny:%d/eigs:0" % (nx, ny))
@@ -288,11 +299,11 @@ for nx, ny in ((16, 1), (32, 1), (64, 1), (128, 1), (12, 6)):
     a0 = get(bench, "BM_PointAnalysis/nx:%d/ny:%d/eigs:0" % (nx, ny))
     j = get(bench, "BM_JacobianSweep/nx:%d/ny:%d" % (nx, ny))
     base = s5 or c
-    tuned_cells = " / ".join(us(get(tuned, name)) for name in (
+    generic_cells = " / ".join(us(get(generic, name)) for name in (
         "BM_ContinuationStep/nx:%d/ny:%d/eigs:5" % (nx, ny), "BM_CorrectorStep/nx:%d/ny:%d" % (nx, ny),
         "BM_PointAnalysis/nx:%d/ny:%d/eigs:5" % (nx, ny)))
     row(["%d x %d" % (nx, ny), fmt(base["n"]) if base else "-", us(s5), us(s0),
-         "%s (%s)" % (us(c), fmt(c["corrector_iterations"]) if c else "-"), us(a5), us(a0), us(j), tuned_cells])
+         "%s (%s)" % (us(c), fmt(c["corrector_iterations"]) if c else "-"), us(a5), us(a0), us(j), generic_cells])
 print("\nDense kernels on the strip's matrices [us]:\n")
 kernels = ["GeneralizedEigenDefinite", "GeneralizedEigenIndefinite", "EigenvaluesOfJacobian",
            "BunchKaufmanInertia", "CholeskyDefinitenessTest", "BucklingEigenproblem"]

@@ -85,9 +85,13 @@ TEST(PlateContinuation, OneModeTranslationPitchforkAtEightAndBuckledBranchClosed
     const Branch& branch = traced.diagram.branches[child];
     for (const BranchPoint& point : branch.points) {
       const double tip = model.TipDeflection(point.state);
-      const double expected = 3.0 * std::sqrt((91.0 / 2592.0) * (point.parameter / 8.0 - 1.0));
-      // Every corrected point lies on the closed-form branch to the corrector's 1e-10 residual.
-      EXPECT_NEAR(std::abs(tip), expected, 1e-9) << "branch " << branch.label << " at p = " << point.parameter;
+      const double expected_square = 9.0 * (91.0 / 2592.0) * (point.parameter / 8.0 - 1.0);
+      // Every corrected point lies on the closed-form branch to the corrector's
+      // 1e-10 residual. Squares, not roots (as in the rotation test below): the
+      // branch starts at the located p_c, which may differ from 8 by ~1e-15,
+      // and there sqrt turns that into 1e-8 in the tip and says nothing about
+      // the branch. Away from p_c, 1e-9 in tip^2 is 1e-9 / (2 tip) in the tip.
+      EXPECT_NEAR(tip * tip, expected_square, 1e-9) << "branch " << branch.label << " at p = " << point.parameter;
       EXPECT_EQ(point.morse_index, 0) << "supercritical branch must be stable at p = " << point.parameter;
     }
     // The check: the tip at p = 12 (the branch's last point) to 1e-8.
