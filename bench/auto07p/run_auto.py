@@ -103,6 +103,26 @@ def count_points(fort7):
     return points
 
 
+def library_cpu_flags(build_dir):
+    """The -march flag libplatebif_lib.a was compiled with (CMakeLists.txt: PLATEBIF_NATIVE).
+
+    Code that shares Eigen objects with the library must be compiled for the same vector
+    units: Eigen's alignment and packet layout follow them, and an exporter built for SSE2
+    against an AVX-512 library corrupts the heap (observed: "double free or corruption").
+    """
+    cache = {}
+    try:
+        with open(os.path.join(build_dir, "CMakeCache.txt")) as f:
+            for line in f:
+                key, _, value = line.strip().partition("=")
+                cache[key.split(":")[0]] = value
+    except OSError:
+        return []
+    native = cache.get("PLATEBIF_NATIVE", "OFF").upper() in ("ON", "1", "TRUE", "YES")
+    supported = cache.get("PLATEBIF_COMPILER_HAS_MARCH_NATIVE", "") == "1"
+    return ["-march=native"] if native and supported else []
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--build-dir", required=True)
@@ -123,7 +143,8 @@ def main():
     work = tempfile.mkdtemp(prefix="platebif_auto_")
     try:
         exporter = os.path.join(work, "export_strip_model")
-        run(["g++", "-O2", "-std=c++17", "-I" + ROOT] + eigen_include() +
+        run(["g++", "-O2", "-std=c++17", "-I" + ROOT] + library_cpu_flags(os.path.abspath(args.build_dir)) +
+            eigen_include() +
             [os.path.join(HERE, "export_strip_model.cc"), library, "-o", exporter], work)
         # AUTO's own build recipe for a C equation file ($AUTO_DIR/cmds/cmds.make).
         shutil.copy(os.path.join(HERE, "plate_strip.c"), work)
