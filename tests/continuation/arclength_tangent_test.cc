@@ -1,0 +1,83 @@
+// The tangent of ArclengthCorrector: the bordered LU in general, and the exact
+// lambda axis on a trivial branch (F_lambda = 0, J regular), where J's
+// Bunch-Kaufman factorization certifies regularity and is handed on.
+
+#include "continuation/arclength_corrector.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/symmetric_inertia.h"
+#include "tests/continuation/test_systems.h"
+
+namespace platebif {
+namespace {
+
+using testing_systems::DiagonalPitchforks;
+using testing_systems::Vec;
+
+Eigen::VectorXd Stacked(const Eigen::VectorXd& x, double lambda) {
+  Eigen::VectorXd y(x.size() + 1);
+  y << x, lambda;
+  return y;
+}
+
+TEST(ArclengthTangent, TrivialBranchGivesTheLambdaAxisAndJsFactorization) {
+  // F_i = (i - lambda) x_i + x_i^3 at x = 0: J = diag(i - lambda), F_lambda = -x = 0.
+  // At lambda = 2.5 the exact tangent is (0, 0, 0, 0, +-1) and J has two negative
+  // eigenvalues (1 - 2.5, 2 - 2.5): the Morse index the factorization must give.
+  const auto system = DiagonalPitchforks(4, true);
+  const ArclengthCorrector corrector(system, KinsolNewton::Options{});
+  const Eigen::VectorXd y = Stacked(Eigen::VectorXd::Zero(4), 2.5);
+  for (const double direction : {1.0, -1.0}) {
+    Eigen::VectorXd orientation = Eigen::VectorXd::Zero(5);
+    orientation(4) = direction;
+    Eigen::VectorXd tangent;
+    Eigen::MatrixXd jacobian;
+    BunchKaufman factorization;
+    ASSERT_TRUE(corrector.Tangent(y, orientation, &tangent, &jacobian, &factorization));
+    Eigen::VectorXd expected = Eigen::VectorXd::Zero(5);
+    expected(4) = direction;
+    EXPECT_EQ(tangent, expected) << "expected the lambda axis exactly, got " << tangent.transpose();
+    ASSERT_EQ(factorization.Size(), 4) << "expected J's factorization to be handed on";
+    EXPECT_EQ(factorization.Negative(), 2);
+    EXPECT_EQ(factorization.Negative(), ComputeInertia(jacobian).negative);
+    // The factorization solves with J: J^{-1} (1, 1, 1, 1) = 1 / (i - 2.5).
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Ones(4, 1);
+    factorization.SolveInPlace(rhs);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(rhs(i, 0), 1.0 / ((i + 1) - 2.5), 1e-15);
+  }
+}
+
+TEST(ArclengthTangent, SingularJacobianOrNonzeroParameterDerivativeTakesTheBorderedRoute) {
+  const auto system = DiagonalPitchforks(3, true);
+  const ArclengthCorrector corrector(system, KinsolNewton::Options{});
+  Eigen::VectorXd orientation = Eigen::VectorXd::Zero(4);
+  orientation(3) = 1.0;
+  // At the pitchfork lambda = 2 J is singular (its second diagonal entry is 0):
+  // no certificate, no factorization; the bordered matrix [J 0; e_lambda^T] is
+  // singular too, so there is no unique tangent.
+  {
+    Eigen::VectorXd tangent;
+    BunchKaufman factorization;
+    EXPECT_FALSE(corrector.Tangent(Stacked(Eigen::VectorXd::Zero(3), 2.0), orientation, &tangent, nullptr,
+                                   &factorization));
+    EXPECT_EQ(factorization.Size(), 0) << "a singular J must not be handed on";
+  }
+  // On the buckled branch x_1^2 = lambda - 1 (here lambda = 1.25, x_1 = 0.5, J =
+  // diag(0.5, 0.75, 1.75) regular), F_lambda = -x != 0: the bordered LU gives the
+  // tangent of the curve (x_1, lambda) = (s, 1 + s^2): direction (1, 0, 0, 2 x_1) / |.|.
+  {
+    const Eigen::VectorXd y = Stacked(Vec({0.5, 0.0, 0.0}), 1.25);
+    Eigen::VectorXd tangent;
+    BunchKaufman factorization;
+    ASSERT_TRUE(corrector.Tangent(y, orientation, &tangent, nullptr, &factorization));
+    EXPECT_EQ(factorization.Size(), 0) << "F_lambda != 0: the LU route, nothing handed on";
+    const Eigen::VectorXd expected = Vec({1.0, 0.0, 0.0, 1.0}) / std::sqrt(2.0);
+    EXPECT_LE((tangent - expected).cwiseAbs().maxCoeff(), 1e-15) << tangent.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace platebif
