@@ -177,26 +177,42 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   if (!LowerTriangleFinite(stiffness) || !LowerTriangleFinite(mass)) {
     return SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
   }
-  // A shift s >= 0 that makes K + s M positive definite: 0 if K already is,
-  // else twice the most negative mu, estimated by the M-side reduction.
+  // A shift s >= 0 that makes K + s M positive definite: 0 if K already is.
+  // Otherwise the smallest one that works is the accurate one: the reversed
+  // pencil's absolute error in mu is about eps (|mu| + s). So s starts at
+  // 3 |mu_min| (a nearby point's mu_min if given, else the M-side reduction's
+  // estimate) and grows 4x per failed try, each try one Cholesky (a failed
+  // factorization stops early). A shift proportional to the largest |mu| (the
+  // last resort below) cost the n = 128 strip 1e-6 relative in mu_1 just past
+  // p_c, where mu_1 ~ -0.02 and max |mu| ~ 1e14.
   double shift = 0.0;
   const Eigen::LLT<Eigen::MatrixXd> stiffness_cholesky(stiffness);
   if (stiffness_cholesky.info() != Eigen::Success) {
-    if (std::isfinite(lowest_estimate) && lowest_estimate < 0.0) {
-      // A nearby mu_min: try s = 3 |mu_min|, then 4x larger, each try one
-      // Cholesky (a failed factorization stops early), instead of the estimate eigensolve.
-      double trial = 3.0 * std::abs(lowest_estimate);
-      for (int attempt = 0; attempt < 4; ++attempt, trial *= 4.0) {
+    const auto try_shifts = [&](double first, int attempts, SymmetricEigenResult* result) {
+      double trial = first;
+      for (int attempt = 0; attempt < attempts; ++attempt, trial *= 4.0) {
         const Eigen::MatrixXd shifted = stiffness + trial * mass;
         SymmetricEigenResult reversed =
             SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass");
         if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) continue;
-        return FromReversedPencil(reversed, trial, compute_vectors);
+        *result = FromReversedPencil(reversed, trial, compute_vectors);
+        return true;
       }
+      return false;
+    };
+    SymmetricEigenResult result;
+    if (std::isfinite(lowest_estimate) && lowest_estimate < 0.0 &&
+        try_shifts(3.0 * std::abs(lowest_estimate), 4, &result)) {
+      return result;
     }
     const SymmetricEigenResult estimate = SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass");
     if (!estimate.success || estimate.eigenvalues.size() == 0) return estimate;
     const double scale = estimate.eigenvalues.cwiseAbs().maxCoeff();
+    // The estimate's own absolute error is ~ eps max |mu|: a most negative mu
+    // below that may even come out positive, so the first try is at least that.
+    const double resolvable = 64.0 * std::numeric_limits<double>::epsilon() * scale;
+    const double first = 3.0 * std::max(std::abs(std::min(estimate.eigenvalues(0), 0.0)), resolvable);
+    if (first > 0.0 && try_shifts(first, 8, &result)) return result;
     shift = 2.0 * std::abs(std::min(estimate.eigenvalues(0), 0.0)) + 1e-8 * scale + 1e-300;
   }
   const Eigen::MatrixXd shifted = stiffness + shift * mass;

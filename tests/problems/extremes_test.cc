@@ -333,5 +333,39 @@ TEST(Extremes, ContinuationFromNegativeLoadCrossesZero) {
   EXPECT_TRUE(crossed);
 }
 
+// The frequencies just past p_c on a high-order strip: mu_1 = varpi_1^2 is
+// small and negative, the Ritz mass matrix is ill-conditioned (max |mu| ~ 1e14
+// at n = 128), and the dense solver's shift of K + s M must stay of the order of
+// |mu_1| for mu_1 to keep its digits. Reference: the same pencil in long double
+// (64-bit mantissa) by Eigen's generalized solver on the reversed pencil, 2048
+// times finer than double; its own error at these sizes is below 1e-15
+// relative. Before the shift was chosen this way the dense mu_1 was off by
+// 1.3e-6 relative at p = 7.85.
+TEST(Extremes, DenseFrequenciesJustPastTheCriticalLoadKeepTheirDigits) {
+  const PlateModel model = Model(SceneKind::kTranslation, 1.0, 0.3, 0.0, 128, 1);
+  const Eigen::MatrixXd mass = model.MassMatrix();
+  using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  const int n = model.Size();
+  for (const double p : {7.85, 8.5}) {
+    const Eigen::MatrixXd stiffness = model.Hessian(Eigen::VectorXd::Zero(n), p);
+    const SymmetricEigenResult dense = SolveGeneralizedSymmetric(stiffness, mass, false);
+    ASSERT_TRUE(dense.success) << dense.message;
+    ASSERT_LT(dense.eigenvalues(0), 0.0) << "p = " << p << " is past p_c: mu_1 < 0";
+    const long double shift = 3.0L * std::abs(static_cast<long double>(dense.eigenvalues(0)));
+    const LongMatrix long_mass = mass.cast<long double>();
+    const LongMatrix shifted = stiffness.cast<long double>() + shift * long_mass;
+    const Eigen::GeneralizedSelfAdjointEigenSolver<LongMatrix> reference(long_mass, shifted,
+                                                                         Eigen::EigenvaluesOnly | Eigen::Ax_lBx);
+    ASSERT_EQ(reference.info(), Eigen::Success);
+    for (int j = 0; j < 3; ++j) {
+      const double expected = static_cast<double>(1.0L / reference.eigenvalues()(n - 1 - j) - shift);
+      // 1e-10: the reversed pencil's error eps (|mu_j| + s) / |mu_j| times cond-like
+      // factors of the reduction, measured 2e-12 at mu_1 ~ -0.02; 1e-6 came before.
+      EXPECT_LE(RelativeError(dense.eigenvalues(j), expected), 1e-10)
+          << "p = " << p << ", mu_" << j + 1 << ": expected " << expected << ", got " << dense.eigenvalues(j);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace platebif
