@@ -29,13 +29,19 @@ struct SymmetricEigenResult {
 // mass matrix (cond(M) grows like nx^7.6, measured: 8.8e6 at 12, 1.4e12 at 60)
 // costs the lowest frequencies digits. So the
 // reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s), is solved
-// instead, with s = 0 when K is positive definite and otherwise s = 2 |mu_min|
-// (estimated by the plain reduction, one extra eigensolve, unless
-// lowest_estimate, e.g. mu_min at a nearby point, is given: then
-// s = 3 |lowest_estimate|, enlarged 4x until K + s M is positive definite,
-// and Cholesky is the only extra cost): the lowest mu are
-// the largest sigma, accurate to a few eps relative. High modes lose relative
-// accuracy instead (eps mu / mu_min), which no caller here needs.
+// instead, with s = 0 when K is positive definite and otherwise the smallest
+// of s = 3 |mu_min|, 12 |mu_min|, ... (4x per try, each try one Cholesky
+// factorization) for which K + s M is positive definite, mu_min taken from
+// lowest_estimate (e.g. mu_min at a nearby point) when it is given and
+// negative, else from the plain reduction (one extra eigensolve): the reversed
+// pencil's absolute error in mu is about eps (|mu| + s), so a small s keeps the
+// digits of a small mu_min. The lowest mu are
+// the largest sigma, accurate to a few eps relative. Higher modes lose
+// relative accuracy instead, about eps mu_k / |mu_min + s| (measured: 1.5e-12
+// in mu_3 of the n = 128 strip at p = 7.8, where mu_1 = 0.06): near a critical
+// load the upper stored frequencies of a dense per-point solve keep fewer
+// digits than the lowest. The per-point iteration used from n = 48
+// (core/lowest_eigenpairs.h) has no such loss (3e-14 there).
 // Eigenvectors are M-orthonormal: V^T M V = I, V^T K V = diag(mu).
 // Only the lower triangles of K and M are read.
 // If M is not positive definite in floating point, success = false and the
