@@ -54,12 +54,8 @@ const StepCase& Case(RitzBasisKind basis, int nx, int ny) {
   entry = std::make_unique<StepCase>();
   PlateModelParameters parameters;
   parameters.kind = SceneKind::kTranslation;
-  RitzSettings ritz;
-  ritz.basis = basis;
-  ritz.nx = nx;
-  ritz.ny = ny;
-  ritz.symmetry = ParitySubspace::kSymmetric;
-  entry->model = std::make_unique<PlateModel>(parameters, MakePlateBasis(ritz));
+  entry->model = std::make_unique<PlateModel>(
+      parameters, MakePlateBasis(MakeRitzSettings(basis, nx, ny, ParitySubspace::kSymmetric)));
   entry->system = std::make_unique<PlateSystem>(*entry->model);
   // 1.5 x the converged p_c = 7.6215858 (bench/SPEED_ACCURACY.md), as `platebif converge`.
   const PostBuckledSolver::Summary buckled = PostBuckledSolver({}).Solve(*entry->model, 1.5 * 7.6215858);

@@ -41,11 +41,8 @@ inline PlateModel MakeTranslationModel(const Discretization& discretization, dou
   parameters.kind = SceneKind::kTranslation;
   parameters.aspect_ratio = aspect_ratio;
   parameters.poisson_ratio = poisson_ratio;
-  RitzSettings ritz;
-  ritz.nx = discretization.nx;
-  ritz.ny = discretization.ny;
-  ritz.symmetry = discretization.symmetry;
-  return PlateModel(parameters, MakePlateBasis(ritz));
+  return PlateModel(parameters, MakePlateBasis(MakeRitzSettings(RitzBasisKind::kLegendre, discretization.nx,
+                                                                 discretization.ny, discretization.symmetry)));
 }
 
 // Points of the tensor Gauss grid on which PlateModel evaluates the quartic Q:

@@ -49,29 +49,42 @@ void FixSigns(Eigen::MatrixXd* vectors) {
   }
 }
 
-// Eigenvalues only of S v = mu B v, B = L L^T already factored: the
-// reduction L^{-1} S L^{-T} of GeneralizedSelfAdjointEigenSolver (without its
-// second Cholesky factorization), Householder tridiagonalization, and the
-// rational QL iteration, 2-3x faster than Eigen's QR on the tridiagonal
-// (core/tridiagonal_eigenvalues.h). The reduced matrix is scaled to unit
-// largest entry first, as SelfAdjointEigenSolver does, against over- and
-// underflow in the squared off-diagonal. False if the iteration fails.
-bool ReducedPencilEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& symmetric,
-                              const Eigen::LLT<Eigen::MatrixXd>& cholesky, Eigen::VectorXd* eigenvalues) {
+// S v = mu B v with B = L L^T already factored: the reduction
+// C = L^{-1} S L^{-T} of GeneralizedSelfAdjointEigenSolver without its second
+// Cholesky factorization. Eigenvalues only: Householder tridiagonalization and
+// the rational QL iteration, 2-3x faster than Eigen's QR on the tridiagonal
+// (core/tridiagonal_eigenvalues.h), on C scaled to unit largest entry (as
+// SelfAdjointEigenSolver scales) against over- and underflow in the squared
+// off-diagonal. With vectors: SelfAdjointEigenSolver on C, and v = L^{-T} w,
+// B-orthonormal. False (with *failure set) if the iteration fails.
+bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eigen::LLT<Eigen::MatrixXd>& cholesky,
+                   bool compute_vectors, SymmetricEigenResult* result, std::string* failure) {
   Eigen::MatrixXd reduced = symmetric.selfadjointView<Eigen::Lower>();
   cholesky.matrixL().solveInPlace(reduced);
   cholesky.matrixU().solveInPlace<Eigen::OnTheRight>(reduced);
+  if (compute_vectors) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(reduced, Eigen::ComputeEigenvectors);
+    if (solver.info() != Eigen::Success) {
+      *failure = "the symmetric QR iteration did not converge";
+      return false;
+    }
+    result->eigenvalues = solver.eigenvalues();
+    result->eigenvectors = cholesky.matrixU().solve(solver.eigenvectors());
+    return true;
+  }
   const double scale = reduced.cwiseAbs().maxCoeff();
   if (!(scale > 0.0) || !std::isfinite(scale)) {
-    *eigenvalues = Eigen::VectorXd::Zero(reduced.rows());
+    result->eigenvalues = Eigen::VectorXd::Zero(reduced.rows());
+    if (scale != 0.0) *failure = "the reduced matrix has non-finite entries";
     return scale == 0.0;
   }
   reduced /= scale;
   const Eigen::Tridiagonalization<Eigen::MatrixXd> tridiagonal(reduced);
-  if (!ComputeTridiagonalEigenvalues(tridiagonal.diagonal(), tridiagonal.subDiagonal(), eigenvalues)) {
+  if (!ComputeTridiagonalEigenvalues(tridiagonal.diagonal(), tridiagonal.subDiagonal(), &result->eigenvalues)) {
+    *failure = "the rational QL iteration did not converge";
     return false;
   }
-  *eigenvalues *= scale;
+  result->eigenvalues *= scale;
   return true;
 }
 
@@ -99,9 +112,9 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
     result.message = "ok";
     return result;
   }
-  // GeneralizedSelfAdjointEigenSolver ignores a failed Cholesky factorization
-  // and returns garbage, so definiteness is checked here first (n^3 / 3 flops,
-  // small next to the eigensolve's ~9 n^3).
+  // The one Cholesky factorization of the definite side: it decides
+  // definiteness (a failure is reported, not turned into garbage as
+  // GeneralizedSelfAdjointEigenSolver would) and is the reduction's factor.
   Eigen::LLT<Eigen::MatrixXd> own_cholesky;
   if (factored == nullptr) own_cholesky.compute(definite);
   const Eigen::LLT<Eigen::MatrixXd>& cholesky = factored != nullptr ? *factored : own_cholesky;
@@ -110,37 +123,17 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
                      " failed: it is not symmetric positive definite";
     return result;
   }
-  if (!compute_vectors) {
-    if (!ReducedPencilEigenvalues(symmetric, cholesky, &result.eigenvalues)) {
-      result.eigenvalues.resize(0);
-      result.message = function + ": the rational QL iteration did not converge";
-      return result;
-    }
-    if (!result.eigenvalues.allFinite()) {
-      result.eigenvalues.resize(0);
-      result.message = function + ": non-finite eigenvalues; " + definite_name + " is too close to singular";
-      return result;
-    }
-    result.success = true;
-    result.message = "ok";
-    return result;
-  }
-  const int options =
-      (compute_vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly) | Eigen::Ax_lBx;
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(symmetric, definite,
-                                                                         options);
-  if (solver.info() != Eigen::Success) {
-    result.message = function + ": the symmetric QR iteration did not converge";
-    return result;
-  }
-  result.eigenvalues = solver.eigenvalues();
-  if (compute_vectors) result.eigenvectors = solver.eigenvectors();
-  if (!result.eigenvalues.allFinite() ||
-      (compute_vectors && !result.eigenvectors.allFinite())) {
+  std::string failure;
+  if (!ReducedPencil(symmetric, cholesky, compute_vectors, &result, &failure)) {
     result.eigenvalues.resize(0);
     result.eigenvectors.resize(0, 0);
-    result.message = function + ": non-finite eigenpairs; " + definite_name +
-                     " is too close to singular";
+    result.message = function + ": " + failure;
+    return result;
+  }
+  if (!result.eigenvalues.allFinite() || (compute_vectors && !result.eigenvectors.allFinite())) {
+    result.eigenvalues.resize(0);
+    result.eigenvectors.resize(0, 0);
+    result.message = function + ": non-finite eigenpairs; " + definite_name + " is too close to singular";
     return result;
   }
   result.success = true;
@@ -263,7 +256,7 @@ SymmetricEigenResult SolveBucklingEigenproblem(
   if (compute_vectors) result.eigenvectors.resize(n, count);
   for (Eigen::Index i = 0; i < count; ++i) {
     result.eigenvalues(i) = lambdas[order[i]];
-    // GeneralizedSelfAdjointEigenSolver already normalizes v^T A v = 1.
+    // The reduction's vectors are already A-orthonormal, v^T A v = 1.
     if (compute_vectors) result.eigenvectors.col(i) = pencil.eigenvectors.col(finite[order[i]]);
   }
   if (compute_vectors) FixSigns(&result.eigenvectors);

@@ -1,7 +1,8 @@
 #include "core/kinsol_newton.h"
 
+#include "core/report_format.h"
+
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <limits>
@@ -22,17 +23,6 @@
 namespace platebif {
 
 namespace {
-
-// Shortest text that reads back as the same double, so option messages show
-// exactly the value the caller set ("0", "1e-10", not "1.0000000000000000e-10").
-std::string FormatDouble(double value) {
-  char buffer[32];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
 
 std::string ReturnFlagName(int flag) {
   // KINGetReturnFlagName mallocs its answer.
@@ -179,13 +169,27 @@ struct KinsolNewton::Impl {
   int nonfinite_jacobians = 0;
   long jacobian_evaluations = 0;
   Eigen::VectorXd residual;
-  // The last residual KINSOL had evaluated and where: KINSOL's final
-  // evaluation is at the iterate it returns, so the wrapper's check of the
-  // returned y reuses it instead of evaluating F once more (a quarter of the
-  // residual calls of a trace).
+  // The last residual evaluated and where. KINSOL's first evaluation is at
+  // the initial guess the wrapper has just checked, its last at the iterate
+  // it returns, which the wrapper checks again: both come from here, two
+  // residual calls fewer per corrector call.
   Eigen::VectorXd last_evaluated_at;
   Eigen::VectorXd last_residual;
   bool has_last_residual = false;
+  int residual_evaluations = 0;
+
+  // F(y) into f, from the cache when y is bit for bit where F was last evaluated.
+  void EvaluateResidual(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> f) {
+    if (has_last_residual && last_evaluated_at == y) {
+      f = last_residual;
+      return;
+    }
+    system->Residual(y, f);
+    ++residual_evaluations;
+    last_evaluated_at = y;
+    last_residual = f;
+    has_last_residual = true;
+  }
 
   void ResetSolveState(const NonlinearSystem* new_system) {
     system = new_system;
@@ -195,6 +199,7 @@ struct KinsolNewton::Impl {
     nonfinite_jacobians = 0;
     jacobian_evaluations = 0;
     has_last_residual = false;
+    residual_evaluations = 0;
   }
 
   void Check(int flag, const char* call) const {
@@ -214,10 +219,7 @@ struct KinsolNewton::Impl {
     try {
       const Eigen::Map<const Eigen::VectorXd> y_view(N_VGetArrayPointer(y), impl->size);
       Eigen::Map<Eigen::VectorXd> f_view(N_VGetArrayPointer(f), impl->size);
-      impl->system->Residual(y_view, f_view);
-      impl->last_evaluated_at = y_view;
-      impl->last_residual = f_view;
-      impl->has_last_residual = true;
+      impl->EvaluateResidual(y_view, f_view);
       if (!f_view.allFinite()) {
         // Recoverable: in a full Newton step KINSOL halves the step and
         // retries (up to 5 times) instead of iterating on NaN.
@@ -276,7 +278,7 @@ bool KinsolNewton::Options::IsValid(std::string* error) const {
   const auto positive_finite = [&problem](const char* name, double value) {
     if (!problem.empty()) return;
     const std::string prefix =
-        std::string("KinsolNewton::Options::") + name + " = " + FormatDouble(value) + ". ";
+        std::string("KinsolNewton::Options::") + name + " = " + FormatShortest(value) + ". ";
     if (!(value > 0.0)) {
       problem = prefix + "Violated: " + name + " > 0";
     } else if (!std::isfinite(value)) {
@@ -291,7 +293,7 @@ bool KinsolNewton::Options::IsValid(std::string* error) const {
   }
   if (problem.empty()) {
     const std::string prefix =
-        "KinsolNewton::Options::max_newton_step = " + FormatDouble(max_newton_step) + ". ";
+        "KinsolNewton::Options::max_newton_step = " + FormatShortest(max_newton_step) + ". ";
     if (!(max_newton_step >= 0.0)) {
       problem = prefix + "Violated: max_newton_step >= 0";
     } else if (!std::isfinite(max_newton_step)) {
@@ -343,7 +345,7 @@ std::string KinsolNewton::Summary::BriefReport() const {
   std::ostringstream out;
   out << "KinsolNewton: " << KinsolNewton::ToString(status) << ", " << iterations
       << " iterations, " << residual_evaluations << " residual evaluations, ||F||_inf = "
-      << FormatDouble(residual_norm);
+      << FormatShortest(residual_norm);
   return out.str();
 }
 
@@ -355,7 +357,7 @@ std::string KinsolNewton::Summary::FullReport() const {
       << "  iterations:           " << iterations << "\n"
       << "  residual evaluations: " << residual_evaluations << "\n"
       << "  jacobian evaluations: " << jacobian_evaluations << "\n"
-      << "  ||F(y)||_inf:         " << FormatDouble(residual_norm) << "\n"
+      << "  ||F(y)||_inf:         " << FormatShortest(residual_norm) << "\n"
       << "  message:              " << message << "\n";
   return out.str();
 }
@@ -448,8 +450,8 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
   // Checked here rather than left to KINSOL, which accepts an initial guess
   // only at 0.01 * fnormtol: "converged" must mean the same test everywhere.
   // Outside KINSOL, an exception from the system propagates directly.
-  system.Residual(*y, impl.residual);
-  summary.residual_evaluations = 1;
+  impl.EvaluateResidual(*y, impl.residual);
+  summary.residual_evaluations = impl.residual_evaluations;
   summary.residual_norm = MaxNormOrNaN(impl.residual);
   if (std::isnan(summary.residual_norm)) {
     summary.status = Summary::Status::kCallbackFailed;
@@ -472,31 +474,25 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
   void* memory = impl.kinsol.get();
   const int flag = KINSol(memory, solution, options.line_search ? KIN_LINESEARCH : KIN_NONE,
                           impl.unit_scale.get(), impl.unit_scale.get());
-  impl.system = nullptr;
   *y = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(solution), impl.size);
   if (impl.pending_exception) {
+    impl.system = nullptr;
     std::exception_ptr pending = impl.pending_exception;
     impl.pending_exception = nullptr;
     std::rethrow_exception(pending);
   }
 
   long iterations = 0;
-  long function_evaluations = 0;
   KINGetNumNonlinSolvIters(memory, &iterations);
-  KINGetNumFuncEvals(memory, &function_evaluations);
   summary.iterations = static_cast<int>(iterations);
   summary.jacobian_evaluations = static_cast<int>(impl.jacobian_evaluations);
-  summary.residual_evaluations += static_cast<int>(function_evaluations);
 
   // Checked here because KIN_STEP_LT_STPTOL is a positive ("success") flag
   // that also means a stall: only the residual itself decides (KINSOL's own
   // last evaluation when it was at the returned y, bit for bit).
-  if (impl.has_last_residual && impl.last_evaluated_at == *y) {
-    impl.residual = impl.last_residual;
-  } else {
-    system.Residual(*y, impl.residual);
-    ++summary.residual_evaluations;
-  }
+  impl.EvaluateResidual(*y, impl.residual);
+  impl.system = nullptr;
+  summary.residual_evaluations = impl.residual_evaluations;
   summary.residual_norm = MaxNormOrNaN(impl.residual);
 
   if ((flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) &&
@@ -507,7 +503,7 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
     return summary;
   }
   const std::string flag_name = ReturnFlagName(flag);
-  const std::string norm_text = "||F||_inf = " + FormatDouble(summary.residual_norm);
+  const std::string norm_text = "||F||_inf = " + FormatShortest(summary.residual_norm);
   const std::string kinsol_text =
       impl.last_kinsol_message.empty() ? "" : " (" + impl.last_kinsol_message + ")";
   switch (flag) {
@@ -522,9 +518,9 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
       } else {
         summary.status = Summary::Status::kStalled;
         summary.message = "stalled (" + flag_name + "): the step fell below step_tolerance = " +
-                          FormatDouble(options.step_tolerance) + " with " + norm_text +
+                          FormatShortest(options.step_tolerance) + " with " + norm_text +
                           " > residual_tolerance = " +
-                          FormatDouble(options.residual_tolerance);
+                          FormatShortest(options.residual_tolerance);
       }
       break;
     case KIN_MAXITER_REACHED:

@@ -86,9 +86,10 @@ class KinsolNewton {
     std::string message = "not run";
     // Newton iterations KINSOL took (0 if the initial guess already solves).
     int iterations = 0;
-    // Every call of system.Residual made by Solve: KINSOL's own plus the
-    // wrapper's check of the initial guess and, when KINSOL's last
-    // evaluation was not at the returned y, of the returned y.
+    // Every call of system.Residual made by Solve. The wrapper checks the
+    // initial guess and the returned y itself; KINSOL's evaluations at a
+    // point already evaluated (its first, at the initial guess, and usually
+    // the wrapper's final check) reuse that residual and are not calls.
     int residual_evaluations = 0;
     // Calls of system.Jacobian.
     int jacobian_evaluations = 0;

@@ -1,7 +1,9 @@
 #ifndef PLATEBIF_CORE_REPORT_FORMAT_H_
 #define PLATEBIF_CORE_REPORT_FORMAT_H_
 
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -14,6 +16,17 @@ inline std::string FormatForReport(double value, int digits = 12) {
   out.precision(digits);
   out << value;
   return out.str();
+}
+
+// The shortest decimal that reads back as `value` exactly, so a message shows
+// what was set ("0.7", "1e-10", not "0.69999999999999996"); "nan", "inf",
+// "-inf". For values the reader typed or set in an option.
+inline std::string FormatShortest(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0.0 ? "inf" : "-inf";
+  char buffer[32];
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
 }
 
 using ReportClock = std::chrono::steady_clock;

@@ -8,8 +8,8 @@
 
 namespace platebif {
 
-// The shortest decimal that reads back as `value`, so a message shows what the
-// user wrote ("0.7", not "0.69999999999999996"); "nan", "inf", "-inf".
+// An option's value in a message: FormatShortest (core/report_format.h), the
+// shortest decimal that reads back as `value` ("0.7", not "0.69999999999999996").
 std::string FormatOptionValue(double value);
 
 // The value of an option the user gave (command line or scene file); nullopt

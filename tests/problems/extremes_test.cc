@@ -36,11 +36,7 @@ PlateModel Model(SceneKind kind, double aspect_ratio, double poisson_ratio, doub
   parameters.aspect_ratio = aspect_ratio;
   parameters.poisson_ratio = poisson_ratio;
   parameters.hub_radius_ratio = hub_radius_ratio;
-  RitzSettings ritz;
-  ritz.nx = nx;
-  ritz.ny = ny;
-  ritz.symmetry = symmetry;
-  return PlateModel(parameters, MakePlateBasis(ritz));
+  return PlateModel(parameters, MakePlateBasis(MakeRitzSettings(RitzBasisKind::kLegendre, nx, ny, symmetry)));
 }
 
 // The first positive critical load of the trivial branch; NaN if none.

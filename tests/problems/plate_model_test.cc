@@ -28,12 +28,7 @@ PlateModel MakeModel(SceneKind kind, double c, double nu, double r, RitzBasisKin
   parameters.aspect_ratio = c;
   parameters.poisson_ratio = nu;
   parameters.hub_radius_ratio = r;
-  RitzSettings ritz;
-  ritz.basis = basis;
-  ritz.nx = nx;
-  ritz.ny = ny;
-  ritz.symmetry = symmetry;
-  return PlateModel(parameters, MakePlateBasis(ritz));
+  return PlateModel(parameters, MakePlateBasis(MakeRitzSettings(basis, nx, ny, symmetry)));
 }
 
 PlateModel OneModeModel(SceneKind kind, double r = 0.0) {
