@@ -130,7 +130,7 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
   }
   const SpectralAnalysis spectrum = AnalyzeSpectrum(system_, jacobian, false);
   if (!spectrum.success) {
-    point->morse_index = NegativeEigenvalueCount(system_, jacobian);
+    point->morse_index = morse_index();
     point->eigenvalues.resize(0);
     return;
   }
