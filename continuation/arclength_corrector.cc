@@ -8,6 +8,10 @@
 namespace platebif {
 namespace {
 
+// Smallest Bunch-Kaufman pivot, relative to J's largest entry, for which the
+// tangent is solved with J's own factorization (Tangent).
+constexpr double kRegularPivotRatio = 1e-8;
+
 class BorderedSystem final : public NonlinearSystem {
  public:
   BorderedSystem(const ParameterizedSystem& system, const Eigen::VectorXd& row,
@@ -72,17 +76,39 @@ bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd
   if (jacobian != nullptr) *jacobian = bordered.topLeftCorner(n, n);
   if (factorization != nullptr) {
     *factorization = BunchKaufman();
-    if (system_.IsJacobianSymmetric() && orientation(n) != 0.0 && (derivative.array() == 0.0).all() &&
-        bordered.topLeftCorner(n, n).allFinite()) {
+    if (system_.IsJacobianSymmetric() && bordered.allFinite()) {
       factorization->Compute(bordered.topLeftCorner(n, n));
-      if (factorization->SmallestPivotMagnitude() > std::numeric_limits<double>::epsilon() *
-                                                        std::numeric_limits<double>::epsilon() *
-                                                        factorization->MaxAbsEntry()) {
+      const double largest = factorization->MaxAbsEntry();
+      const double smallest_pivot = factorization->SmallestPivotMagnitude();
+      const double eps = std::numeric_limits<double>::epsilon();
+      if ((derivative.array() == 0.0).all() && orientation(n) != 0.0 && smallest_pivot > eps * eps * largest) {
         *tangent = Eigen::VectorXd::Zero(n + 1);
         (*tangent)(n) = orientation(n) > 0.0 ? 1.0 : -1.0;
         return true;
       }
-      *factorization = BunchKaufman();
+      // J dx + F_lambda dlambda = 0 with J regular: t ~ (-J^{-1} F_lambda, 1),
+      // the bordered system's solution up to its scale, from the
+      // factorization the Morse index needs anyway. The gate keeps this to
+      // well-separated pivots, where the solve's relative error (~ eps times
+      // the pivot spread) is far below what a predictor needs; near a fold or
+      // a branch point, and for the graded basis, the bordered LU below runs.
+      if (smallest_pivot > kRegularPivotRatio * largest) {
+        Eigen::VectorXd dx = -derivative;
+        factorization->SolveInPlace(dx);
+        Eigen::VectorXd t(n + 1);
+        t << dx, 1.0;
+        const double norm = t.norm();
+        if (std::isfinite(norm)) {
+          t /= norm;
+          if (t.dot(orientation) < 0.0) t = -t;
+          *tangent = t;
+          return true;
+        }
+      }
+      // Ill conditioned but regular: the inertia is still the one
+      // ComputeInertia would count (the same factorization), so it is handed
+      // on; only the tangent needs the bordered LU. Singular: nothing is.
+      if (!(smallest_pivot > eps * eps * largest)) *factorization = BunchKaufman();
     }
   }
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);

@@ -34,15 +34,19 @@ class ArclengthCorrector {
   // receives J at y (evaluated here anyway), so that the per-point analysis
   // need not evaluate it again.
   //
-  // If `factorization` is not null and the system is symmetric with
-  // F_lambda = 0 exactly at y (a trivial branch of an odd problem), the
-  // bordered system needs no LU: J dx = -F_lambda dlambda = 0 forces dx = 0
-  // wherever J is regular, so the tangent is the lambda axis exactly. J's
-  // Bunch-Kaufman factorization certifies the regularity (no pivot below
-  // eps^2 times the largest entry, the LU test's threshold) and is returned in
-  // *factorization, so that the Morse index and shift-invert solves at this
-  // point reuse it (half the flops of the (n + 1) LU it replaces). Otherwise
-  // *factorization is left empty (Size() == 0) and the LU path runs.
+  // If `factorization` is not null and the system is symmetric, J's
+  // Bunch-Kaufman factorization is made here and returned in *factorization
+  // whenever it certifies J regular (no pivot below eps^2 times the largest
+  // entry, the LU test's threshold), so that the Morse index and the
+  // shift-invert solves at this point reuse it; otherwise it is left empty
+  // (Size() == 0). With it the tangent needs no (n + 1) LU:
+  // - F_lambda = 0 exactly (a trivial branch of an odd problem): J dx =
+  //   -F_lambda dlambda = 0 forces dx = 0, the tangent is the lambda axis
+  //   exactly;
+  // - otherwise, when the pivots are well separated (smallest above 1e-8 times
+  //   the largest entry), t ~ (-J^{-1} F_lambda, 1), normalized and oriented.
+  // Near a fold or a branch point, and for the graded basis (legitimately ill
+  // conditioned), the bordered LU gives the tangent.
   bool Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd& orientation,
                Eigen::VectorXd* tangent, Eigen::MatrixXd* jacobian = nullptr,
                BunchKaufman* factorization = nullptr) const;

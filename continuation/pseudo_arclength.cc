@@ -79,10 +79,11 @@ PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Option
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
 }
 
-void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point,
-                              const Eigen::MatrixXd* given_jacobian, const BunchKaufman* factorization) const {
+void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point, const Eigen::MatrixXd* given_jacobian,
+                              const BunchKaufman* factorization, const Eigen::VectorXd* residual) const {
   const int n = system_.Dimension();
-  point->residual_norm = corrector_.ResidualNorm(y);
+  point->residual_norm = residual != nullptr && residual->size() >= n ? residual->head(n).cwiseAbs().maxCoeff()
+                                                                      : corrector_.ResidualNorm(y);
   if (!options_.monitor_eigenvalues) {
     point->morse_index = 0;
     point->eigenvalues.resize(0);
@@ -282,7 +283,8 @@ PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const S
     point.iterations = summary.iterations;
     point.step = chord;
     point.arclength = current.arclength + chord;
-    Analyze(y, &point, &jacobian, &factorization);
+    // The bordered residual's first n entries are F at y (summary.residual).
+    Analyze(y, &point, &jacobian, &factorization, &summary.residual);
     // Never step over two crossings at once: refine until one, or ds_min.
     if (std::abs(point.morse_index - current.morse_index) > 1 && chord > 2.0 * options_.ds_min) {
       report(false, y(n), summary.iterations, summary.residual_norm, point.morse_index,

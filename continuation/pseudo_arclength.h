@@ -107,10 +107,12 @@ class PseudoArclength {
   // warm-started from the previous analyzed point's Ritz basis, where it
   // certifies its result, and from the dense solve otherwise.
   // `factorization`, if given and of J's size, is J's Bunch-Kaufman
-  // factorization (from the tangent of a trivial branch): it gives the Morse
+  // factorization (from the tangent, ArclengthCorrector::Tangent): it gives the Morse
   // index and the first shift-invert operator without factoring J again.
+  // `residual`, if of size n or more, holds F at y in its first n entries (the
+  // corrector's final evaluation): residual_norm then needs no evaluation.
   void Analyze(const Eigen::VectorXd& y, BranchPoint* point, const Eigen::MatrixXd* jacobian = nullptr,
-               const BunchKaufman* factorization = nullptr) const;
+               const BunchKaufman* factorization = nullptr, const Eigen::VectorXd* residual = nullptr) const;
 
   ArclengthCorrector& corrector() { return corrector_; }
   const Options& options() const { return options_; }

@@ -2,6 +2,7 @@
 
 #include "core/report_format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -52,6 +53,11 @@ struct LinearSolverDeleter {
 struct KinsolDeleter {
   void operator()(void* memory) const { KINFree(&memory); }
 };
+
+int ZeroDenseMatrix(SUNMatrix matrix) {
+  std::fill_n(SUNDenseMatrix_Data(matrix), SUNDenseMatrix_LData(matrix), 0.0);
+  return SUNMAT_SUCCESS;
+}
 
 // KINSOL's linear solver: Eigen's blocked partial-pivoting LU on the dense
 // SUNMatrix, as a SUNDIALS "direct" linear solver. SUNLinSol_Dense factors
@@ -244,9 +250,8 @@ struct KinsolNewton::Impl {
       // dimension = rows, exactly Eigen's default layout: no copy needed.
       Eigen::Map<Eigen::MatrixXd> jacobian_view(SUNDenseMatrix_Data(jacobian), impl->size,
                                                 impl->size);
-      // The buffer holds the previous LU factors; clear it so a system that
-      // forgets an entry gets a zero rather than stale factors.
-      jacobian_view.setZero();
+      // KINSOL has zeroed the buffer (ZeroDenseMatrix): an entry the system
+      // does not write is a zero, not the previous Jacobian's.
       impl->system->Jacobian(y_view, jacobian_view);
       if (!jacobian_view.allFinite()) {
         ++impl->nonfinite_jacobians;
@@ -387,6 +392,11 @@ KinsolNewton::KinsolNewton(int size, const Options& options) : impl_(std::make_u
   N_VConst(1.0, impl.unit_scale.get());
   impl.jacobian.reset(SUNDenseMatrix(size, size, context));
   if (!impl.jacobian) throw std::runtime_error("KinsolNewton: SUNDenseMatrix failed");
+  // KINSOL zeroes the matrix before every Jacobian call (kinLsSetup, for a
+  // direct solver); SUNMatZero_Dense is a scalar loop that measured 5.7 % of
+  // a whole n = 32 strip trace (bench/RESULTS.md). The ops table belongs to
+  // this matrix object, so the same operation, vectorized, replaces it.
+  impl.jacobian->ops->zero = ZeroDenseMatrix;
   impl.linear_solver.reset(NewEigenLuSolver(context));
   if (!impl.linear_solver) throw std::runtime_error("KinsolNewton: SUNLinSolNewEmpty failed");
   impl.kinsol.reset(KINCreate(context));
@@ -453,6 +463,7 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
   impl.EvaluateResidual(*y, impl.residual);
   summary.residual_evaluations = impl.residual_evaluations;
   summary.residual_norm = MaxNormOrNaN(impl.residual);
+  summary.residual = impl.residual;
   if (std::isnan(summary.residual_norm)) {
     summary.status = Summary::Status::kCallbackFailed;
     summary.message = "the residual at the initial guess has non-finite entries";
@@ -494,6 +505,7 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
   impl.system = nullptr;
   summary.residual_evaluations = impl.residual_evaluations;
   summary.residual_norm = MaxNormOrNaN(impl.residual);
+  summary.residual = impl.residual;
 
   if ((flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) &&
       summary.residual_norm <= options.residual_tolerance) {

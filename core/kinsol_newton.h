@@ -96,6 +96,9 @@ class KinsolNewton {
     // ||F(y)||_inf at the returned y, evaluated by the wrapper; NaN if not
     // finite or not run.
     double residual_norm = std::numeric_limits<double>::quiet_NaN();
+    // F(y) at the returned y, the evaluation behind residual_norm (empty if
+    // not run): a caller that needs the residual of the solution has it.
+    Eigen::VectorXd residual;
 
     // Only a converged solve is usable.
     bool IsUsable() const { return status == Status::kConverged; }

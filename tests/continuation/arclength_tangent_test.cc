@@ -1,6 +1,7 @@
-// The tangent of ArclengthCorrector: the bordered LU in general, and the exact
-// lambda axis on a trivial branch (F_lambda = 0, J regular), where J's
-// Bunch-Kaufman factorization certifies regularity and is handed on.
+// The tangent of ArclengthCorrector: the exact lambda axis on a trivial branch
+// (F_lambda = 0, J regular), J's own Bunch-Kaufman solve where J is well
+// conditioned, the bordered LU otherwise; J's factorization is handed on
+// whenever it certifies J regular.
 
 #include "continuation/arclength_corrector.h"
 
@@ -66,15 +67,33 @@ TEST(ArclengthTangent, SingularJacobianOrNonzeroParameterDerivativeTakesTheBorde
     EXPECT_EQ(factorization.Size(), 0) << "a singular J must not be handed on";
   }
   // On the buckled branch x_1^2 = lambda - 1 (here lambda = 1.25, x_1 = 0.5, J =
-  // diag(0.5, 0.75, 1.75) regular), F_lambda = -x != 0: the bordered LU gives the
-  // tangent of the curve (x_1, lambda) = (s, 1 + s^2): direction (1, 0, 0, 2 x_1) / |.|.
+  // diag(0.5, 0.75, 1.75) regular, well conditioned), F_lambda = -x != 0: J's
+  // factorization gives the tangent of the curve (x_1, lambda) = (s, 1 + s^2):
+  // direction (1, 0, 0, 2 x_1) / |.|, and is handed on (Morse index 0).
   {
     const Eigen::VectorXd y = Stacked(Vec({0.5, 0.0, 0.0}), 1.25);
     Eigen::VectorXd tangent;
     BunchKaufman factorization;
     ASSERT_TRUE(corrector.Tangent(y, orientation, &tangent, nullptr, &factorization));
-    EXPECT_EQ(factorization.Size(), 0) << "F_lambda != 0: the LU route, nothing handed on";
+    ASSERT_EQ(factorization.Size(), 3) << "J regular: its factorization is handed on";
+    EXPECT_EQ(factorization.Negative(), 0);
     const Eigen::VectorXd expected = Vec({1.0, 0.0, 0.0, 1.0}) / std::sqrt(2.0);
+    EXPECT_LE((tangent - expected).cwiseAbs().maxCoeff(), 1e-15) << tangent.transpose();
+  }
+  // The same branch just past the pitchfork: x_1 = 2^-17, lambda = 1 + 2^-34
+  // (both exact in binary, so J_11 = 1 - lambda + 3 x_1^2 = 2^-33 exactly): J is
+  // regular but its pivots spread by ~1e-10, below the 1e-8 gate, so the bordered
+  // LU gives the tangent, direction (1, 0, 0, 2 x_1) / |.|, and the factorization
+  // is still handed on for the inertia.
+  {
+    const double x1 = std::ldexp(1.0, -17);
+    const Eigen::VectorXd y = Stacked(Vec({x1, 0.0, 0.0}), 1.0 + std::ldexp(1.0, -34));
+    Eigen::VectorXd tangent;
+    BunchKaufman factorization;
+    ASSERT_TRUE(corrector.Tangent(y, orientation, &tangent, nullptr, &factorization));
+    ASSERT_EQ(factorization.Size(), 3) << "ill conditioned but regular: handed on";
+    EXPECT_EQ(factorization.Negative(), 0);
+    const Eigen::VectorXd expected = Vec({1.0, 0.0, 0.0, 2.0 * x1}) / std::sqrt(1.0 + 4.0 * x1 * x1);
     EXPECT_LE((tangent - expected).cwiseAbs().maxCoeff(), 1e-15) << tangent.transpose();
   }
 }

@@ -133,6 +133,12 @@ TEST(KinsolNewton, CircleLineConvergesQuadratically) {
   EXPECT_NEAR(y(1), root, 1e-12) << "expected y = sqrt(2), got " << y(1);
   EXPECT_LE(summary.residual_norm, 1e-13)
       << "expected ||F||_inf <= 1e-13, got " << summary.residual_norm;
+  // The summary's residual is F at the returned y, bit for bit (callers reuse it).
+  Eigen::VectorXd residual_at_y(2);
+  system.Residual(y, residual_at_y);
+  ASSERT_EQ(summary.residual.size(), 2);
+  EXPECT_EQ(summary.residual, residual_at_y) << "expected F(y) = " << residual_at_y.transpose() << ", got "
+                                             << summary.residual.transpose();
   // Exact Newton from ||F|| = 1 needs ~5 iterations (1, 0.5, 1e-2, 1e-5, 1e-11, eps).
   EXPECT_LE(summary.iterations, 6) << "expected <= 6 iterations, got " << summary.iterations;
   EXPECT_GE(summary.iterations, 1) << "expected at least one iteration";
