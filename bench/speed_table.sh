@@ -76,7 +76,10 @@ fi
 
 if [[ "${SKIP_AUTO:-0}" != 1 ]]; then
   echo "speed_table.sh: AUTO-07p on the same strip equations ..." >&2
-  python3 "$ROOT/bench/auto07p/run_auto.py" --build-dir "$BUILD_DIR" --repeats "${AUTO_REPEATS:-3}" >"$OUT_DIR/auto.json"
+  # --platebif-bench: platebif's same trace right after each AUTO run, so that the ratio
+  # compares runs seconds apart (this VM's speed drifts by ~30 % over minutes).
+  python3 "$ROOT/bench/auto07p/run_auto.py" --build-dir "$BUILD_DIR" --repeats "${AUTO_REPEATS:-3}" \
+    --platebif-bench "$BENCH" >"$OUT_DIR/auto.json"
 else
   echo '{"available": false, "reason": "skipped (SKIP_AUTO=1)", "runs": []}' >"$OUT_DIR/auto.json"
 fi
@@ -251,26 +254,38 @@ auto_runs = {(r["n"], r["ips"]): r for r in auto.get("runs", [])}
 header(["n", "eigs", "time [ms]", "points", "corrector iterations", "rejected steps", "location eigensolves",
         "Jacobian calls", "continuation / location / switching [% of wall]",
         "in model Jacobian / residual [% of wall]",
-        "portable build [ms]", "AUTO-07p [ms]", "AUTO / platebif", "AUTO / portable build",
-        "AUTO's Total Time / platebif"])
+        "portable build [ms]", "AUTO-07p [ms]", "platebif beside AUTO [ms]", "AUTO / platebif",
+        "AUTO's Total Time / platebif", "AUTO IPS = 1 / platebif", "AUTO / portable build"])
 for n in (32, 128):
     for eigs in (5, 0):
         b = get(bench, "BM_FullTrace/nx:%d/eigs:%d" % (n, eigs))
         bt = get(generic, "BM_FullTrace/nx:%d/eigs:%d" % (n, eigs))
         if not b:
-            row([n, eigs] + ["-"] * 13)
+            row([n, eigs] + ["-"] * 15)
             continue
         # AUTO's per-point stability (IPS = 1) is the peer of eigs 5, IPS = 0 of eigs 0.
         a = auto_runs.get((n, 1 if eigs else 0))
+        a_stability = auto_runs.get((n, 1))
         auto_ms = (a["seconds_cpu_min"] if time_field == "cpu_time" else a["seconds_auto_min"]) * 1e3 if a else None
+        # platebif's same trace timed right after each AUTO run (run_auto.py --platebif-bench):
+        # the ratios use it; the main run's time (column 3) is minutes away from AUTO's.
+        beside = a.get("seconds_platebif_min") if a else None
+        stability_ms = a_stability["seconds_cpu_min"] * 1e3 if a_stability and time_field == "cpu_time" else (
+            a_stability["seconds_auto_min"] * 1e3 if a_stability else None)
         row([n, eigs, ms(b), fmt(b["points"]), fmt(b["corrector_iterations"]), fmt(b["rejected_steps"]),
              fmt(b["location_eigensolves"]), fmt(b["jacobian_calls"]),
              "%.0f / %.0f / %.0f" % tuple(100 * b[k] / b["s_total"]
                                           for k in ("s_continuation", "s_location", "s_switching")),
              "%.0f / %.0f" % tuple(100 * b[k] / b["s_total"] for k in ("s_jacobian", "s_residual")),
-             ms(bt), fmt(auto_ms), fmt(auto_ms / (seconds(b) * 1e3)) if auto_ms else "-",
-             fmt(auto_ms / (seconds(bt) * 1e3)) if auto_ms and bt else "-",
-             fmt(a["seconds_auto_min"] / seconds(b)) if a else "-"])
+             ms(bt), fmt(auto_ms), fmt(beside * 1e3) if beside else "-",
+             fmt(auto_ms / (beside * 1e3)) if auto_ms and beside else "-",
+             fmt(a["seconds_auto_min"] / beside) if a and beside else "-",
+             fmt(stability_ms / (beside * 1e3)) if eigs == 0 and stability_ms and beside else "-",
+             fmt(auto_ms / (seconds(bt) * 1e3)) if auto_ms and bt else "-"])
+print("\nRatios against AUTO divide by 'platebif beside AUTO': the same BM_FullTrace run right after each "
+      "AUTO run (fastest of those runs), since the main run's time is minutes away from AUTO's on a machine "
+      "whose speed drifts. 'AUTO IPS = 1 / platebif' (eigs 0 rows): AUTO with stability eigenvalues "
+      "against platebif with its exact Morse index, stability for stability.")
 if auto.get("available"):
     print("\nAUTO-07p %s (Debian auto-07p): IPS = 1 (stability eigenvalues at every point) beside eigs 5, "
           "IPS = 0 beside eigs 0; MXBF = 1, EPSS = 1e-12, analytic Jacobian, same matrices (exported from "

@@ -16,9 +16,11 @@ each run {"n", "ips", "seconds_auto" (AUTO's own "Total Time", median),
 and "seconds_cpu_min" (user + system CPU time of the process, median and
 fastest; includes its start-up and reading the exported matrices, about a
 millisecond), "repeats", "points",
-"branch_points", "p_bp" (PAR(1) at the first BP, 11 digits as AUTO prints)}.
+"branch_points", "p_bp" (PAR(1) at the first BP, 11 digits as AUTO prints), and with
+--platebif-bench "seconds_platebif_min": the fastest CPU time of platebif's BM_FullTrace of the
+same case, run right after each AUTO run}.
 
-Usage: run_auto.py --build-dir BUILD [--sizes 32 128] [--repeats 5]
+Usage: run_auto.py --build-dir BUILD [--sizes 32 128] [--repeats 5] [--platebif-bench BUILD/platebif_bench]
 """
 
 import argparse
@@ -123,11 +125,25 @@ def library_cpu_flags(build_dir):
     return ["-march=native"] if native and supported else []
 
 
+def platebif_trace_seconds(bench, n, eigs):
+    """CPU seconds of one BM_FullTrace of the same strip case (platebif's benchmark), so that the
+    ratio is taken between runs seconds apart: this VM's speed drifts by ~30 % over minutes."""
+    output = subprocess.run([bench, "--benchmark_filter=^BM_FullTrace/nx:%d/eigs:%d$" % (n, eigs),
+                             "--benchmark_min_time=0.1", "--benchmark_format=json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, universal_newlines=True,
+                            check=True).stdout
+    result = json.loads(output)["benchmarks"][0]
+    return result["cpu_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[result["time_unit"]]
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--build-dir", required=True)
     parser.add_argument("--sizes", type=int, nargs="+", default=[32, 128])
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--platebif-bench", default="",
+                        help="platebif_bench binary: its BM_FullTrace of the same case runs right "
+                             "after each AUTO run (eigs 5 beside IPS = 1, eigs 0 beside IPS = 0)")
     args = parser.parse_args()
 
     library = os.path.join(os.path.abspath(args.build_dir), "libplatebif_lib.a")
@@ -158,7 +174,7 @@ def main():
             for ips in (1, 0):
                 with open(os.path.join(work, "fort.2"), "w") as f:
                     f.write(CONSTANTS.format(n=n, ips=ips))
-                auto_seconds, wall_seconds, cpu_seconds = [], [], []
+                auto_seconds, wall_seconds, cpu_seconds, platebif_seconds = [], [], [], []
                 for _ in range(args.repeats):
                     for name in ("fort.7", "fort.8", "fort.9"):
                         if os.path.exists(os.path.join(work, name)):
@@ -171,6 +187,8 @@ def main():
                     cpu_seconds.append((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
                     match = re.search(r"Total Time\s+([0-9.Ee+-]+)", output)
                     auto_seconds.append(float(match.group(1)) if match else float("nan"))
+                    if args.platebif_bench:
+                        platebif_seconds.append(platebif_trace_seconds(args.platebif_bench, n, 5 if ips else 0))
                 runs.append({
                     "n": n,
                     "ips": ips,
@@ -184,6 +202,8 @@ def main():
                     "branch_points": output.count(" BP "),
                     "p_bp": first_branch_point(os.path.join(work, "fort.8")),
                 })
+                if platebif_seconds:
+                    runs[-1]["seconds_platebif_min"] = min(platebif_seconds)
         print(json.dumps({"available": True, "reason": "", "runs": runs}))
     except RuntimeError as error:
         unavailable(str(error))
