@@ -122,7 +122,7 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point, cons
     // (no second eigensolve for an indefinite J; core/generalized_eigen.h).
     point->morse_index = morse_index();
     const int kept = std::min<int>(n, std::max(options_.eigenvalue_count, point->morse_index + 2));
-    const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, *mass, false, previous_lowest_);
+    const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, *mass, false, previous_lowest_, kept);
     if (dense.success && dense.eigenvalues.size() >= kept) {
       point->eigenvalues = dense.eigenvalues.head(kept);
       previous_lowest_ = dense.eigenvalues(0);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/lanczos_largest_eigenvalues.h"
 #include "core/tridiagonal_eigenvalues.h"
 
 namespace platebif {
@@ -57,8 +58,12 @@ void FixSigns(Eigen::MatrixXd* vectors) {
 // SelfAdjointEigenSolver scales) against over- and underflow in the squared
 // off-diagonal. With vectors: SelfAdjointEigenSolver on C, and v = L^{-T} w,
 // B-orthonormal. False (with *failure set) if the iteration fails.
+// largest_count > 0 (eigenvalues only): only the largest_count largest are
+// wanted, and ComputeLargestEigenvalues gives them where it certifies them and
+// the block is small beside n (below, the whole spectrum is as cheap).
 bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eigen::LLT<Eigen::MatrixXd>& cholesky,
-                   bool compute_vectors, SymmetricEigenResult* result, std::string* failure) {
+                   bool compute_vectors, SymmetricEigenResult* result, std::string* failure,
+                   int largest_count = 0) {
   Eigen::MatrixXd reduced = symmetric.selfadjointView<Eigen::Lower>();
   cholesky.matrixL().solveInPlace(reduced);
   cholesky.matrixU().solveInPlace<Eigen::OnTheRight>(reduced);
@@ -79,6 +84,16 @@ bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eig
     return scale == 0.0;
   }
   reduced /= scale;
+  // Lanczos pays from 2 (2 count + 2) <= n (its first check comes at step
+  // 2 count + 2; measured against tridiagonalization + QL, count = 5: 11 vs
+  // 20 us at n = 32, 9.3 vs 12 us at n = 24, 8 vs 6 us at n = 16).
+  if (largest_count > 0 && 4 * largest_count + 4 <= reduced.rows()) {
+    const LargestEigenvalues largest = ComputeLargestEigenvalues(reduced, largest_count);
+    if (largest.success) {
+      result->eigenvalues = largest.eigenvalues * scale;
+      return true;
+    }
+  }
   const Eigen::Tridiagonalization<Eigen::MatrixXd> tridiagonal(reduced);
   if (!ComputeTridiagonalEigenvalues(tridiagonal.diagonal(), tridiagonal.subDiagonal(), &result->eigenvalues)) {
     *failure = "the rational QL iteration did not converge";
@@ -97,7 +112,8 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
                                          bool compute_vectors, const std::string& function,
                                          const std::string& symmetric_name,
                                          const std::string& definite_name,
-                                         const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr) {
+                                         const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr,
+                                         int largest_count = 0) {
   SymmetricEigenResult result;
   if (!LowerTriangleFinite(symmetric) || !LowerTriangleFinite(definite)) {
     result.message = function + ": " + symmetric_name + " or " + definite_name +
@@ -124,7 +140,7 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
     return result;
   }
   std::string failure;
-  if (!ReducedPencil(symmetric, cholesky, compute_vectors, &result, &failure)) {
+  if (!ReducedPencil(symmetric, cholesky, compute_vectors, &result, &failure, largest_count)) {
     result.eigenvalues.resize(0);
     result.eigenvectors.resize(0, 0);
     result.message = function + ": " + failure;
@@ -164,8 +180,10 @@ SymmetricEigenResult FromReversedPencil(const SymmetricEigenResult& reversed, do
 
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass,
-                                               bool compute_vectors, double lowest_estimate) {
+                                               bool compute_vectors, double lowest_estimate, int lowest_count) {
   CheckShapes("SolveGeneralizedSymmetric", "stiffness", stiffness, "mass", mass);
+  // The lowest mu are the reversed pencil's largest sigma (eigenvalues only).
+  const int largest_count = compute_vectors || lowest_count < 0 || lowest_count >= stiffness.rows() ? 0 : lowest_count;
   const char* kName = "SolveGeneralizedSymmetric";
   if (!LowerTriangleFinite(stiffness) || !LowerTriangleFinite(mass)) {
     return SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
@@ -186,7 +204,8 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
       for (int attempt = 0; attempt < attempts; ++attempt, trial *= 4.0) {
         const Eigen::MatrixXd shifted = stiffness + trial * mass;
         SymmetricEigenResult reversed =
-            SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass");
+            SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass", nullptr,
+                                largest_count);
         if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) continue;
         *result = FromReversedPencil(reversed, trial, compute_vectors);
         return true;
@@ -213,7 +232,7 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   // the factorization of K made above serves.
   SymmetricEigenResult reversed =
       SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass",
-                          shift == 0.0 ? &stiffness_cholesky : nullptr);
+                          shift == 0.0 ? &stiffness_cholesky : nullptr, largest_count);
   if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
     // Not definite after all (rounding at the edge): the plain reduction.
     SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");

@@ -46,11 +46,17 @@ struct SymmetricEigenResult {
 // Only the lower triangles of K and M are read.
 // If M is not positive definite in floating point, success = false and the
 // message says so.
+// lowest_count > 0 (eigenvalues only) asks for the lowest lowest_count alone:
+// on the reversed pencil they are then computed by certified Lanczos
+// (core/lanczos_largest_eigenvalues.h) where that pays (n >= 4 lowest_count
+// + 4), and `eigenvalues` may hold just those; otherwise, and whenever
+// Lanczos cannot certify them, all n, as with 0.
 // Throws std::invalid_argument if the matrices are not square of equal size.
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass,
                                                bool compute_vectors,
-                                               double lowest_estimate = std::numeric_limits<double>::quiet_NaN());
+                                               double lowest_estimate = std::numeric_limits<double>::quiet_NaN(),
+                                               int lowest_count = 0);
 
 // Linear buckling (A + lambda B) v = 0 with A symmetric positive definite (the
 // stiffness at the reference state) and B symmetric, possibly indefinite (the
