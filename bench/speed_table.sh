@@ -251,6 +251,15 @@ print()
 print("## 3. Full trace of the strip, translation, p in [0, 16]: trivial branch, first pitchfork, "
       "both buckled halves\n")
 auto_runs = {(r["n"], r["ips"]): r for r in auto.get("runs", [])}
+
+
+def auto_milliseconds(run):
+    """AUTO's fastest time of one case in the table's time field (process CPU or its own Total Time)."""
+    if not run:
+        return None
+    return (run["seconds_cpu_min"] if time_field == "cpu_time" else run["seconds_auto_min"]) * 1e3
+
+
 header(["n", "eigs", "time [ms]", "points", "corrector iterations", "rejected steps", "location eigensolves",
         "Jacobian calls", "continuation / location / switching [% of wall]",
         "in model Jacobian / residual [% of wall]",
@@ -265,13 +274,11 @@ for n in (32, 128):
             continue
         # AUTO's per-point stability (IPS = 1) is the peer of eigs 5, IPS = 0 of eigs 0.
         a = auto_runs.get((n, 1 if eigs else 0))
-        a_stability = auto_runs.get((n, 1))
-        auto_ms = (a["seconds_cpu_min"] if time_field == "cpu_time" else a["seconds_auto_min"]) * 1e3 if a else None
+        auto_ms = auto_milliseconds(a)
         # platebif's same trace timed right after each AUTO run (run_auto.py --platebif-bench):
         # the ratios use it; the main run's time (column 3) is minutes away from AUTO's.
         beside = a.get("seconds_platebif_min") if a else None
-        stability_ms = a_stability["seconds_cpu_min"] * 1e3 if a_stability and time_field == "cpu_time" else (
-            a_stability["seconds_auto_min"] * 1e3 if a_stability else None)
+        stability_ms = auto_milliseconds(auto_runs.get((n, 1)))
         row([n, eigs, ms(b), fmt(b["points"]), fmt(b["corrector_iterations"]), fmt(b["rejected_steps"]),
              fmt(b["location_eigensolves"]), fmt(b["jacobian_calls"]),
              "%.0f / %.0f / %.0f" % tuple(100 * b[k] / b["s_total"]

@@ -81,7 +81,8 @@ bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd
       const double largest = factorization->MaxAbsEntry();
       const double smallest_pivot = factorization->SmallestPivotMagnitude();
       const double eps = std::numeric_limits<double>::epsilon();
-      if ((derivative.array() == 0.0).all() && orientation(n) != 0.0 && smallest_pivot > eps * eps * largest) {
+      const bool regular = smallest_pivot > eps * eps * largest;
+      if ((derivative.array() == 0.0).all() && orientation(n) != 0.0 && regular) {
         *tangent = Eigen::VectorXd::Zero(n + 1);
         (*tangent)(n) = orientation(n) > 0.0 ? 1.0 : -1.0;
         return true;
@@ -108,7 +109,7 @@ bool ArclengthCorrector::Tangent(const Eigen::VectorXd& y, const Eigen::VectorXd
       // Ill conditioned but regular: the inertia is still the one
       // ComputeInertia would count (the same factorization), so it is handed
       // on; only the tangent needs the bordered LU. Singular: nothing is.
-      if (!(smallest_pivot > eps * eps * largest)) *factorization = BunchKaufman();
+      if (!regular) *factorization = BunchKaufman();
     }
   }
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);

@@ -164,7 +164,8 @@ bool PseudoArclength::MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, 
   start->arclength = 0.0;
   start->iterations = summary.iterations;
   start->step = 0.0;
-  Analyze(y, start);
+  // The corrector's final residual: its first n entries are F at y.
+  Analyze(y, start, nullptr, nullptr, &summary.residual);
   return true;
 }
 

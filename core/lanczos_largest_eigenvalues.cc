@@ -60,8 +60,8 @@ void SolveShiftedTridiagonal(const double* diagonal, const double* off, int n, d
 
 // |last entry| of the unit eigenvector of T for its eigenvalue `value`, by two
 // steps of inverse iteration from a fixed vector. `work` holds 4 n values.
-double LastEigenvectorEntry(const Eigen::VectorXd& diagonal, const Eigen::VectorXd& off, double value,
-                            double tiny, double* work) {
+double LastEigenvectorEntry(const Eigen::Ref<const Eigen::VectorXd>& diagonal,
+                            const Eigen::Ref<const Eigen::VectorXd>& off, double value, double tiny, double* work) {
   const int n = static_cast<int>(diagonal.size());
   double* x = work + 3 * n;
   std::fill_n(x, n, 1.0);
@@ -88,7 +88,7 @@ LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::Matri
   }
   // The full symmetric matrix from the lower triangle: plain matrix-vector
   // products (faster than Eigen's selfadjoint ones at these sizes).
-  const Eigen::MatrixXd a = symmetric.selfadjointView<Eigen::Lower>();
+  Eigen::MatrixXd a = symmetric.selfadjointView<Eigen::Lower>();
   if (!a.allFinite()) {
     result.message = "non-finite entries";
     return result;
@@ -120,6 +120,10 @@ LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::Matri
   // plate's pencils have always converged (measured: n = 16-40, p from 0 to
   // past p_c), then every second step.
   int next_check = std::min(n, 2 * count + 2);
+  // tau: halfway between the count-th largest Ritz value of T_m and the next
+  // (ritz ascending); the Kato-Temple gap of the last wanted value and the
+  // certification shift.
+  const auto shift_below_wanted = [&](int m) { return 0.5 * (ritz(m - count) + ritz(m - count - 1)); };
   bool converged = false;
   for (int j = 0; j < n && !converged; ++j) {
     w.noalias() = a * q.col(j);
@@ -139,8 +143,8 @@ LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::Matri
       continue;
     }
     next_check = m + 2;
-    const Eigen::VectorXd diagonal = alpha.head(m);
-    const Eigen::VectorXd off = beta.head(m - 1);
+    const auto diagonal = alpha.head(m);
+    const auto off = beta.head(m - 1);
     if (!ComputeTridiagonalEigenvalues(diagonal, off, &ritz)) {
       result.message = "the QL iteration on the Lanczos tridiagonal did not converge";
       return result;
@@ -160,7 +164,7 @@ LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::Matri
       }
       // Kato-Temple with the neighbours' intervals; below the last wanted
       // value, the certification shift tau (checked by the inertia below).
-      const double tau = 0.5 * (ritz(m - count) + ritz(m - count - 1));
+      const double tau = shift_below_wanted(m);
       converged = true;
       for (int i = 0; i < count && converged; ++i) {
         const double value = ritz(m - count + i);
@@ -183,14 +187,13 @@ LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::Matri
     return result;
   }
   const int m = result.steps;
-  const double tau = 0.5 * (ritz(m - count) + ritz(m - count - 1));
+  const double tau = shift_below_wanted(m);
   if (!(tau < ritz(m - count)) || !(tau > ritz(m - count - 1))) {
     result.message = "the wanted values are not separated from the next Ritz value";
     return result;
   }
-  Eigen::MatrixXd shifted = symmetric;
-  shifted.diagonal().array() -= tau;
-  const BunchKaufman inertia(shifted, BunchKaufman::Use::kInertiaOnly);
+  a.diagonal().array() -= tau;  // the Lanczos vectors are done with A
+  const BunchKaufman inertia(a, BunchKaufman::Use::kInertiaOnly);
   if (inertia.Positive() != count || inertia.Zero() != 0) {
     result.message = "inertia above tau counts " + std::to_string(inertia.Positive()) + ", not " +
                      std::to_string(count);

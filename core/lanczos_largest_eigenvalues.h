@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_CORE_LANCZOS_LARGEST_EIGENVALUES_H_
 #define PLATEBIF_CORE_LANCZOS_LARGEST_EIGENVALUES_H_
 
+#include <limits>
 #include <string>
 
 #include <Eigen/Dense>
@@ -48,7 +49,7 @@ struct LargestEigenvalues {
 // generic one (Weyl's sequence), which is what callers want; tests pass
 // deficient ones to exercise the certification.
 LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, int count,
-                                             double tolerance = 4.0 * 2.220446049250313e-16,
+                                             double tolerance = 4.0 * std::numeric_limits<double>::epsilon(),
                                              const Eigen::VectorXd& start = Eigen::VectorXd());
 
 }  // namespace platebif
