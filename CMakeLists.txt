@@ -88,7 +88,7 @@ include(cmake/PlatebifLayers.cmake)
 foreach(layer io core continuation problems settings studies output cli)
   add_subdirectory(${layer})
 endforeach()
-target_compile_definitions(platebif PRIVATE PLATEBIF_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(platebif_cli PRIVATE PLATEBIF_VERSION="${PROJECT_VERSION}")
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

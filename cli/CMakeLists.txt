@@ -2,6 +2,8 @@
 # May include: io, core, continuation, problems, settings, studies, output, cli (cmake/CheckLayers.cmake); links the layers it uses.
 platebif_add_layer(platebif_cli
   SOURCES
+    command_dispatch.cc
+    command_io.cc
     converge_command.cc
     converge_report.cc
     gnuplot_runner.cc
@@ -14,6 +16,8 @@ platebif_add_layer(platebif_cli
     progress_reporter.cc
     shape_pictures.cc
     trace_command.cc
+    command_dispatch.h
+    command_io.h
     converge_command.h
     converge_report.h
     exit_codes.h

@@ -1,4 +1,5 @@
 #include "cli/converge_command.h"
+#include "cli/command_io.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -76,7 +77,7 @@ bool WritePlot(const ConvergeReport& report, const std::string& directory, std::
 
 }  // namespace
 
-int RunConvergeCommand(int argc, char** argv) {
+int RunConvergeCommand(int argc, char** argv, const CommandIo& io) {
   ConvergeReport report;
   bool json = false;
   std::string plot_directory;
@@ -94,7 +95,7 @@ int RunConvergeCommand(int argc, char** argv) {
         po::value<double>()->default_value(options.post_load_factor, FormatOptionValue(options.post_load_factor)),
         "the tip deflection is computed at load-factor x the reference's first critical load; 0 skips it, "
         "otherwise > 1");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ConvergeCommandSpec(), described, std::cout);
+    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ConvergeCommandSpec(), described, io.out);
     if (parsed.help_printed) return 0;
     sources = parsed.sources;
     json = parsed.json;
@@ -114,48 +115,47 @@ int RunConvergeCommand(int argc, char** argv) {
     }
     plot_directory = OptionOr<std::string>(parsed.values, "plot", "");
   } catch (const UsageError& error) {
-    std::cerr << "platebif converge: " << sources.Describe(error) << "\n";
+    io.err << "platebif converge: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
   const InterruptSignal interrupt;
   options.interrupt_requested = interrupt.Poll();
-  if (isatty(STDERR_FILENO) == 1) {
+  if (io.err_is_terminal) {
     // Progress on a terminal only: a log keeps the report alone.
-    options.on_run = [](int number, int total, const char* phase, const RitzSettings& ritz) {
-      std::fprintf(stderr, "\rplatebif converge: %s run %d/%d: %s\033[K", phase, number, total,
-                   ritz.Describe().c_str());
-      std::fflush(stderr);
+    options.on_run = [&io](int number, int total, const char* phase, const RitzSettings& ritz) {
+      io.err << "\rplatebif converge: " << phase << " run " << number << "/" << total << ": " << ritz.Describe()
+             << "\033[K" << std::flush;
     };
   }
   const ConvergenceStudy study(options);
   InterruptSignal::SignalHereIfTesting("converge");
   report.summary = study.Run(report.setup);
-  if (isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\r\033[K");
+  if (io.err_is_terminal) io.err << "\r\033[K" << std::flush;
   if (report.summary.status == ConvergenceStudy::Summary::Status::kInterrupted) {
     // The error estimates need the whole sequence: nothing half-done is printed.
-    std::cerr << "platebif converge: interrupted by " << interrupt.SignalName() << " (" << report.summary.message
-              << "); nothing written\n";
+    io.err << "platebif converge: interrupted by " << interrupt.SignalName() << " (" << report.summary.message
+           << "); nothing written\n";
     return kExitInterrupted;
   }
   if (!report.summary.IsUsable()) {
-    std::cerr << "platebif converge: numerical failure: " << report.summary.message << "\n";
+    io.err << "platebif converge: numerical failure: " << report.summary.message << "\n";
     return kExitNumerical;
   }
   if (json) {
-    WriteConvergeJson(report, std::cout);
+    WriteConvergeJson(report, io.out);
   } else {
-    WriteConvergeText(report, std::cout);
+    WriteConvergeText(report, io.out);
   }
   if (!plot_directory.empty()) {
     std::string error;
     if (!WritePlot(report, plot_directory, &error)) {
-      std::cerr << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
+      io.err << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
       return kExitFailure;
     }
-    if (!json) std::cout << "picture written to " << plot_directory << "/convergence.png and .svg\n";
+    if (!json) io.out << "picture written to " << plot_directory << "/convergence.png and .svg\n";
   }
   if (report.summary.status == ConvergenceStudy::Summary::Status::kIncomplete) {
-    std::cerr << "platebif converge: warning: some runs failed: " << report.summary.message << "\n";
+    io.err << "platebif converge: warning: some runs failed: " << report.summary.message << "\n";
   }
   return kExitSuccess;
 }

@@ -1,6 +1,8 @@
 #ifndef PLATEBIF_CLI_CONVERGE_COMMAND_H_
 #define PLATEBIF_CLI_CONVERGE_COMMAND_H_
 
+#include "cli/command_io.h"
+
 namespace platebif {
 
 // platebif converge --scene FILE [--tol T] [--json] [--plot DIR] [--load-factor F] [--section.key value ...]
@@ -14,7 +16,7 @@ namespace platebif {
 // writes DIR/convergence.dat, convergence.gp, convergence.png and .svg.
 // argv[0] is "converge". Exit codes: 0 success, 2 bad input, 1 no run
 // succeeded or the plot failed, 3 some runs failed (the others reported).
-int RunConvergeCommand(int argc, char** argv);
+int RunConvergeCommand(int argc, char** argv, const CommandIo& io);
 
 }  // namespace platebif
 

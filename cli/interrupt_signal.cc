@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 
 namespace platebif {
 namespace {
@@ -11,7 +12,11 @@ namespace {
 // Lock-free, hence async-signal-safe to store from a handler (C++17 [support.signal]).
 std::atomic<int> g_received_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the interrupt flag must be lock-free");
-int g_depth = 0;  // nested InterruptSignals; installed and removed on the main thread only
+// Nested InterruptSignals: the outermost installs the handlers and restores
+// the previous ones. Commands run side by side on a sweep's threads nest
+// theirs inside the sweep's, so the count is guarded.
+std::mutex g_install_mutex;
+std::atomic<int> g_depth{0};
 struct sigaction g_previous_int, g_previous_term;
 
 extern "C" void OnInterruptSignal(int signal_number) {
@@ -26,6 +31,7 @@ extern "C" void OnInterruptSignal(int signal_number) {
 }  // namespace
 
 InterruptSignal::InterruptSignal() {
+  const std::lock_guard<std::mutex> lock(g_install_mutex);
   if (g_depth++ > 0) return;
   g_received_signal.store(0);
   struct sigaction action = {};
@@ -38,6 +44,7 @@ InterruptSignal::InterruptSignal() {
 }
 
 InterruptSignal::~InterruptSignal() {
+  const std::lock_guard<std::mutex> lock(g_install_mutex);
   if (--g_depth > 0) return;
   sigaction(SIGINT, &g_previous_int, nullptr);
   sigaction(SIGTERM, &g_previous_term, nullptr);

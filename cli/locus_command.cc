@@ -1,4 +1,5 @@
 #include "cli/locus_command.h"
+#include "cli/command_io.h"
 
 #include <cmath>
 #include <cstdio>
@@ -125,7 +126,7 @@ int CountPositiveLoads(const PencilFamily& family, double mu) {
 
 }  // namespace
 
-int RunLocusCommand(int argc, char** argv) {
+int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
   SceneSetup setup;
   LocusSettings settings;
   OptionSources sources;  // names the scene file line in a message about its value
@@ -137,13 +138,13 @@ int RunLocusCommand(int argc, char** argv) {
         "from", po::value<double>(), "start of its range")("to", po::value<double>(), "end of its range (> from)")(
         "out", po::value<std::string>(), "output directory; must not exist unless --force")(
         "force", po::bool_switch(), "replace an existing output directory");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, LocusCommandSpec(), options, std::cout);
+    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, LocusCommandSpec(), options, io.out);
     if (parsed.help_printed) return 0;
     sources = parsed.sources;
     setup = SceneSetupFromOptions(parsed.values);
     settings = ReadSettings(parsed.values, setup.scene);
   } catch (const UsageError& error) {
-    std::cerr << "platebif locus: " << sources.Describe(error) << "\n";
+    io.err << "platebif locus: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
 
@@ -156,8 +157,8 @@ int RunLocusCommand(int argc, char** argv) {
     const EstimatedModes estimate = EstimateModesToTolerance(estimated_setup, kDefaultTolerance);
     if (estimate.status != EstimatedModes::Status::kFailed) setup.ritz = estimate.ritz;
     if (estimate.status == EstimatedModes::Status::kNotReached) {
-      std::cerr << "platebif locus: warning: " << estimate.Describe() << " (at the scene's " << ToString(settings.vary)
-                << "; not estimated along the locus)\n";
+      io.err << "platebif locus: warning: " << estimate.Describe() << " (at the scene's " << ToString(settings.vary)
+             << "; not estimated along the locus)\n";
     }
   }
   const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
@@ -173,7 +174,7 @@ int RunLocusCommand(int argc, char** argv) {
   StagingDirectory staging(settings.out);
   std::string error;
   if (!staging.Open(settings.force, &error)) {
-    std::cerr << "platebif locus: " << error << "\n";
+    io.err << "platebif locus: " << error << "\n";
     return staging.refused() ? kExitBadInput : kExitFailure;
   }
   const InterruptSignal interrupt;
@@ -191,7 +192,7 @@ int RunLocusCommand(int argc, char** argv) {
     result.summary.message = std::string("interrupted by ") + interrupt.SignalName();
   }
   if (!result.summary.IsUsable()) {
-    std::cerr << "platebif locus: numerical failure, nothing written: " << result.summary.message << "\n";
+    io.err << "platebif locus: numerical failure, nothing written: " << result.summary.message << "\n";
     return kExitNumerical;
   }
 
@@ -295,7 +296,7 @@ int RunLocusCommand(int argc, char** argv) {
 
   if (!WriteFileAtomically(staging.path() + "/locus.csv", LocusCsv(result, presentation), &error) ||
       !WriteFileAtomically(staging.path() + "/summary.json", summary.str(), &error) || !staging.Commit(&error)) {
-    std::cerr << "platebif locus: cannot write: " << error << "\n";
+    io.err << "platebif locus: cannot write: " << error << "\n";
     return kExitFailure;
   }
   std::printf("%s\n", result.summary.BriefReport().c_str());
@@ -306,13 +307,13 @@ int RunLocusCommand(int argc, char** argv) {
   for (const std::string& line : report) std::printf("  %s\n", line.c_str());
   std::printf("locus written to %s\n", staging.target().c_str());
   if (result.summary.status == EigenvalueLocus::Summary::Status::kInterrupted) {
-    std::cerr << "platebif locus: interrupted by " << interrupt.SignalName() << ": the locus traced until then is in "
-              << staging.target() << " (summary.json status \"interrupted\")\n";
+    io.err << "platebif locus: interrupted by " << interrupt.SignalName() << ": the locus traced until then is in "
+           << staging.target() << " (summary.json status \"interrupted\")\n";
     return kExitInterrupted;
   }
   if (result.summary.status == EigenvalueLocus::Summary::Status::kIncomplete) {
-    std::cerr << "platebif locus: warning: the locus ended early (summary.json status \"incomplete\"): "
-              << result.summary.message << "\n";
+    io.err << "platebif locus: warning: the locus ended early (summary.json status \"incomplete\"): "
+           << result.summary.message << "\n";
   }
   return kExitSuccess;
 }

@@ -1,4 +1,5 @@
 #include "cli/modes_command.h"
+#include "cli/command_io.h"
 
 #include <iostream>
 
@@ -36,7 +37,7 @@ CommandLineSpec ModesCommandSpec() {
 
 }  // namespace
 
-int RunModesCommand(int argc, char** argv) {
+int RunModesCommand(int argc, char** argv, const CommandIo& io) {
   ModesReport report;
   bool json = false;
   std::optional<double> tolerance;
@@ -53,7 +54,7 @@ int RunModesCommand(int argc, char** argv) {
         "output.grid", boost::program_options::value<std::string>(),
         "shape files' grid 'NX, NY' (points along xi and eta, 2..1001); default 41 along xi and "
         "1 + 40 c (5..161) along eta; command line only for modes");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ModesCommandSpec(), options, std::cout);
+    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ModesCommandSpec(), options, io.out);
     if (parsed.help_printed) return 0;
     sources = parsed.sources;
     json = parsed.json;
@@ -66,7 +67,7 @@ int RunModesCommand(int argc, char** argv) {
     }
     tolerance = ToleranceFromOptions(parsed.values, report.setup);
   } catch (const UsageError& error) {
-    std::cerr << "platebif modes: " << sources.Describe(error) << "\n";
+    io.err << "platebif modes: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
   // Every value with its error estimate (studies/estimated_modes.h): from
@@ -75,19 +76,19 @@ int RunModesCommand(int argc, char** argv) {
   InterruptSignal::SignalHereIfTesting("direct");
   if (InterruptSignal::Pending()) {
     // The dense eigensolves cannot stop midway; the signal is honoured right after them.
-    std::cerr << "platebif modes: interrupted by " << InterruptSignal::PendingName()
-              << " during the direct eigensolve; nothing printed\n";
+    io.err << "platebif modes: interrupted by " << InterruptSignal::PendingName()
+           << " during the direct eigensolve; nothing printed\n";
     return kExitInterrupted;
   }
   if (report.estimate.status == EstimatedModes::Status::kFailed) {
-    std::cerr << "platebif modes: numerical failure: " << report.estimate.message << "\n";
+    io.err << "platebif modes: numerical failure: " << report.estimate.message << "\n";
     return kExitNumerical;
   }
   report.setup.ritz = report.estimate.ritz;
   report.basis_size = report.estimate.basis_size;
   report.modes = report.estimate.modes;
   if (report.estimate.status == EstimatedModes::Status::kNotReached) {
-    std::cerr << "platebif modes: warning: " << report.estimate.Describe() << "\n";
+    io.err << "platebif modes: warning: " << report.estimate.Describe() << "\n";
   }
   // The mode shapes in the scene's own subspace: the estimate's values come
   // from the two parity blocks, which decouple exactly, so the same
@@ -108,14 +109,14 @@ int RunModesCommand(int argc, char** argv) {
     const ShapeWriter writer(report.setup.scene, report.setup.ritz, model.basis(), grid);
     std::string error;
     if (!writer.WriteAll(shapes_directory, StraightPlateShapes(report.modes, report.setup.scene.load), &error)) {
-      std::cerr << "platebif modes: --shapes " << shapes_directory << ": " << error << "\n";
+      io.err << "platebif modes: --shapes " << shapes_directory << ": " << error << "\n";
       return kExitFailure;
     }
   }
   if (json) {
-    WriteModesJson(report, std::cout);
+    WriteModesJson(report, io.out);
   } else {
-    WriteModesText(report, std::cout);
+    WriteModesText(report, io.out);
   }
   return 0;
 }

@@ -1,6 +1,8 @@
 #ifndef PLATEBIF_CLI_MODES_COMMAND_H_
 #define PLATEBIF_CLI_MODES_COMMAND_H_
 
+#include "cli/command_io.h"
+
 namespace platebif {
 
 // platebif modes --scene FILE [--section.key value ...] [--json]
@@ -11,7 +13,7 @@ namespace platebif {
 // trivial branch, (K_b + lambda G) v = 0. argv[0] is "modes".
 // Returns 0 on success (and for --help), 2 for bad input (UsageError: the
 // message goes to stderr), 1 for a numerical failure (with its reason).
-int RunModesCommand(int argc, char** argv);
+int RunModesCommand(int argc, char** argv, const CommandIo& io);
 
 }  // namespace platebif
 

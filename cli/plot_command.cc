@@ -1,4 +1,5 @@
 #include "cli/plot_command.h"
+#include "cli/command_io.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -50,15 +51,15 @@ po::options_description PlotOptionsDescription() {
   return options;
 }
 
-void PrintHelp(const po::options_description& options) {
-  std::cout << kUsage << "\n\n"
-            << "Draws the pictures of a platebif trace output directory DIR with gnuplot, from its\n"
-               "files only, into DIR: bifurcation.png|svg (load against tip deflection W/h, stable\n"
-               "branches solid, unstable dashed, special points labelled), frequencies.png|svg (the\n"
-               "natural frequencies varpi_i against the load along every branch) and, with --campbell,\n"
-               "campbell.png|svg. The gnuplot script is left in DIR/plot.gp: edit it to restyle, then\n"
-               "run `gnuplot plot.gp` in DIR.\n\n"
-            << options << "\n";
+void PrintHelp(const po::options_description& options, std::ostream& out) {
+  out << kUsage << "\n\n"
+      << "Draws the pictures of a platebif trace output directory DIR with gnuplot, from its\n"
+         "files only, into DIR: bifurcation.png|svg (load against tip deflection W/h, stable\n"
+         "branches solid, unstable dashed, special points labelled), frequencies.png|svg (the\n"
+         "natural frequencies varpi_i against the load along every branch) and, with --campbell,\n"
+         "campbell.png|svg. The gnuplot script is left in DIR/plot.gp: edit it to restyle, then\n"
+         "run `gnuplot plot.gp` in DIR.\n\n"
+      << options << "\n";
 }
 
 std::vector<std::string> SplitCommas(const std::string& text) {
@@ -76,7 +77,7 @@ struct PlotRequest {
   PlotOptions options;
 };
 
-PlotRequest ParsePlotArguments(int argc, char** argv) {
+PlotRequest ParsePlotArguments(int argc, char** argv, std::ostream& help_out) {
   const po::options_description options = PlotOptionsDescription();
   po::options_description all;
   all.add(options).add_options()("dir", po::value<std::vector<std::string>>());
@@ -86,7 +87,7 @@ PlotRequest ParsePlotArguments(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
     if (argument == "--help" || argument == "-h") {
-      PrintHelp(options);
+      PrintHelp(options, help_out);
       request.help = true;
       return request;
     }
@@ -225,10 +226,11 @@ std::string Indented(const std::string& text) {
 
 }  // namespace
 
-int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command) {
+int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command,
+                   const CommandIo& io) {
   // A shapes directory of its own (platebif modes --shapes DIR) has no diagram: its pictures only.
   if (IsShapeDirectory(directory) && !fs::exists(fs::path(directory) / "summary.json")) {
-    return RenderShapePictures(directory, command);
+    return RenderShapePictures(directory, command, io);
   }
   PlotScript script;
   try {
@@ -236,26 +238,26 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
     script = IsLocusDirectory(directory) ? MakeLocusPlotScript(directory, options)
                                          : MakePlotScript(ReadDiagramFiles(directory), options);
   } catch (const UsageError& error) {
-    std::cerr << command << ": " << error.what() << "\n";
+    io.err << command << ": " << error.what() << "\n";
     return 2;
   }
   const fs::path root(directory);
   const fs::path script_path = root / "plot.gp";
   std::string error;
   if (!WriteFileAtomically(script_path.string(), script.text, &error)) {
-    std::cerr << command << ": cannot write the gnuplot script: " << error << "\n";
+    io.err << command << ": cannot write the gnuplot script: " << error << "\n";
     return 1;
   }
   for (const auto& table : script.tables) {
     if (!WriteFileAtomically((root / table.first).string(), table.second, &error)) {
-      std::cerr << command << ": cannot write " << table.first << ": " << error << "\n";
+      io.err << command << ": cannot write " << table.first << ": " << error << "\n";
       return 1;
     }
   }
   const std::string gnuplot = FindGnuplot();
   if (gnuplot.empty()) {
-    std::cerr << command << ": " << GnuplotMissingMessage() << "; then run platebif plot " << directory
-              << " again (the script " << script_path.string() << " is written)\n";
+    io.err << command << ": " << GnuplotMissingMessage() << "; then run platebif plot " << directory
+           << " again (the script " << script_path.string() << " is written)\n";
     return 1;
   }
 
@@ -265,7 +267,7 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
   std::error_code code;
   fs::remove_all(staging, code);
   if (!fs::create_directory(staging, code)) {
-    std::cerr << command << ": cannot create " << staging.string() << ": " << code.message() << "\n";
+    io.err << command << ": cannot create " << staging.string() << ": " << code.message() << "\n";
     return 1;
   }
   const StagingCleanup cleanup(staging);
@@ -273,37 +275,37 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
   const bool ran = RunGnuplot(gnuplot, directory, "plot.gp", "output_prefix = '" + staging_name + "/'",
                               kGnuplotTimeoutSeconds, &messages, &problem);
   if (!ran && InterruptSignal::Pending()) {
-    std::cerr << command << ": " << problem << "; no picture was changed\n";
+    io.err << command << ": " << problem << "; no picture was changed\n";
     return kExitInterrupted;
   }
   if (!ran) {
-    std::cerr << command << ": " << problem << " on " << script_path.string() << "; no picture was changed"
-              << (messages.empty() ? std::string("\n") : ":\n" + Indented(messages));
+    io.err << command << ": " << problem << " on " << script_path.string() << "; no picture was changed"
+           << (messages.empty() ? std::string("\n") : ":\n" + Indented(messages));
     return 1;
   }
-  if (!messages.empty()) std::cerr << command << ": gnuplot warned:\n" << Indented(messages);
+  if (!messages.empty()) io.err << command << ": gnuplot warned:\n" << Indented(messages);
   if (!MovePictures(staging, root, script.outputs, &error)) {
-    std::cerr << command << ": " << error << "\n";
+    io.err << command << ": " << error << "\n";
     return 1;
   }
-  std::cout << "pictures written to " << directory << ":";
-  for (const std::string& picture : script.outputs) std::cout << " " << picture;
-  std::cout << "\n  restyle: edit " << script_path.string() << ", then run `gnuplot plot.gp` in " << directory << "\n";
+  io.out << "pictures written to " << directory << ":";
+  for (const std::string& picture : script.outputs) io.out << " " << picture;
+  io.out << "\n  restyle: edit " << script_path.string() << ", then run `gnuplot plot.gp` in " << directory << "\n";
   // platebif trace --shapes wrote DIR/shapes/.
-  if (IsShapeDirectory((root / "shapes").string())) return RenderShapePictures((root / "shapes").string(), command);
+  if (IsShapeDirectory((root / "shapes").string())) return RenderShapePictures((root / "shapes").string(), command, io);
   return 0;
 }
 
-int RunPlotCommand(int argc, char** argv) {
+int RunPlotCommand(int argc, char** argv, const CommandIo& io) {
   PlotRequest request;
   try {
-    request = ParsePlotArguments(argc, argv);
+    request = ParsePlotArguments(argc, argv, io.out);
   } catch (const UsageError& error) {
-    std::cerr << "platebif plot: " << error.what() << "\n";
+    io.err << "platebif plot: " << error.what() << "\n";
     return 2;
   }
   if (request.help) return 0;
-  return RenderPictures(request.directory, request.options, "platebif plot");
+  return RenderPictures(request.directory, request.options, "platebif plot", io);
 }
 
 }  // namespace platebif

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "cli/command_io.h"
+
 #include "output/plot_script.h"
 
 namespace platebif {
@@ -13,14 +15,15 @@ namespace platebif {
 // from its files only (output/plot_script.h), and leaves the script
 // DIR/plot.gp beside them. Exit codes: 0 drawn, 2 bad input (options, or a
 // directory that is not a trace output), 1 gnuplot missing or failing.
-int RunPlotCommand(int argc, char** argv);
+int RunPlotCommand(int argc, char** argv, const CommandIo& io);
 
 // The body of `platebif plot` for an already parsed request (also used by
 // `platebif trace --plot`): reads DIR, writes DIR/plot.gp atomically, runs
 // gnuplot and moves each finished picture into DIR atomically (a picture is
 // complete or keeps its old version). Reports on stdout, errors on stderr
 // prefixed with `command` ("platebif plot"). Returns the exit code above.
-int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command);
+int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command,
+                   const CommandIo& io);
 
 }  // namespace platebif
 

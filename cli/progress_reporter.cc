@@ -1,6 +1,7 @@
 #include "cli/progress_reporter.h"
 
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace platebif {
@@ -14,8 +15,8 @@ std::string Format(const char* format, double value) {
 
 }  // namespace
 
-ProgressReporter::ProgressReporter(std::FILE* stream, Options options)
-    : stream_(stream), options_(std::move(options)), start_(std::chrono::steady_clock::now()) {}
+ProgressReporter::ProgressReporter(std::ostream& stream, Options options)
+    : stream_(&stream), options_(std::move(options)), start_(std::chrono::steady_clock::now()) {}
 
 bool ProgressReporter::Active() const {
   return options_.verbosity == Verbosity::kVerbose || (options_.verbosity == Verbosity::kNormal && options_.terminal);
@@ -48,8 +49,7 @@ void ProgressReporter::WriteStatusLine(const std::string& line) {
   // escape sequence the terminal may not know.
   const std::size_t width = shown.size();
   if (width < status_width_) shown += std::string(status_width_ - width, ' ');
-  std::fprintf(stream_, "\r%s", shown.c_str());
-  std::fflush(stream_);
+  *stream_ << '\r' << shown << std::flush;
   status_width_ = width;
 }
 
@@ -67,7 +67,7 @@ void ProgressReporter::OnStep(const StepReport& step) {
       const char* const what = traces_ == 1   ? "the primary branch towards increasing load"
                                : traces_ == 2 ? "the primary branch towards decreasing load"
                                               : "a branch switched onto at a special point";
-      std::fprintf(stream_, "trace %d (%s), %s:\n", traces_, TraceName().c_str(), what);
+      *stream_ << "trace " << traces_ << " (" << TraceName() << "), " << what << ":\n";
     }
   }
   trace_size_ = step.points;
@@ -87,8 +87,7 @@ void ProgressReporter::OnStep(const StepReport& step) {
       line += ", Morse index " + std::to_string(step.morse_index) + ", point " + std::to_string(step.points);
     }
     if (!step.note.empty()) line += "; " + step.note;
-    std::fprintf(stream_, "%s\n", line.c_str());
-    std::fflush(stream_);
+    *stream_ << line << '\n' << std::flush;
     return;
   }
 
@@ -109,12 +108,12 @@ void ProgressReporter::Finish() {
                            std::to_string(total_points_) + " points, " + std::to_string(rejected_steps_) +
                            " rejected steps, " + Format("%.3g", seconds) + " s";
   if (options_.verbosity == Verbosity::kVerbose) {
-    std::fprintf(stream_, "%s\n", line.c_str());
+    *stream_ << line << '\n';
   } else {
     WriteStatusLine(line);
-    std::fprintf(stream_, "\n");
+    *stream_ << '\n';
   }
-  std::fflush(stream_);
+  *stream_ << std::flush;
 }
 
 }  // namespace platebif

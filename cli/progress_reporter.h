@@ -2,8 +2,8 @@
 #define PLATEBIF_CLI_PROGRESS_REPORTER_H_
 
 #include <chrono>
-#include <cstdio>
 #include <functional>
+#include <ostream>
 #include <string>
 
 #include "continuation/pseudo_arclength.h"
@@ -45,7 +45,7 @@ class ProgressReporter {
     std::string physical_unit;  // "m/s^2", "rad/s"
   };
 
-  ProgressReporter(std::FILE* stream, Options options);
+  ProgressReporter(std::ostream& stream, Options options);
 
   // For PseudoArclength::Options::on_step. Never throws.
   void OnStep(const StepReport& step);
@@ -60,7 +60,7 @@ class ProgressReporter {
   std::string TraceName() const;
   void WriteStatusLine(const std::string& line);
 
-  std::FILE* stream_;
+  std::ostream* stream_;
   Options options_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_update_;

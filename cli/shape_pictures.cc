@@ -1,4 +1,5 @@
 #include "cli/shape_pictures.h"
+#include "cli/command_io.h"
 
 #include <unistd.h>
 
@@ -20,23 +21,23 @@ constexpr double kShapeGnuplotTimeoutSeconds = 120.0;
 
 }  // namespace
 
-int RenderShapePictures(const std::string& directory, const std::string& command) {
+int RenderShapePictures(const std::string& directory, const std::string& command, const CommandIo& io) {
   ShapePlotScript script;
   try {
     script = MakeShapePlotScript(ReadShapeIndex(directory));
   } catch (const UsageError& error) {
-    std::cerr << command << ": " << error.what() << "\n";
+    io.err << command << ": " << error.what() << "\n";
     return 2;
   }
   const fs::path root(directory);
   std::string error;
   if (!WriteFileAtomically((root / "shapes.gp").string(), script.text, &error)) {
-    std::cerr << command << ": cannot write the shapes script: " << error << "\n";
+    io.err << command << ": cannot write the shapes script: " << error << "\n";
     return 1;
   }
   const std::string gnuplot = FindGnuplot();
   if (gnuplot.empty()) {
-    std::cerr << command << ": " << GnuplotMissingMessage() << "\n";
+    io.err << command << ": " << GnuplotMissingMessage() << "\n";
     return 1;
   }
   const std::string staging_name = ".shape-staging-" + std::to_string(getpid());
@@ -44,7 +45,7 @@ int RenderShapePictures(const std::string& directory, const std::string& command
   std::error_code code;
   fs::remove_all(staging, code);
   if (!fs::create_directory(staging, code)) {
-    std::cerr << command << ": cannot create " << staging.string() << ": " << code.message() << "\n";
+    io.err << command << ": cannot create " << staging.string() << ": " << code.message() << "\n";
     return 1;
   }
   std::string messages, problem;
@@ -52,13 +53,13 @@ int RenderShapePictures(const std::string& directory, const std::string& command
                               kShapeGnuplotTimeoutSeconds, &messages, &problem);
   int result = 0;
   if (!ran) {
-    std::cerr << command << ": " << problem << " on " << (root / "shapes.gp").string() << "\n" << messages;
+    io.err << command << ": " << problem << " on " << (root / "shapes.gp").string() << "\n" << messages;
     result = 1;
   } else {
     for (const std::string& picture : script.outputs) {
       fs::rename(staging / picture, root / picture, code);
       if (code) {
-        std::cerr << command << ": cannot move " << picture << " into " << directory << ": " << code.message() << "\n";
+        io.err << command << ": cannot move " << picture << " into " << directory << ": " << code.message() << "\n";
         result = 1;
         break;
       }
@@ -66,8 +67,8 @@ int RenderShapePictures(const std::string& directory, const std::string& command
   }
   fs::remove_all(staging, code);
   if (result == 0) {
-    std::cout << "shape pictures written to " << directory << ": " << script.outputs.size()
-              << " (gallery.png and one per shape)\n";
+    io.out << "shape pictures written to " << directory << ": " << script.outputs.size()
+           << " (gallery.png and one per shape)\n";
   }
   return result;
 }

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "cli/command_io.h"
+
 namespace platebif {
 
 // Draws the pictures of a shapes directory (index.json, docs/shapes.md) with
@@ -10,7 +12,7 @@ namespace platebif {
 // runs it there and moves each finished picture into place (complete or
 // keeping its old version). Reports on stdout, errors on stderr prefixed
 // with `command`. Returns 0, 2 (a malformed index) or 1 (gnuplot missing or failing).
-int RenderShapePictures(const std::string& directory, const std::string& command);
+int RenderShapePictures(const std::string& directory, const std::string& command, const CommandIo& io);
 
 }  // namespace platebif
 

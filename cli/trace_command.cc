@@ -1,4 +1,5 @@
 #include "cli/trace_command.h"
+#include "cli/command_io.h"
 
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -66,18 +67,13 @@ CommandLineSpec TraceCommandSpec() {
 }
 
 // Progress on stderr: a status line on a terminal, nothing on a pipe unless --verbose.
-ProgressReporter::Options ProgressOptions(const Scene& scene, bool quiet, bool verbose) {
+ProgressReporter::Options ProgressOptions(const Scene& scene, bool quiet, bool verbose, const CommandIo& io) {
   ProgressReporter::Options options;
   options.verbosity = quiet     ? ProgressReporter::Verbosity::kQuiet
                       : verbose ? ProgressReporter::Verbosity::kVerbose
                                 : ProgressReporter::Verbosity::kNormal;
-  options.terminal = isatty(STDERR_FILENO) == 1;
-  struct winsize size;
-  if (options.terminal && ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) {
-    options.columns = size.ws_col;
-  } else {
-    options.columns = 80;
-  }
+  options.terminal = io.err_is_terminal;
+  options.columns = io.err_columns > 0 ? io.err_columns : 80;
   options.load_name = scene.LoadName();
   if (scene.has_physical_plate) {
     options.physical_load = [scene](double lambda) { return scene.PhysicalLoad(lambda); };
@@ -311,7 +307,7 @@ void RefuseTwoSpellings(const boost::program_options::variables_map& values, con
 
 }  // namespace
 
-int RunTraceCommand(int argc, char** argv) {
+int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   SceneSetup setup;
   std::string out_directory;
   bool force = false, plot = false, quiet = false, verbose = false, shapes = false;
@@ -334,7 +330,7 @@ int RunTraceCommand(int argc, char** argv) {
         "verbose", po::bool_switch(),
         "progress of every continuation step on stderr (corrector iterations, residual, why a step was "
         "rejected), also when stderr is not a terminal");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), options, std::cout);
+    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), options, io.out);
     if (parsed.help_printed) return 0;
     values = parsed.values;
     sources = parsed.sources;
@@ -351,12 +347,12 @@ int RunTraceCommand(int argc, char** argv) {
     if (out_directory.empty()) throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
     if (quiet && verbose) throw UsageError("--quiet and --verbose: give at most one");
   } catch (const UsageError& error) {
-    std::cerr << "platebif trace: " << sources.Describe(error) << "\n";
+    io.err << "platebif trace: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
   // Before the work, not after it: a run must not end without its pictures.
   if (plot && FindGnuplot().empty()) {
-    std::cerr << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
+    io.err << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
     return kExitFailure;
   }
 
@@ -368,7 +364,7 @@ int RunTraceCommand(int argc, char** argv) {
   estimated_setup.mode_count = std::min(setup.mode_count, kTraceEstimatedModes);
   const EstimatedModes estimate = EstimateModes(estimated_setup, tolerance);
   if (estimate.status == EstimatedModes::Status::kFailed) {
-    std::cerr << "platebif trace: numerical failure: " << estimate.message << "\n";
+    io.err << "platebif trace: numerical failure: " << estimate.message << "\n";
     return kExitNumerical;
   }
   setup.ritz = estimate.ritz;
@@ -378,14 +374,14 @@ int RunTraceCommand(int argc, char** argv) {
   const double direct_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
   if (!direct.success) {
     // A discretization that contradicts itself (docs/model.md 3) gives no trustworthy branch either.
-    std::cerr << "platebif trace: numerical failure, no diagram written: " << direct.message << "\n";
+    io.err << "platebif trace: numerical failure, no diagram written: " << direct.message << "\n";
     return kExitNumerical;
   }
   InterruptSignal::SignalHereIfTesting("direct");
   if (InterruptSignal::Pending()) {
     // The dense eigensolve cannot stop midway; the signal is honoured right after it.
-    std::cerr << "platebif trace: interrupted by " << InterruptSignal::PendingName()
-              << " during the direct eigensolve, before the continuation; nothing written\n";
+    io.err << "platebif trace: interrupted by " << InterruptSignal::PendingName()
+           << " during the direct eigensolve, before the continuation; nothing written\n";
     return kExitInterrupted;
   }
   const double first_critical =
@@ -395,17 +391,17 @@ int RunTraceCommand(int argc, char** argv) {
     // A basis of n functions has n frequencies: modes.count above n means all of them.
     settings = TraceSettingsFromOptions(values, setup.scene, std::min(setup.mode_count, model.Size()), first_critical);
   } catch (const UsageError& error) {
-    std::cerr << "platebif trace: " << sources.Describe(error) << "\n";
+    io.err << "platebif trace: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
 
   if (estimate.status == EstimatedModes::Status::kNotReached) {
-    std::cerr << "platebif trace: warning: " << estimate.Describe() << "\n";
+    io.err << "platebif trace: warning: " << estimate.Describe() << "\n";
   }
   StagingDirectory staging(out_directory);
   std::string error;
   if (!staging.Open(force, &error)) {
-    std::cerr << "platebif trace: " << error << "\n";
+    io.err << "platebif trace: " << error << "\n";
     return staging.refused() ? kExitBadInput : kExitFailure;
   }
   // From here on Ctrl-C (or SIGTERM) ends the continuation at its next step
@@ -413,7 +409,7 @@ int RunTraceCommand(int argc, char** argv) {
   const InterruptSignal interrupt;
   settings.builder.continuation.interrupt_requested = interrupt.Poll();
   const PlateSystem system(model);
-  ProgressReporter progress(stderr, ProgressOptions(setup.scene, quiet, verbose));
+  ProgressReporter progress(io.err, ProgressOptions(setup.scene, quiet, verbose, io));
   if (progress.Active()) {
     settings.builder.continuation.on_step = [&progress](const StepReport& step) { progress.OnStep(step); };
   }
@@ -423,7 +419,7 @@ int RunTraceCommand(int argc, char** argv) {
       builder.Build(Eigen::VectorXd::Zero(model.Size()), settings.lambda_start, &diagram);
   progress.Finish();
   if (!summary.IsUsable()) {
-    std::cerr << "platebif trace: numerical failure, no diagram written: " << summary.message << "\n";
+    io.err << "platebif trace: numerical failure, no diagram written: " << summary.message << "\n";
     return kExitNumerical;
   }
   // The buckled branch ends' tips with their error estimates (a few
@@ -451,7 +447,7 @@ int RunTraceCommand(int argc, char** argv) {
     const ShapeWriter shape_writer(setup.scene, setup.ritz, model.basis(), settings.shape_grid);
     if (!shape_writer.WriteAll(staging.path() + "/shapes", DiagramShapes(model, diagram, settings.frequency_count),
                                &error)) {
-      std::cerr << "platebif trace: cannot write the shapes: " << error << "\n";
+      io.err << "platebif trace: cannot write the shapes: " << error << "\n";
       return kExitFailure;
     }
   }
@@ -466,24 +462,24 @@ int RunTraceCommand(int argc, char** argv) {
                                   writer.SummaryJson(diagram, summary, header), &error);
   }
   if (!written || !staging.Commit(&error)) {
-    std::cerr << "platebif trace: cannot write the diagram: " << error << "\n";
+    io.err << "platebif trace: cannot write the diagram: " << error << "\n";
     return kExitFailure;
   }
   PrintSummary(diagram, summary, setup.scene, model, estimate, tip_errors, staging.target());
   if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
-    std::cerr << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
-              << " branch(es) traced until then are written to " << staging.target()
-              << " (summary.json status \"interrupted\")\n";
+    io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
+           << " branch(es) traced until then are written to " << staging.target()
+           << " (summary.json status \"interrupted\")\n";
     return kExitInterrupted;
   }
   if (summary.status == BifurcationDiagramBuilder::Summary::Status::kIncomplete) {
     // Valid data with a numerical reason for an early end: a result (exit 0), said loudly.
-    std::cerr << "platebif trace: warning: some branches ended early (summary.json status \"incomplete\"): "
-              << summary.message << "\n";
+    io.err << "platebif trace: warning: some branches ended early (summary.json status \"incomplete\"): "
+           << summary.message << "\n";
   }
   if (plot) {
     std::fflush(stdout);
-    const int plotted = RenderPictures(staging.target(), PlotOptions(), "platebif trace --plot");
+    const int plotted = RenderPictures(staging.target(), PlotOptions(), "platebif trace --plot", io);
     if (plotted != 0) return plotted;
   }
   return kExitSuccess;

@@ -1,6 +1,8 @@
 #ifndef PLATEBIF_CLI_TRACE_COMMAND_H_
 #define PLATEBIF_CLI_TRACE_COMMAND_H_
 
+#include "cli/command_io.h"
+
 namespace platebif {
 
 // platebif trace --scene FILE --out DIR [--force] [--plot] [--quiet | --verbose]
@@ -15,7 +17,7 @@ namespace platebif {
 // --plot without gnuplot (checked before tracing), or pictures that could
 // not be drawn (the diagram is written), 3 a diagram with an early end or an
 // unconverged special point (written, with the reasons in summary.json).
-int RunTraceCommand(int argc, char** argv);
+int RunTraceCommand(int argc, char** argv, const CommandIo& io);
 
 }  // namespace platebif
 

@@ -68,6 +68,7 @@ platebif_add_tests(platebif_output_tests LAYER platebif_output
   output/shape_plot_script_test.cc
 )
 platebif_add_tests(platebif_cli_tests LAYER platebif_cli
+  cli/command_dispatch_test.cc
   cli/converge_cli_test.cc
   cli/default_accuracy_cli_test.cc
   cli/expected_output_test.cc
