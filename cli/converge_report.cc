@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "io/json_writer.h"
+#include "output/scene_json.h"
 
 namespace platebif {
 namespace {
@@ -187,24 +188,10 @@ void WriteConvergeJson(const ConvergeReport& report, std::ostream& out) {
   json.BeginObject();
   json.Field("schema", kJsonSchema);
   json.Field("command", "converge");
-  json.Key("scene");
-  json.BeginObject();
-  json.Field("kind", ToString(scene.kind));
-  json.Field("c", scene.model.aspect_ratio);
-  json.Field("nu", scene.model.poisson_ratio);
-  json.Field("r",
-             scene.kind == SceneKind::kRotation ? std::optional<double>(scene.model.hub_radius_ratio) : std::nullopt);
-  json.Key("load_name");
-  if (scene.kind == SceneKind::kRest)
-    json.Null();
-  else
-    json.String(scene.LoadName());
-  json.Field("load", scene.load);
-  json.Field("physical", scene.has_physical_plate);
-  json.Field("physical_load", Finite(scene.PhysicalLoad(scene.load)));
+  WriteSceneJson(scene, &json);
+  // The discretization the study was asked about (its runs follow under "runs").
   json.Key("ritz");
   WriteRitzJson(report.setup.ritz, 0, &json);
-  json.EndObject();
 
   json.Key("rules");
   json.BeginObject();

@@ -17,6 +17,7 @@
 #include "io/atomic_file.h"
 #include "io/json_writer.h"
 #include "io/usage_error.h"
+#include "output/scene_json.h"
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
 #include "problems/plate_pencil_family.h"
@@ -225,23 +226,11 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
   json.Field("to", settings.to);
   json.Field("start", start);
   json.Field("mode", settings.locus.mode);
-  json.Field("load", scene.LoadName());
-  json.Field("physical_load", scene.PhysicalLoadName());
-  json.Key("scene");
-  json.BeginObject();
-  json.Field("kind", ToString(scene.kind));
-  json.Field("c", scene.model.aspect_ratio);
-  json.Field("nu", scene.model.poisson_ratio);
-  json.Field("r", scene.model.hub_radius_ratio);
-  json.EndObject();
-  json.Key("discretization");
-  json.BeginObject();
-  json.Field("basis", ToString(setup.ritz.basis));
-  json.Field("nx", setup.ritz.nx);
-  json.Field("ny", setup.ritz.ny);
-  json.Field("symmetry", ToString(setup.ritz.symmetry));
-  json.Field("size", model.Size());
-  json.EndObject();
+  // The names of the load along the locus, as in the scene block.
+  json.Field("load_name", scene.LoadName());
+  json.Field("physical_load_name", scene.PhysicalLoadName());
+  WriteSceneJson(scene, &json);
+  WriteDiscretizationJson(setup.plate_model, setup.ritz, model.Size(), &json);
   WriteLocusEventsJson(result, presentation, &json);
   json.Field("file", "locus.csv");
   std::vector<std::string> report;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "io/json_writer.h"
+#include "output/scene_json.h"
 #include "studies/root_layer_series.h"
 
 namespace platebif {
@@ -130,63 +131,6 @@ void WriteCriticalLoadTable(const ModesReport& report, std::ostream& out) {
                   ToString(critical.symmetry).c_str(), estimate_text.c_str());
   }
   WriteUncertifiedReasons(report.estimate.critical_loads, "critical load", out);
-}
-
-void WriteSceneJson(const Scene& scene, JsonWriter* json) {
-  json->Key("scene");
-  json->BeginObject();
-  json->Field("kind", ToString(scene.kind));
-  json->Field("c", scene.model.aspect_ratio);
-  json->Field("nu", scene.model.poisson_ratio);
-  json->Field("r",
-              scene.kind == SceneKind::kRotation ? std::optional<double>(scene.model.hub_radius_ratio) : std::nullopt);
-  json->Key("load_name");
-  if (scene.kind == SceneKind::kRest)
-    json->Null();
-  else
-    json->String(scene.LoadName());
-  json->Field("load", scene.load);
-  json->Field("physical", scene.has_physical_plate);
-  json->Key("physical_load_name");
-  if (scene.kind == SceneKind::kRest)
-    json->Null();
-  else
-    json->String(scene.PhysicalLoadName());
-  json->Key("physical_load_unit");
-  if (scene.kind == SceneKind::kRest)
-    json->Null();
-  else
-    json->String(scene.PhysicalLoadUnit());
-  json->Field("physical_load", Finite(scene.PhysicalLoad(scene.load)));
-  json->Key("plate");
-  if (scene.has_physical_plate) {
-    json->BeginObject();
-    json->Field("a", scene.length);
-    json->Field("b", scene.width);
-    json->Field("h", scene.thickness);
-    json->Field("E", scene.youngs_modulus);
-    json->Field("rho", scene.density);
-    json->Field("D", scene.FlexuralRigidity());
-    json->EndObject();
-  } else {
-    json->Null();
-  }
-  json->Field("R", scene.has_physical_hub ? std::optional<double>(scene.hub_radius) : std::nullopt);
-  json->EndObject();
-}
-
-void WriteDiscretizationJson(const ModesReport& report, JsonWriter* json) {
-  const RitzSettings& ritz = report.setup.ritz;
-  json->Key("discretization");
-  json->BeginObject();
-  json->Field("model", ToString(report.setup.plate_model));
-  json->Field("model_description", DescribeModel(report.setup.plate_model));
-  json->Field("basis", ToString(ritz.basis));
-  json->Field("nx", ritz.nx);
-  json->Field("ny", ritz.ny);
-  json->Field("symmetry", ToString(ritz.symmetry));
-  json->Field("size", report.basis_size);
-  json->EndObject();
 }
 
 void WriteEstimateJson(const EstimatedModes& estimate, JsonWriter* json) {
@@ -316,7 +260,7 @@ void WriteModesJson(const ModesReport& report, std::ostream& out) {
   json.Field("schema", kJsonSchema);
   json.Field("command", "modes");
   WriteSceneJson(report.setup.scene, &json);
-  WriteDiscretizationJson(report, &json);
+  WriteDiscretizationJson(report.setup.plate_model, report.setup.ritz, report.basis_size, &json);
   WriteEstimateJson(report.estimate, &json);
   WriteFrequenciesJson(report, &json);
   WriteCriticalLoadsJson(report, &json);

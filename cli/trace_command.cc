@@ -25,6 +25,7 @@
 #include "continuation/user_point_locator.h"
 #include "io/atomic_file.h"
 #include "io/usage_error.h"
+#include "output/scene_json.h"
 #include "output/shape_sets.h"
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
@@ -86,33 +87,8 @@ ProgressReporter::Options ProgressOptions(const Scene& scene, bool quiet, bool v
 void WriteSceneHeader(const SceneSetup& setup, const TraceSettings& settings, const PlateModel& model,
                       const TrivialStateModes& direct, double direct_seconds, JsonWriter* json) {
   const Scene& scene = setup.scene;
-  json->Key("scene");
-  json->BeginObject();
-  json->Field("kind", ToString(scene.kind));
-  json->Field("c", scene.model.aspect_ratio);
-  json->Field("nu", scene.model.poisson_ratio);
-  json->Field("r", scene.model.hub_radius_ratio);
-  json->Field("load", scene.load);
-  json->Field("physical_plate", scene.has_physical_plate);
-  if (scene.has_physical_plate) {
-    json->Field("a", scene.length);
-    json->Field("b", scene.width);
-    json->Field("h", scene.thickness);
-    json->Field("E", scene.youngs_modulus);
-    json->Field("rho", scene.density);
-    json->Field("D", scene.FlexuralRigidity());
-  }
-  json->EndObject();
-  json->Key("discretization");
-  json->BeginObject();
-  json->Field("model", ToString(setup.plate_model));
-  json->Field("model_description", DescribeModel(setup.plate_model));
-  json->Field("basis", ToString(setup.ritz.basis));
-  json->Field("nx", setup.ritz.nx);
-  json->Field("ny", setup.ritz.ny);
-  json->Field("symmetry", ToString(setup.ritz.symmetry));
-  json->Field("size", model.Size());
-  json->EndObject();
+  WriteSceneJson(scene, json);
+  WriteDiscretizationJson(setup.plate_model, setup.ritz, model.Size(), json);
   json->Key("continuation");
   json->BeginObject();
   json->Field("parameter", ToString(settings.parameter));

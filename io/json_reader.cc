@@ -187,14 +187,14 @@ class Builder : public nlohmann::json_sax<nlohmann::json> {
 std::string SchemaProblem(const JsonValue& document) {
   const JsonValue* schema = document.Find("schema");
   if (schema == nullptr) return "";
-  if (schema->IsString() && schema->AsString() == kJsonSchema) return "";
+  if (schema->IsString() && (schema->AsString() == kJsonSchema || schema->AsString() == kPreviousJsonSchema)) return "";
   // A hostile value is not echoed: only its kind, or a short printable prefix.
   std::string shown = schema->IsString() ? schema->AsString().substr(0, 40) : "(not a string)";
   for (char& c : shown) {
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
   }
-  return std::string("schema '") + shown + "' is not " + kJsonSchema +
-         ", the only layout this platebif reads (a file without \"schema\" is read as the same layout)";
+  return std::string("schema '") + shown + "' is not " + kJsonSchema + " or " + kPreviousJsonSchema +
+         ", the layouts this platebif reads (a file without \"schema\" is read as platebif/2)";
 }
 
 bool ParseJson(const std::string& text, JsonValue* value, std::string* error) {

@@ -59,8 +59,9 @@ class JsonValue {
 bool ParseJson(const std::string& text, JsonValue* value, std::string* error);
 
 // Empty when `document` may be read as the layout of kJsonSchema
-// (io/json_writer.h): its "schema" is kJsonSchema, or it has none (a file
-// written before the schema was versioned, whose fields are the same).
+// (io/json_writer.h): its "schema" is kJsonSchema or kPreviousJsonSchema (whose
+// few differences the readers know), or it has none (a file written before the
+// schema was versioned, whose fields are those of kPreviousJsonSchema).
 // Otherwise what is wrong, to follow the file's name in a message.
 std::string SchemaProblem(const JsonValue& document);
 

@@ -10,8 +10,11 @@ namespace platebif {
 
 // The version of the layout of every JSON file platebif writes, its first
 // field "schema" (docs/outputs.md). Version 1 is the unversioned layout that
-// came before it.
-inline constexpr char kJsonSchema[] = "platebif/2";
+// came before it; version 2 differs from 3 only in the scene block of trace,
+// locus and converge documents (one block for every command since 3) and in
+// locus's load_name and physical_load_name (then "load", "physical_load").
+inline constexpr char kJsonSchema[] = "platebif/3";
+inline constexpr char kPreviousJsonSchema[] = "platebif/2";
 
 // Streams one JSON document through nlohmann-json, indented by two spaces,
 // keys in the order written. Numbers are written in the shortest form that

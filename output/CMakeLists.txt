@@ -6,6 +6,7 @@ platebif_add_layer(platebif_output
     locus_plot_script.cc
     mode_tracking.cc
     plot_script.cc
+    scene_json.cc
     shape_files.cc
     shape_plot_script.cc
     shape_sets.cc
@@ -13,14 +14,15 @@ platebif_add_layer(platebif_output
     locus_plot_script.h
     mode_tracking.h
     plot_script.h
+    scene_json.h
     shape_files.h
     shape_plot_script.h
     shape_sets.h
   PUBLIC_DEPS
+    platebif_settings
     platebif_problems
     platebif_continuation
     platebif_core
-    Eigen3::Eigen
-  PRIVATE_DEPS
     platebif_io
+    Eigen3::Eigen
 )

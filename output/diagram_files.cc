@@ -263,7 +263,9 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
   files.directory = directory;
   const JsonValue& scene = read.Member(summary, "scene", JsonValue::Kind::kObject, "");
   files.scene_kind = read.String(scene, "kind", "scene");
-  files.physical_plate = read.Bool(scene, "physical_plate", "scene");
+  // "physical" since platebif/3 (the one scene block, output/scene_json.h), "physical_plate" before.
+  files.physical_plate = scene.Find("physical") != nullptr ? read.Bool(scene, "physical", "scene")
+                                                           : read.Bool(scene, "physical_plate", "scene");
   files.aspect_ratio = SummaryReader::NumberOrNaN(scene, "c");
   files.poisson_ratio = SummaryReader::NumberOrNaN(scene, "nu");
   files.hub_radius_ratio = SummaryReader::NumberOrNaN(scene, "r");

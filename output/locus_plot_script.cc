@@ -60,7 +60,8 @@ PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& 
     throw UsageError(directory + "/summary.json: " + problem);
   }
   const JsonValue* vary = summary.Find("vary");
-  const JsonValue* load = summary.Find("load");
+  // "load_name" since platebif/3, "load" before.
+  const JsonValue* load = summary.Find("load_name") != nullptr ? summary.Find("load_name") : summary.Find("load");
   const std::string parameter = vary ? vary->AsString() : "mu";
   const std::string load_name = load && !load->AsString().empty() ? load->AsString() : "lambda";
   // Only names of the documented grammar reach the script (output/diagram_files.h).

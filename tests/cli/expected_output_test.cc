@@ -1,11 +1,12 @@
 // The shipped scenes' CSV and JSON outputs against committed expected files
 // (tests/cli/expected/), compared by value, not by bytes.
 //
-// The expected files were written by the executable as it stood before the
-// versioned schema ("schema": "platebif/2", docs/outputs.md), by exactly the
-// command lines of kCases below (with --out DIR for trace and stdout for
-// modes --json). What changed since then on purpose is mapped explicitly
-// (kRenamedKeys, kRenamedValues); everything else must match:
+// The expected files were written by the executable, by exactly the command
+// lines of kModesCases and kTraceCases below (with --out DIR for trace and
+// stdout for modes --json), and rewritten only where the layout changed on
+// purpose, each time checked value by value against the files they replace
+// (the last time for the one scene block of schema platebif/3, io/json_writer.h).
+// Everything must match:
 //   - strings exactly;
 //   - numbers to 1e-9 relative: every value is deterministic for a given
 //     build, and 1e-9 leaves room for a different order of floating-point
@@ -27,7 +28,6 @@
 #include <cstddef>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +35,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "io/json_writer.h"
 #include "tests/cli/cli_test_support.h"
 
 namespace platebif {
@@ -50,25 +51,6 @@ constexpr double kRoundingLevel = 1e-10;
 // b.platebif prints 8 significant digits (%.7E): a value that moves by 1e-9
 // may round to the neighbouring last digit.
 constexpr double kAutoTableTolerance = 2e-7;
-
-// JSON keys in today's output -> the name the expected (pre-schema) files used.
-const std::map<std::string, std::string>& RenamedKeys() {
-  static const std::map<std::string, std::string> renamed = {};
-  return renamed;
-}
-// Column names of the CSV files and of b.platebif, mapped the same way.
-std::string ExpectedColumn(const std::string& actual_column) {
-  static const std::map<std::string, std::string> renamed = {
-      {"PAR(1)", "PAR(0)"}, {"U(1)", "U(0)"}, {"physical", "lambda_physical"}};
-  const auto found = renamed.find(actual_column);
-  return found == renamed.end() ? actual_column : found->second;
-}
-// String values (branch labels) -> the expected files' spelling.
-std::string ExpectedSpelling(const std::string& value) {
-  static const std::map<std::string, std::string> renamed = {{"bif1p", "bif1+"}, {"bif1m", "bif1-"}};
-  const auto found = renamed.find(value);
-  return found == renamed.end() ? value : found->second;
-}
 
 bool IsWallClock(const std::string& key) {
   return key == "timings" || key == "seconds" || key.rfind("seconds_", 0) == 0 ||
@@ -102,11 +84,6 @@ bool NumbersAgree(double actual, double expected, double scale, bool rounding_le
   return std::abs(actual - expected) <= kRelativeTolerance * scale;
 }
 
-std::string ExpectedKey(const std::string& actual_key) {
-  const auto found = RenamedKeys().find(actual_key);
-  return found == RenamedKeys().end() ? actual_key : found->second;
-}
-
 using Json = nlohmann::ordered_json;
 
 // Every difference between `actual` and `expected` at `path`, one per line.
@@ -123,7 +100,7 @@ void CompareJson(const Json& actual, const Json& expected, const std::string& pa
     return;
   }
   if (actual.is_string() && expected.is_string()) {
-    if (ExpectedSpelling(actual.get<std::string>()) != expected.get<std::string>()) {
+    if (actual.get<std::string>() != expected.get<std::string>()) {
       *differences += path + ": " + actual.dump() + " against " + expected.dump() + "\n";
     }
     return;
@@ -146,15 +123,13 @@ void CompareJson(const Json& actual, const Json& expected, const std::string& pa
   if (actual.is_object()) {
     std::vector<std::string> seen;
     for (const auto& [actual_key, value] : actual.items()) {
-      if (path.empty() && actual_key == "schema") continue;  // checked by the caller
       if (IsWallClock(actual_key)) continue;
-      const std::string expected_key = ExpectedKey(actual_key);
-      seen.push_back(expected_key);
-      if (!expected.contains(expected_key)) {
+      seen.push_back(actual_key);
+      if (!expected.contains(actual_key)) {
         *differences += path + "." + actual_key + ": not in the expected file\n";
         continue;
       }
-      CompareJson(value, expected.at(expected_key), path + "." + actual_key, actual_key, differences);
+      CompareJson(value, expected.at(actual_key), path + "." + actual_key, actual_key, differences);
     }
     for (const auto& [expected_key, value] : expected.items()) {
       if (!IsWallClock(expected_key) && std::find(seen.begin(), seen.end(), expected_key) == seen.end()) {
@@ -171,7 +146,7 @@ void ExpectJsonMatches(const std::string& actual_text, const std::filesystem::pa
   const Json actual = Json::parse(actual_text);
   const Json expected = Json::parse(ReadFile(expected_file));
   ASSERT_TRUE(actual.is_object());
-  EXPECT_EQ(actual.value("schema", std::string()), "platebif/2");
+  EXPECT_EQ(actual.value("schema", std::string()), kJsonSchema);
   std::string differences;
   CompareJson(actual, expected, "", "", &differences);
   EXPECT_EQ(differences, "");
@@ -200,31 +175,6 @@ bool ParseNumber(const std::string& cell, double* value) {
   return !cell.empty() && end == cell.c_str() + cell.size();
 }
 
-// What the branch CSVs gained after the expected files were written, mapped
-// out explicitly: the column `type` (docs/outputs.md) and, after point p, a row
-// for each special or user point located between p and p + 1, which repeats
-// the point index p of the row before it.
-void DropRowsAndColumnsAddedSince(const std::vector<std::vector<std::string>>& expected,
-                                  std::vector<std::vector<std::string>>* actual) {
-  if (actual->empty() || expected.empty()) return;
-  const std::vector<std::string>& header = actual->front();
-  const auto type = std::find(header.begin(), header.end(), "type");
-  const auto& expected_header = expected.front();
-  if (type != header.end() &&
-      std::find(expected_header.begin(), expected_header.end(), "type") == expected_header.end()) {
-    const auto column = type - header.begin();
-    for (auto& row : *actual) {
-      if (column < static_cast<std::ptrdiff_t>(row.size())) row.erase(row.begin() + column);
-    }
-  }
-  std::vector<std::vector<std::string>> kept;
-  for (auto& row : *actual) {
-    if (kept.size() > 1 && !row.empty() && row.front() == kept.back().front()) continue;
-    kept.push_back(std::move(row));
-  }
-  *actual = std::move(kept);
-}
-
 // A table (CSV with a header row, or b.platebif whose header rows start with
 // 0) compared cell by cell; numbers relative to their column's largest
 // magnitude in the expected file.
@@ -233,7 +183,6 @@ void ExpectTableMatches(const std::filesystem::path& actual_file, const std::fil
   SCOPED_TRACE(expected_file.string());
   auto actual = ReadTable(ReadFile(actual_file), csv);
   const auto expected = ReadTable(ReadFile(expected_file), csv);
-  if (csv) DropRowsAndColumnsAddedSince(expected, &actual);
   ASSERT_EQ(actual.size(), expected.size());
   ASSERT_FALSE(expected.empty());
   const std::vector<std::string>& header = expected.front();
@@ -261,7 +210,7 @@ void ExpectTableMatches(const std::filesystem::path& actual_file, const std::fil
                       : std::abs(a_value - e_value) <= kAutoTableTolerance * std::max(scale[j], 1e-300);
         }
       } else {
-        agree = ExpectedColumn(a) == e;
+        agree = a == e;
       }
       if (!agree) differences += "row " + std::to_string(i) + " " + column + ": " + a + " against " + e + "\n";
     }

@@ -136,13 +136,14 @@ TEST(JsonReader, RepeatedKeysAreKeptAndTheLastWins) {
 
 // "schema" (docs/outputs.md): platebif/2 or absent is read; anything else is
 // refused, naming the value.
-TEST(JsonReader, SchemaProblemAcceptsPlatebif2OrNoneAndNamesAnyOther) {
+TEST(JsonReader, SchemaProblemAcceptsPlatebif3Or2OrNoneAndNamesAnyOther) {
+  EXPECT_EQ(SchemaProblem(Parsed("{\"schema\": \"platebif/3\"}")), "");
   EXPECT_EQ(SchemaProblem(Parsed("{\"schema\": \"platebif/2\"}")), "");
   EXPECT_EQ(SchemaProblem(Parsed("{\"a\": 1}")), "");
-  EXPECT_EQ(SchemaProblem(Parsed("{\"schema\": \"platebif/3\"}")),
-            "schema 'platebif/3' is not platebif/2, the only layout this platebif reads (a file without \"schema\" "
-            "is read as the same layout)");
-  EXPECT_EQ(SchemaProblem(Parsed("{\"schema\": 2}")).rfind("schema '(not a string)' is not platebif/2", 0), 0u);
+  EXPECT_EQ(SchemaProblem(Parsed("{\"schema\": \"platebif/4\"}")),
+            "schema 'platebif/4' is not platebif/3 or platebif/2, the layouts this platebif reads (a file without "
+            "\"schema\" is read as platebif/2)");
+  EXPECT_EQ(SchemaProblem(Parsed("{\"schema\": 2}")).rfind("schema '(not a string)' is not platebif/3", 0), 0u);
 }
 
 TEST(JsonReader, RefusesNestingDeeperThan256Levels) {
