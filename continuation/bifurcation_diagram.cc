@@ -222,6 +222,12 @@ int BifurcationDiagramBuilder::KnownSpecialPoint(const BifurcationDiagram& diagr
   return -1;
 }
 
+namespace {
+// A switched branch reaches a known special point when its own point nearest
+// to it lies within this fraction of the step (ConnectionStop).
+constexpr double kConnectionFractionOfStep = 1e-2;
+}  // namespace
+
 PseudoArclength::StopCondition BifurcationDiagramBuilder::ConnectionStop(const BifurcationDiagram& diagram,
                                                                          int origin) {
   // A switched branch that runs into a special point known from elsewhere
@@ -244,9 +250,17 @@ PseudoArclength::StopCondition BifurcationDiagramBuilder::ConnectionStop(const B
         if (DistanceToChord(y, a, b) > reach) continue;
         // Close to the chord: the branch's own point on the hyperplane through
         // y orthogonal to the tangent decides (it is y if the branch passes there).
+        // A special point is a singular point of F, where a residual below the
+        // corrector's tolerance leaves the point a power of it away (F grows
+        // like the square or the cube of the distance at a pitchfork: 2e-5 for
+        // a residual of 1e-10 on the analytic connection of
+        // tests/continuation/continuation_step_test.cc), so "there" is measured
+        // against the step: a branch that misses y passes it at a distance of
+        // the order of the step, one that runs through it far closer.
         Eigen::VectorXd on_branch = b;
         const KinsolNewton::Summary summary = corrector_.Correct(previous.tangent, y, &on_branch);
-        if (summary.IsUsable() && (on_branch - y).norm() <= 1e-6 * (1.0 + y.norm())) {
+        const double there = std::max(1e-6 * (1.0 + y.norm()), kConnectionFractionOfStep * (b - a).norm());
+        if (summary.IsUsable() && (on_branch - y).norm() <= there) {
           PseudoArclength::StopDecision reached;
           reached.reason = "reached special point " + std::to_string(j) + " (" + platebif::ToString(known.type) +
                            " at lambda = " + Report(known.parameter) + ") of branch " + std::to_string(known.branch);
@@ -387,6 +401,24 @@ int BifurcationDiagramBuilder::KnownHalf(const BifurcationDiagram& diagram, int 
   return known_half;
 }
 
+void BifurcationDiagramBuilder::EndOnKnownPoint(const BifurcationDiagram& diagram,
+                                                const PseudoArclength::StopDecision& stop, BranchPoint* last) {
+  // The step that reached the special point ended next to it, often past it
+  // on the branch's continuation beyond: the branch ends on the point itself
+  // (its image under the symmetry it was reached in), as located.
+  const SpecialPoint& known = diagram.special_points[stop.special_point];
+  const std::vector<Eigen::VectorXd> images = Images(known.state, system_.Symmetries());
+  BranchPoint end;
+  end.state = images[stop.image];
+  end.parameter = known.parameter;
+  continuation_.Analyze(StackedState(end), &end);
+  // J is singular there, so its count is decided by rounding: keep the
+  // arriving branch's own, as at the origin of a switched branch.
+  end.morse_index = last->morse_index;
+  end.tangent = last->tangent;
+  *last = std::move(end);
+}
+
 void BifurcationDiagramBuilder::SwitchAt(int special_index, BifurcationDiagram* diagram, Summary* summary,
                                          std::vector<std::string>* problems, PhaseClock* clock) {
   const SpecialPoint point = diagram->special_points[special_index];
@@ -442,13 +474,14 @@ void BifurcationDiagramBuilder::SwitchAt(int special_index, BifurcationDiagram* 
     summary->rejected_steps += traced.rejected_steps;
     half.points.push_back(origin);
     half.points.insert(half.points.end(), traced.points.begin(), traced.points.end());
-    RecomputeArclength(&half.points);
     half.end_forward = traced.end;
     half.end_message = traced.message;
     if (traced.end == BranchEnd::kConnected) {
       half.connects_to = traced.stop.special_point;
       half.connects_image = traced.stop.image;
+      EndOnKnownPoint(*diagram, traced.stop, &half.points.back());
     }
+    RecomputeArclength(&half.points);
     if (!RegularEnd(traced.end)) problems->push_back(half.label + ": " + traced.message);
     traced_half = half.id;
     diagram->special_points[special_index].child_branches.push_back(half.id);

@@ -107,6 +107,8 @@ class BifurcationDiagramBuilder {
   // with, directly or under a symmetry; -1 if none.
   int KnownSpecialPoint(const BifurcationDiagram& diagram, const SpecialPoint& point, int exclude) const;
   PseudoArclength::StopCondition ConnectionStop(const BifurcationDiagram& diagram, int origin);
+  // Replaces the last point of a branch that connected with the special point it reached.
+  void EndOnKnownPoint(const BifurcationDiagram& diagram, const PseudoArclength::StopDecision& stop, BranchPoint* last);
 
   const ParameterizedSystem& system_;
   Options options_;

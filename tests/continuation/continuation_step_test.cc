@@ -254,13 +254,10 @@ TEST(ContinuationStep, CubicIsFollowedAroundBothFolds) {
 // -1). The circle lies where the trivial branch is unstable (J = (lambda -
 // 1)(lambda - 2) < 0): both are supercritical.
 //
-// Disabled: the connection test (BifurcationDiagramBuilder::ConnectionStop)
-// corrects onto the hyperplane through the known point orthogonal to the
-// arriving tangent; a branch arrives at a pitchfork of the trivial branch
-// along its null vector, so that hyperplane contains the trivial branch and
-// the corrected point is not the pitchfork. The circle is then traced round
-// until max_points (status incomplete).
-TEST(ContinuationStep, DISABLED_BranchFromOnePitchforkConnectsToTheNext) {
+// The traced half of the first pitchfork runs round the circle into the
+// second, a singular point of F where the corrector's residual tolerance
+// leaves it 2e-5 away: it must still be recognized as reaching it (and end on it).
+TEST(ContinuationStep, BranchFromOnePitchforkConnectsToTheNext) {
   const LambdaSystem system(
       1, [](const Eigen::VectorXd& x, double l) { return Vec({x(0) * ((l - 1.0) * (l - 2.0) + x(0) * x(0))}); },
       [](const Eigen::VectorXd& x, double l) {
