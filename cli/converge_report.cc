@@ -7,17 +7,11 @@
 #include <tuple>
 
 #include "io/json_writer.h"
+#include "io/report_format.h"
 #include "output/scene_json.h"
 
 namespace platebif {
 namespace {
-
-template <typename... Args>
-std::string Printf(const char* format, Args... args) {
-  char buffer[512];
-  std::snprintf(buffer, sizeof(buffer), format, args...);
-  return buffer;
-}
 
 std::optional<double> Finite(double value) {
   if (!std::isfinite(value)) return std::nullopt;

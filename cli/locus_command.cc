@@ -16,6 +16,7 @@
 #include "core/linalg/generalized_eigen.h"
 #include "io/atomic_file.h"
 #include "io/json_writer.h"
+#include "io/report_format.h"
 #include "io/usage_error.h"
 #include "output/scene_json.h"
 #include "problems/plate_basis.h"
@@ -288,13 +289,13 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif locus: cannot write: " << error << "\n";
     return kExitFailure;
   }
-  std::printf("%s\n", result.summary.BriefReport().c_str());
+  io.out << Printf("%s\n", result.summary.BriefReport().c_str());
   for (const LocusEvent& event : result.events) {
-    std::printf("  %-17s at %s = %.15g (precision %.1e)%s\n", ToString(event.type).c_str(), name.c_str(), event.mu,
-                event.precision, event.converged ? "" : " NOT CONVERGED");
+    io.out << Printf("  %-17s at %s = %.15g (precision %.1e)%s\n", ToString(event.type).c_str(), name.c_str(), event.mu,
+                     event.precision, event.converged ? "" : " NOT CONVERGED");
   }
-  for (const std::string& line : report) std::printf("  %s\n", line.c_str());
-  std::printf("locus written to %s\n", staging.target().c_str());
+  for (const std::string& line : report) io.out << Printf("  %s\n", line.c_str());
+  io.out << Printf("locus written to %s\n", staging.target().c_str());
   if (result.summary.status == EigenvalueLocus::Summary::Status::kInterrupted) {
     io.err << "platebif locus: interrupted by " << interrupt.SignalName() << ": the locus traced until then is in "
            << staging.target() << " (summary.json status \"interrupted\")\n";

@@ -5,19 +5,12 @@
 #include <cstdio>
 
 #include "io/json_writer.h"
+#include "io/report_format.h"
 #include "output/scene_json.h"
 #include "studies/root_layer_series.h"
 
 namespace platebif {
 namespace {
-
-// printf into a std::string; every line of the text tables goes through it.
-template <typename... Args>
-std::string Printf(const char* format, Args... args) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof(buffer), format, args...);
-  return buffer;
-}
 
 std::optional<double> Finite(double value) {
   if (!std::isfinite(value)) return std::nullopt;

@@ -24,6 +24,7 @@
 #include "continuation/diagram_writer.h"
 #include "continuation/user_point_locator.h"
 #include "io/atomic_file.h"
+#include "io/report_format.h"
 #include "io/usage_error.h"
 #include "output/scene_json.h"
 #include "output/shape_sets.h"
@@ -223,51 +224,52 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const std::vector<BranchT
 
 void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBuilder::Summary& summary,
                   const Scene& scene, const PlateModel& model, const EstimatedModes& estimate,
-                  const std::vector<BranchTipError>& tip_errors, const std::string& directory) {
-  std::printf("%s\n", summary.BriefReport().c_str());
+                  const std::vector<BranchTipError>& tip_errors, const std::string& directory, std::ostream& out) {
+  out << Printf("%s\n", summary.BriefReport().c_str());
   const std::string name = scene.LoadName(), physical = scene.PhysicalLoadName();
   for (const SpecialPoint& point : diagram.special_points) {
-    std::printf("  %-13s on branch %d: %s = %.15g", ToString(point.type).c_str(), point.branch, name.c_str(),
-                point.parameter);
+    out << Printf("  %-13s on branch %d: %s = %.15g", ToString(point.type).c_str(), point.branch, name.c_str(),
+                  point.parameter);
     if (scene.has_physical_plate) {
-      std::printf(" (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
-                  scene.PhysicalLoadUnit().c_str());
+      out << Printf(" (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
+                    scene.PhysicalLoadUnit().c_str());
     }
-    std::printf(", precision %.1e%s", point.precision, point.converged ? "" : " NOT CONVERGED");
+    out << Printf(", precision %.1e%s", point.precision, point.converged ? "" : " NOT CONVERGED");
     const RefinementError* error = CriticalLoadError(estimate, point);
-    std::printf(", %s", error ? ("error estimate " + error->Describe()).c_str() : "discretization error not estimated");
+    out << Printf(", %s",
+                  error ? ("error estimate " + error->Describe()).c_str() : "discretization error not estimated");
     if (point.type == SpecialPointType::kPitchfork && std::isfinite(point.kappa)) {
-      std::printf(", kappa = %.10g (%s)", point.kappa, ToString(point.criticality).c_str());
+      out << Printf(", kappa = %.10g (%s)", point.kappa, ToString(point.criticality).c_str());
     }
-    std::printf("\n");
+    out << "\n";
   }
   for (const UserPoint& point : diagram.user_points) {
-    std::printf("  user %-8d on branch %d: %s = %.15g", point.target_index, point.branch, name.c_str(),
-                point.parameter);
+    out << Printf("  user %-8d on branch %d: %s = %.15g", point.target_index, point.branch, name.c_str(),
+                  point.parameter);
     if (scene.has_physical_plate) {
-      std::printf(" (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
-                  scene.PhysicalLoadUnit().c_str());
+      out << Printf(" (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
+                    scene.PhysicalLoadUnit().c_str());
     }
     if (point.converged) {
-      std::printf(", tip W/h = %.10g, %s\n", model.TipDeflection(point.state),
-                  point.morse_index < 0 ? "stability unknown"
-                  : point.IsStable()    ? "stable"
-                                        : "unstable");
+      out << Printf(", tip W/h = %.10g, %s\n", model.TipDeflection(point.state),
+                    point.morse_index < 0 ? "stability unknown"
+                    : point.IsStable()    ? "stable"
+                                          : "unstable");
     } else {
-      std::printf(": NOT CONVERGED (%s)\n", point.status.c_str());
+      out << Printf(": NOT CONVERGED (%s)\n", point.status.c_str());
     }
   }
   for (const Branch& branch : diagram.branches) {
     const BranchPoint& last = branch.points.back();
-    std::printf("  branch %d %-10s %4zu points, ends at %s = %.10g with tip W/h = %.10g%s%s\n", branch.id,
-                branch.label.c_str(), branch.points.size(), name.c_str(), last.parameter,
-                model.TipDeflection(last.state), branch.mirrored ? " (mirror image, verified)" : "",
-                BranchTipErrorText(branch, tip_errors).c_str());
+    out << Printf("  branch %d %-10s %4zu points, ends at %s = %.10g with tip W/h = %.10g%s%s\n", branch.id,
+                  branch.label.c_str(), branch.points.size(), name.c_str(), last.parameter,
+                  model.TipDeflection(last.state), branch.mirrored ? " (mirror image, verified)" : "",
+                  BranchTipErrorText(branch, tip_errors).c_str());
   }
   if (summary.status != BifurcationDiagramBuilder::Summary::Status::kCompleted) {
-    std::printf("  %s: %s\n", ToString(summary.status).c_str(), summary.message.c_str());
+    out << Printf("  %s: %s\n", ToString(summary.status).c_str(), summary.message.c_str());
   }
-  std::printf("diagram written to %s\n", directory.c_str());
+  out << Printf("diagram written to %s\n", directory.c_str());
 }
 
 // Two spellings of one option both on the command line: which was meant is
@@ -441,7 +443,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif trace: cannot write the diagram: " << error << "\n";
     return kExitFailure;
   }
-  PrintSummary(diagram, summary, setup.scene, model, estimate, tip_errors, staging.target());
+  PrintSummary(diagram, summary, setup.scene, model, estimate, tip_errors, staging.target(), io.out);
   if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
     io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
            << " branch(es) traced until then are written to " << staging.target()
@@ -454,7 +456,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
            << summary.message << "\n";
   }
   if (plot) {
-    std::fflush(stdout);
+    io.out << std::flush;
     const int plotted = RenderPictures(staging.target(), PlotOptions(), "platebif trace --plot", io);
     if (plotted != 0) return plotted;
   }

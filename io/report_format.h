@@ -4,6 +4,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <system_error>
 
@@ -16,6 +17,19 @@ namespace platebif {
 
 // `text` of a to_chars call into `buffer` (enough for any double at any
 // precision platebif asks for; a failure leaves the empty string).
+// printf into a std::string of any length, for the fixed-width rows of the
+// text reports, which are then written to the command's own stream
+// (cli/command_io.h), not to stdout.
+template <typename... Args>
+std::string Printf(const char* format, Args... args) {
+  const int length = std::snprintf(nullptr, 0, format, args...);
+  if (length <= 0) return std::string();
+  std::string text(static_cast<std::size_t>(length) + 1, '\0');
+  std::snprintf(text.data(), text.size(), format, args...);
+  text.pop_back();
+  return text;
+}
+
 template <typename... Format>
 std::string ToChars(double value, Format... format) {
   char buffer[128];

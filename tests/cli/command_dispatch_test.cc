@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -60,6 +63,24 @@ TEST(CommandDispatch, InProcessModesGivesTheCantileverFrequencyAndGreenhillsLoad
               1e-8 * kCantileverVarpi1Squared);
   EXPECT_NEAR(FirstValue(result.out, "critical_loads", "lambda"), kGreenhillCriticalLoad,
               1e-8 * kGreenhillCriticalLoad);
+}
+
+TEST(CommandDispatch, InProcessTraceReportsOnItsOwnStreamAndFindsGreenhillsPitchfork) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("dispatch_trace_" + std::to_string(getpid()));
+  std::filesystem::remove_all(out);
+  const CommandOutput result =
+      RunInProcess({"trace", "--scene.kind", "translation", "--plate.model", "strip", "--continuation.from", "0",
+                    "--continuation.to", "10", "--out", out.string(), "--quiet"});
+  ASSERT_EQ(result.code, 0) << result.err;
+  EXPECT_NE(result.out.find("diagram written to " + out.string()), std::string::npos) << result.out;
+  // The pitchfork line prints the located load to 15 digits: Greenhill's value to 1e-8 (the default tolerance).
+  const std::size_t at = result.out.find("pitchfork");
+  ASSERT_NE(at, std::string::npos) << result.out;
+  const std::size_t equals = result.out.find("p = ", at);
+  ASSERT_NE(equals, std::string::npos) << result.out;
+  EXPECT_NEAR(std::stod(result.out.substr(equals + 4)), kGreenhillCriticalLoad, 1e-8 * kGreenhillCriticalLoad);
+  std::filesystem::remove_all(out);
 }
 
 TEST(CommandDispatch, BadInputIsItsMessageAndExitTwoNotAnException) {
