@@ -256,7 +256,7 @@ void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBui
                     : point.IsStable()    ? "stable"
                                           : "unstable");
     } else {
-      out << Printf(": NOT CONVERGED (%s)\n", point.status.c_str());
+      out << Printf(": NOT CONVERGED (%s)\n", point.message.c_str());
     }
   }
   for (const Branch& branch : diagram.branches) {

@@ -8,6 +8,7 @@ platebif_add_layer(platebif_continuation
     branch.cc
     diagram_writer.cc
     eigenvalue_locus.cc
+    location_status.cc
     locus_writer.cc
     normal_form.cc
     pencil_family.cc
@@ -23,6 +24,7 @@ platebif_add_layer(platebif_continuation
     branch.h
     diagram_writer.h
     eigenvalue_locus.h
+    location_status.h
     locus_writer.h
     normal_form.h
     parameterized_system.h

@@ -288,7 +288,7 @@ void BifurcationDiagramBuilder::LocateEvents(int branch_index, BifurcationDiagra
     summary->location_eigensolves += point.evaluations;
     if (!point.converged) {
       problems->push_back(branch.label + ": " + platebif::ToString(point.type) +
-                          " near lambda = " + Report(point.parameter) + " not converged: " + point.status);
+                          " near lambda = " + Report(point.parameter) + " not converged: " + point.message);
     }
     if (point.type == SpecialPointType::kPitchfork && point.null_vector.size() > 0) {
       const Eigen::VectorXd tangent = (before.tangent + after.tangent).normalized();

@@ -161,7 +161,8 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
   const bool ends_ok = probe.EigenvaluesAt(StackedState(before), &g_lo, &next_lo) &&
                        probe.EigenvaluesAt(StackedState(after), &g_hi, &next_hi);
   if (!ends_ok || g_lo * g_hi > 0.0) {
-    point.status = "the bracket does not change sign in eigenvalue " + std::to_string(m);
+    point.status = LocationStatus::kNoSignChange;
+    point.message = "the bracket does not change sign in eigenvalue " + std::to_string(m);
     point.parameter = 0.5 * (before.parameter + after.parameter);
     point.state = 0.5 * (before.state + after.state);
     point.bracket_low = std::min(before.parameter, after.parameter);
@@ -187,6 +188,7 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
                              std::numeric_limits<double>::epsilon());
   point.converged = root.converged;
   point.status = root.status;
+  point.message = root.message;
   const bool found = NullVector(root.best, m, &probe, &point);
   point.evaluations = probe.evaluations() + root.evaluations;
   if (!found) return point;
@@ -207,7 +209,7 @@ bool BifurcationLocator::NullVector(const Eigen::VectorXd& y, int m, CrossingPro
   if (v.size() == 0) {
     const SpectralAnalysis spectrum = probe->SpectrumAt(y, true);
     if (!spectrum.success || spectrum.eigenvectors.cols() <= m) {
-      point->status += "; eigenvectors unavailable: " + spectrum.message;
+      point->message += "; eigenvectors unavailable: " + spectrum.message;
       point->converged = false;
       return false;
     }

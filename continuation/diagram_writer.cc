@@ -211,7 +211,8 @@ void DiagramWriter::WriteSpecialPointJson(const SpecialPoint& point, JsonWriter*
   json.EndArray();
   json.Field("precision", point.precision);
   json.Field("converged", point.converged);
-  json.Field("status", point.status);
+  json.Field("status", ToString(point.status));
+  json.Field("message", point.message);
   json.Field("evaluations", point.evaluations);
   json.Field("morse_before", point.morse_before);
   json.Field("morse_after", point.morse_after);
@@ -251,7 +252,8 @@ void DiagramWriter::WriteUserPointJson(const UserPoint& user, JsonWriter* json_w
   json.Field("at", user.target_index);
   json.Field("precision", 0.0);  // solved at the value itself
   json.Field("converged", user.converged);
-  json.Field("status", user.status);
+  json.Field("status", ToString(user.status));
+  json.Field("message", user.message);
   json.Field("arclength", user.arclength);
   json.Field("morse_index", user.morse_index);
   json.Field("stable", user.IsStable());

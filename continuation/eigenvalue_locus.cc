@@ -221,9 +221,10 @@ void EigenvalueLocus::LocateEvents(const ParameterizedSystem& system, const std:
       event.precision = (event.bracket_high - event.bracket_low) / std::max(std::abs(event.mu), 1e-300);
       event.converged = root.converged;
       event.status = root.status;
+      event.message = root.message;
       event.point_before = static_cast<int>(i - 1);
       if (!root.converged)
-        problems.push_back(platebif::ToString(type) + " near mu = " + Report(event.mu) + ": " + root.status);
+        problems.push_back(platebif::ToString(type) + " near mu = " + Report(event.mu) + ": " + root.message);
       result.events.push_back(event);
     };
     if ((p0.sigma > 0.0) != (p1.sigma > 0.0)) {

@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "continuation/location_status.h"
 #include "continuation/pencil_family.h"
 #include "continuation/pseudo_arclength.h"
 
@@ -52,7 +53,8 @@ struct LocusEvent {
   double bracket_high = kNaN;
   double precision = kNaN;  // relative width of the mu bracket
   bool converged = false;
-  std::string status;
+  LocationStatus status = LocationStatus::kNotRun;
+  std::string message;  // "converged" or why not
   int point_before = -1;
 };
 

@@ -51,7 +51,8 @@ void WriteLocusEventsJson(const EigenvalueLocus::Result& locus, const LocusPrese
     json->EndArray();
     json->Field("precision", event.precision);
     json->Field("converged", event.converged);
-    json->Field("status", event.status);
+    json->Field("status", ToString(event.status));
+    json->Field("message", event.message);
     json->EndObject();
   }
   json->EndArray();

@@ -129,6 +129,7 @@ SegmentRoot FindRootOnSegment(ArclengthCorrector* corrector, const BranchPoint& 
   double d = b.s - a.s, e = d;
   bool converged = false;
   std::string failure;
+  LocationStatus failure_status = LocationStatus::kMaxIterations;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     if ((b.g > 0.0) == (c.g > 0.0)) {
       c = a;
@@ -155,7 +156,10 @@ SegmentRoot FindRootOnSegment(ArclengthCorrector* corrector, const BranchPoint& 
     const double half = 0.5 * (c.s - b.s);
     if (std::abs(half) <= s_tolerance) {
       converged = std::abs(b.y(n) - c.y(n)) <= tolerance * parameter_scale;
-      if (!converged) failure = "s bracket exhausted at width " + Report(std::abs(c.s - b.s));
+      if (!converged) {
+        failure = "s bracket exhausted at width " + Report(std::abs(c.s - b.s));
+        failure_status = LocationStatus::kBracketExhausted;
+      }
       break;
     }
     BrentStep(a, b, c, half, s_tolerance, &d, &e);
@@ -169,6 +173,7 @@ SegmentRoot FindRootOnSegment(ArclengthCorrector* corrector, const BranchPoint& 
     }
     if (!b.ok) {
       failure = "no point at s = " + Report(s_next) + ": " + sampler.last_failure();
+      failure_status = LocationStatus::kNoPoint;
       b = a;
       break;
     }
@@ -177,7 +182,8 @@ SegmentRoot FindRootOnSegment(ArclengthCorrector* corrector, const BranchPoint& 
   SegmentRoot root;
   root.evaluations = sampler.evaluations();
   root.converged = converged;
-  root.status = converged ? "converged" : failure;
+  root.status = converged ? LocationStatus::kConverged : failure_status;
+  root.message = converged ? "converged" : failure;
   root.best = b.y;
   root.other = c.y;
   root.g_best = b.g;

@@ -8,6 +8,7 @@
 
 #include "continuation/arclength_corrector.h"
 #include "continuation/branch.h"
+#include "continuation/location_status.h"
 
 namespace platebif {
 
@@ -21,7 +22,8 @@ namespace platebif {
 // s bracket is below sqrt(tolerance) s_b.
 struct SegmentRoot {
   bool converged = false;
-  std::string status;     // "converged" or why not
+  LocationStatus status = LocationStatus::kNotRun;
+  std::string message;    // "converged" or why not
   Eigen::VectorXd best;   // y where |g| is smallest
   Eigen::VectorXd other;  // the other end of the final bracket
   double g_best = 0.0;

@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "continuation/location_status.h"
+
 namespace platebif {
 
 enum class SpecialPointType {
@@ -52,9 +54,10 @@ struct SpecialPoint {
   double bracket_high = kNaN;
   double precision = kNaN;  // |bracket_high - bracket_low| / max(|lambda_c|, tiny)
   bool converged = false;   // precision <= tolerance
-  std::string status;       // "converged" or why not
-  int evaluations = 0;      // corrector + eigen solves spent locating it
-  int morse_before = 0;     // eigenvalue count before / after along the branch
+  LocationStatus status = LocationStatus::kNotRun;
+  std::string message;   // "converged" or why not
+  int evaluations = 0;   // corrector + eigen solves spent locating it
+  int morse_before = 0;  // eigenvalue count before / after along the branch
   int morse_after = 0;
   Eigen::VectorXd null_vector;                    // unit 2-norm; sign: Observable(v) >= 0
   double crossing_eigenvalue = kNaN;              // the eigenvalue that changes sign, at the located point

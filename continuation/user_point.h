@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "continuation/location_status.h"
+
 namespace platebif {
 
 // A solution of F(x, lambda) = 0 on a traced branch at a parameter value the
@@ -24,7 +26,8 @@ struct UserPoint {
   double residual_norm = kNaN;  // ||F(x, lambda)||_inf at the solution
   int iterations = 0;           // Newton iterations at fixed lambda
   bool converged = false;       // residual_norm <= the tolerance asked for
-  std::string status;           // "converged" or why not
+  LocationStatus status = LocationStatus::kNotRun;
+  std::string message;  // "converged" or why not
   bool IsStable() const { return morse_index == 0; }
 };
 

@@ -52,7 +52,8 @@ UserPoint UserPointLocator::Solve(const Eigen::VectorXd& guess, double lambda) c
   }
   point.residual_norm = residual.lpNorm<Eigen::Infinity>();
   point.converged = std::isfinite(point.residual_norm) && point.residual_norm <= options_.residual_tolerance;
-  point.status = point.converged ? "converged" : "Newton did not reach the residual tolerance";
+  point.status = point.converged ? LocationStatus::kConverged : LocationStatus::kNewtonFailed;
+  point.message = point.converged ? "converged" : "Newton did not reach the residual tolerance";
   return point;
 }
 
@@ -97,7 +98,8 @@ std::vector<UserPoint> UserPointLocator::Locate(const BifurcationDiagram& diagra
         const double reach = (b.state - a.state).norm() + 1e-8 * std::max(1.0, guess.norm());
         if (point.converged && (point.state - guess).norm() > reach) {
           point.converged = false;
-          point.status = "Newton left the branch (moved farther than its neighbouring points are apart)";
+          point.status = LocationStatus::kLeftBranch;
+          point.message = "Newton left the branch (moved farther than its neighbouring points are apart)";
         }
         Analyze(&point);
         on_branch.push_back(std::move(point));

@@ -34,7 +34,7 @@ TEST(BifurcationDiagram, FoldIsLocatedAndClassifiedAsFold) {
   // Closed form lambda_c = 1. At a fold lambda is quadratic in the arclength,
   // so the 1e-12 location tolerance gives lambda to about that.
   EXPECT_NEAR(fold.parameter, 1.0, 1e-11);
-  EXPECT_TRUE(fold.converged) << fold.status;
+  EXPECT_TRUE(fold.converged) << fold.message;
   // The branch came back down to lambda = -1 on the other side (x = +sqrt(2)).
   EXPECT_NEAR(diagram.branches[0].points.back().state(0), std::sqrt(2.0), 1e-9);
 }

@@ -114,7 +114,7 @@ TEST(ContinuationStep, NonSymmetricPitchforkIsLocatedAndItsBranchFollowed) {
   EXPECT_EQ(point.type, SpecialPointType::kPitchfork) << "came " << ToString(point.type);
   // Closed form lambda_c = 1, to the locator's 1e-12 relative tolerance.
   EXPECT_NEAR(point.parameter, 1.0, 1e-12);
-  EXPECT_TRUE(point.converged) << point.status;
+  EXPECT_TRUE(point.converged) << point.message;
   EXPECT_NEAR(std::abs(point.null_vector(0)), 1.0, 1e-9);
   // lambda - 1 = x1^2: kappa = 1 (observable x1, v = (1, 0)); exact stencils on a cubic F.
   EXPECT_NEAR(point.kappa, 1.0, 1e-9);
@@ -230,7 +230,7 @@ TEST(ContinuationStep, CubicIsFollowedAroundBothFolds) {
     // x there (lambda_c - lambda = (x - x_c)^2 + ...), so x to its square root.
     EXPECT_NEAR(fold.parameter, side * 2.0 / 3.0, 1e-11);
     EXPECT_NEAR(fold.state(0), side, 1e-5);
-    EXPECT_TRUE(fold.converged) << fold.status;
+    EXPECT_TRUE(fold.converged) << fold.message;
   }
   // Both ends on the other bound, where x^3 - 3 x -+ 3 = 0: by Cardano x = +-(cbrt((3 + sqrt 5) / 2) +
   // cbrt((3 - sqrt 5) / 2)), on the unstable outer parts.

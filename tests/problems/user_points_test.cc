@@ -52,7 +52,7 @@ TEST(UserPointLocator, StripBuckledStateEqualsAnIndependentNewtonSolve) {
   ASSERT_TRUE(independent.IsUsable()) << independent.BriefReport();
   int buckled = 0, trivial_above = 0, trivial_below = 0;
   for (const UserPoint& point : points) {
-    ASSERT_TRUE(point.converged) << point.status;
+    ASSERT_TRUE(point.converged) << point.message;
     EXPECT_LE(point.residual_norm, 1e-12);
     const Branch& branch = diagram.branches[point.branch];
     if (branch.depth == 0) {

@@ -1,0 +1,19 @@
+#include "continuation/location_status.h"
+
+namespace platebif {
+
+std::string ToString(LocationStatus status) {
+  switch (status) {
+    case LocationStatus::kNotRun: return "not_run";
+    case LocationStatus::kConverged: return "converged";
+    case LocationStatus::kNoSignChange: return "no_sign_change";
+    case LocationStatus::kBracketExhausted: return "bracket_exhausted";
+    case LocationStatus::kNoPoint: return "no_point";
+    case LocationStatus::kMaxIterations: return "max_iterations";
+    case LocationStatus::kNewtonFailed: return "newton_failed";
+    case LocationStatus::kLeftBranch: return "left_branch";
+  }
+  return "not_run";
+}
+
+}  // namespace platebif

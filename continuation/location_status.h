@@ -1,0 +1,29 @@
+#ifndef PLATEBIF_CONTINUATION_LOCATION_STATUS_H_
+#define PLATEBIF_CONTINUATION_LOCATION_STATUS_H_
+
+#include <string>
+
+namespace platebif {
+
+// How locating a point of a branch ended: a special point (the sign change
+// of an eigenvalue between two points), a user point at a named load, or an
+// event along a locus. Beside it, a message says in words why a point is not
+// converged ("converged" when it is).
+enum class LocationStatus {
+  kNotRun,
+  kConverged,         // to the tolerance asked for
+  kNoSignChange,      // the test function does not change sign over the bracket
+  kBracketExhausted,  // the arclength bracket shrank to its resolution before the load did
+  kNoPoint,           // the corrector found no point of the branch inside the bracket
+  kMaxIterations,     // the root finder's iteration limit
+  kNewtonFailed,      // Newton at the fixed load did not reach the residual tolerance
+  kLeftBranch,        // Newton converged, but to a point farther away than the branch's neighbours
+};
+
+// "not_run", "converged", "no_sign_change", "bracket_exhausted", "no_point",
+// "max_iterations", "newton_failed", "left_branch" (the JSON values, docs/outputs.md).
+std::string ToString(LocationStatus status);
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_CONTINUATION_LOCATION_STATUS_H_
