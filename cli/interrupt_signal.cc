@@ -64,8 +64,14 @@ int InterruptSignal::Signal() const { return g_received_signal.load(std::memory_
 
 const char* InterruptSignal::SignalName() const { return PendingName(); }
 
-std::function<bool()> InterruptSignal::Poll() const {
-  return [] { return g_received_signal.load(std::memory_order_relaxed) != 0; };
+std::function<bool()> InterruptSignal::Poll() const { return PendingPoll(); }
+
+std::function<bool()> InterruptSignal::PendingPoll() {
+  return [] {
+    // Once: a second SIGTERM would end the process by the default action.
+    if (!Pending()) SignalHereIfTesting("poll");
+    return Pending();
+  };
 }
 
 }  // namespace platebif

@@ -36,11 +36,15 @@ class InterruptSignal {
 
   // The flag, for code that holds no InterruptSignal (false if none is installed).
   static bool Pending();
+  // Pending() as an InterruptPoll for the computations (core/run_status.h),
+  // with the test seam "poll": the first poll signals.
+  static std::function<bool()> PendingPoll();
   static const char* PendingName();
 
   // A test seam: if the environment variable PLATEBIF_TEST_SIGNAL_IN equals
-  // `phase` ("direct", "write", "locus", "converge", "plot"), the process sends
-  // itself SIGTERM here, as if the signal arrived at that moment.
+  // `phase` ("direct", "shapes", "write", "locus", "converge", "plot", "poll":
+  // the first poll of a long computation's loops), the process sends itself
+  // SIGTERM here, as if the signal arrived at that moment.
   static void SignalHereIfTesting(const char* phase);
 };
 

@@ -153,7 +153,13 @@ int RunLocusCommand(int argc, char** argv) {
     // (studies/estimated_modes.h); the locus itself carries no estimate.
     SceneSetup estimated_setup = setup;
     estimated_setup.mode_count = settings.locus.mode;
-    const EstimatedModes estimate = EstimateModesToTolerance(estimated_setup, kDefaultTolerance);
+    const EstimatedModes estimate =
+        EstimateModesToTolerance(estimated_setup, kDefaultTolerance, InterruptSignal::PendingPoll());
+    if (InterruptSignal::Pending()) {
+      std::cerr << "platebif locus: interrupted by " << InterruptSignal::PendingName()
+                << " while the discretization was chosen; nothing written\n";
+      return kExitInterrupted;
+    }
     if (estimate.status != EstimatedModes::Status::kFailed) setup.ritz = estimate.ritz;
     if (estimate.status == EstimatedModes::Status::kNotReached) {
       std::cerr << "platebif locus: warning: " << estimate.Describe() << " (at the scene's " << ToString(settings.vary)

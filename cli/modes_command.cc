@@ -34,6 +34,13 @@ CommandLineSpec ModesCommandSpec() {
   return spec;
 }
 
+// A signal during the direct eigensolves: they stop at their next poll, and nothing is printed.
+int ModesInterrupted() {
+  std::cerr << "platebif modes: interrupted by " << InterruptSignal::PendingName()
+            << " during the direct eigensolve; nothing printed\n";
+  return kExitInterrupted;
+}
+
 }  // namespace
 
 int RunModesCommand(int argc, char** argv) {
@@ -71,14 +78,11 @@ int RunModesCommand(int argc, char** argv) {
   }
   // Every value with its error estimate (studies/estimated_modes.h): from
   // --tol, the default tolerance, or the scene's own ritz sizes.
-  report.estimate = EstimateModes(report.setup, tolerance);
+  // The runs, their assembly and their eigensolves poll the signal (main holds the handler).
+  const InterruptPoll interrupted = InterruptSignal::PendingPoll();
+  report.estimate = EstimateModes(report.setup, tolerance, interrupted);
   InterruptSignal::SignalHereIfTesting("direct");
-  if (InterruptSignal::Pending()) {
-    // The dense eigensolves cannot stop midway; the signal is honoured right after them.
-    std::cerr << "platebif modes: interrupted by " << InterruptSignal::PendingName()
-              << " during the direct eigensolve; nothing printed\n";
-    return kExitInterrupted;
-  }
+  if (InterruptSignal::Pending()) return ModesInterrupted();
   if (report.estimate.status == EstimatedModes::Status::kFailed) {
     std::cerr << "platebif modes: numerical failure: " << report.estimate.message << "\n";
     return kExitNumerical;
@@ -93,7 +97,10 @@ int RunModesCommand(int argc, char** argv) {
   // from the two parity blocks, which decouple exactly, so the same
   // discretization's full solve lists the same modes in the same order.
   const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz, report.setup.scene.model));
-  const TrivialStateModes shapes = ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count);
+  const TrivialStateModes shapes =
+      ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count, interrupted);
+  InterruptSignal::SignalHereIfTesting("shapes");
+  if (InterruptSignal::Pending()) return ModesInterrupted();
   if (shapes.success) {
     for (size_t k = 0; k < shapes.frequencies.size() && k < report.modes.frequencies.size(); ++k) {
       report.modes.frequencies[k].shape = shapes.frequencies[k].shape;

@@ -309,6 +309,14 @@ void RefuseTwoSpellings(const boost::program_options::variables_map& values, con
                                    ": two spellings of one option on the command line; give one");
 }
 
+// A signal during the discretization's choice or the direct eigensolve:
+// they stop at their next poll, before anything is written.
+int TraceInterruptedBeforeTheContinuation() {
+  std::cerr << "platebif trace: interrupted by " << InterruptSignal::PendingName()
+            << " during the direct eigensolve, before the continuation; nothing written\n";
+  return kExitInterrupted;
+}
+
 }  // namespace
 
 int RunTraceCommand(int argc, char** argv) {
@@ -366,7 +374,9 @@ int RunTraceCommand(int argc, char** argv) {
   // (the pitchforks it branches from) and frequencies at the scene's load.
   SceneSetup estimated_setup = setup;
   estimated_setup.mode_count = std::min(setup.mode_count, kTraceEstimatedModes);
-  const EstimatedModes estimate = EstimateModes(estimated_setup, tolerance);
+  const InterruptPoll interrupted = InterruptSignal::PendingPoll();
+  const EstimatedModes estimate = EstimateModes(estimated_setup, tolerance, interrupted);
+  if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation();
   if (estimate.status == EstimatedModes::Status::kFailed) {
     std::cerr << "platebif trace: numerical failure: " << estimate.message << "\n";
     return kExitNumerical;
@@ -374,19 +384,14 @@ int RunTraceCommand(int argc, char** argv) {
   setup.ritz = estimate.ritz;
   const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
   const auto direct_start = std::chrono::steady_clock::now();
-  const TrivialStateModes direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count);
+  const TrivialStateModes direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupted);
   const double direct_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
+  InterruptSignal::SignalHereIfTesting("direct");
+  if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation();
   if (!direct.success) {
     // A discretization that contradicts itself (docs/model.md 3) gives no trustworthy branch either.
     std::cerr << "platebif trace: numerical failure, no diagram written: " << direct.message << "\n";
     return kExitNumerical;
-  }
-  InterruptSignal::SignalHereIfTesting("direct");
-  if (InterruptSignal::Pending()) {
-    // The dense eigensolve cannot stop midway; the signal is honoured right after it.
-    std::cerr << "platebif trace: interrupted by " << InterruptSignal::PendingName()
-              << " during the direct eigensolve, before the continuation; nothing written\n";
-    return kExitInterrupted;
   }
   const double first_critical =
       direct.success && !direct.critical_loads.empty() ? direct.critical_loads.front().load : std::nan("");

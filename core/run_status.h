@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_CORE_RUN_STATUS_H_
 #define PLATEBIF_CORE_RUN_STATUS_H_
 
+#include <functional>
 #include <string>
 
 namespace platebif {
@@ -27,6 +28,17 @@ inline std::string ToString(RunStatus status) {
   }
   return "unknown";
 }
+
+// A request to stop a long computation at its next safe point (SIGINT or
+// SIGTERM in the command-line tool): the loops of the eigensolvers, the
+// assembly and the studies poll it and end early with a result that says
+// kInterruptedMessage. Empty means never.
+using InterruptPoll = std::function<bool()>;
+inline bool StopRequested(const InterruptPoll& interrupt_requested) {
+  return interrupt_requested && interrupt_requested();
+}
+// The message of a result ended early by an InterruptPoll.
+inline constexpr char kInterruptedMessage[] = "interrupted";
 
 // A status whose Summary comes with a result worth reading or writing.
 inline bool HasResult(RunStatus status) {

@@ -96,7 +96,8 @@ std::optional<double> NaturalFrequency::Varpi() const {
   return std::sqrt(varpi_squared);
 }
 
-TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load, int count) {
+TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load, int count,
+                                           const InterruptPoll& interrupt_requested) {
   if (count < 1) {
     throw std::invalid_argument("ComputeTrivialStateModes: count = " + std::to_string(count) +
                                 ". Violated: count >= 1");
@@ -104,7 +105,12 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
   if (!std::isfinite(load)) throw std::invalid_argument("ComputeTrivialStateModes: load not finite");
   TrivialStateModes modes;
   const Eigen::MatrixXd tangent = model.BendingMatrix() + load * model.LoadMatrix();
-  const SymmetricEigenResult vibration = SolveGeneralizedSymmetric(tangent, model.MassMatrix(), true);
+  const SymmetricEigenResult vibration = SolveGeneralizedSymmetric(
+      tangent, model.MassMatrix(), true, std::numeric_limits<double>::quiet_NaN(), 0, interrupt_requested);
+  if (vibration.message == kInterruptedMessage || StopRequested(interrupt_requested)) {
+    modes.message = kInterruptedMessage;
+    return modes;
+  }
   if (!vibration.success) {
     modes.message = "natural frequencies: " + vibration.message;
     return modes;
@@ -120,7 +126,13 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
                                  ClassifyEtaSymmetry(model.basis(), vibration.eigenvectors.col(j)),
                                  vibration.eigenvectors.col(j)});
   }
-  const SymmetricEigenResult buckling = SolveBucklingEigenproblem(model.BendingMatrix(), model.LoadMatrix(), true);
+  const SymmetricEigenResult buckling =
+      SolveBucklingEigenproblem(model.BendingMatrix(), model.LoadMatrix(), true, interrupt_requested);
+  if (buckling.message == kInterruptedMessage) {
+    modes.frequencies.clear();
+    modes.message = kInterruptedMessage;
+    return modes;
+  }
   if (!buckling.success) {
     modes.message = "critical loads: " + buckling.message;
     return modes;

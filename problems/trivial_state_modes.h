@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "core/ritz/tensor_product_basis.h"
+#include "core/run_status.h"
 #include "problems/plate_model.h"
 
 namespace platebif {
@@ -54,8 +55,12 @@ struct TrivialStateModes {
 // M, and the first min(count, #positive) positive critical loads of the pencil
 // (K_b, G) (none for the rest scene, G = 0, nor for a rotation that stiffens
 // every mode). An eigensolver failure gives success = false with its reason.
+// interrupt_requested is polled before and between the two eigensolves (and
+// inside them, core/linalg/generalized_eigen.h): when it says stop, success =
+// false with message kInterruptedMessage.
 // Throws std::invalid_argument for count < 1 or a non-finite load.
-TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load, int count);
+TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load, int count,
+                                           const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
 

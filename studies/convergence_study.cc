@@ -164,9 +164,13 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
       run.series = sequence[s].name;
       run.ritz = ritz;
       Clock::time_point phase = Clock::now();
+      // A run stopped midway (its assembly, its eigensolves) is not recorded.
       const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
+      if (interrupted()) return summary;
       run.size = model.Size();
-      const TrivialStateModes modes = ComputeTrivialStateModes(model, setup.scene.load, 2);
+      const TrivialStateModes modes =
+          ComputeTrivialStateModes(model, setup.scene.load, 2, options_.interrupt_requested);
+      if (interrupted()) return summary;
       run.seconds_direct = SecondsSince(phase);
       run.success = modes.success;
       run.message = modes.message;
@@ -183,7 +187,9 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
       }
       phase = Clock::now();
       run.mass_condition = ConditionNumber(model.MassMatrix());
+      if (interrupted()) return summary;
       run.bending_condition = ConditionNumber(model.BendingMatrix());
+      if (interrupted()) return summary;
       run.seconds_condition = SecondsSince(phase);
       members[s].push_back(static_cast<int>(summary.runs.size()));
       summary.runs.push_back(std::move(run));
@@ -229,7 +235,9 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
       if (options_.on_run) options_.on_run(number, static_cast<int>(summary.runs.size()), "post-buckled", run.ritz);
       const Clock::time_point phase = Clock::now();
       const PlateModel model(setup.scene.model, MakePlateBasis(run.ritz, setup.scene.model));
+      if (interrupted()) return summary;
       run.post_buckling = solver.Solve(model, summary.post_load);
+      if (interrupted()) return summary;
       run.seconds_post = SecondsSince(phase);
       if (run.post_buckling.IsUsable()) {
         run.tip.value = run.post_buckling.tip;

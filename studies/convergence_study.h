@@ -86,7 +86,8 @@ class ConvergenceStudy {
     // on the study's ToleranceSequence runs picks one; see Summary.
     double tolerance = kNaN;
     PostBuckledSolver::Options post_buckling;
-    // Polled before every run; may be empty. True ends the study at once with
+    // Polled before every run and within it (after its assembly, inside its
+    // eigensolves, problems/trivial_state_modes.h); may be empty. True ends the study at once with
     // status kInterrupted (its runs so far are kept, no reference is chosen).
     std::function<bool()> interrupt_requested;
     // Called before each run with its 1-based number, the total count, the

@@ -71,15 +71,23 @@ struct ParityRun {
   std::vector<CriticalLoad> critical_loads;
 };
 
-ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz) {
+// An interrupt_requested that says stop (polled before the assembly, after
+// it and inside the solves) gives success = false, message kInterruptedMessage.
+ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz,
+                           const InterruptPoll& interrupt_requested) {
   ParityRun run;
   if (!ritz.IsValid(nullptr)) {
     run.message = "not a valid discretization: " + ritz.Describe();
     return run;
   }
-  const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
+  run.message = kInterruptedMessage;
+  if (StopRequested(interrupt_requested)) return run;
+  TensorProductBasis basis = MakePlateBasis(ritz, setup.scene.model);
+  if (StopRequested(interrupt_requested)) return run;
+  const PlateModel model(setup.scene.model, std::move(basis));
   run.size = model.Size();
-  const TrivialStateModes modes = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count);
+  const TrivialStateModes modes =
+      ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupt_requested);
   run.success = modes.success;
   run.message = modes.message;
   run.frequencies = modes.frequencies;
@@ -90,22 +98,27 @@ ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz) {
 // Runs of one family, computed once each.
 class FamilyRuns {
  public:
-  FamilyRuns(const SceneSetup& setup, const RefinementFamily& family) : setup_(setup), family_(family) {}
+  FamilyRuns(const SceneSetup& setup, const RefinementFamily& family, const InterruptPoll& interrupt_requested)
+      : setup_(setup), family_(family), interrupt_requested_(interrupt_requested) {}
 
   const ParityRun& Run(size_t step, ParitySubspace parity) {
     const auto key = std::make_pair(step, static_cast<int>(parity));
     auto found = runs_.find(key);
     if (found == runs_.end()) {
-      found = runs_.emplace(key, ComputeParityRun(setup_, WithSymmetry(family_.steps[step], parity))).first;
+      found =
+          runs_.emplace(key, ComputeParityRun(setup_, WithSymmetry(family_.steps[step], parity), interrupt_requested_))
+              .first;
       ++solves_;
     }
     return found->second;
   }
   int solves() const { return solves_; }
+  bool Interrupted() const { return StopRequested(interrupt_requested_); }
 
  private:
   const SceneSetup& setup_;
   const RefinementFamily& family_;
+  const InterruptPoll& interrupt_requested_;
   std::map<std::pair<size_t, int>, ParityRun> runs_;
   int solves_ = 0;
 };
@@ -254,6 +267,7 @@ std::string ToString(EstimatedModes::Status status) {
     case EstimatedModes::Status::kNotReached: return "not_reached";
     case EstimatedModes::Status::kExplicit: return "explicit";
     case EstimatedModes::Status::kFailed: return "failed";
+    case EstimatedModes::Status::kInterrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -357,12 +371,14 @@ std::string EstimatedModes::Describe() const {
           << (std::isfinite(worst) ? "worst estimate " + Scientific(worst) : std::string("some values not certified"));
       break;
     case Status::kFailed: out << "failed: " << message; break;
+    case Status::kInterrupted: out << "interrupted"; break;
   }
   out << "; " << solves << " solves, " << Scientific(seconds) << " s";
   return out.str();
 }
 
-EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance) {
+EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance,
+                                        const InterruptPoll& interrupt_requested) {
   if (!(tolerance >= kMinTolerance && tolerance <= kMaxTolerance)) {
     throw std::invalid_argument("EstimateModesToTolerance: tolerance = " + Scientific(tolerance) +
                                 ". Violated: 1e-13 <= tolerance <= 0.1");
@@ -374,13 +390,15 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   double reached_work = std::numeric_limits<double>::infinity();
   double best_worst = std::numeric_limits<double>::infinity();
   int solves = 0;
+  bool interrupted = false;
   for (const RefinementFamily& family : families) {
-    FamilyRuns runs(setup, family);
+    FamilyRuns runs(setup, family, interrupt_requested);
     for (size_t step = 0; step < family.steps.size(); ++step) {
       if (RunWork(family, step, setup) >= reached_work) break;
       bool failed = false;
       for (const ParitySubspace parity : ParitySubspaces(setup)) failed = failed || !runs.Run(step, parity).success;
-      if (failed) break;  // larger runs of a family that fails fail too (conditioning)
+      interrupted = runs.Interrupted();
+      if (failed || interrupted) break;  // larger runs of a family that fails fail too (conditioning)
       if (step + 1 < kRunsPerEstimate) continue;
       EstimatedModes candidate = Assemble(setup, &runs, family, step, "");
       const double worst = candidate.WorstError();
@@ -395,9 +413,13 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
       }
     }
     solves += runs.solves();
+    if (interrupted) break;
   }
   EstimatedModes result;
-  if (reached) {
+  if (interrupted) {
+    result.status = EstimatedModes::Status::kInterrupted;
+    result.message = kInterruptedMessage;
+  } else if (reached) {
     result = *reached;
     result.status = EstimatedModes::Status::kReached;
   } else if (best) {
@@ -413,7 +435,7 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   return result;
 }
 
-EstimatedModes EstimateModesAt(const SceneSetup& setup) {
+EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested) {
   const auto start = std::chrono::steady_clock::now();
   RefinementFamily family = FamilyEndingAt(setup);
   std::string too_small;
@@ -422,20 +444,26 @@ EstimatedModes EstimateModesAt(const SceneSetup& setup) {
   } else if (static_cast<int>(family.steps.size()) < kRunsPerEstimate) {
     too_small = "the basis is too small to estimate its error (the three runs below it do not exist)";
   }
-  FamilyRuns runs(setup, family);
+  FamilyRuns runs(setup, family, interrupt_requested);
   EstimatedModes result = Assemble(setup, &runs, family, family.steps.size() - 1, too_small);
   result.status = result.modes.success ? EstimatedModes::Status::kExplicit : EstimatedModes::Status::kFailed;
+  if (runs.Interrupted()) {
+    result = EstimatedModes();
+    result.status = EstimatedModes::Status::kInterrupted;
+    result.message = kInterruptedMessage;
+  }
   result.solves = runs.solves();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
-EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance) {
-  if (tolerance) return EstimateModesToTolerance(setup, *tolerance);
+EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance,
+                             const InterruptPoll& interrupt_requested) {
+  if (tolerance) return EstimateModesToTolerance(setup, *tolerance, interrupt_requested);
   if (!setup.ritz_sizes_given && setup.ritz.basis != RitzBasisKind::kPaper) {
-    return EstimateModesToTolerance(setup, kDefaultTolerance);
+    return EstimateModesToTolerance(setup, kDefaultTolerance, interrupt_requested);
   }
-  return EstimateModesAt(setup);
+  return EstimateModesAt(setup, interrupt_requested);
 }
 
 }  // namespace platebif

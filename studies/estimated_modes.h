@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/run_status.h"
 #include "problems/trivial_state_modes.h"
 #include "settings/accuracy_target.h"
 #include "settings/scene_file.h"
@@ -59,6 +60,8 @@ struct EstimatedModes {
     kNotReached,  // the best run found; some value above the tolerance or not certified
     kExplicit,    // the scene's own ritz sizes, with their estimates
     kFailed,      // no run succeeded
+    // interrupt_requested said stop before the last run: no values (message kInterruptedMessage).
+    kInterrupted,
   };
   Status status = Status::kFailed;
   std::string message = "not run";
@@ -85,12 +88,17 @@ std::string ToString(EstimatedModes::Status status);
 // certified estimate <= tolerance; if none, the run with the smallest worst
 // estimate (status kNotReached). Throws std::invalid_argument for a
 // tolerance outside [kMinTolerance, kMaxTolerance] or the paper basis.
-EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance);
+// interrupt_requested is polled before every run, between its assembly and
+// its solves and inside them (problems/trivial_state_modes.h): when it says
+// stop, the result has status kInterrupted and no values.
+EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance,
+                                        const InterruptPoll& interrupt_requested = {});
 
 // The scene's own discretization, its error estimated from the three
 // smaller runs of its family (nx, ny - 2, - 4, - 6); values that cannot be
 // estimated (too small a basis, the paper basis) are not certified.
-EstimatedModes EstimateModesAt(const SceneSetup& setup);
+// interrupt_requested as for EstimateModesToTolerance.
+EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {});
 
 // The scene's own family shifted down to end at its discretization: nx and ny
 // each 6, 4, 2, 0 smaller (ny stays 1 for the strip); fewer steps where the
@@ -99,7 +107,8 @@ RefinementFamily FamilyEndingAt(const SceneSetup& setup);
 
 // EstimateModesToTolerance with `tolerance`, or kDefaultTolerance when the
 // scene gives no ritz sizes, or EstimateModesAt otherwise.
-EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance);
+EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance,
+                             const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
 

@@ -53,6 +53,7 @@ platebif_add_tests(platebif_studies_tests LAYER platebif_studies
   studies/convergence_study_test.cc
   studies/discretization_choice_test.cc
   studies/estimated_modes_test.cc
+  studies/interrupt_polling_test.cc
   studies/option_table_test.cc
   studies/pitchfork_locus_test.cc
   studies/refinement_error_test.cc

@@ -58,11 +58,18 @@ void FixSigns(Eigen::MatrixXd* vectors) {
 // largest_count > 0 (eigenvalues only): only the largest_count largest are
 // wanted, and ComputeLargestEigenvalues gives them where it certifies them and
 // the block is small beside n (below, the whole spectrum is as cheap).
+// An interrupt_requested that says stop before the QR iteration gives false
+// with *failure = kInterruptedMessage.
 bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eigen::LLT<Eigen::MatrixXd>& cholesky,
-                   bool compute_vectors, SymmetricEigenResult* result, std::string* failure, int largest_count = 0) {
+                   bool compute_vectors, SymmetricEigenResult* result, std::string* failure, int largest_count,
+                   const InterruptPoll& interrupt_requested) {
   Eigen::MatrixXd reduced = symmetric.selfadjointView<Eigen::Lower>();
   cholesky.matrixL().solveInPlace(reduced);
   cholesky.matrixU().solveInPlace<Eigen::OnTheRight>(reduced);
+  if (StopRequested(interrupt_requested)) {
+    *failure = kInterruptedMessage;
+    return false;
+  }
   if (compute_vectors) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(reduced, Eigen::ComputeEigenvectors);
     if (solver.info() != Eigen::Success) {
@@ -107,8 +114,13 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
                                          const Eigen::Ref<const Eigen::MatrixXd>& definite, bool compute_vectors,
                                          const std::string& function, const std::string& symmetric_name,
                                          const std::string& definite_name,
-                                         const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr, int largest_count = 0) {
+                                         const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr, int largest_count = 0,
+                                         const InterruptPoll& interrupt_requested = {}) {
   SymmetricEigenResult result;
+  if (StopRequested(interrupt_requested)) {
+    result.message = kInterruptedMessage;
+    return result;
+  }
   if (!LowerTriangleFinite(symmetric) || !LowerTriangleFinite(definite)) {
     result.message =
         function + ": " + symmetric_name + " or " + definite_name + " has a non-finite entry in its lower triangle";
@@ -134,10 +146,10 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
     return result;
   }
   std::string failure;
-  if (!ReducedPencil(symmetric, cholesky, compute_vectors, &result, &failure, largest_count)) {
+  if (!ReducedPencil(symmetric, cholesky, compute_vectors, &result, &failure, largest_count, interrupt_requested)) {
     result.eigenvalues.resize(0);
     result.eigenvectors.resize(0, 0);
-    result.message = function + ": " + failure;
+    result.message = failure == kInterruptedMessage ? failure : function + ": " + failure;
     return result;
   }
   if (!result.eigenvalues.allFinite() || (compute_vectors && !result.eigenvectors.allFinite())) {
@@ -174,7 +186,8 @@ SymmetricEigenResult FromReversedPencil(const SymmetricEigenResult& reversed, do
 
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass, bool compute_vectors,
-                                               double lowest_estimate, int lowest_count) {
+                                               double lowest_estimate, int lowest_count,
+                                               const InterruptPoll& interrupt_requested) {
   CheckShapes("SolveGeneralizedSymmetric", "stiffness", stiffness, "mass", mass);
   // The lowest mu are the reversed pencil's largest sigma (eigenvalues only).
   const int largest_count = compute_vectors || lowest_count < 0 || lowest_count >= stiffness.rows() ? 0 : lowest_count;
@@ -197,8 +210,13 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
       double trial = first;
       for (int attempt = 0; attempt < attempts; ++attempt, trial *= 4.0) {
         const Eigen::MatrixXd shifted = stiffness + trial * mass;
-        SymmetricEigenResult reversed = SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass",
-                                                            "stiffness + shift * mass", nullptr, largest_count);
+        SymmetricEigenResult reversed =
+            SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass", nullptr,
+                                largest_count, interrupt_requested);
+        if (reversed.message == kInterruptedMessage) {
+          *result = reversed;
+          return true;
+        }
         if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) continue;
         *result = FromReversedPencil(reversed, trial, compute_vectors);
         return true;
@@ -210,7 +228,8 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
         try_shifts(3.0 * std::abs(lowest_estimate), 4, &result)) {
       return result;
     }
-    const SymmetricEigenResult estimate = SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass");
+    const SymmetricEigenResult estimate =
+        SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass", nullptr, 0, interrupt_requested);
     if (!estimate.success || estimate.eigenvalues.size() == 0) return estimate;
     const double scale = estimate.eigenvalues.cwiseAbs().maxCoeff();
     // The estimate's own absolute error is ~ eps max |mu|: a most negative mu
@@ -225,7 +244,8 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   // the factorization of K made above serves.
   SymmetricEigenResult reversed =
       SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass",
-                          shift == 0.0 ? &stiffness_cholesky : nullptr, largest_count);
+                          shift == 0.0 ? &stiffness_cholesky : nullptr, largest_count, interrupt_requested);
+  if (reversed.message == kInterruptedMessage) return reversed;
   if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
     // Not definite after all (rounding at the edge): the plain reduction.
     SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
@@ -237,12 +257,13 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
 
 SymmetricEigenResult SolveBucklingEigenproblem(const Eigen::Ref<const Eigen::MatrixXd>& positive_definite,
                                                const Eigen::Ref<const Eigen::MatrixXd>& load_matrix,
-                                               bool compute_vectors) {
+                                               bool compute_vectors, const InterruptPoll& interrupt_requested) {
   CheckShapes("SolveBucklingEigenproblem", "positive_definite", positive_definite, "load_matrix", load_matrix);
   // B v = mu A v keeps the definite matrix on the right, where the Cholesky
   // reduction needs it; (A + lambda B) v = 0 then gives lambda = -1 / mu.
-  const SymmetricEigenResult pencil = SolveDefinitePencil(
-      load_matrix, positive_definite, compute_vectors, "SolveBucklingEigenproblem", "load_matrix", "positive_definite");
+  const SymmetricEigenResult pencil =
+      SolveDefinitePencil(load_matrix, positive_definite, compute_vectors, "SolveBucklingEigenproblem", "load_matrix",
+                          "positive_definite", nullptr, 0, interrupt_requested);
   if (!pencil.success) return pencil;
 
   const Eigen::Index n = pencil.eigenvalues.size();

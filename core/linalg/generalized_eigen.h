@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/run_status.h"
+
 namespace platebif {
 
 // Result of a dense symmetric (generalized) eigenproblem. A failure (a mass
@@ -51,11 +53,14 @@ struct SymmetricEigenResult {
 // (core/linalg/lanczos_largest_eigenvalues.h) where that pays (n >= 4 lowest_count
 // + 4), and `eigenvalues` may hold just those; otherwise, and whenever
 // Lanczos cannot certify them, all n, as with 0.
+// interrupt_requested is polled between the factorizations, the reduction
+// and the QR iteration (each of which runs whole): when it says stop,
+// success = false with message kInterruptedMessage.
 // Throws std::invalid_argument if the matrices are not square of equal size.
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass, bool compute_vectors,
                                                double lowest_estimate = std::numeric_limits<double>::quiet_NaN(),
-                                               int lowest_count = 0);
+                                               int lowest_count = 0, const InterruptPoll& interrupt_requested = {});
 
 // A lower bound of the condition number of the diagonally scaled matrix
 // S = D^-1/2 M D^-1/2, D = diag(M), of a symmetric positive definite M: the
@@ -79,10 +84,11 @@ double MassConditionLowerBound(const Eigen::Ref<const Eigen::MatrixXd>& mass);
 // Returns the finite lambdas ascending (negative ones are buckling under the
 // reversed load) with eigenvectors normalized v^T A v = 1.
 // A not positive definite -> success = false. Only lower triangles are read.
+// interrupt_requested as for SolveGeneralizedSymmetric.
 // Throws std::invalid_argument if the matrices are not square of equal size.
 SymmetricEigenResult SolveBucklingEigenproblem(const Eigen::Ref<const Eigen::MatrixXd>& positive_definite,
                                                const Eigen::Ref<const Eigen::MatrixXd>& load_matrix,
-                                               bool compute_vectors);
+                                               bool compute_vectors, const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
 

@@ -87,6 +87,54 @@ TEST_F(SignalPhases, ConvergeEndsInterruptedAndPrintsNothing) {
   EXPECT_EQ(result.out, "");
 }
 
+// The seam "poll" signals at the first poll of a long computation's loops
+// (the refinement runs, their assembly and eigensolves, the study's runs):
+// the computation stops there, not at the end of its phase.
+TEST_F(SignalPhases, ModesStopsInsideTheRefinementRunsAndPrintsNothing) {
+  const RunResult result =
+      RunSignalledIn("poll", "modes --scene.kind translation --plate.c 0.5 --plate.model strip --tol 1e-12");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
+  EXPECT_EQ(result.out, "");
+}
+
+TEST_F(SignalPhases, ModesDuringTheShapesSolvePrintsNothing) {
+  const RunResult result = RunSignalledIn("shapes", "modes --scene '" + Strip() + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
+  EXPECT_EQ(result.out, "");
+}
+
+TEST_F(SignalPhases, TraceStopsInsideTheDiscretizationChoiceAndWritesNothing) {
+  const RunResult result = RunSignalledIn(
+      "poll", "trace --scene.kind translation --plate.model strip --continuation.to 12 --out '" + Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err,
+            "platebif trace: interrupted by SIGTERM during the direct eigensolve, before the continuation; nothing "
+            "written\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+TEST_F(SignalPhases, LocusStopsInsideTheDiscretizationChoiceAndWritesNothing) {
+  const RunResult result = RunSignalledIn("poll",
+                                          "locus --scene.kind rotation --motion.r -2 --plate.model strip --vary r "
+                                          "--from -5 --to -1 --out '" +
+                                              Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err,
+            "platebif locus: interrupted by SIGTERM while the discretization was chosen; nothing written\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+// The strip's study has 11 runs (nx = 4 .. 24, tests/studies/convergence_study_test.cc);
+// a signal at the first poll keeps none of them.
+TEST_F(SignalPhases, ConvergeStopsBeforeTheEndOfItsRunsAndPrintsNothing) {
+  const RunResult result = RunSignalledIn("poll", "converge --scene.kind translation --plate.model strip");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif converge: interrupted by SIGTERM (interrupted after 0 runs); nothing written\n");
+  EXPECT_EQ(result.out, "");
+}
+
 // Running: exists and is not a zombie waiting for a reaper.
 bool Alive(pid_t pid) {
   const std::string stat = ReadFile("/proc/" + std::to_string(pid) + "/stat");
