@@ -81,6 +81,14 @@ LocusSettings ReadSettings(const po::variables_map& values, const Scene& scene) 
     throw UsageError("--to = " + FormatOptionValue(settings.to) +
                      ": the range is empty; --to must exceed --from = " + FormatOptionValue(settings.from));
   }
+  // motion.r's own bound (settings/scene_options.cc): beyond, the load matrix overflows.
+  constexpr double kLargestHubRatio = 1e100;
+  if (settings.vary == LocusParameter::kR && std::max(-settings.from, settings.to) > kLargestHubRatio) {
+    const bool low = -settings.from > kLargestHubRatio;
+    throw UsageError(std::string(low ? "--from = " : "--to = ") + FormatOptionValue(low ? settings.from : settings.to) +
+                     ": r must satisfy |r| <= 1e100 (beyond, the load matrix G is not representable in double "
+                     "precision)");
+  }
   if (settings.vary == LocusParameter::kC && !(settings.from > 0.0)) {
     throw UsageError("--from = " + FormatOptionValue(settings.from) + ": c = b/a must stay > 0");
   }
@@ -96,8 +104,13 @@ LocusSettings ReadSettings(const po::variables_map& values, const Scene& scene) 
                                          FormatOptionValue(smallest / std::abs(settings.to - settings.from)) +
                                          " |to - from| = " + FormatOptionValue(smallest));
   }
-  settings.locus = LocusOptions(settings.from, settings.to, ds_max, values["locus.mode"].as<int>(),
-                                values["locus.tol"].as<double>());
+  const int mode = values["locus.mode"].as<int>();
+  if (mode > kMaxModeCount) {
+    // As modes.count: a basis of that size is far beyond the memory budget.
+    throw UsageError("locus.mode", "locus.mode = " + std::to_string(mode) + ": must be <= " +
+                                       std::to_string(kMaxModeCount) + " (at most n, the basis size)");
+  }
+  settings.locus = LocusOptions(settings.from, settings.to, ds_max, mode, values["locus.tol"].as<double>());
   // EigenvalueLocus::Options::IsValid holds the rules; its field names the option.
   if (std::string invalid, field; !settings.locus.IsValid(&invalid, &field)) {
     const OptionSpec* spec = FindOptionOfField(LocusOptionTable(), field);
@@ -167,6 +180,14 @@ int RunLocusCommand(int argc, char** argv) {
     }
   }
   const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
+  if (settings.locus.mode > model.Size()) {
+    std::cerr << "platebif locus: "
+              << sources.Describe(UsageError("locus.mode", "locus.mode = " + std::to_string(settings.locus.mode) +
+                                                               ": must be <= n = " + std::to_string(model.Size()) +
+                                                               ", the size of the basis " + setup.ritz.Describe()))
+              << "\n";
+    return kExitBadInput;
+  }
   const PlatePencilFamily family(model, settings.vary);
   // Start where the mode exists: the scene's value, else the ends, else the middle.
   double start = settings.start;

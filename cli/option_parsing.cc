@@ -252,6 +252,47 @@ std::string NoSuchFileMessage(const std::string& path) {
   return message + "; did you mean " + QuotedAlternatives(nearest) + "?";
 }
 
+// ", column C (counted in characters)" of the invisible character `message` quotes from `text`, or "".
+std::string InvisibleColumn(const std::string& text, const std::string& message) {
+  const std::size_t column = InvisibleCharacterColumn(text, message);
+  return column == 0 ? "" : ", column " + std::to_string(column) + " (counted in characters)";
+}
+
+// "command line, argument N, column C (counted in characters): " for the
+// first argument whose invisible character `message` quotes, or "".
+std::string ArgumentPlace(const std::vector<std::string>& arguments, const std::string& message) {
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    const std::string column = InvisibleColumn(arguments[i], message);
+    if (!column.empty()) return "command line, argument " + std::to_string(i + 1) + column + ": ";
+  }
+  return "";
+}
+
+// The text's lines without their line ends (LF, CR LF), and without the
+// byte order mark that may start a file (ParseIniText skips it; an editor
+// does not show it).
+std::vector<std::string> SplitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+    start = end + 1;
+  }
+  return lines;
+}
+
+// "scene file FILE, line N[, column C (counted in characters)]: " + message.
+std::string AtFileLine(const std::string& path, const std::vector<std::string>& lines, int line,
+                       const std::string& message) {
+  const std::string column =
+      line >= 1 && line <= static_cast<int>(lines.size()) ? InvisibleColumn(lines[line - 1], message) : "";
+  return "scene file " + path + ", line " + std::to_string(line) + column + ": " + message;
+}
+
 void StoreSceneFile(const std::string& path, const CommandLineSpec& spec, const po::options_description& options,
                     po::variables_map* values, OptionSources* sources) {
   std::string text, error;
@@ -267,18 +308,21 @@ void StoreSceneFile(const std::string& path, const CommandLineSpec& spec, const 
 
 std::string OptionSources::Describe(const UsageError& error) const {
   const auto found = file_lines.find(error.option());
-  if (error.option().empty() || found == file_lines.end()) return ReadableMessage(error.what());
-  return ReadableMessage("scene file " + scene_file + ", line " + std::to_string(found->second) + ": " + error.what());
+  if (error.option().empty() || found == file_lines.end()) {
+    return ReadableMessage(ArgumentPlace(arguments, error.what()) + error.what());
+  }
+  return ReadableMessage(AtFileLine(scene_file, file_text, found->second, error.what()));
 }
 
 void StoreSceneText(const std::string& text, const std::string& path, const CommandLineSpec& spec,
                     const po::options_description& options, po::variables_map* values, OptionSources* sources) {
   const std::string file = "scene file " + path;
-  const auto at = [&](int line) { return file + ", line " + std::to_string(line) + ": "; };
+  const std::vector<std::string> lines = SplitLines(text);
+  const auto at = [&](int line, const std::string& message) { return AtFileLine(path, lines, line, message); };
   std::vector<IniEntry> entries;
   IniError syntax;
   if (!ParseIniText(text, &entries, &syntax)) {
-    throw UsageError((syntax.line == 0 ? file + ": " : at(syntax.line)) + syntax.message);
+    throw UsageError(syntax.line == 0 ? file + ": " + syntax.message : at(syntax.line, syntax.message));
   }
   if (entries.empty()) {
     const bool blank = text.find_first_not_of(" \t\r\n") == std::string::npos;
@@ -293,26 +337,27 @@ void StoreSceneText(const std::string& text, const std::string& path, const Comm
   for (const IniEntry& entry : entries) {
     const std::string name = entry.Name();
     if (entry.section.empty()) {
-      throw UsageError(at(entry.line) + "'" + entry.key +
-                       "' is outside any section (a scene file needs [section] before key = value)" +
-                       DidYouMean(SuggestNames(name, known), ""));
+      throw UsageError(at(entry.line, "'" + entry.key +
+                                          "' is outside any section (a scene file needs [section] before key = value)" +
+                                          DidYouMean(SuggestNames(name, known), "")));
     }
     const po::option_description* option = options.find_nothrow(name, false);
     if (option == nullptr && InIgnoredSection(entry.section, spec)) continue;
     if (option == nullptr) {
-      throw UsageError(at(entry.line) + "unrecognised option '" + name + "'" +
-                       DidYouMean(SuggestNames(name, known), ""));
+      throw UsageError(
+          at(entry.line, "unrecognised option '" + name + "'" + DidYouMean(SuggestNames(name, known), "")));
     }
     const auto [previous, inserted] = first_line.emplace(name, entry.line);
     if (!inserted) {
-      throw UsageError(at(entry.line) + name + " is given twice (first on line " + std::to_string(previous->second) +
-                       "); give it once");
+      throw UsageError(at(
+          entry.line, name + " is given twice (first on line " + std::to_string(previous->second) + "); give it once"));
     }
     const std::string problem = ValueTextProblem(*option, name, entry.value);
-    if (!problem.empty()) throw UsageError(at(entry.line) + problem);
+    if (!problem.empty()) throw UsageError(at(entry.line, problem));
     taken.push_back(&entry);
   }
   sources->scene_file = path;
+  sources->file_text = lines;
   for (const IniEntry* entry : taken) {
     const std::string name = entry->Name();
     // The command line's value stands (store() skips this one).
@@ -325,9 +370,9 @@ void StoreSceneText(const std::string& text, const std::string& path, const Comm
     try {
       po::store(parsed, *values);
     } catch (const po::invalid_option_value& error) {
-      throw UsageError(at(entry->line) + NameAndValue(name, entry->value) + ": " + ExpectedKind(options, name));
+      throw UsageError(at(entry->line, NameAndValue(name, entry->value) + ": " + ExpectedKind(options, name)));
     } catch (const po::error& error) {
-      throw UsageError(at(entry->line) + name + ": " + error.what());
+      throw UsageError(at(entry->line, name + ": " + error.what()));
     }
     if (!overridden) sources->file_lines[name] = entry->line;
   }
@@ -338,6 +383,7 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const argv[], const Com
   po::options_description all;
   all.add(GeneralOptions(spec)).add(options);
   ParsedCommandLine parsed;
+  parsed.sources.arguments.assign(argv, argv + argc);
   if (HelpRequested(argc, argv)) {
     PrintHelp(spec, all, help_output);
     parsed.help_printed = true;
@@ -356,7 +402,10 @@ ParsedCommandLine ParseCommandLine(int argc, const char* const argv[], const Com
     CheckCommandLineOptions(options_given, all);
     po::store(options_given, parsed.values);
   } catch (const po::error& error) {
-    throw UsageError(DescribeBoostError(error, all));
+    const std::string message = DescribeBoostError(error, all);
+    throw UsageError(ArgumentPlace(parsed.sources.arguments, message) + message);
+  } catch (const UsageError& error) {
+    throw UsageError(ArgumentPlace(parsed.sources.arguments, error.what()) + error.what());
   }
   if (parsed.values.count("scene")) {
     parsed.scene_file = parsed.values["scene"].as<std::string>();

@@ -34,11 +34,17 @@ struct CommandLineSpec {
 struct OptionSources {
   std::string scene_file;                 // --scene FILE as given; empty when none
   std::map<std::string, int> file_lines;  // option -> line of the file whose value was used
+  std::vector<std::string> file_text;     // the scene file's lines, for the column of an invisible character
+  std::vector<std::string> arguments;     // the command's arguments; arguments[0] is the command's name
 
   // error.what(), prefixed "scene file FILE, line N: " when error.option()
   // took its value from the scene file (the command line wins, so an option
   // given in both is the command line's), as ReadableMessage shows it
-  // (io/message_text.h: invisible characters named, long runs cut).
+  // (io/message_text.h: invisible characters named, long runs cut). When the
+  // message quotes an invisible character of that line, or of a command-line
+  // argument, its place is said: "scene file FILE, line 4, column 9 (counted
+  // in characters): " or "command line, argument 3, column 4 (counted in
+  // characters): " (argument 1 is the command's name, as $1 of a shell).
   std::string Describe(const UsageError& error) const;
 };
 

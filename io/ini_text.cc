@@ -18,8 +18,9 @@ std::string Hex(unsigned char byte) {
   return buffer;
 }
 
+// `column` counts the characters before the byte (as an editor shows the line), from 0.
 std::string Position(int line, std::size_t column) {
-  return "on line " + std::to_string(line) + ", column " + std::to_string(column + 1);
+  return "on line " + std::to_string(line) + ", column " + std::to_string(column + 1) + ", counted in characters";
 }
 
 // The length of the well-formed UTF-8 sequence starting at text[i], or 0
@@ -53,12 +54,13 @@ std::size_t Utf8SequenceLength(std::string_view text, std::size_t i) {
 // Refuses what is not text, naming the first offending byte and where it is.
 bool CheckIsText(std::string_view text, IniError* error) {
   int line = 1;
-  std::size_t line_start = 0;
+  std::size_t column = 0;  // characters before text[i] on its line
   for (std::size_t i = 0; i < text.size();) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c == '\n') {
       ++line;
-      line_start = ++i;
+      ++i;
+      column = 0;
       continue;
     }
     if (c < 0x80) {
@@ -66,19 +68,21 @@ bool CheckIsText(std::string_view text, IniError* error) {
       if ((c < 0x20 && c != '\t' && !crlf) || c == 0x7F) {
         error->line = 0;
         error->message = "is not a text file (" + (c == 0 ? std::string("NUL byte") : "control character " + Hex(c)) +
-                         " " + Position(line, i - line_start) + ")";
+                         " " + Position(line, column) + ")";
         return false;
       }
       ++i;
+      ++column;
       continue;
     }
     const std::size_t length = Utf8SequenceLength(text, i);
     if (length == 0) {
       error->line = 0;
-      error->message = "is not UTF-8 text (byte " + Hex(c) + " " + Position(line, i - line_start) + ")";
+      error->message = "is not UTF-8 text (byte " + Hex(c) + " " + Position(line, column) + ")";
       return false;
     }
     i += length;
+    ++column;
   }
   return true;
 }

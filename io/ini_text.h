@@ -36,9 +36,9 @@ struct IniError {
 //  * a blank or comment-only line is nothing.
 // Refused with IniError (first problem only; `entries` then holds the lines
 // before it):
-//   line 0: "is not a text file (NUL byte on line 2, column 5)", the same for
+//   line 0: "is not a text file (NUL byte on line 2, column 5, counted in characters)", the same for
 //     another control character ("control character 0x1b"), and "is not UTF-8
-//     text (byte 0xff on line 3, column 1)" for invalid UTF-8 (overlong forms,
+//     text (byte 0xff on line 3, column 1, counted in characters)" for invalid UTF-8 (overlong forms,
 //     surrogates, code points above U+10FFFF, truncated sequences);
 //   line N: "'nu 0.3' is neither a [section] header nor key = value",
 //     "'[]' names no section", "'= 0.3' has no key before '='".

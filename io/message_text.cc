@@ -45,14 +45,47 @@ const char* InvisibleName(std::uint32_t c) {
     case 0x7F: return "delete";
     case 0xA0: return "no-break space";
     case 0xAD: return "soft hyphen";
+    case 0x034F: return "combining grapheme joiner";
+    case 0x061C: return "arabic letter mark";
+    case 0x115F:
+    case 0x1160:
+    case 0x3164:
+    case 0xFFA0: return "hangul filler";
+    case 0x1680: return "ogham space mark";
+    case 0x180E: return "mongolian vowel separator";
+    case 0x2000: return "en quad";
+    case 0x2001: return "em quad";
+    case 0x2002: return "en space";
+    case 0x2003: return "em space";
+    case 0x2004: return "three-per-em space";
+    case 0x2005: return "four-per-em space";
+    case 0x2006: return "six-per-em space";
+    case 0x2007: return "figure space";
+    case 0x2008: return "punctuation space";
+    case 0x2009: return "thin space";
+    case 0x200A: return "hair space";
     case 0x200B: return "zero width space";
     case 0x200C: return "zero width non-joiner";
     case 0x200D: return "zero width joiner";
+    case 0x200E: return "left-to-right mark";
+    case 0x200F: return "right-to-left mark";
+    case 0x2028: return "line separator";
+    case 0x2029: return "paragraph separator";
+    case 0x202F: return "narrow no-break space";
+    case 0x205F: return "medium mathematical space";
     case 0x2060: return "word joiner";
+    case 0x3000: return "ideographic space";
     case 0xFEFF: return "byte order mark";
     default: break;
   }
   if (c < 0x20 || (c >= 0x80 && c < 0xA0)) return "control character";
+  // Bidirectional embeddings and isolates (U+202A..U+202E, U+2066..U+2069),
+  // invisible operators (U+2061..U+2064), other format characters
+  // (U+206A..U+206F) and the interlinear annotation marks (U+FFF9..U+FFFB).
+  if ((c >= 0x202A && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069)) return "bidirectional control";
+  if ((c >= 0x2061 && c <= 0x2064) || (c >= 0x206A && c <= 0x206F) || (c >= 0xFFF9 && c <= 0xFFFB)) {
+    return "invisible format character";
+  }
   return nullptr;
 }
 
@@ -101,6 +134,19 @@ std::string ReadableMessage(const std::string& text) {
     at += length;
   }
   return CutLongRuns(named);
+}
+
+std::size_t InvisibleCharacterColumn(const std::string& line, const std::string& message) {
+  std::size_t at = 0;
+  for (std::size_t column = 1; at < line.size(); ++column) {
+    std::uint32_t c = 0;
+    const int length = DecodeUtf8(line, at, &c);
+    const std::size_t size = length == 0 ? 1 : static_cast<std::size_t>(length);
+    const bool named = length != 0 && InvisibleName(c) != nullptr;
+    if (named && message.find(line.substr(at, size)) != std::string::npos) return column;
+    at += size;
+  }
+  return 0;
 }
 
 }  // namespace platebif

@@ -19,6 +19,13 @@ inline constexpr std::size_t kLongestShownRun = 120;
 inline constexpr std::size_t kShownPrefix = 60;
 std::string ReadableMessage(const std::string& text);
 
+// Where an invisible character a message quotes stands in the text it came
+// from (a scene file's line, a command-line argument): the 1-based column,
+// counted in characters (code points; a byte that is not UTF-8 counts one),
+// of the first UTF-8 character of `line` that ReadableMessage names and whose bytes
+// `message` contains; 0 if there is none.
+std::size_t InvisibleCharacterColumn(const std::string& line, const std::string& message);
+
 }  // namespace platebif
 
 #endif  // PLATEBIF_IO_MESSAGE_TEXT_H_

@@ -60,6 +60,17 @@ bool RitzSettings::IsValid(std::string* error) const {
       return fail("ritz.ny = " + std::to_string(ny) + ": the graded basis of degree " + std::to_string(p) +
                   " needs ritz.ny = 1 (strip) or ritz.ny >= degree + 2 = " + std::to_string(p + 2));
     }
+    // Layers of width grading^k that underflow or merge with their
+    // neighbours in double precision leave no strictly increasing breakpoints.
+    const bool representable = GradedClampedFreeOptions(nx, p, GradedGrading()).IsValid(nullptr) &&
+                               (ny == 1 || GradedFreeFreeOptions(ny, p, GradedGrading()).IsValid(nullptr));
+    if (!representable) {
+      return fail("ritz.grading = " + FormatForReport(grading, 17) +
+                  ": the graded layers' widths grading^k underflow or merge in double precision at ritz.nx = " +
+                  std::to_string(nx) + ", ritz.ny = " + std::to_string(ny) +
+                  "; use a grading closer to 1 (0 gives the default " + FormatForReport(kGradedDefaultGrading, 15) +
+                  ") or fewer functions");
+    }
   }
   if (basis == RitzBasisKind::kEnriched) {
     if (ny < 2) {

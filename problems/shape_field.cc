@@ -75,10 +75,18 @@ bool ParseShapeGrid(const std::string& text, ShapeGrid* grid, std::string* error
   long long values[2] = {0, 0};
   const std::string* fields[2] = {&first, &second};
   bool ok = !first.empty() && !second.empty() && extra.empty();
+  bool too_long = false;  // an integer of more than 6 digits: beyond the range, whatever its value
   for (int k = 0; ok && k < 2; ++k) {
-    ok = !fields[k]->empty() && fields[k]->find_first_not_of("0123456789") == std::string::npos &&
-         fields[k]->size() <= 6;
-    if (ok) values[k] = std::stoll(*fields[k]);
+    ok = !fields[k]->empty() && fields[k]->find_first_not_of("0123456789") == std::string::npos;
+    too_long = too_long || (ok && fields[k]->size() > 6);
+    if (ok && !too_long) values[k] = std::stoll(*fields[k]);
+  }
+  if (ok && too_long) {
+    if (error) {
+      *error = "output.grid = " + text +
+               ": NX and NY must be integers with 2 <= NX, NY <= " + std::to_string(kMaxGridPoints);
+    }
+    return false;
   }
   if (!ok) {
     if (error) {

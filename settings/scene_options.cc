@@ -172,6 +172,16 @@ Scene BuildScene(const po::variables_map& values) {
     } else {
       scene.model.hub_radius_ratio = GivenOption<double>(values, "motion.r").value_or(scene.model.hub_radius_ratio);
     }
+    // The load functional is G[W] = G_0[W] + r G_1[W] (docs/model.md 3): r
+    // beyond the load's bound overflows it as such a load would.
+    const double r = scene.model.hub_radius_ratio;
+    if (!(std::isfinite(r) && std::abs(r) <= kLargestLoad)) {
+      const bool physical = scene.has_physical_hub;
+      Fail(physical ? "motion.R" : "motion.r", FormatOptionValue(physical ? scene.hub_radius : r),
+           (physical ? "gives r = R / a = " + FormatOptionValue(r) + "; " : std::string()) +
+               "the hub radius ratio must satisfy |r| <= 1e100 (beyond, the load matrix G is not representable in "
+               "double precision)");
+    }
   }
   const std::string physical_name = scene.kind == SceneKind::kTranslation ? "motion.A" : "motion.Omega";
   const std::string dimensionless_name = scene.kind == SceneKind::kTranslation ? "motion.p" : "motion.gamma2";
@@ -182,6 +192,17 @@ Scene BuildScene(const po::variables_map& values) {
     CheckLoadRepresentable(scene.load, physical ? physical_name : dimensionless_name,
                            physical ? FormatOptionValue(*physical) : FormatOptionValue(scene.load),
                            physical.has_value(), dimensionless_name);
+    const double r = scene.model.hub_radius_ratio;
+    if (scene.kind == SceneKind::kRotation && std::abs(scene.load) * (1.0 + std::abs(r)) > kLargestLoad) {
+      const std::string load_name = physical ? physical_name : dimensionless_name;
+      const std::string hub = scene.has_physical_hub ? "motion.R = " + FormatOptionValue(scene.hub_radius)
+                                                     : "motion.r = " + FormatOptionValue(r);
+      throw UsageError(load_name,
+                       load_name + " = " + FormatOptionValue(physical ? *physical : scene.load) + ", " + hub +
+                           ": gamma2 (1 + |r|) = " + FormatOptionValue(std::abs(scene.load) * (1.0 + std::abs(r))) +
+                           " must be <= 1e100 (beyond, K_T = K_b + gamma2 G is not representable in "
+                           "double precision)");
+    }
   }
   // Reached only by extreme inputs (a ratio that overflows, say): the checks
   // above already cover every option on its own.

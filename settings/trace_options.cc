@@ -101,6 +101,17 @@ void CheckBuilderOptions(const po::variables_map& values, const BifurcationDiagr
   if (spec->name == "continuation.depth" && GivenOption<int>(values, "depth")) {
     throw UsageError("depth", "--depth = " + std::to_string(builder.max_depth) + ": " + spec->rule);
   }
+  const bool initial = field == "continuation.ds_initial";
+  const bool defaulted_step = (initial && !GivenOption<double>(values, "continuation.ds") &&
+                               !GivenOption<double>(values, "continuation.ds_max")) ||
+                              (field == "continuation.ds_max" && !GivenOption<double>(values, "continuation.ds_max"));
+  if (defaulted_step && GivenOption<double>(values, "continuation.ds_min")) {
+    // The step's default derives from the load range; the option the user set is ds_min.
+    throw UsageError("continuation.ds_min",
+                     "continuation.ds_min = " + OptionValueText(values, "continuation.ds_min") +
+                         ": must be <= " + spec->name + " = " + FormatOptionValue(initial ? c.ds_initial : c.ds_max) +
+                         (initial ? " (its default, (to - from) / 50)" : " (its default, (to - from) / 20)"));
+  }
   std::string effective;
   if (field == "continuation.ds_initial") effective = FormatOptionValue(c.ds_initial);
   if (field == "continuation.ds_max") effective = FormatOptionValue(c.ds_max);

@@ -391,12 +391,19 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   double best_worst = std::numeric_limits<double>::infinity();
   int solves = 0;
   bool interrupted = false;
+  std::string first_failure;  // the first failed run and why, for a result with no run
   for (const RefinementFamily& family : families) {
     FamilyRuns runs(setup, family, interrupt_requested);
     for (size_t step = 0; step < family.steps.size(); ++step) {
       if (RunWork(family, step, setup) >= reached_work) break;
       bool failed = false;
-      for (const ParitySubspace parity : ParitySubspaces(setup)) failed = failed || !runs.Run(step, parity).success;
+      for (const ParitySubspace parity : ParitySubspaces(setup)) {
+        const ParityRun& run = runs.Run(step, parity);
+        if (!run.success && !failed && first_failure.empty()) {
+          first_failure = family.steps[step].Describe() + ": " + run.message;
+        }
+        failed = failed || !run.success;
+      }
       interrupted = runs.Interrupted();
       if (failed || interrupted) break;  // larger runs of a family that fails fail too (conditioning)
       if (step + 1 < kRunsPerEstimate) continue;
@@ -427,7 +434,7 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
     result.status = EstimatedModes::Status::kNotReached;
   } else {
     result.status = EstimatedModes::Status::kFailed;
-    result.message = "no run of the refinement families succeeded";
+    result.message = "no run of the refinement families succeeded; the first, " + first_failure;
   }
   result.tolerance = tolerance;
   result.solves = solves;

@@ -207,16 +207,19 @@ TEST_F(SceneFileErrors, EmptyFileIsRefused) {
 TEST_F(SceneFileErrors, BinaryFileWithNulIsNotText) {
   const char with_nul[] = "[plate]\nnu = 0.3\0\n";
   const std::string path = Scene("nul.ini", std::string(with_nul, sizeof(with_nul) - 1));
-  ExpectError("modes", path, "scene file " + path + ": is not a text file (NUL byte on line 2, column 9)");
+  ExpectError("modes", path,
+              "scene file " + path + ": is not a text file (NUL byte on line 2, column 9, counted in characters)");
   const std::string escape = Scene("escape.ini", "[plate]\n\x1b[31mnu = 0.3\n");
   ExpectError("modes", escape,
-              "scene file " + escape + ": is not a text file (control character 0x1b on line 2, column 1)");
+              "scene file " + escape +
+                  ": is not a text file (control character 0x1b on line 2, column 1, counted in characters)");
 }
 
 TEST_F(SceneFileErrors, InvalidUtf8IsNotText) {
   // "café" in Latin-1: 0xe9 starts a 3-byte UTF-8 sequence that '\n' breaks.
   const std::string path = Scene("latin1.ini", "[plate]\n# caf\xe9\nnu = 0.3\n");
-  ExpectError("modes", path, "scene file " + path + ": is not UTF-8 text (byte 0xe9 on line 2, column 6)");
+  ExpectError("modes", path,
+              "scene file " + path + ": is not UTF-8 text (byte 0xe9 on line 2, column 6, counted in characters)");
 }
 
 TEST_F(SceneFileErrors, Utf8CommentsByteOrderMarkAndCrlfAreFine) {

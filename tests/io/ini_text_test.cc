@@ -57,16 +57,30 @@ TEST(IniText, AcceptsUtf8AndRefusesWhatIsNotText) {
   const char with_nul[] = "[plate]\nnu\0 = 1\n";
   const IniError nul = ErrorOf(std::string(with_nul, sizeof(with_nul) - 1));
   EXPECT_EQ(nul.line, 0);
-  EXPECT_EQ(nul.message, "is not a text file (NUL byte on line 2, column 3)");
-  EXPECT_EQ(ErrorOf("a\x7f").message, "is not a text file (control character 0x7f on line 1, column 2)");
-  EXPECT_EQ(ErrorOf("a\rb\n").message, "is not a text file (control character 0x0d on line 1, column 2)")
+  EXPECT_EQ(nul.message, "is not a text file (NUL byte on line 2, column 3, counted in characters)");
+  EXPECT_EQ(ErrorOf("a\x7f").message,
+            "is not a text file (control character 0x7f on line 1, column 2, counted in characters)");
+  EXPECT_EQ(ErrorOf("a\rb\n").message,
+            "is not a text file (control character 0x0d on line 1, column 2, counted in characters)")
       << "a lone CR is not a line end";
   // 0xc0 0xaf: overlong '/'; 0xed 0xa0 0x80: the surrogate U+D800;
   // 0xf4 0x90: above U+10FFFF; 0xe2 0x82: truncated at the end.
-  EXPECT_EQ(ErrorOf("#\xC0\xAF").message, "is not UTF-8 text (byte 0xc0 on line 1, column 2)");
-  EXPECT_EQ(ErrorOf("#\xED\xA0\x80").message, "is not UTF-8 text (byte 0xed on line 1, column 2)");
-  EXPECT_EQ(ErrorOf("\n\n#\xF4\x90\x80\x80").message, "is not UTF-8 text (byte 0xf4 on line 3, column 2)");
-  EXPECT_EQ(ErrorOf("#\xE2\x82").message, "is not UTF-8 text (byte 0xe2 on line 1, column 2)");
+  EXPECT_EQ(ErrorOf("#\xC0\xAF").message, "is not UTF-8 text (byte 0xc0 on line 1, column 2, counted in characters)");
+  EXPECT_EQ(ErrorOf("#\xED\xA0\x80").message,
+            "is not UTF-8 text (byte 0xed on line 1, column 2, counted in characters)");
+  EXPECT_EQ(ErrorOf("\n\n#\xF4\x90\x80\x80").message,
+            "is not UTF-8 text (byte 0xf4 on line 3, column 2, counted in characters)");
+  EXPECT_EQ(ErrorOf("#\xE2\x82").message, "is not UTF-8 text (byte 0xe2 on line 1, column 2, counted in characters)");
+}
+
+// "# \xC3\xA9" is "# e-acute": three characters in four bytes, so the
+// control character after it is the fourth character an editor shows.
+TEST(IniText, CountsColumnsInCharactersNotBytes) {
+  EXPECT_EQ(ErrorOf("[plate]\n# \xC3\xA9\x01").message,
+            "is not a text file (control character 0x01 on line 2, column 4, counted in characters)");
+  EXPECT_EQ(ErrorOf("# \xE2\x82\xAC\xF0\x9F\x98\x80\xFF").message,
+            "is not UTF-8 text (byte 0xff on line 1, column 5, counted in characters)")
+      << "a euro sign (3 bytes) and an emoji (4 bytes) are one character each";
 }
 
 TEST(IniText, RefusesMalformedLinesWithTheirNumber) {
