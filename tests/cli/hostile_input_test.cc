@@ -253,6 +253,171 @@ TEST_F(HostileSizes, OverflowingInputsAreNamedInTheUsersTerms) {
             "(12 (1 - nu^2)) = 0 is not a positive double\n");
 }
 
+// Invisible characters, named with their place: the line and the column of a
+// scene file, the argument and the column of the command line, each column
+// counted in characters (a multi-byte character is one column, as an editor
+// shows it). Exit 2, nothing on stdout.
+class HostileText : public CliTest {
+ protected:
+  void ExpectRefused(const RunResult& result, const std::string& message) const {
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_EQ(result.err, message);
+    EXPECT_EQ(result.out, "");
+  }
+};
+
+constexpr const char* kAspectRule =
+    ": not a number (aspect ratio c = b / a [-]; finite, > 0; default 1 (plate.b / plate.a for a physical plate))\n";
+
+TEST_F(HostileText, ANoBreakSpaceAfterASceneValueIsNamedWithItsLineAndColumn) {
+  const std::string scene = WriteFile("nbsp.ini", "[scene]\nkind = rest\n[plate]\nc = 0.5\xC2\xA0\n");
+  ExpectRefused(Run("modes --scene '" + scene + "'"),
+                "platebif modes: scene file " + scene +
+                    ", line 4, column 8 (counted in characters): plate.c = 0.5<U+00A0 no-break space>" + kAspectRule);
+}
+
+TEST_F(HostileText, AByteOrderMarkInTheMiddleIsNamedButTheOneStartingTheFileIsNot) {
+  const std::string scene = WriteFile("bom.ini", "\xEF\xBB\xBF[scene]\nkind = rest\n[plate]\nc =\xEF\xBB\xBF 0.5\n");
+  ExpectRefused(Run("modes --scene '" + scene + "'"),
+                "platebif modes: scene file " + scene +
+                    ", line 4, column 4 (counted in characters): plate.c = <U+FEFF byte order mark> 0.5" + kAspectRule);
+}
+
+TEST_F(HostileText, AZeroWidthSpaceInAKeyIsNamedWithItsColumnInCharacters) {
+  const std::string scene = WriteFile("zwsp.ini", "[plate]\nc\xE2\x80\x8B = 0.5\n");
+  ExpectRefused(Run("modes --scene '" + scene + "'"),
+                "platebif modes: scene file " + scene +
+                    ", line 2, column 2 (counted in characters): unrecognised option 'plate.c<U+200B zero width "
+                    "space>'\n");
+}
+
+TEST_F(HostileText, AnEmSpaceStartingAKeyIsNamed) {
+  const std::string scene = WriteFile("emsp.ini", "[plate]\n\xE2\x80\x83nu = 0.3\n");
+  ExpectRefused(Run("modes --scene '" + scene + "'"),
+                "platebif modes: scene file " + scene +
+                    ", line 2, column 1 (counted in characters): unrecognised option 'plate.<U+2003 em space>nu'\n");
+}
+
+TEST_F(HostileText, AnInvisibleCharacterAfterASectionHeaderIsNamedWithItsColumn) {
+  const std::string scene = WriteFile("header.ini", "[plate]\xE2\x80\x8B\nc = 0.5\n");
+  ExpectRefused(Run("modes --scene '" + scene + "'"),
+                "platebif modes: scene file " + scene +
+                    ", line 1, column 8 (counted in characters): '[plate]<U+200B zero width space>' is neither a "
+                    "[section] header nor key = value\n");
+}
+
+TEST_F(HostileText, ACommandLineValueWithANoBreakSpaceNamesItsArgumentAndColumn) {
+  ExpectRefused(Run("modes --plate.c '0.5\xC2\xA0'"),
+                std::string("platebif modes: command line, argument 3, column 4 (counted in characters): plate.c = "
+                            "0.5<U+00A0 no-break space>") +
+                    kAspectRule);
+}
+
+TEST_F(HostileText, ACommandLineOptionNameWithAZeroWidthSpaceNamesItsColumn) {
+  ExpectRefused(Run("modes '--plate.c\xE2\x80\x8B' 0.5"),
+                "platebif modes: command line, argument 2, column 10 (counted in characters): unrecognised option "
+                "'--plate.c<U+200B zero width space>'\n");
+}
+
+TEST_F(HostileText, ACommandLineColumnCountsAMultiByteCharacterOnce) {
+  // "é" is two bytes, one character: the thin space after "ré" is column 3.
+  ExpectRefused(Run("modes --scene.kind 'r\xC3\xA9\xE2\x80\x89st'"),
+                "platebif modes: command line, argument 3, column 3 (counted in characters): scene.kind = "
+                "ré<U+2009 thin space>st: must be one of rest, translation, rotation\n");
+}
+
+TEST_F(HostileText, ABidirectionalOverrideIsNamed) {
+  ExpectRefused(Run("modes --scene.kind 're\xE2\x80\xAEst'"),
+                "platebif modes: command line, argument 3, column 3 (counted in characters): scene.kind = "
+                "re<U+202E bidirectional control>st: must be one of rest, translation, rotation\n");
+}
+
+// Extremes refused before the work, naming the option the user gave.
+TEST_F(HostileSizes, AGradingWhoseLayersUnderflowIsAUsageError) {
+  const RunResult result = Run("modes --ritz.basis graded --ritz.grading 1e-300 --ritz.nx 10 --ritz.ny 10");
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(result.err,
+            "platebif modes: ritz.grading = 1e-300: the graded layers' widths grading^k underflow or merge in "
+            "double precision at ritz.nx = 10, ritz.ny = 10; use a grading closer to 1 (0 gives the default 0.6) "
+            "or fewer functions\n");
+  EXPECT_EQ(result.out, "");
+}
+
+TEST_F(HostileSizes, AHubRadiusBeyondDoublePrecisionIsNamed) {
+  const RunResult ratio = Run("modes --scene.kind rotation --plate.model strip --motion.r -1e300");
+  EXPECT_EQ(ratio.exit_code, 2) << ratio.err;
+  EXPECT_EQ(ratio.err,
+            "platebif modes: motion.r = -1e+300: the hub radius ratio must satisfy |r| <= 1e100 (beyond, the load "
+            "matrix G is not representable in double precision)\n");
+  const RunResult product = Run("modes --scene.kind rotation --plate.model strip --motion.r 1e90 --motion.gamma2 1e20");
+  EXPECT_EQ(product.exit_code, 2) << product.err;
+  EXPECT_EQ(product.err,
+            "platebif modes: motion.gamma2 = 1e+20, motion.r = 1e+90: gamma2 (1 + |r|) = 1e+110 must be <= 1e100 "
+            "(beyond, K_T = K_b + gamma2 G is not representable in double precision)\n");
+  const RunResult locus =
+      Run("locus --scene.kind rotation --motion.r -2 --plate.model strip --vary r --from -1e300 "
+          "--to -1 --out '" +
+          Path("out") + "'");
+  EXPECT_EQ(locus.exit_code, 2) << locus.err;
+  EXPECT_EQ(locus.err,
+            "platebif locus: --from = -1e+300: r must satisfy |r| <= 1e100 (beyond, the load matrix G is not "
+            "representable in double precision)\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+TEST_F(HostileSizes, ALocusModeAboveTheBasisSizeIsAUsageError) {
+  const std::string base =
+      "locus --scene.kind rotation --motion.r -2 --plate.model strip --ritz.nx 8 --vary r --from -5 --to -1 --out '" +
+      Path("out") + "' --locus.mode ";
+  const RunResult above_n = Run(base + "9");
+  EXPECT_EQ(above_n.exit_code, 2) << above_n.err;
+  EXPECT_EQ(above_n.err,
+            "platebif locus: locus.mode = 9: must be <= n = 8, the size of the basis legendre 8x1 all (n = 8)\n");
+  const RunResult huge = Run(base + "2147483647");
+  EXPECT_EQ(huge.exit_code, 2) << huge.err;
+  EXPECT_EQ(huge.err, "platebif locus: locus.mode = 2147483647: must be <= 1000 (at most n, the basis size)\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+TEST_F(HostileSizes, ASmallestStepAboveTheDefaultLargestNamesTheOptionGiven) {
+  // The default ds_max is (to - from) / 20 = 9 / 20 = 0.45.
+  const RunResult result =
+      Run("trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 9 --continuation.ds_min 1 "
+          "--out '" +
+          Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(result.err,
+            "platebif trace: continuation.ds_min = 1: must be <= continuation.ds_max = 0.45 (its default, (to - "
+            "from) / 20)\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+TEST_F(HostileSizes, AShapeGridOfSevenDigitsIsOutOfRangeNotMalformed) {
+  const RunResult result =
+      Run("trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 9 --shapes --output.grid "
+          "1000000,1000000 --out '" +
+          Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(result.err,
+            "platebif trace: output.grid = 1000000,1000000: NX and NY must be integers with 2 <= NX, NY <= 1001\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+// A plate so narrow that no discretization stays definite in double
+// precision (c = 1e-4): refused as a numerical failure with the reason, never
+// reported as an unstable plate at rest.
+TEST_F(HostileSizes, ANarrowPlateAtRestIsRefusedWithTheReasonNeverUnstable) {
+  const RunResult result = Run("modes --scene.kind rest --plate.c 1e-4");
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_EQ(result.err.rfind("platebif modes: numerical failure: no run of the refinement families succeeded; the "
+                             "first, ",
+                             0),
+            0u)
+      << result.err;
+  EXPECT_NE(result.err.find("internal consistency failure"), std::string::npos) << result.err;
+  EXPECT_EQ(result.out, "");
+}
+
 // The false instability of the graded 36 x 60 degree-14 basis (scaled
 // condition bounds small, but varpi_1^2 = -7.1e5 for a plate at rest): exit 3
 // with the reason, never exit 0 with an unstable plate.
