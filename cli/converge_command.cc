@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <unistd.h>
 #include <string>
@@ -48,7 +49,11 @@ CommandLineSpec ConvergeCommandSpec() {
 }
 
 // Writes the data and the script into `directory` (created if missing) and runs gnuplot there.
-bool WritePlot(const ConvergeReport& report, const std::string& directory, std::string* error) {
+// *data_written: the data and the script are in `directory` (the pictures
+// may still have failed).
+bool WritePlot(const ConvergeReport& report, const std::string& directory, const std::string& shown_directory,
+               bool* data_written, std::string* error) {
+  *data_written = false;
   std::error_code code;
   std::filesystem::create_directories(directory, code);
   if (code) {
@@ -61,9 +66,10 @@ bool WritePlot(const ConvergeReport& report, const std::string& directory, std::
                            ConvergePlotScript(report, "convergence.dat", "convergence"), error)) {
     return false;
   }
+  *data_written = true;
   const std::string gnuplot = FindGnuplot();
   if (gnuplot.empty()) {
-    *error = GnuplotMissingMessage() + "; the data and script are in " + directory;
+    *error = GnuplotMissingMessage() + "; the data and script are in " + shown_directory;
     return false;
   }
   std::string messages;
@@ -117,6 +123,16 @@ int RunConvergeCommand(int argc, char** argv) {
     std::cerr << "platebif converge: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
+  // --plot DIR is an output directory (io/atomic_file.h), refused before the work
+  // when it is a file or a directory platebif did not write.
+  std::optional<StagingDirectory> plot_staging;
+  if (!plot_directory.empty()) {
+    std::string error;
+    if (!plot_staging.emplace(plot_directory).Open(true, &error)) {
+      std::cerr << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
+      return plot_staging->refused() ? kExitBadInput : kExitFailure;
+    }
+  }
   const InterruptSignal interrupt;
   options.interrupt_requested = interrupt.Poll();
   if (isatty(STDERR_FILENO) == 1) {
@@ -148,7 +164,9 @@ int RunConvergeCommand(int argc, char** argv) {
   }
   if (!plot_directory.empty()) {
     std::string error;
-    if (!WritePlot(report, plot_directory, &error)) {
+    bool data_written = false;
+    const bool drawn = WritePlot(report, plot_staging->path(), plot_directory, &data_written, &error);
+    if ((data_written && !plot_staging->Commit(&error)) || !drawn) {
       std::cerr << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
       return kExitFailure;
     }

@@ -1,11 +1,13 @@
 #include "cli/modes_command.h"
 
 #include <iostream>
+#include <optional>
 
 #include "cli/exit_codes.h"
 #include "cli/interrupt_signal.h"
 #include "cli/modes_report.h"
 #include "cli/option_parsing.h"
+#include "io/atomic_file.h"
 #include "io/usage_error.h"
 #include "output/shape_sets.h"
 #include "problems/plate_basis.h"
@@ -76,6 +78,17 @@ int RunModesCommand(int argc, char** argv) {
     std::cerr << "platebif modes: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
+  // --shapes DIR is an output directory (io/atomic_file.h), refused before the
+  // work when it is a file or a directory platebif did not write; written
+  // whole into a hidden sibling and renamed into place.
+  std::optional<StagingDirectory> shapes_staging;
+  if (!shapes_directory.empty()) {
+    std::string error;
+    if (!shapes_staging.emplace(shapes_directory).Open(true, &error)) {
+      std::cerr << "platebif modes: --shapes " << shapes_directory << ": " << error << "\n";
+      return shapes_staging->refused() ? kExitBadInput : kExitFailure;
+    }
+  }
   // Every value with its error estimate (studies/estimated_modes.h): from
   // --tol, the default tolerance, or the scene's own ritz sizes.
   // The runs, their assembly and their eigensolves poll the signal (main holds the handler).
@@ -114,7 +127,8 @@ int RunModesCommand(int argc, char** argv) {
   if (!shapes_directory.empty()) {
     const ShapeWriter writer(report.setup.scene, report.setup.ritz, model.basis(), grid);
     std::string error;
-    if (!writer.WriteAll(shapes_directory, StraightPlateShapes(report.modes, report.setup.scene.load), &error)) {
+    if (!writer.WriteAll(shapes_staging->path(), StraightPlateShapes(report.modes, report.setup.scene.load), &error) ||
+        !shapes_staging->Commit(&error)) {
       std::cerr << "platebif modes: --shapes " << shapes_directory << ": " << error << "\n";
       return kExitFailure;
     }

@@ -160,6 +160,50 @@ TEST_F(HostileOutput, ForceReplacesPlatebifsOwnResult) {
   EXPECT_EQ(entries, 4) << "quick.ini, out, stdout and stderr: no hidden copy left";
 }
 
+// modes --shapes DIR and converge --plot DIR write output directories too:
+// never into a directory of someone's own files, never over a regular file,
+// refused before the work (exit 2, nothing on stdout, nothing changed).
+TEST_F(HostileOutput, ShapesAndConvergePicturesNeverWriteIntoAForeignDirectory) {
+  fs::create_directories(Path("thesis"));
+  const std::string chapter = WriteFile("thesis/index.json", "my own index");
+  const std::string refusal = Path("thesis") + " is a directory platebif did not write (it has no .platebif-output)";
+  const RunResult shapes =
+      Run("modes --scene.kind rest --plate.model strip --ritz.nx 6 --shapes '" + Path("thesis") + "'");
+  EXPECT_EQ(shapes.exit_code, 2) << shapes.err;
+  EXPECT_EQ(shapes.err.rfind("platebif modes: --shapes " + Path("thesis") + ": " + refusal, 0), 0u) << shapes.err;
+  EXPECT_EQ(shapes.out, "");
+  const RunResult plot = Run("converge --scene.kind translation --plate.model strip --plot '" + Path("thesis") + "'");
+  EXPECT_EQ(plot.exit_code, 2) << plot.err;
+  EXPECT_EQ(plot.err.rfind("platebif converge: --plot " + Path("thesis") + ": " + refusal, 0), 0u) << plot.err;
+  EXPECT_EQ(plot.out, "") << "refused before the study";
+  EXPECT_EQ(ReadFile(chapter), "my own index");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(Path("thesis"))) ++entries;
+  EXPECT_EQ(entries, 1) << "nothing written into it";
+}
+
+TEST_F(HostileOutput, ShapesNeverReplaceARegularFileAndReplaceTheirOwnDirectory) {
+  const std::string file = WriteFile("notes.txt", "my notes");
+  const RunResult refused = Run("modes --scene.kind rest --plate.model strip --ritz.nx 6 --shapes '" + file + "'");
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_EQ(
+      refused.err.rfind(
+          "platebif modes: --shapes " + file + ": " + file + " is a file, not an output directory of platebif", 0),
+      0u)
+      << refused.err;
+  EXPECT_EQ(refused.out, "");
+  EXPECT_EQ(ReadFile(file), "my notes");
+  const std::string shapes = "modes --scene.kind rest --plate.model strip --ritz.nx 6 --shapes '" + Path("own") + "'";
+  ASSERT_EQ(Run(shapes).exit_code, 0);
+  EXPECT_TRUE(fs::exists(fs::path(Path("own")) / ".platebif-output"));
+  const RunResult again = Run(shapes);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(fs::exists(fs::path(Path("own")) / "index.json"));
+  for (const auto& entry : fs::directory_iterator(directory_)) {
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+  }
+}
+
 TEST_F(HostileOutput, AnUnwritableOutputIsAnEnvironmentFailureNamingThePath) {
   const RunResult result = Run("trace --scene '" + Scene() + "' --out /proc/platebif_no_such/out");
   EXPECT_EQ(result.exit_code, 1) << result.err;
