@@ -71,6 +71,7 @@ platebif_add_tests(platebif_output_tests LAYER platebif_output
 platebif_add_tests(platebif_cli_tests LAYER platebif_cli
   cli/converge_cli_test.cc
   cli/default_accuracy_cli_test.cc
+  cli/exit_code_table_test.cc
   cli/expected_output_test.cc
   cli/hostile_input_test.cc
   cli/install_cli_test.cc
