@@ -157,15 +157,24 @@ int RunConvergeCommand(int argc, char** argv) {
     std::cerr << "platebif converge: numerical failure: " << report.summary.message << "\n";
     return kExitNumerical;
   }
+  // The pictures before the report: a signal while gnuplot runs stops it, and
+  // then nothing is printed and the staging directory goes.
+  std::string error;
+  bool data_written = false, drawn = true;
+  if (!plot_directory.empty()) {
+    drawn = WritePlot(report, plot_staging->path(), plot_directory, &data_written, &error);
+    if (InterruptSignal::Pending()) {
+      std::cerr << "platebif converge: interrupted by " << InterruptSignal::PendingName()
+                << " while the pictures were drawn; stopped gnuplot; nothing written\n";
+      return kExitInterrupted;
+    }
+  }
   if (json) {
     WriteConvergeJson(report, std::cout);
   } else {
     WriteConvergeText(report, std::cout);
   }
   if (!plot_directory.empty()) {
-    std::string error;
-    bool data_written = false;
-    const bool drawn = WritePlot(report, plot_staging->path(), plot_directory, &data_written, &error);
     if ((data_written && !plot_staging->Commit(&error)) || !drawn) {
       std::cerr << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
       return kExitFailure;
