@@ -101,11 +101,21 @@ std::string CutLongRuns(const std::string& text) {
   std::size_t run_start = 0;
   for (std::size_t i = 0; i <= text.size(); ++i) {
     if (i < text.size() && text[i] != ' ') continue;
-    const std::size_t length = i - run_start;
+    std::size_t length = i - run_start;
     if (length > kLongestShownRun) {
-      std::size_t shown = kShownPrefix;
+      // The quotes and punctuation around the run belong to the message
+      // ("'KEY'", "VALUE: must be ..."), not to the value it counts.
+      const bool opened = std::string("'(").find(text[run_start]) != std::string::npos;
+      const bool closed = std::string(":;,)'").find(text[i - 1]) != std::string::npos;
+      if (opened) {
+        cut += text[run_start++];
+        --length;
+      }
+      if (closed) --length;
+      std::size_t shown = kShownPrefix - (opened ? 1 : 0);
       while (shown > 0 && (static_cast<unsigned char>(text[run_start + shown]) & 0xC0) == 0x80) --shown;
       cut += text.substr(run_start, shown) + "...(" + std::to_string(length) + " bytes)";
+      if (closed) cut += text[i - 1];
     } else {
       cut += text.substr(run_start, length);
     }

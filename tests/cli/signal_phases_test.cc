@@ -210,43 +210,45 @@ TEST_F(SignalPhases, PlotKilledTakesGnuplotAlongAndTheNextPlotRemovesTheStaging)
   }
 }
 
-// converge --plot, sent SIGTERM while its (hanging) gnuplot runs: gnuplot is
-// stopped, nothing is printed, the picture directory is not created.
+// converge --plot, sent SIGINT or SIGTERM while its (hanging) gnuplot runs:
+// gnuplot is stopped, nothing is printed, the picture directory is not created.
 TEST_F(SignalPhases, ConvergePicturesStopGnuplotAndPrintNothing) {
-  const std::string bin = Path("bin"), pid_file = Path("gnuplot.pid");
+  const std::string bin = Path("bin");
   fs::create_directories(bin);
-  std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
-  fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
-  const std::string out = Path("stdout"), err = Path("stderr"), pictures = Path("pictures");
-  const pid_t child = fork();
-  if (child == 0) {
-    const std::string path = bin + ":" + std::getenv("PATH");
-    setenv("PATH", path.c_str(), 1);
-    freopen(out.c_str(), "w", stdout);
-    freopen(err.c_str(), "w", stderr);
-    execl(PLATEBIF_EXECUTABLE, PLATEBIF_EXECUTABLE, "converge", "--scene.kind", "translation", "--plate.model", "strip",
-          "--plot", pictures.c_str(), nullptr);
-    _exit(127);
-  }
-  for (int wait = 0; wait < 400 && !fs::exists(pid_file); ++wait) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(fs::exists(pid_file)) << ReadFile(err);
-  const pid_t gnuplot = static_cast<pid_t>(std::stol(ReadFile(pid_file)));
-  kill(child, SIGTERM);
-  int status = 0;
-  waitpid(child, &status, 0);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << ReadFile(err);
-  EXPECT_EQ(ReadFile(err),
-            "platebif converge: interrupted by SIGTERM while the pictures were drawn; stopped gnuplot; nothing "
-            "written\n");
-  EXPECT_EQ(ReadFile(out), "");
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  EXPECT_FALSE(Alive(gnuplot)) << "gnuplot orphaned";
-  EXPECT_FALSE(fs::exists(pictures));
-  for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
-    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+  for (const auto& [signal_number, name] : {std::pair<int, std::string>{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}}) {
+    const std::string pid_file = Path("gnuplot-" + name + ".pid");
+    std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
+    fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
+    const std::string out = Path("stdout"), err = Path("stderr"), pictures = Path("pictures");
+    const pid_t child = fork();
+    if (child == 0) {
+      const std::string path = bin + ":" + std::getenv("PATH");
+      setenv("PATH", path.c_str(), 1);
+      freopen(out.c_str(), "w", stdout);
+      freopen(err.c_str(), "w", stderr);
+      execl(PLATEBIF_EXECUTABLE, PLATEBIF_EXECUTABLE, "converge", "--scene.kind", "translation", "--plate.model",
+            "strip", "--plot", pictures.c_str(), nullptr);
+      _exit(127);
+    }
+    for (int wait = 0; wait < 400 && !fs::exists(pid_file); ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(fs::exists(pid_file)) << ReadFile(err);
+    const pid_t gnuplot = static_cast<pid_t>(std::stol(ReadFile(pid_file)));
+    kill(child, signal_number);
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << ReadFile(err);
+    EXPECT_EQ(ReadFile(err), "platebif converge: interrupted by " + name +
+                                 " while the pictures were drawn; stopped gnuplot; nothing written\n");
+    EXPECT_EQ(ReadFile(out), "");
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_FALSE(Alive(gnuplot)) << "gnuplot orphaned";
+    EXPECT_FALSE(fs::exists(pictures));
+    for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
+      EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+    }
   }
 }
 

@@ -24,7 +24,12 @@ TEST(ReadableMessage, KeepsOrdinaryTextAndUnicodeSymbols) {
 TEST(ReadableMessage, CutsARunLongerThanItsLimit) {
   const std::string key(500000, 'k');
   const std::string shown = ReadableMessage("unrecognised option '" + key + "' (see --help)");
-  EXPECT_EQ(shown, "unrecognised option '" + std::string(kShownPrefix - 1, 'k') + "...(500002 bytes) (see --help)");
+  EXPECT_EQ(shown, "unrecognised option '" + std::string(kShownPrefix - 1, 'k') + "...(500000 bytes)' (see --help)")
+      << "the quotes are the message's: kept, and not counted";
+  const std::string value(100000, '1');
+  EXPECT_EQ(ReadableMessage("plate.c = " + value + ": too large"),
+            "plate.c = " + std::string(kShownPrefix, '1') + "...(100000 bytes): too large")
+      << "the colon after a cut value is kept";
   const std::string kept(kLongestShownRun, 'k');
   EXPECT_EQ(ReadableMessage(kept), kept) << "a run at the limit is kept whole";
 }
