@@ -101,11 +101,22 @@ bool BifurcationDiagramBuilder::Options::IsValid(std::string* error, std::string
   return true;
 }
 
+namespace {
+
+// The location polls the continuation's interrupt too.
+BifurcationLocator::Options LocationOptions(const BifurcationDiagramBuilder::Options& options) {
+  BifurcationLocator::Options location = options.location;
+  if (!location.interrupt_requested) location.interrupt_requested = options.continuation.interrupt_requested;
+  return location;
+}
+
+}  // namespace
+
 BifurcationDiagramBuilder::BifurcationDiagramBuilder(const ParameterizedSystem& system, const Options& options)
     : system_(system),
       options_(options),
       continuation_(system, options.continuation),
-      locator_(system, options.continuation.newton, options.location),
+      locator_(system, options.continuation.newton, LocationOptions(options)),
       corrector_(system, options.continuation.newton) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
@@ -268,6 +279,8 @@ void BifurcationDiagramBuilder::LocateEvents(int branch_index, BifurcationDiagra
     const BranchPoint& after = branch.points[i];
     if (before.morse_index == after.morse_index) continue;
     SpecialPoint point = locator_.Locate(before, after);
+    // A location stopped midway is no special point: the diagram keeps only what was found.
+    if (Interrupted()) return;
     point.branch = branch_index;
     point.point_before = static_cast<int>(i - 1);
     point.same_as = KnownSpecialPoint(*diagram, point, branch.origin_special_point);

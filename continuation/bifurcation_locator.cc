@@ -12,6 +12,7 @@
 #include "continuation/segment_root.h"
 #include "continuation/spectral_analysis.h"
 #include "core/linalg/bunch_kaufman.h"
+#include "core/run_status.h"
 
 namespace platebif {
 namespace {
@@ -172,12 +173,18 @@ SpecialPoint BifurcationLocator::Locate(const BranchPoint& before, const BranchP
     point.evaluations = probe.evaluations();
     return point;
   }
+  const auto interrupted = [this] { return options_.interrupt_requested && options_.interrupt_requested(); };
   const SegmentFunction crossing_eigenvalue = [&](const Eigen::VectorXd& y, double* g) {
     double unused = 0.0;
-    return probe.EigenvaluesAt(y, g, &unused);
+    return !interrupted() && probe.EigenvaluesAt(y, g, &unused);
   };
   const SegmentRoot root = FindRootOnSegment(&corrector_, before, after, g_lo, g_hi, crossing_eigenvalue,
                                              options_.tolerance, options_.max_iterations);
+  if (interrupted()) {
+    point.status = kInterruptedMessage;
+    point.evaluations = probe.evaluations() + root.evaluations;
+    return point;
+  }
   point.parameter = root.best(n);
   point.state = root.best.head(n);
   point.bracket_low = std::min(root.best(n), root.other(n));

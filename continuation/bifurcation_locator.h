@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_CONTINUATION_BIFURCATION_LOCATOR_H_
 #define PLATEBIF_CONTINUATION_BIFURCATION_LOCATOR_H_
 
+#include <functional>
 #include <string>
 
 #include "continuation/arclength_corrector.h"
@@ -36,6 +37,10 @@ class BifurcationLocator {
     // |a2| relative to the normal form's scale below which a branch point
     // without a symmetry is a pitchfork.
     double pitchfork_a2_tolerance = 1e-7;
+    // Polled before every eigen solve of the location; may be empty. True
+    // ends Locate at once: its point is then not converged, status
+    // kInterruptedMessage (core/run_status.h), and should be dropped.
+    std::function<bool()> interrupt_requested;
     // *field (if not null) names the failing field ("tolerance").
     bool IsValid(std::string* error, std::string* field = nullptr) const;
   };

@@ -228,5 +228,44 @@ TEST(Interrupt, ARequestEndsTheRunAtTheNextStepKeepingValidBranches) {
   EXPECT_TRUE(diagram.special_points.empty()) << "events are not located after the interrupt";
 }
 
+// The location of the pitchfork at p_c = 8 (docs/model.md 4) polls too: a
+// request at any poll ends the build interrupted, and a location stopped
+// midway leaves no special point (never a half-located one).
+TEST(Interrupt, ARequestDuringTheLocationLeavesNoHalfLocatedPoint) {
+  const PlateModel model = OneModeTranslation();
+  const PlateSystem system(model);
+  BifurcationDiagramBuilder::Options options = RangeOptions(0.0, 12.0);
+  options.max_depth = 0;
+  int polls = 0;
+  options.continuation.interrupt_requested = [&polls] { return ++polls < 0; };
+  {
+    BifurcationDiagramBuilder builder(system, options);
+    BifurcationDiagram diagram;
+    ASSERT_EQ(builder.Build(Eigen::VectorXd::Zero(1), 0.0, &diagram).status, RunStatus::kCompleted);
+    ASSERT_EQ(diagram.special_points.size(), 1u);
+    EXPECT_NEAR(diagram.special_points[0].parameter, 8.0, 1e-10);
+  }
+  const int total = polls;
+  int stopped_after_the_branch = 0;  // polls between the primary branch's end and the located point
+  for (int stop_at = 1; stop_at <= total; ++stop_at) {
+    polls = 0;
+    options.continuation.interrupt_requested = [&polls, stop_at] { return ++polls >= stop_at; };
+    BifurcationDiagramBuilder builder(system, options);
+    BifurcationDiagram diagram;
+    const BifurcationDiagramBuilder::Summary summary = builder.Build(Eigen::VectorXd::Zero(1), 0.0, &diagram);
+    EXPECT_EQ(summary.status, RunStatus::kInterrupted) << "stop at poll " << stop_at;
+    for (const SpecialPoint& point : diagram.special_points) {
+      EXPECT_TRUE(point.converged) << "stop at poll " << stop_at << ": " << point.status;
+      EXPECT_NEAR(point.parameter, 8.0, 1e-10);
+    }
+    const Branch& primary = diagram.branches[0];
+    const bool branch_whole =
+        primary.end_forward != BranchEnd::kInterrupted && primary.end_backward != BranchEnd::kInterrupted;
+    stopped_after_the_branch += branch_whole && diagram.special_points.empty();
+  }
+  // Two polls of the builder's loops, the rest inside the location's eigen solves.
+  EXPECT_GE(stopped_after_the_branch, 4) << "the location polls";
+}
+
 }  // namespace
 }  // namespace platebif
