@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <unistd.h>
 #include <string>
@@ -49,7 +50,11 @@ CommandLineSpec ConvergeCommandSpec() {
 }
 
 // Writes the data and the script into `directory` (created if missing) and runs gnuplot there.
-bool WritePlot(const ConvergeReport& report, const std::string& directory, std::string* error) {
+// *data_written: the data and the script are in `directory` (the pictures
+// may still have failed).
+bool WritePlot(const ConvergeReport& report, const std::string& directory, const std::string& shown_directory,
+               bool* data_written, std::string* error) {
+  *data_written = false;
   std::error_code code;
   std::filesystem::create_directories(directory, code);
   if (code) {
@@ -62,9 +67,10 @@ bool WritePlot(const ConvergeReport& report, const std::string& directory, std::
                            ConvergePlotScript(report, "convergence.dat", "convergence"), error)) {
     return false;
   }
+  *data_written = true;
   const std::string gnuplot = FindGnuplot();
   if (gnuplot.empty()) {
-    *error = GnuplotMissingMessage() + "; the data and script are in " + directory;
+    *error = GnuplotMissingMessage() + "; the data and script are in " + shown_directory;
     return false;
   }
   std::string messages;
@@ -118,6 +124,16 @@ int RunConvergeCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif converge: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
+  // --plot DIR is an output directory (io/atomic_file.h), refused before the work
+  // when it is a file or a directory platebif did not write.
+  std::optional<StagingDirectory> plot_staging;
+  if (!plot_directory.empty()) {
+    std::string error;
+    if (!plot_staging.emplace(plot_directory).Open(true, &error)) {
+      io.err << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
+      return plot_staging->refused() ? kExitBadInput : kExitFailure;
+    }
+  }
   const InterruptSignal interrupt;
   options.interrupt_requested = interrupt.Poll();
   if (io.err_is_terminal) {
@@ -141,14 +157,25 @@ int RunConvergeCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif converge: numerical failure: " << report.summary.message << "\n";
     return kExitNumerical;
   }
+  // The pictures before the report: a signal while gnuplot runs stops it, and
+  // then nothing is printed and the staging directory goes.
+  std::string error;
+  bool data_written = false, drawn = true;
+  if (!plot_directory.empty()) {
+    drawn = WritePlot(report, plot_staging->path(), plot_directory, &data_written, &error);
+    if (InterruptSignal::Pending()) {
+      io.err << "platebif converge: interrupted by " << InterruptSignal::PendingName()
+             << " while the pictures were drawn; stopped gnuplot; nothing written\n";
+      return kExitInterrupted;
+    }
+  }
   if (json) {
     WriteConvergeJson(report, io.out);
   } else {
     WriteConvergeText(report, io.out);
   }
   if (!plot_directory.empty()) {
-    std::string error;
-    if (!WritePlot(report, plot_directory, &error)) {
+    if ((data_written && !plot_staging->Commit(&error)) || !drawn) {
       io.err << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
       return kExitFailure;
     }

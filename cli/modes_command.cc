@@ -2,11 +2,13 @@
 #include "cli/command_io.h"
 
 #include <iostream>
+#include <optional>
 
 #include "cli/exit_codes.h"
 #include "cli/interrupt_signal.h"
 #include "cli/modes_report.h"
 #include "cli/option_parsing.h"
+#include "io/atomic_file.h"
 #include "io/usage_error.h"
 #include "output/shape_sets.h"
 #include "problems/plate_basis.h"
@@ -33,6 +35,13 @@ CommandLineSpec ModesCommandSpec() {
   // A scene file shared with `platebif trace` may carry its sections.
   spec.ignored_file_sections = {"continuation", "output"};
   return spec;
+}
+
+// A signal during the direct eigensolves: they stop at their next poll, and nothing is printed.
+int ModesInterrupted(std::ostream& err) {
+  err << "platebif modes: interrupted by " << InterruptSignal::PendingName()
+      << " during the direct eigensolve; nothing printed\n";
+  return kExitInterrupted;
 }
 
 }  // namespace
@@ -70,16 +79,24 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif modes: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
+  // --shapes DIR is an output directory (io/atomic_file.h), refused before the
+  // work when it is a file or a directory platebif did not write; written
+  // whole into a hidden sibling and renamed into place.
+  std::optional<StagingDirectory> shapes_staging;
+  if (!shapes_directory.empty()) {
+    std::string error;
+    if (!shapes_staging.emplace(shapes_directory).Open(true, &error)) {
+      io.err << "platebif modes: --shapes " << shapes_directory << ": " << error << "\n";
+      return shapes_staging->refused() ? kExitBadInput : kExitFailure;
+    }
+  }
   // Every value with its error estimate (studies/estimated_modes.h): from
   // --tol, the default tolerance, or the scene's own ritz sizes.
-  report.estimate = EstimateModes(report.setup, tolerance);
+  // The runs, their assembly and their eigensolves poll the signal (main holds the handler).
+  const InterruptPoll interrupted = InterruptSignal::PendingPoll();
+  report.estimate = EstimateModes(report.setup, tolerance, interrupted);
   InterruptSignal::SignalHereIfTesting("direct");
-  if (InterruptSignal::Pending()) {
-    // The dense eigensolves cannot stop midway; the signal is honoured right after them.
-    io.err << "platebif modes: interrupted by " << InterruptSignal::PendingName()
-           << " during the direct eigensolve; nothing printed\n";
-    return kExitInterrupted;
-  }
+  if (InterruptSignal::Pending()) return ModesInterrupted(io.err);
   if (report.estimate.status == EstimatedModes::Status::kFailed) {
     io.err << "platebif modes: numerical failure: " << report.estimate.message << "\n";
     return kExitNumerical;
@@ -94,7 +111,10 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
   // from the two parity blocks, which decouple exactly, so the same
   // discretization's full solve lists the same modes in the same order.
   const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz, report.setup.scene.model));
-  const TrivialStateModes shapes = ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count);
+  const TrivialStateModes shapes =
+      ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count, interrupted);
+  InterruptSignal::SignalHereIfTesting("shapes");
+  if (InterruptSignal::Pending()) return ModesInterrupted(io.err);
   if (shapes.success) {
     for (size_t k = 0; k < shapes.frequencies.size() && k < report.modes.frequencies.size(); ++k) {
       report.modes.frequencies[k].shape = shapes.frequencies[k].shape;
@@ -108,7 +128,8 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
   if (!shapes_directory.empty()) {
     const ShapeWriter writer(report.setup.scene, report.setup.ritz, model.basis(), grid);
     std::string error;
-    if (!writer.WriteAll(shapes_directory, StraightPlateShapes(report.modes, report.setup.scene.load), &error)) {
+    if (!writer.WriteAll(shapes_staging->path(), StraightPlateShapes(report.modes, report.setup.scene.load), &error) ||
+        !shapes_staging->Commit(&error)) {
       io.err << "platebif modes: --shapes " << shapes_directory << ": " << error << "\n";
       return kExitFailure;
     }

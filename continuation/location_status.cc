@@ -12,6 +12,7 @@ std::string ToString(LocationStatus status) {
     case LocationStatus::kMaxIterations: return "max_iterations";
     case LocationStatus::kNewtonFailed: return "newton_failed";
     case LocationStatus::kLeftBranch: return "left_branch";
+    case LocationStatus::kInterrupted: return "interrupted";
   }
   return "not_run";
 }

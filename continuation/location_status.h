@@ -18,10 +18,12 @@ enum class LocationStatus {
   kMaxIterations,     // the root finder's iteration limit
   kNewtonFailed,      // Newton at the fixed load did not reach the residual tolerance
   kLeftBranch,        // Newton converged, but to a point farther away than the branch's neighbours
+  kInterrupted,       // an interrupt request stopped it midway (the point is dropped)
 };
 
 // "not_run", "converged", "no_sign_change", "bracket_exhausted", "no_point",
-// "max_iterations", "newton_failed", "left_branch" (the JSON values, docs/outputs.md).
+// "max_iterations", "newton_failed", "left_branch", "interrupted" (the JSON
+// values, docs/outputs.md).
 std::string ToString(LocationStatus status);
 
 }  // namespace platebif

@@ -53,6 +53,7 @@ platebif_add_tests(platebif_studies_tests LAYER platebif_studies
   studies/convergence_study_test.cc
   studies/discretization_choice_test.cc
   studies/estimated_modes_test.cc
+  studies/interrupt_polling_test.cc
   studies/option_table_test.cc
   studies/pitchfork_locus_test.cc
   studies/refinement_error_test.cc
@@ -71,6 +72,7 @@ platebif_add_tests(platebif_cli_tests LAYER platebif_cli
   cli/command_dispatch_test.cc
   cli/converge_cli_test.cc
   cli/default_accuracy_cli_test.cc
+  cli/exit_code_table_test.cc
   cli/expected_output_test.cc
   cli/hostile_input_test.cc
   cli/install_cli_test.cc

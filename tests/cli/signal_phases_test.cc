@@ -87,6 +87,54 @@ TEST_F(SignalPhases, ConvergeEndsInterruptedAndPrintsNothing) {
   EXPECT_EQ(result.out, "");
 }
 
+// The seam "poll" signals at the first poll of a long computation's loops
+// (the refinement runs, their assembly and eigensolves, the study's runs):
+// the computation stops there, not at the end of its phase.
+TEST_F(SignalPhases, ModesStopsInsideTheRefinementRunsAndPrintsNothing) {
+  const RunResult result =
+      RunSignalledIn("poll", "modes --scene.kind translation --plate.c 0.5 --plate.model strip --tol 1e-12");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
+  EXPECT_EQ(result.out, "");
+}
+
+TEST_F(SignalPhases, ModesDuringTheShapesSolvePrintsNothing) {
+  const RunResult result = RunSignalledIn("shapes", "modes --scene '" + Strip() + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
+  EXPECT_EQ(result.out, "");
+}
+
+TEST_F(SignalPhases, TraceStopsInsideTheDiscretizationChoiceAndWritesNothing) {
+  const RunResult result = RunSignalledIn(
+      "poll", "trace --scene.kind translation --plate.model strip --continuation.to 12 --out '" + Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err,
+            "platebif trace: interrupted by SIGTERM during the direct eigensolve, before the continuation; nothing "
+            "written\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+TEST_F(SignalPhases, LocusStopsInsideTheDiscretizationChoiceAndWritesNothing) {
+  const RunResult result = RunSignalledIn("poll",
+                                          "locus --scene.kind rotation --motion.r -2 --plate.model strip --vary r "
+                                          "--from -5 --to -1 --out '" +
+                                              Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err,
+            "platebif locus: interrupted by SIGTERM while the discretization was chosen; nothing written\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+// The strip's study has 11 runs (nx = 4 .. 24, tests/studies/convergence_study_test.cc);
+// a signal at the first poll keeps none of them.
+TEST_F(SignalPhases, ConvergeStopsBeforeTheEndOfItsRunsAndPrintsNothing) {
+  const RunResult result = RunSignalledIn("poll", "converge --scene.kind translation --plate.model strip");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif converge: interrupted by SIGTERM (interrupted after 0 runs); nothing written\n");
+  EXPECT_EQ(result.out, "");
+}
+
 // Running: exists and is not a zombie waiting for a reaper.
 bool Alive(pid_t pid) {
   const std::string stat = ReadFile("/proc/" + std::to_string(pid) + "/stat");
@@ -159,6 +207,48 @@ TEST_F(SignalPhases, PlotKilledTakesGnuplotAlongAndTheNextPlotRemovesTheStaging)
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   for (const fs::directory_entry& entry : fs::directory_iterator(Path("out"))) {
     EXPECT_NE(entry.path().filename().string().rfind(".plot-staging-", 0), 0u) << entry.path();
+  }
+}
+
+// converge --plot, sent SIGINT or SIGTERM while its (hanging) gnuplot runs:
+// gnuplot is stopped, nothing is printed, the picture directory is not created.
+TEST_F(SignalPhases, ConvergePicturesStopGnuplotAndPrintNothing) {
+  const std::string bin = Path("bin");
+  fs::create_directories(bin);
+  for (const auto& [signal_number, name] : {std::pair<int, std::string>{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}}) {
+    const std::string pid_file = Path("gnuplot-" + name + ".pid");
+    std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
+    fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
+    const std::string out = Path("stdout"), err = Path("stderr"), pictures = Path("pictures");
+    const pid_t child = fork();
+    if (child == 0) {
+      const std::string path = bin + ":" + std::getenv("PATH");
+      setenv("PATH", path.c_str(), 1);
+      freopen(out.c_str(), "w", stdout);
+      freopen(err.c_str(), "w", stderr);
+      execl(PLATEBIF_EXECUTABLE, PLATEBIF_EXECUTABLE, "converge", "--scene.kind", "translation", "--plate.model",
+            "strip", "--plot", pictures.c_str(), nullptr);
+      _exit(127);
+    }
+    for (int wait = 0; wait < 400 && !fs::exists(pid_file); ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(fs::exists(pid_file)) << ReadFile(err);
+    const pid_t gnuplot = static_cast<pid_t>(std::stol(ReadFile(pid_file)));
+    kill(child, signal_number);
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << ReadFile(err);
+    EXPECT_EQ(ReadFile(err), "platebif converge: interrupted by " + name +
+                                 " while the pictures were drawn; stopped gnuplot; nothing written\n");
+    EXPECT_EQ(ReadFile(out), "");
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_FALSE(Alive(gnuplot)) << "gnuplot orphaned";
+    EXPECT_FALSE(fs::exists(pictures));
+    for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
+      EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+    }
   }
 }
 
