@@ -16,6 +16,13 @@ endif()
 # BUILD_TESTING (default ON) builds the tests; PLATEBIF_BUILD_BENCH the benchmarks.
 include(CTest)
 option(PLATEBIF_BUILD_BENCH "build the benchmarks (bench/)" ON)
+# The Python module platebif (python/, docs/python.md): a pybind11 extension
+# over the cli layer, so every layer is compiled position-independent (-fPIC)
+# to be linked into it.
+option(PLATEBIF_PYTHON "build the Python module platebif (python/; needs pybind11-dev, python3-dev)" ON)
+if(PLATEBIF_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED)
@@ -98,6 +105,10 @@ if(PLATEBIF_BUILD_BENCH)
 endif()
 if(PLATEBIF_FUZZ)
   add_subdirectory(fuzz)
+endif()
+# After tests/: the module joins the platebif_tests target and its pytest suite CTest.
+if(PLATEBIF_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # cmake --install build [--prefix DIR]: the executable, the shipped scenes,

@@ -2,8 +2,8 @@
 # Fails when a file includes a header of a layer above its own. The layers,
 # lowest first; a file of a layer may include its own layer and those below.
 # tests/<layer>/ follow their layer (plus tests/ helpers); fuzz/ and bench/ may
-# include anything.
-set(layers io core continuation problems settings studies output cli)
+# include anything. python/ (the Python module's extension) sits above cli/.
+set(layers io core continuation problems settings studies output cli python)
 set(failures "")
 foreach(layer IN LISTS layers)
   list(FIND layers ${layer} rank)

@@ -7,7 +7,9 @@ packages=(build-essential cmake pkg-config libeigen3-dev libsundials-dev
           clang libclang-rt-14-dev  # clang, libFuzzer: scripts/run_fuzz.sh
           clang-format clang-tidy  # scripts/check_style.sh
           python3-vtk9  # VTK's reader checks the shape files (tests/problems/shape_files_test.cc)
-          liblapack-dev libspectra-dev)  # only bench/library_comparison.cc (platebif_library_bench)
+          liblapack-dev libspectra-dev  # only bench/library_comparison.cc (platebif_library_bench)
+          pybind11-dev python3-dev python3-numpy  # the Python module (python/, docs/python.md)
+          python3-pytest python3-matplotlib python3-pandas)  # its tests, the example, DataFrames
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

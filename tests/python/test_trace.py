@@ -1,0 +1,77 @@
+"""platebif.trace and platebif.read of trace directories."""
+
+import numpy as np
+import pytest
+
+import platebif
+from conftest import assert_tables_equal, relative_error, run_cli, shipped_scene
+
+GREENHILL = 7.837347438943  # Timoshenko and Gere, Theory of Elastic Stability, sec. 2.10
+STRIP = {"scene.kind": "translation", "plate.model": "strip"}
+
+
+def test_the_located_pitchfork_is_the_direct_critical_load():
+    diagram = platebif.trace(STRIP, table="numpy")
+    assert list(diagram.branches) == ["primary", "bif1+", "bif1-"]
+    pitchforks = [point for point in diagram.special_points if point["type"] == "pitchfork"]
+    assert len(pitchforks) == 1
+    point = pitchforks[0]
+    assert point.branch == "primary" and point.criticality == "supercritical"
+    direct = platebif.modes(STRIP)
+    # The locator's bracket holds the direct solve's critical load of the same discretization
+    # to its precision; both are Greenhill's load within the discretization's estimate.
+    assert relative_error(point.lambda_, direct.critical_load) <= point.precision + 1e-14
+    assert point.error_estimate is not None and point.error_estimate <= 1e-8
+    assert relative_error(point.lambda_, GREENHILL) <= 2 * point.error_estimate + point.precision
+
+
+def test_branches_are_tables_with_the_documented_columns():
+    diagram = platebif.trace(STRIP, table="numpy")
+    primary = diagram.branches["primary"]
+    assert isinstance(primary, np.ndarray)
+    for column in ("point", "lambda", "physical", "tip", "stable", "varpi_1", "type"):
+        assert column in primary.dtype.names
+    # The straight plate: W = 0 on the primary branch, stable below the pitchfork and unstable above.
+    assert np.all(primary["tip"] == 0)
+    critical = diagram.special_points[0].lambda_
+    regular = primary[primary["type"] == 0]
+    assert np.all(regular["stable"][regular["lambda"] < critical] == 1)
+    assert np.all(regular["stable"][regular["lambda"] > critical] == 0)
+    # The buckled halves are mirror images: W and -W at the same loads.
+    np.testing.assert_array_equal(diagram.branches["bif1+"]["tip"], -diagram.branches["bif1-"]["tip"])
+
+
+def test_read_of_a_cli_trace_directory_equals_trace(tmp_path):
+    code, _, messages = run_cli("trace", "--scene.kind", "translation", "--plate.model", "strip", "--quiet",
+                                "--out", str(tmp_path / "cli"))
+    assert code == 0, messages
+    from_cli = platebif.read(tmp_path / "cli", table="numpy")
+    in_process = platebif.trace(STRIP, out=tmp_path / "module", table="numpy")
+    assert list(from_cli.branches) == list(in_process.branches)
+    for label, table in from_cli.branches.items():
+        # the same arithmetic in the same build: the same numbers to the last bit
+        assert_tables_equal(table, in_process.branches[label])
+    for from_file, direct in zip(from_cli.special_points, in_process.special_points):
+        assert from_file.lambda_ == direct.lambda_ and from_file.type == direct.type
+    assert from_cli.accuracy["critical_loads"] == in_process.accuracy["critical_loads"]
+
+
+def test_pandas_frames_hold_the_same_columns_as_arrays():
+    pandas = pytest.importorskip("pandas")
+    diagram = platebif.trace(STRIP, table="pandas")
+    arrays = platebif.trace(STRIP, table="numpy")
+    for label, frame in diagram.branches.items():
+        assert isinstance(frame, pandas.DataFrame)
+        assert list(frame.columns) == list(arrays.branches[label].dtype.names)
+        np.testing.assert_array_equal(frame["lambda"].to_numpy(), arrays.branches[label]["lambda"])
+
+
+def test_a_physical_scene_gives_the_critical_acceleration(tmp_path):
+    scene = platebif.Scene.from_file(shipped_scene("paper_translation.ini"), {"plate.model": "strip"})
+    diagram = platebif.trace(scene, table="numpy")
+    point = diagram.special_points[0]
+    rigidity = 7e10 * 0.005**3 / (12 * (1 - 0.3**2))
+    # A = p D / (rho h a^3), docs/model.md 3
+    assert relative_error(point.physical, point.lambda_ * rigidity / (2700 * 0.005)) <= 1e-14
+    assert relative_error(point.physical, GREENHILL * rigidity / (2700 * 0.005)) <= 1e-8
+    assert diagram.physical_parameter == "A" and diagram.physical_parameter_unit == "m/s^2"
