@@ -4,10 +4,14 @@
     PYTHONPATH=build/python python3 bench/python_overhead.py [--repeat N] [--executable build/platebif]
 
 For the same `modes` (the strip, a fixed-size plate, a plate at the default tolerance 1e-8)
-three routes are timed, each the median of N runs:
+three routes are timed N times each, interleaved (raw, module, process, raw, ...) so that a
+change of the machine's load falls on all three alike; the table gives the fastest of the N
+(the least disturbed, as bench/RESULTS.md's other tables) and the median:
   module   platebif.modes(scene): the command in-process, its JSON parsed into a ModesResult with NumPy arrays;
   raw      platebif._platebif.run([...]): the same command in-process, its JSON left as text;
-  process  build/platebif modes ... --json started as a process (subprocess.run) and its JSON parsed.
+  process  build/platebif modes ... --json started as a process (subprocess.run) and its JSON parsed;
+and alone, the module's own work on the command's JSON (json.loads and the ModesResult with its
+arrays, the median of 200), which the difference module - raw measures only within the noise.
 Prints a Markdown table (bench/RESULTS.md holds the current one).
 """
 
@@ -31,13 +35,10 @@ CASES = [
 ]
 
 
-def median_seconds(function, repeat):
-    times = []
-    for _ in range(repeat):
-        started = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - started)
-    return statistics.median(times)
+def wall_seconds(function):
+    started = time.perf_counter()
+    function()
+    return time.perf_counter() - started
 
 
 def measure(scene, repeat, executable):
@@ -55,8 +56,15 @@ def measure(scene, repeat, executable):
         json.loads(completed.stdout)
 
     raw()  # warm: first-touch of the heap, the same for every route
-    return {name: median_seconds(function, repeat) for name, function in
-            (("raw", raw), ("module", module), ("process", process))}
+    _, report, _ = _platebif.run(arguments)
+    parse = statistics.median(wall_seconds(lambda: platebif.ModesResult(json.loads(report))) for _ in range(200))
+    routes = (("raw", raw), ("module", module), ("process", process))
+    times = {name: [] for name, _ in routes}
+    times["parse"] = [parse]
+    for _ in range(repeat):
+        for name, function in routes:
+            times[name].append(wall_seconds(function))
+    return times
 
 
 def main():
@@ -65,16 +73,19 @@ def main():
     parser.add_argument("--executable", default=os.environ.get("PLATEBIF_EXECUTABLE",
                                                                str(REPOSITORY / "build" / "platebif")))
     options = parser.parse_args()
-    print(f"median of {options.repeat} runs each; module and raw in this Python process, process = a new "
-          "platebif process per run\n")
-    print("| modes on | raw in-process [ms] | platebif.modes() [ms] | module - raw [ms] | module / raw "
-          "| process [ms] | process / raw |")
+    print(f"{options.repeat} runs of each route, interleaved; wall time [ms], fastest (median); load average "
+          f"{os.getloadavg()[0]:.1f} at the start\n")
+    print("| modes on | raw in-process | platebif.modes() | module / raw | JSON to ModesResult | process "
+          "| process / raw |")
     print("|---|---:|---:|---:|---:|---:|---:|")
     for name, scene in CASES:
-        seconds = measure(scene, options.repeat, options.executable)
-        raw, module, process = seconds["raw"], seconds["module"], seconds["process"]
-        print(f"| {name} | {raw * 1e3:.2f} | {module * 1e3:.2f} | {(module - raw) * 1e3:.2f} | {module / raw:.3f} "
-              f"| {process * 1e3:.2f} | {process / raw:.2f} |")
+        times = measure(scene, options.repeat, options.executable)
+        fastest = {route: min(values) * 1e3 for route, values in times.items()}
+        median = {route: statistics.median(values) * 1e3 for route, values in times.items()}
+        raw, module, process = fastest["raw"], fastest["module"], fastest["process"]
+        print(f"| {name} | {raw:.2f} ({median['raw']:.2f}) | {module:.2f} ({median['module']:.2f}) "
+              f"| {module / raw:.3f} | {fastest['parse']:.3f} | {process:.2f} ({median['process']:.2f}) "
+              f"| {process / raw:.2f} |")
 
 
 if __name__ == "__main__":

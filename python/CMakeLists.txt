@@ -39,9 +39,10 @@ endif()
 
 # cmake --install build [--prefix P]: the package into P/PLATEBIF_PYTHON_INSTALL_DIR,
 # by default P/lib/python3.X/dist-packages, which Debian's python3 searches for P = /usr/local.
+# OPTIONAL: a build of the executable alone (--target platebif) still installs.
 set(PLATEBIF_PYTHON_INSTALL_DIR "lib/python3.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "where cmake --install puts the platebif package, relative to the prefix")
-install(TARGETS platebif_python LIBRARY DESTINATION ${PLATEBIF_PYTHON_INSTALL_DIR}/platebif)
+install(TARGETS platebif_python LIBRARY DESTINATION ${PLATEBIF_PYTHON_INSTALL_DIR}/platebif OPTIONAL)
 install(FILES ${platebif_python_paths} DESTINATION ${PLATEBIF_PYTHON_INSTALL_DIR}/platebif)
 
 # The pytest suite (tests/python/), one CTest test per file so that ctest -j runs them side by side.

@@ -17,6 +17,13 @@ import shutil
 import tempfile
 import warnings
 
+try:
+    import numpy  # noqa: F401  (the results' arrays)
+except ImportError as error:
+    raise ImportError("platebif needs NumPy: run Debian's /usr/bin/python3 with python3-numpy installed "
+                      "(scripts/install_deps.sh), or, for another Python 3.11, put /usr/lib/python3/dist-packages "
+                      "on PYTHONPATH after build/python (docs/python.md, Set-up)") from error
+
 from . import _platebif
 from ._errors import CommandError, Error, NumericalError, PlatebifWarning, UsageError
 from ._results import Convergence, Diagram, Locus, ModesResult, Record, SpecialPoint, read, read_csv

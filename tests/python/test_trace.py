@@ -75,3 +75,12 @@ def test_a_physical_scene_gives_the_critical_acceleration(tmp_path):
     assert relative_error(point.physical, point.lambda_ * rigidity / (2700 * 0.005)) <= 1e-14
     assert relative_error(point.physical, GREENHILL * rigidity / (2700 * 0.005)) <= 1e-8
     assert diagram.physical_parameter == "A" and diagram.physical_parameter_unit == "m/s^2"
+
+
+def test_trace_and_locus_report_on_their_own_streams_not_the_processs(capfd):
+    # The commands' reports go to the module (CommandIo::out), never to Python's stdout.
+    platebif.trace(STRIP, table="numpy")
+    platebif.locus({"scene.kind": "rotation", "motion.r": -2, "ritz.basis": "paper"}, vary="r", from_=-3, to=-0.5,
+                   table="numpy")
+    captured = capfd.readouterr()
+    assert captured.out == "" and captured.err == ""
