@@ -28,7 +28,7 @@ from platebif import _platebif
 
 REPOSITORY = pathlib.Path(__file__).resolve().parents[1]
 CASES = [
-    ("strip, tol 1e-8 (legendre 10)", {"scene.kind": "translation", "plate.model": "strip"}),
+    ("strip, tol 1e-8 (legendre 28)", {"scene.kind": "translation", "plate.model": "strip"}),
     ("plate c = 0.5, legendre 10 x 10 (n = 100)",
      {"scene.kind": "translation", "plate.c": 0.5, "ritz.nx": 10, "ritz.ny": 10}),
     ("plate c = 0.5, tol 1e-8 (enriched 12 x 12)", {"scene.kind": "translation", "plate.c": 0.5}),

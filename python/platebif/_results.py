@@ -7,6 +7,7 @@ import csv
 import json
 import math
 import os
+import re
 
 import numpy as np
 
@@ -259,6 +260,15 @@ def _point_estimate(point, accuracy):
     return None
 
 
+def _branch_file(directory, branch):
+    """The branch's CSV, its name checked against the grammar platebif writes (docs/exit_codes.md), so that a
+    directory from elsewhere cannot point the reader at another file."""
+    name = str(branch.get("file", ""))
+    if not re.fullmatch(rf"branch_{int(branch['id'])}_[A-Za-z0-9_]{{1,64}}\.csv", name):
+        raise ValueError(f"{directory}: branch {branch['id']}'s file {name[:40]!r} is not branch_<id>_<name>.csv")
+    return os.path.join(directory, name)
+
+
 class Diagram:
     """A trace's diagram: ``branches`` (label -> table: a pandas DataFrame when pandas is importable, else a
     NumPy structured array, the branch CSV's columns), ``branch_info`` (label -> summary.json's branch
@@ -278,7 +288,7 @@ class Diagram:
         self.physical_parameter_unit = summary.get("physical_parameter_unit")
         labels = {branch["id"]: branch["label"] for branch in summary["branches"]}
         self.branch_info = {branch["label"]: Record(branch) for branch in self.summary["branches"]}
-        self.branches = {branch["label"]: read_csv(os.path.join(directory, branch["file"]), table)
+        self.branches = {branch["label"]: read_csv(_branch_file(directory, branch), table)
                          for branch in summary["branches"]}
         self.special_points = []
         for point in summary["special_points"]:

@@ -5,7 +5,6 @@ import subprocess
 import sys
 
 import numpy as np
-import pytest
 
 import platebif
 from conftest import REPOSITORY, assert_tables_equal, relative_error, run_cli

@@ -84,3 +84,17 @@ def test_trace_and_locus_report_on_their_own_streams_not_the_processs(capfd):
                    table="numpy")
     captured = capfd.readouterr()
     assert captured.out == "" and captured.err == ""
+
+
+def test_read_refuses_a_branch_file_outside_the_grammar(tmp_path):
+    import json
+    import shutil
+    diagram_dir = tmp_path / "diagram"
+    platebif.trace(STRIP, out=diagram_dir, table="numpy")
+    hostile = tmp_path / "hostile"
+    shutil.copytree(diagram_dir, hostile)
+    summary = json.loads((hostile / "summary.json").read_text())
+    summary["branches"][0]["file"] = "../diagram/summary.json"
+    (hostile / "summary.json").write_text(json.dumps(summary))
+    with pytest.raises(ValueError, match="is not branch_<id>_<name>.csv"):
+        platebif.read(hostile)
