@@ -9,8 +9,12 @@
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 endif()
-find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
-find_package(pybind11 2.6 REQUIRED CONFIG)
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG)
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(FATAL_ERROR "platebif: the Python module needs python3-dev and pybind11-dev (scripts/install_deps.sh); "
+                      "or configure with -DPLATEBIF_PYTHON=OFF to build without it")
+endif()
 
 set(PLATEBIF_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/platebif)
 pybind11_add_module(platebif_python MODULE NO_EXTRAS platebif_module.cc)

@@ -51,6 +51,8 @@ def main(out):
                    f"{disc['basis']} basis {disc['nx']} × {disc['ny']}")
     axes.set_xlabel("free corner deflection W(1, 0)/h" if observable == "corner" else observable)
     axes.set_ylabel("p = ρhAa³/D")
+    axes.plot([], [], color="grey", linestyle="-", label="stable")
+    axes.plot([], [], color="grey", linestyle="--", label="unstable")
     axes.grid(True, linestyle=":")
     axes.legend(loc="upper center")
     figure.savefig(out, dpi=100)
