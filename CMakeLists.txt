@@ -16,13 +16,6 @@ endif()
 # BUILD_TESTING (default ON) builds the tests; PLATEBIF_BUILD_BENCH the benchmarks.
 include(CTest)
 option(PLATEBIF_BUILD_BENCH "build the benchmarks (bench/)" ON)
-# The Python module platebif (python/, docs/python.md): a pybind11 extension
-# over the cli layer, so every layer is compiled position-independent (-fPIC)
-# to be linked into it.
-option(PLATEBIF_PYTHON "build the Python module platebif (python/; needs pybind11-dev, python3-dev)" ON)
-if(PLATEBIF_PYTHON)
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED)
@@ -72,6 +65,22 @@ if(PLATEBIF_NATIVE)
   else()
     message(STATUS "platebif: the compiler does not accept -march=native; building for its default target")
   endif()
+endif()
+
+# The Python module platebif (python/, docs/python.md): a pybind11 extension
+# over the cli layer, so every layer is compiled position-independent (-fPIC)
+# to be linked into it. Off by default in an instrumented build: an extension
+# built with -fsanitize would need the sanitizer runtime loaded before the
+# Python interpreter; the release build tests the module.
+if(PLATEBIF_SANITIZE OR PLATEBIF_FUZZ)
+  set(platebif_python_default OFF)
+else()
+  set(platebif_python_default ON)
+endif()
+option(PLATEBIF_PYTHON "build the Python module platebif (python/; needs pybind11-dev, python3-dev)"
+       ${platebif_python_default})
+if(PLATEBIF_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
 option(PLATEBIF_FUZZ "Build the libFuzzer targets of fuzz/ (clang++ only)" OFF)
