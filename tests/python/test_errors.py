@@ -71,3 +71,11 @@ def test_trace_into_a_directory_it_did_not_write_is_refused_with_the_clis_messag
     assert code == 2
     assert str(raised.value) == cli_message.strip()
     assert (tmp_path / "thesis" / "notes.txt").read_text() == "mine"
+
+
+def test_an_output_that_cannot_be_written_raises_command_error():
+    # exit code 1, the environment (docs/exit_codes.md): /proc takes no new directories
+    with pytest.raises(platebif.CommandError) as raised:
+        platebif.trace({"scene.kind": "translation", "plate.model": "strip"}, out="/proc/platebif-never-written")
+    assert raised.value.exit_code == 1 and isinstance(raised.value, RuntimeError)
+    assert str(raised.value).startswith("platebif trace: cannot create /proc/.platebif-never-written.partial-")
