@@ -67,6 +67,22 @@ if(PLATEBIF_NATIVE)
   endif()
 endif()
 
+# The Python module platebif (python/, docs/python.md): a pybind11 extension
+# over the cli layer, so every layer is compiled position-independent (-fPIC)
+# to be linked into it. Off by default in an instrumented build: an extension
+# built with -fsanitize would need the sanitizer runtime loaded before the
+# Python interpreter; the release build tests the module.
+if(PLATEBIF_SANITIZE OR PLATEBIF_FUZZ)
+  set(platebif_python_default OFF)
+else()
+  set(platebif_python_default ON)
+endif()
+option(PLATEBIF_PYTHON "build the Python module platebif (python/; needs pybind11-dev, python3-dev)"
+       ${platebif_python_default})
+if(PLATEBIF_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 option(PLATEBIF_FUZZ "Build the libFuzzer targets of fuzz/ (clang++ only)" OFF)
 if(PLATEBIF_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -98,6 +114,10 @@ if(PLATEBIF_BUILD_BENCH)
 endif()
 if(PLATEBIF_FUZZ)
   add_subdirectory(fuzz)
+endif()
+# After tests/: the module joins the platebif_tests target and its pytest suite CTest.
+if(PLATEBIF_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # cmake --install build [--prefix DIR]: the executable, the shipped scenes,
