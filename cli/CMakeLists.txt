@@ -15,6 +15,10 @@ platebif_add_layer(platebif_cli
     plot_command.cc
     progress_reporter.cc
     shape_pictures.cc
+    sweep_case_check.cc
+    sweep_command.cc
+    sweep_plan.cc
+    sweep_runner.cc
     trace_command.cc
     command_dispatch.h
     command_io.h
@@ -30,6 +34,10 @@ platebif_add_layer(platebif_cli
     plot_command.h
     progress_reporter.h
     shape_pictures.h
+    sweep_case_check.h
+    sweep_command.h
+    sweep_plan.h
+    sweep_runner.h
     trace_command.h
   PUBLIC_DEPS
     platebif_output

@@ -12,6 +12,7 @@
 #include "cli/locus_command.h"
 #include "cli/modes_command.h"
 #include "cli/plot_command.h"
+#include "cli/sweep_command.h"
 #include "cli/trace_command.h"
 #include "io/message_text.h"
 #include "io/usage_error.h"
@@ -36,6 +37,8 @@ std::vector<Command> Commands() {
        RunPlotCommand},
       {"converge", "speed against accuracy: critical loads, frequency, buckled tip over a refinement sequence",
        RunConvergeCommand},
+      {"sweep", "a command over a grid of scene options on every core: one tidy table, resumable, or emitted",
+       RunSweepCommand},
   };
 }
 

@@ -9,6 +9,7 @@ platebif_add_layer(platebif_output
     shape_files.cc
     shape_plot_script.cc
     shape_sets.cc
+    sweep_table.cc
     diagram_files.h
     locus_plot_script.h
     mode_tracking.h
@@ -16,6 +17,7 @@ platebif_add_layer(platebif_output
     shape_files.h
     shape_plot_script.h
     shape_sets.h
+    sweep_table.h
   PUBLIC_DEPS
     platebif_problems
     platebif_continuation

@@ -6,6 +6,7 @@ packages=(build-essential cmake pkg-config libeigen3-dev libsundials-dev
           libboost-program-options-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev gnuplot-nox
           clang libclang-rt-14-dev  # clang, libFuzzer: scripts/run_fuzz.sh
           clang-format clang-tidy  # scripts/check_style.sh
+          parallel  # the emitted GNU parallel script of platebif sweep (tests/cli/sweep_cli_test.cc)
           python3-vtk9  # VTK's reader checks the shape files (tests/problems/shape_files_test.cc)
           liblapack-dev libspectra-dev)  # only bench/library_comparison.cc (platebif_library_bench)
 missing=()

@@ -7,6 +7,7 @@ platebif_add_layer(platebif_settings
     option_values.cc
     scene_file.cc
     scene_options.cc
+    sweep_grid.cc
     tolerance_option.cc
     trace_options.cc
     trace_settings.cc
@@ -16,6 +17,7 @@ platebif_add_layer(platebif_settings
     option_values.h
     scene_file.h
     scene_options.h
+    sweep_grid.h
     tolerance_option.h
     trace_options.h
     trace_settings.h
