@@ -48,6 +48,7 @@ platebif_add_tests(platebif_problems_tests LAYER platebif_problems
 platebif_add_tests(platebif_settings_tests LAYER platebif_settings
   settings/extremes_test.cc
   settings/scene_file_test.cc
+  settings/sweep_grid_test.cc
 )
 platebif_add_tests(platebif_studies_tests LAYER platebif_studies
   studies/convergence_study_test.cc
@@ -83,5 +84,6 @@ platebif_add_tests(platebif_cli_tests LAYER platebif_cli
   cli/scene_file_errors_test.cc
   cli/shapes_cli_test.cc
   cli/signal_phases_test.cc
+  cli/sweep_cli_test.cc
   cli/trace_cli_test.cc
 )
