@@ -203,6 +203,9 @@ int RunSweep(const SweepOptions& options, const CommandIo& io) {
   const SweepPlan plan = PlanOf(options);
   CheckEveryCase(plan, options.out);
   if (const int code = PrepareSweepDirectory(plan, options.out, options.force, io)) return code;
+  // Held for the whole sweep, so a signal between two cases is kept when the
+  // sweep runs in a process whose main() holds none (cli/interrupt_signal.h).
+  const InterruptSignal interrupt;
   const std::vector<std::size_t> pending = CasesWithoutRecord(plan, options.out);
   const std::size_t total = plan.grid.CaseCount();
   if (!options.quiet && pending.size() < total) {
@@ -219,9 +222,9 @@ int RunSweep(const SweepOptions& options, const CommandIo& io) {
     io.err << "platebif sweep: a case record was not written: " << summary.write_error << "\n";
     return kExitFailure;
   }
-  if (InterruptSignal::Pending()) {
-    io.err << "platebif sweep: interrupted by " << InterruptSignal::PendingName() << ": " << counts.ok + counts.failed
-           << " of " << total << " cases done, the table written for them; rerun the same command to resume\n";
+  if (interrupt.Requested()) {
+    io.err << "platebif sweep: interrupted by " << interrupt.SignalName() << ": " << counts.ok + counts.failed << " of "
+           << total << " cases done, the table written for them; rerun the same command to resume\n";
     return kExitInterrupted;
   }
   if (!options.quiet || counts.failed > 0) {
@@ -249,6 +252,7 @@ int RunOneCase(const SweepOptions& options, const CommandIo& io) {
     if (!options.quiet) io.err << "platebif sweep: case " << index << " has its record already\n";
     return kExitSuccess;
   }
+  const InterruptSignal interrupt;
   const SweepCaseRecord record = RunSweepCase(plan, options.out, index);
   if (record.status == SweepCaseStatus::kInterrupted) return kExitInterrupted;
   if (!WriteSweepCaseRecord(plan, options.out, record, &error)) {
@@ -301,9 +305,9 @@ std::string ParallelScript(const SweepPlan& plan, const std::string& executable)
          "# gathers the records into sweep.csv and sweep.jsonl (docs/sweeps.md). JOBS (default:\n"
          "# every core) and PLATEBIF (the executable) may be set in the environment.\n"
          "cd \"$(dirname \"$0\")\" || exit 1\n"
-         "PLATEBIF=\"${PLATEBIF:-" +
-         executable +
-         "}\"\n"
+         "if [ -z \"${PLATEBIF:-}\" ]; then PLATEBIF=" +
+         ShellQuoted(executable) +
+         "; fi\n"
          "seq 0 " +
          last +
          " | parallel --will-cite --jobs \"${JOBS:-100%}\" --halt never \\\n"
@@ -329,9 +333,9 @@ std::string SlurmScript(const SweepPlan& plan, const std::string& directory, con
          "#SBATCH --output=" +
          absolute +
          "/logs/%A_%a.out\n"
-         "PLATEBIF=\"${PLATEBIF:-" +
-         executable +
-         "}\"\n"
+         "if [ -z \"${PLATEBIF:-}\" ]; then PLATEBIF=" +
+         ShellQuoted(executable) +
+         "; fi\n"
          "exec \"$PLATEBIF\" sweep --quiet --out " +
          ShellQuoted(absolute) + " --case \"$SLURM_ARRAY_TASK_ID\"\n";
 }
