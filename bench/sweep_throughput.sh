@@ -81,7 +81,7 @@ for route in pool processes; do
   line=$([ "$route" = pool ] && echo "$best_pool" || echo "$best_proc")
   read -r wall cpu <<<"$line"
   awk -v r="$route" -v n="$cases" -v w="$wall" -v c="$cpu" \
-    'BEGIN { printf "| %s | %d | %.2f | %.1f | %.2f |\n", r == "pool" ? "platebif sweep, one process, thread pool" : "64 platebif modes processes (xargs -P)", n, w, n / w, c / w }'
+    'BEGIN { printf "| %s | %d | %.2f | %.3g | %.2f |\n", r == "pool" ? "platebif sweep, one process, thread pool" : "64 platebif modes processes (xargs -P)", n, w, n / w, c / w }'
 done
 echo
 echo "(fastest of $REPEATS runs each, alternating; load average (1, 5, 15 min) before the runs: $load_before)"

@@ -99,6 +99,9 @@ void AppendOutputs(const std::string& command, const std::vector<SweepCaseRecord
                    std::vector<std::string>* columns, std::vector<std::vector<JsonValue>>* rows) {
   const CommandColumns outputs = ColumnsOf(command);
   for (const std::string& path : outputs.scalars) {
+    const bool any = std::any_of(records.begin(), records.end(),
+                                 [&path](const SweepCaseRecord& record) { return FindPath(record.result, path); });
+    if (!any) continue;
     columns->push_back(path);
     for (std::size_t r = 0; r < records.size(); ++r)
       (*rows)[r].push_back(ScalarOrNull(FindPath(records[r].result, path)));

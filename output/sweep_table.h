@@ -51,6 +51,7 @@ bool ParseSweepCaseRecord(const std::string& text, SweepCaseRecord* record, std:
 //          accuracy.critical_loads.<k>.{value, error_estimate}, accuracy.buckled_branch_ends.<k>.*
 //   locus  summary.status, summary.points, vary, events.<k>.{type, <vary>, lambda, precision, converged}
 // A list has as many column groups as its longest occurrence; shorter rows are null there.
+// A field that no case has is left out.
 struct SweepTable {
   std::vector<std::string> columns;
   std::vector<std::vector<JsonValue>> rows;

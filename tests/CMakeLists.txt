@@ -67,6 +67,7 @@ platebif_add_tests(platebif_output_tests LAYER platebif_output
   output/plot_script_test.cc
   output/shape_files_test.cc
   output/shape_plot_script_test.cc
+  output/sweep_table_test.cc
 )
 platebif_add_tests(platebif_cli_tests LAYER platebif_cli
   cli/command_dispatch_test.cc
