@@ -57,7 +57,7 @@ TEST_F(Install, ManPageDocumentsEveryCommand) {
   ASSERT_EQ(help.exit_code, 0) << help.err;
   EXPECT_NE(help.out.find("platebif --version"), std::string::npos) << help.out;
   const std::set<std::string> commands = ListedCommands(help.out);
-  ASSERT_EQ(commands.size(), 5u) << help.out;  // modes, trace, plot, locus, converge
+  ASSERT_EQ(commands.size(), 6u) << help.out;  // modes, trace, plot, locus, converge, sweep
   const std::string man = ReadFile(std::string(PLATEBIF_SOURCE_DIR) + "/docs/platebif.1");
   for (const std::string& command : commands) {
     EXPECT_NE(man.find("\n.B " + command + "\n"), std::string::npos) << "docs/platebif.1 lacks " << command;

@@ -96,6 +96,28 @@ TEST_F(SweepCliTest, StripCriticalLoadIsGreenhillsForEveryNu) {
   EXPECT_EQ(first.substr(0, 9), "0,0,ok,0,");
 }
 
+// With nu = 0 the free edges' moment condition w_yy + nu w_xx = 0 holds for a
+// deflection W(xi) alone, so the strip's buckling mode is an exact mode of
+// the plate of any aspect ratio (docs/model.md 3): the plate's first critical
+// load is Greenhill's for every c. The 16 x 10 Legendre basis holds W(xi) with
+// 16 functions along xi, where the strip is converged to its 1e-12 estimate.
+TEST_F(SweepCliTest, PlateWithoutPoissonCouplingBucklesAtGreenhillsLoadForEveryAspectRatio) {
+  const RunResult result = Run("sweep --scene '" + PlateScene() + "' --vary plate.c=log:0.25:4:5 --out '" + Path("c") +
+                               "' --quiet -- --plate.nu 0 " + kSmallPlate);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::vector<nlohmann::json> rows = ReadJsonLines(Path("c/sweep.jsonl"));
+  ASSERT_EQ(rows.size(), 5u);
+  const std::vector<double> c = {0.25, 0.5, 1.0, 2.0, 4.0};  // log:0.25:4:5, a factor 2 per step
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_NEAR(rows[k]["plate.c"].get<double>(), c[k], 1e-15 * c[k]);
+    const double estimate = rows[k]["critical_loads.1.error_estimate"].get<double>();
+    // The estimate plus the reference's last digit (5e-13).
+    EXPECT_NEAR(rows[k]["critical_loads.1.lambda"].get<double>(), kGreenhillCriticalLoad,
+                estimate * kGreenhillCriticalLoad + 5e-13)
+        << "c = " << c[k];
+  }
+}
+
 TEST_F(SweepCliTest, PlateRowsEqualModesRunAloneToTheirErrorEstimates) {
   const std::string scene = PlateScene();
   const RunResult result = Run("sweep --scene '" + scene + "' --vary plate.c=0.5,1,2 --out '" + Path("c") +
