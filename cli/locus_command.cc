@@ -34,6 +34,17 @@ namespace {
 
 namespace po = boost::program_options;
 
+// printf onto the command's report stream (CommandIo::out), so that a case of
+// a sweep or a call from Python keeps its report apart from the process's stdout.
+template <typename... Args>
+void Print(std::ostream& out, const char* format, Args... args) {
+  const int size = std::snprintf(nullptr, 0, format, args...);
+  if (size <= 0) return;
+  std::string text(static_cast<std::size_t>(size), '\0');
+  std::snprintf(text.data(), text.size() + 1, format, args...);
+  out << text;
+}
+
 CommandLineSpec LocusCommandSpec() {
   CommandLineSpec spec;
   spec.usage = "platebif locus --scene FILE --out DIR --vary r|c|nu --from MU0 --to MU1 [--section.key value ...]";
@@ -299,13 +310,13 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif locus: cannot write: " << error << "\n";
     return kExitFailure;
   }
-  std::printf("%s\n", result.summary.BriefReport().c_str());
+  Print(io.out, "%s\n", result.summary.BriefReport().c_str());
   for (const LocusEvent& event : result.events) {
-    std::printf("  %-17s at %s = %.15g (precision %.1e)%s\n", ToString(event.type).c_str(), name.c_str(), event.mu,
-                event.precision, event.converged ? "" : " NOT CONVERGED");
+    Print(io.out, "  %-17s at %s = %.15g (precision %.1e)%s\n", ToString(event.type).c_str(), name.c_str(), event.mu,
+          event.precision, event.converged ? "" : " NOT CONVERGED");
   }
-  for (const std::string& line : report) std::printf("  %s\n", line.c_str());
-  std::printf("locus written to %s\n", staging.target().c_str());
+  for (const std::string& line : report) Print(io.out, "  %s\n", line.c_str());
+  Print(io.out, "locus written to %s\n", staging.target().c_str());
   if (result.summary.status == EigenvalueLocus::Summary::Status::kInterrupted) {
     io.err << "platebif locus: interrupted by " << interrupt.SignalName() << ": the locus traced until then is in "
            << staging.target() << " (summary.json status \"interrupted\")\n";

@@ -15,6 +15,7 @@
 #include "cli/interrupt_signal.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
+#include "io/number_text.h"
 #include "io/report_format.h"
 #include "io/text_file.h"
 
@@ -45,6 +46,54 @@ JsonValue ReadResult(const SweepPlan& plan, const std::string& directory, std::s
     return JsonValue();
   }
   return result;
+}
+
+std::vector<std::string> CsvCells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string::size_type begin = 0;
+  while (true) {
+    const std::string::size_type comma = line.find(',', begin);
+    cells.push_back(line.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
+    if (comma == std::string::npos) return cells;
+    begin = comma + 1;
+  }
+}
+
+JsonValue CellNumber(const std::vector<std::string>& header, const std::vector<std::string>& row,
+                     const std::string& column) {
+  for (std::size_t c = 0; c < header.size() && c < row.size(); ++c) {
+    double value = 0.0;
+    if (header[c] == column && ReadFiniteDouble(row[c], &value) == NumberText::kNumber) return JsonValue::Number(value);
+  }
+  return JsonValue();
+}
+
+// The last row of every branch CSV a trace case wrote (docs/outputs.md):
+// where each branch ended, under the CSV's own column names.
+JsonValue BranchEnds(const std::string& case_directory, const JsonValue& summary) {
+  const JsonValue* branches = summary.Find("branches");
+  if (branches == nullptr) return JsonValue();
+  std::vector<JsonValue> ends;
+  for (const JsonValue& branch : branches->Elements()) {
+    const JsonValue* label = branch.Find("label");
+    const JsonValue* file = branch.Find("file");
+    std::string text, error;
+    if (label == nullptr || file == nullptr ||
+        !ReadSmallFile(case_directory + "/" + file->AsString(), kMaxResultBytes, &text, &error)) {
+      continue;
+    }
+    const std::string::size_type end = text.find_last_not_of('\n');
+    const std::string::size_type header_end = text.find('\n');
+    if (end == std::string::npos || header_end == std::string::npos || end <= header_end) continue;
+    const std::string::size_type last_start = text.rfind('\n', end);
+    const std::vector<std::string> header = CsvCells(text.substr(0, header_end));
+    const std::vector<std::string> row = CsvCells(text.substr(last_start + 1, end - last_start));
+    ends.push_back(JsonValue::Object({{"label", JsonValue::String(label->AsString())},
+                                      {"lambda", CellNumber(header, row, "lambda")},
+                                      {"physical", CellNumber(header, row, "physical")},
+                                      {"tip", CellNumber(header, row, "tip")}}));
+  }
+  return JsonValue::Array(std::move(ends));
 }
 
 // Serializes progress and the claim of the next case among the pool's threads.
@@ -99,6 +148,9 @@ SweepCaseRecord RunSweepCase(const SweepPlan& plan, const std::string& directory
   if (record.status == SweepCaseStatus::kOk) {
     std::string problem;
     record.result = ReadResult(plan, directory, index, out.str(), &problem);
+    if (plan.command == "trace" && problem.empty()) {
+      record.branch_ends = BranchEnds(directory + "/cases/" + plan.CaseName(index), record.result);
+    }
     if (!problem.empty()) {
       record.status = SweepCaseStatus::kError;
       record.message += "platebif sweep: " + problem + "\n";

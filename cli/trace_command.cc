@@ -245,53 +245,62 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const std::vector<BranchT
   json->EndObject();
 }
 
+// printf onto the command's report stream (CommandIo::out), so that a case of
+// a sweep or a call from Python keeps its report apart from the process's stdout.
+template <typename... Args>
+void Print(std::ostream& out, const char* format, Args... args) {
+  const int size = std::snprintf(nullptr, 0, format, args...);
+  if (size <= 0) return;
+  std::string text(static_cast<std::size_t>(size), '\0');
+  std::snprintf(text.data(), text.size() + 1, format, args...);
+  out << text;
+}
+
 void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBuilder::Summary& summary,
                   const Scene& scene, const PlateModel& model, const EstimatedModes& estimate,
-                  const std::vector<BranchTipError>& tip_errors, const std::string& directory) {
-  std::printf("%s\n", summary.BriefReport().c_str());
+                  const std::vector<BranchTipError>& tip_errors, const std::string& directory, std::ostream& out) {
+  Print(out, "%s\n", summary.BriefReport().c_str());
   const std::string name = scene.LoadName(), physical = scene.PhysicalLoadName();
   for (const SpecialPoint& point : diagram.special_points) {
-    std::printf("  %-13s on branch %d: %s = %.15g", ToString(point.type).c_str(), point.branch, name.c_str(),
-                point.parameter);
+    Print(out, "  %-13s on branch %d: %s = %.15g", ToString(point.type).c_str(), point.branch, name.c_str(),
+          point.parameter);
     if (scene.has_physical_plate) {
-      std::printf(" (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
-                  scene.PhysicalLoadUnit().c_str());
+      Print(out, " (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
+            scene.PhysicalLoadUnit().c_str());
     }
-    std::printf(", precision %.1e%s", point.precision, point.converged ? "" : " NOT CONVERGED");
+    Print(out, ", precision %.1e%s", point.precision, point.converged ? "" : " NOT CONVERGED");
     const RefinementError* error = CriticalLoadError(estimate, point);
-    std::printf(", %s", error ? ("error estimate " + error->Describe()).c_str() : "discretization error not estimated");
+    Print(out, ", %s", error ? ("error estimate " + error->Describe()).c_str() : "discretization error not estimated");
     if (point.type == SpecialPointType::kPitchfork && std::isfinite(point.kappa)) {
-      std::printf(", kappa = %.10g (%s)", point.kappa, ToString(point.criticality).c_str());
+      Print(out, ", kappa = %.10g (%s)", point.kappa, ToString(point.criticality).c_str());
     }
-    std::printf("\n");
+    Print(out, "\n");
   }
   for (const UserPoint& point : diagram.user_points) {
-    std::printf("  user %-8d on branch %d: %s = %.15g", point.target_index, point.branch, name.c_str(),
-                point.parameter);
+    Print(out, "  user %-8d on branch %d: %s = %.15g", point.target_index, point.branch, name.c_str(), point.parameter);
     if (scene.has_physical_plate) {
-      std::printf(" (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
-                  scene.PhysicalLoadUnit().c_str());
+      Print(out, " (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
+            scene.PhysicalLoadUnit().c_str());
     }
     if (point.converged) {
-      std::printf(", tip W/h = %.10g, %s\n", model.TipDeflection(point.state),
-                  point.morse_index < 0 ? "stability unknown"
-                  : point.IsStable()    ? "stable"
-                                        : "unstable");
+      Print(out, ", tip W/h = %.10g, %s\n", model.TipDeflection(point.state),
+            point.morse_index < 0 ? "stability unknown"
+            : point.IsStable()    ? "stable"
+                                  : "unstable");
     } else {
-      std::printf(": NOT CONVERGED (%s)\n", point.status.c_str());
+      Print(out, ": NOT CONVERGED (%s)\n", point.status.c_str());
     }
   }
   for (const Branch& branch : diagram.branches) {
     const BranchPoint& last = branch.points.back();
-    std::printf("  branch %d %-10s %4zu points, ends at %s = %.10g with tip W/h = %.10g%s%s\n", branch.id,
-                branch.label.c_str(), branch.points.size(), name.c_str(), last.parameter,
-                model.TipDeflection(last.state), branch.mirrored ? " (mirror image, verified)" : "",
-                BranchTipErrorText(branch, tip_errors).c_str());
+    Print(out, "  branch %d %-10s %4zu points, ends at %s = %.10g with tip W/h = %.10g%s%s\n", branch.id,
+          branch.label.c_str(), branch.points.size(), name.c_str(), last.parameter, model.TipDeflection(last.state),
+          branch.mirrored ? " (mirror image, verified)" : "", BranchTipErrorText(branch, tip_errors).c_str());
   }
   if (summary.status != BifurcationDiagramBuilder::Summary::Status::kCompleted) {
-    std::printf("  %s: %s\n", ToString(summary.status).c_str(), summary.message.c_str());
+    Print(out, "  %s: %s\n", ToString(summary.status).c_str(), summary.message.c_str());
   }
-  std::printf("diagram written to %s\n", directory.c_str());
+  Print(out, "diagram written to %s\n", directory.c_str());
 }
 
 // Two spellings of one option both on the command line: which was meant is
@@ -465,7 +474,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif trace: cannot write the diagram: " << error << "\n";
     return kExitFailure;
   }
-  PrintSummary(diagram, summary, setup.scene, model, estimate, tip_errors, staging.target());
+  PrintSummary(diagram, summary, setup.scene, model, estimate, tip_errors, staging.target(), io.out);
   if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
     io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
            << " branch(es) traced until then are written to " << staging.target()

@@ -38,7 +38,8 @@ CommandColumns ColumnsOf(const std::string& command) {
         {"status.status", "accuracy.status", "accuracy.worst_error_estimate", "discretization.nx", "discretization.ny"},
         {{"special_points", {"type", "branch", "lambda", "physical", "precision", "criticality", "tip"}},
          {"accuracy.critical_loads", {"value", "error_estimate"}},
-         {"accuracy.buckled_branch_ends", {"branch_label", "load", "tip_error_estimate"}}}};
+         {"accuracy.buckled_branch_ends", {"branch_label", "load", "tip_error_estimate"}},
+         {"branch_ends", {"label", "lambda", "physical", "tip"}}}};
   }
   if (command == "locus") {
     return {{"summary.status", "summary.points", "vary"},
@@ -95,8 +96,20 @@ bool AnyHas(const std::vector<SweepCaseRecord>& records, const std::string& list
   return false;
 }
 
-void AppendOutputs(const std::string& command, const std::vector<SweepCaseRecord>& records,
+// What the table reads of a case: its result, and its branch ends beside it.
+SweepCaseRecord TableView(const SweepCaseRecord& record) {
+  if (record.branch_ends.IsNull()) return record;
+  SweepCaseRecord view = record;
+  std::vector<std::pair<std::string, JsonValue>> members = record.result.Members();
+  members.emplace_back("branch_ends", record.branch_ends);
+  view.result = JsonValue::Object(std::move(members));
+  return view;
+}
+
+void AppendOutputs(const std::string& command, const std::vector<SweepCaseRecord>& original,
                    std::vector<std::string>* columns, std::vector<std::vector<JsonValue>>* rows) {
+  std::vector<SweepCaseRecord> records;
+  for (const SweepCaseRecord& record : original) records.push_back(TableView(record));
   const CommandColumns outputs = ColumnsOf(command);
   for (const std::string& path : outputs.scalars) {
     const bool any = std::any_of(records.begin(), records.end(),
@@ -259,6 +272,10 @@ std::string SweepCaseRecordText(const SweepCaseRecord& record) {
   writer.Field("seconds", record.seconds);
   writer.Key("result");
   WriteValue(record.result, &writer);
+  if (!record.branch_ends.IsNull()) {
+    writer.Key("branch_ends");
+    WriteValue(record.branch_ends, &writer);
+  }
   writer.EndObject();
   return text.str() + "\n";
 }
@@ -290,6 +307,7 @@ bool ParseSweepCaseRecord(const std::string& text, SweepCaseRecord* record, std:
   if (const JsonValue* message = document.Find("message")) record->message = message->AsString();
   if (const JsonValue* seconds = document.Find("seconds")) record->seconds = seconds->AsNumber(0.0);
   if (const JsonValue* result = document.Find("result")) record->result = *result;
+  if (const JsonValue* ends = document.Find("branch_ends")) record->branch_ends = *ends;
   return true;
 }
 

@@ -34,6 +34,9 @@ struct SweepCaseRecord {
   std::string message;  // the command's stderr
   double seconds = 0.0;
   JsonValue result;  // modes: its --json; trace, locus: the case's summary.json; null on failure
+  // trace: per branch of the summary, the last row of its CSV (the end the
+  // branch reached): {label, lambda, physical, tip}; null otherwise.
+  JsonValue branch_ends;
 };
 
 // The record as its file holds it (JSON, "schema": "platebif/2", "kind": "sweep_case").
@@ -48,7 +51,8 @@ bool ParseSweepCaseRecord(const std::string& text, SweepCaseRecord* record, std:
 //   modes  critical_loads.<k>.{lambda, physical, symmetry, error_estimate, certified},
 //          frequencies.<k>.{varpi2, varpi, hz, symmetry, error_estimate, certified}, accuracy.*, discretization.*
 //   trace  status.status, special_points.<k>.{type, branch, lambda, physical, precision, criticality, tip},
-//          accuracy.critical_loads.<k>.{value, error_estimate}, accuracy.buckled_branch_ends.<k>.*
+//          accuracy.critical_loads.<k>.{value, error_estimate}, accuracy.buckled_branch_ends.<k>.*,
+//          branch_ends.<k>.{label, lambda, physical, tip}
 //   locus  summary.status, summary.points, vary, events.<k>.{type, <vary>, lambda, precision, converged}
 // A list has as many column groups as its longest occurrence; shorter rows are null there.
 // A field that no case has is left out.

@@ -322,6 +322,20 @@ TEST_F(SweepCliTest, TraceSweepWritesEachCaseDirectoryAndItsPitchfork) {
                 kDefaultTolerance * kGreenhillCriticalLoad);
     EXPECT_LE(row["accuracy.critical_loads.1.error_estimate"].get<double>(), kDefaultTolerance);
   }
+  // Each case's report stays in its own stream: nothing reaches the sweep's stdout.
+  EXPECT_EQ(result.out, "");
+  for (const nlohmann::json& row : rows) {
+    // Where each branch ended (the last row of its CSV): the trivial branch at W = 0 exactly,
+    // the buckled halves mirror images (w -> -w, docs/model.md 3), all at the default end of
+    // the range, twice the first critical load (its direct and located values agree to 1e-12).
+    EXPECT_EQ(row["branch_ends.1.label"], "primary");
+    EXPECT_EQ(row["branch_ends.1.tip"].get<double>(), 0.0);
+    EXPECT_EQ(row["branch_ends.2.label"], "bif1+");
+    EXPECT_GT(row["branch_ends.2.tip"].get<double>(), 0.0);
+    EXPECT_EQ(row["branch_ends.2.tip"].get<double>(), -row["branch_ends.3.tip"].get<double>());
+    EXPECT_NEAR(row["branch_ends.2.lambda"].get<double>(), 2 * row["special_points.1.lambda"].get<double>(),
+                1e-12 * row["branch_ends.2.lambda"].get<double>());
+  }
   EXPECT_TRUE(std::filesystem::exists(Path("t/cases/0/summary.json")));
   EXPECT_TRUE(std::filesystem::exists(Path("t/cases/1/.platebif-output")));
 }
