@@ -10,6 +10,7 @@ platebif_add_layer(platebif_output
     shape_files.cc
     shape_plot_script.cc
     shape_sets.cc
+    sweep_table.cc
     diagram_files.h
     locus_plot_script.h
     mode_tracking.h
@@ -18,6 +19,7 @@ platebif_add_layer(platebif_output
     shape_files.h
     shape_plot_script.h
     shape_sets.h
+    sweep_table.h
   PUBLIC_DEPS
     platebif_settings
     platebif_problems
