@@ -56,6 +56,7 @@ if(BUILD_TESTING)
     test_interrupt.py
     test_locus_converge.py
     test_modes.py
+    test_readme.py
     test_threads.py
     test_trace.py
     test_walkthrough.py
