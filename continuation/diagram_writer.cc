@@ -24,10 +24,14 @@ std::string Number(double value) {
   return buffer;
 }
 
-std::string SafeLabel(const std::string& label) {
+// A branch file carries its label as written everywhere else ("bif1+",
+// "bif1+.2-"): letters, digits and + - . are safe in a file name (the label
+// never starts with one of the three); anything else becomes '_'.
+std::string FileLabel(const std::string& label) {
   std::string safe;
   for (const char c : label) {
-    safe += (c == '+') ? 'p' : (c == '-') ? 'm' : (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+    const bool kept = std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.';
+    safe += kept ? c : '_';
   }
   return safe;
 }
@@ -65,7 +69,7 @@ double DiagramWriter::Physical(double lambda) const {
 DiagramFileNames DiagramWriter::FileNames(const BifurcationDiagram& diagram) {
   DiagramFileNames names;
   for (const Branch& branch : diagram.branches) {
-    names.branch_files.push_back("branch_" + std::to_string(branch.id) + "_" + SafeLabel(branch.label) + ".csv");
+    names.branch_files.push_back("branch_" + std::to_string(branch.id) + "_" + FileLabel(branch.label) + ".csv");
   }
   return names;
 }

@@ -181,7 +181,7 @@ bool IsBranchFileName(const std::string& text) {
   if (separator == 0 || separator == std::string::npos || separator > 9) return false;
   const std::string id = middle.substr(0, separator), label = middle.substr(separator + 1);
   return AllOf(id, 1, 9, "") && std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-         AllOf(label, 1, 64, "_");
+         IsBranchLabel(label) && label.front() != '.' && label.front() != '+' && label.front() != '-';
 }
 
 bool IsPlainName(const std::string& text) { return AllOf(text, 1, 32, "_"); }

@@ -69,7 +69,8 @@ struct DiagramFiles {
 // gnuplot script as anything but a label or a plain file name (a gnuplot file
 // name "< cmd" runs cmd; a newline ends a command).
 //   branch label  1 to 64 of [A-Za-z0-9_.+-]          "primary", "bif1+", "bif1+.2-"
-//   branch file   branch_<id>_<1 to 64 of [A-Za-z0-9_]>.csv, <id> the branch's id
+//   branch file   branch_<id>_<branch label, not starting with . + ->.csv, <id> the branch's id
+//                 (before platebif/3 the label's + and - were written p and m)
 //   name          1 to 32 of [A-Za-z0-9_]              scene.kind, discretization.basis,
 //                                                      parameter, physical_parameter,
 //                                                      special_points[].type, criticality
@@ -87,7 +88,7 @@ std::string Printable(const std::string& text);
 // line naming what is missing or malformed and how to get it, e.g.
 //   runs/x: no such directory; give the output directory of platebif trace
 //   runs/x has no summary.json: it is not a platebif trace output directory (make one with platebif trace --scene FILE
-//   --out runs/x) runs/x/summary.json: line 3, column 7: expected ':' after the key runs/x/branch_1_bif1p.csv: listed
+//   --out runs/x) runs/x/summary.json: line 3, column 7: expected ':' after the key runs/x/branch_1_bif1+.csv: listed
 //   in summary.json but missing runs/x/branch_0_primary.csv: no column 'stable' in its header runs/x/summary.json:
 //   branches[].label '\x0aload x' is not a branch label (1 to 64 of A-Z a-z 0-9 _ . + -)
 DiagramFiles ReadDiagramFiles(const std::string& directory);

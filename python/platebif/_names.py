@@ -10,7 +10,7 @@ exceptions only:
 * ``lambda_physical``, the branch CSVs' name before schema platebif/2, is read
   as ``physical``;
 * a branch is named by its label (``primary``, ``bif1+``, ``bif1+.2-``), never
-  by its file name (``branch_1_bif1p.csv``).
+  by its file name (``branch_1_bif1+.csv``).
 """
 
 # JSON/CSV name -> attribute name, where they differ.

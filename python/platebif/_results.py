@@ -264,7 +264,7 @@ def _branch_file(directory, branch):
     """The branch's CSV, its name checked against the grammar platebif writes (docs/exit_codes.md), so that a
     directory from elsewhere cannot point the reader at another file."""
     name = str(branch.get("file", ""))
-    if not re.fullmatch(rf"branch_{int(branch['id'])}_[A-Za-z0-9_]{{1,64}}\.csv", name):
+    if not re.fullmatch(rf"branch_{int(branch['id'])}_[A-Za-z0-9_][A-Za-z0-9_.+-]{{0,63}}\.csv", name):
         raise ValueError(f"{directory}: branch {branch['id']}'s file {name[:40]!r} is not branch_<id>_<name>.csv")
     return os.path.join(directory, name)
 

@@ -207,7 +207,7 @@ TEST_F(PlotCli, ScriptReadsOnlyFilesOfTheDirectoryAndRunsOnItsOwn) {
   const std::string script = ReadFile(fs::path(dir) / "plot.gp");
   std::set<std::string> named;
   for (const std::string& name : Matches(script, "'([^']*\\.(csv|json|dat|txt|gp|png|svg))'")) named.insert(name);
-  const std::set<std::string> branch_files = {"branch_0_primary.csv", "branch_1_bif1p.csv", "branch_2_bif1m.csv"};
+  const std::set<std::string> branch_files = {"branch_0_primary.csv", "branch_1_bif1+.csv", "branch_2_bif1-.csv"};
   EXPECT_EQ(named, branch_files) << "the script names exactly the branch files";
   for (const std::string& name : named) {
     EXPECT_EQ(name.find('/'), std::string::npos) << name << " is not a plain name in the directory";

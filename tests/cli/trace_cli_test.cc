@@ -65,8 +65,8 @@ TEST_F(TraceCli, WritesDocumentedFilesWithGreenhillPitchfork) {
   EXPECT_DOUBLE_EQ(std::stod(cells[2]), 16.0);
   EXPECT_EQ(cells[7], "1");
   EXPECT_EQ(cells[3], "nan") << "a dimensionless scene has no physical load";
-  EXPECT_TRUE(std::filesystem::exists(out / "branch_1_bif1p.csv"));
-  EXPECT_TRUE(std::filesystem::exists(out / "branch_2_bif1m.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "branch_1_bif1+.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "branch_2_bif1-.csv"));
   const std::string table = ReadFile(out / "b.platebif");
   EXPECT_EQ(table.rfind("    0          PT  TY      LAB", 0), 0u) << "AUTO header first";
   EXPECT_NE(table.find("\n    1 "), std::string::npos);
@@ -150,7 +150,7 @@ TEST_F(TraceCli, DepthZeroTracesOnlyTheTrivialBranch) {
   const auto result = Run("trace --scene '" + StripScene() + "' --depth 0 --out '" + Path("out") + "'");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(Path("out")) / "branch_0_primary.csv"));
-  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(Path("out")) / "branch_1_bif1p.csv"));
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(Path("out")) / "branch_1_bif1+.csv"));
   const auto negative = Run("trace --scene '" + StripScene() + "' --depth -1 --out '" + Path("out2") + "'");
   EXPECT_EQ(negative.exit_code, 2);
   EXPECT_EQ(negative.err, "platebif trace: --depth = -1: must be >= 0\n");

@@ -31,8 +31,8 @@ constexpr const char* kSummary = R"({
   ],
   "branches": [
     {"id": 0, "label": "primary", "file": "branch_0_primary.csv", "mirrored": false},
-    {"id": 1, "label": "bif1+", "file": "branch_1_bif1p.csv", "mirrored": false},
-    {"id": 2, "label": "bif1-", "file": "branch_2_bif1m.csv", "mirrored": true, "mirror_of": 1}
+    {"id": 1, "label": "bif1+", "file": "branch_1_bif1+.csv", "mirrored": false},
+    {"id": 2, "label": "bif1-", "file": "branch_2_bif1-.csv", "mirrored": true, "mirror_of": 1}
   ]
 }
 )";
@@ -55,8 +55,8 @@ class DiagramFilesTest : public ::testing::Test {
   void WriteDiagram() const {
     Write("summary.json", kSummary);
     Write("branch_0_primary.csv", std::string(kHeader) + "0,0,nan,0,1,3.5,22,nan,nan\n1,8,nan,0,0,-0.5,20,nan,nan\n");
-    Write("branch_1_bif1p.csv", std::string(kHeader) + "0,8,nan,0,1,0,20,nan,nan\n1,9,nan,0.2,1,1,21,nan,nan\n");
-    Write("branch_2_bif1m.csv", std::string(kHeader) + "0,8,nan,0,1,0,20,nan,nan\n1,9,nan,-0.2,1,1,21,nan,nan\n");
+    Write("branch_1_bif1+.csv", std::string(kHeader) + "0,8,nan,0,1,0,20,nan,nan\n1,9,nan,0.2,1,1,21,nan,nan\n");
+    Write("branch_2_bif1-.csv", std::string(kHeader) + "0,8,nan,0,1,0,20,nan,nan\n1,9,nan,-0.2,1,1,21,nan,nan\n");
   }
 
   // The UsageError message of reading the directory.
@@ -135,8 +135,8 @@ TEST_F(DiagramFilesTest, SummaryWithoutBranchesIsRefused) {
 
 TEST_F(DiagramFilesTest, MissingBranchFileIsNamed) {
   WriteDiagram();
-  fs::remove(directory_ / "branch_1_bif1p.csv");
-  EXPECT_EQ(ErrorOf(), (directory_ / "branch_1_bif1p.csv").string() +
+  fs::remove(directory_ / "branch_1_bif1+.csv");
+  EXPECT_EQ(ErrorOf(), (directory_ / "branch_1_bif1+.csv").string() +
                            ": listed in summary.json but missing; trace again (platebif trace ... --force)");
 }
 
@@ -152,8 +152,8 @@ TEST_F(DiagramFilesTest, BranchFileOutsideTheDirectoryIsRefused) {
 
 TEST_F(DiagramFilesTest, BranchFileWithoutStabilityColumnIsRefused) {
   WriteDiagram();
-  Write("branch_2_bif1m.csv", "point,lambda,lambda_physical,tip\n0,8,nan,0\n");
-  EXPECT_EQ(ErrorOf(), (directory_ / "branch_2_bif1m.csv").string() + ": no column 'stable' in its header");
+  Write("branch_2_bif1-.csv", "point,lambda,lambda_physical,tip\n0,8,nan,0\n");
+  EXPECT_EQ(ErrorOf(), (directory_ / "branch_2_bif1-.csv").string() + ": no column 'stable' in its header");
 }
 
 TEST_F(DiagramFilesTest, RaggedOrNonNumericRowsAreRefused) {
@@ -171,7 +171,7 @@ void WriteVersion(const std::string& directory, int version) {
   summary.replace(summary.find("\"c\": 0.5"), 8, "\"c\": " + std::to_string(version));
   std::ofstream(fs::path(directory) / "summary.json") << summary;
   const std::string v = std::to_string(version);
-  for (const char* name : {"branch_0_primary.csv", "branch_1_bif1p.csv", "branch_2_bif1m.csv"}) {
+  for (const char* name : {"branch_0_primary.csv", "branch_1_bif1+.csv", "branch_2_bif1-.csv"}) {
     std::ofstream(fs::path(directory) / name)
         << kHeader << "0,8,nan,0,1,0,20,nan,nan\n1," << v << ",nan,0.2,1,1,21,nan,nan\n";
   }

@@ -51,9 +51,9 @@ DiagramFiles Translation() {
   files.branches.push_back(Branch(
       0, "primary", "branch_0_primary.csv",
       {{0, 0, 0, 0, 1, 3.5, 22, 4.3, 27}, {1, 7, 415, 0, 1, 1.2, 21, 1.5, 26}, {2, 9, 534, 0, 0, -1.0, 20, -1.2, 25}}));
-  files.branches.push_back(Branch(1, "bif1+", "branch_1_bif1p.csv",
+  files.branches.push_back(Branch(1, "bif1+", "branch_1_bif1+.csv",
                                   {{0, 8, 475, 0, 1, 0, 20.5, 0, 25.2}, {1, 9, 534, 0.3, 1, 1.0, 21, 1.2, 26}}));
-  files.branches.push_back(Branch(2, "bif1-", "branch_2_bif1m.csv",
+  files.branches.push_back(Branch(2, "bif1-", "branch_2_bif1-.csv",
                                   {{0, 8, 475, 0, 1, 0, 20.5, 0, 25.2}, {1, 9, 534, -0.3, 1, 1.0, 21, 1.2, 26}}));
   files.branches[2].mirrored = true;
   files.branches[2].mirror_of = 1;
@@ -97,9 +97,9 @@ int Count(const std::string& text, const std::string& needle) {
 TEST(PlotScript, ReadsOnlyTheDiagramsBranchFiles) {
   const PlotScript script = MakePlotScript(Translation(), PlotOptions());
   EXPECT_EQ(DataFilesNamed(script.text),
-            (std::set<std::string>{"branch_0_primary.csv", "branch_1_bif1p.csv", "branch_2_bif1m.csv"}));
+            (std::set<std::string>{"branch_0_primary.csv", "branch_1_bif1+.csv", "branch_2_bif1-.csv"}));
   EXPECT_EQ(script.inputs,
-            (std::vector<std::string>{"branch_0_primary.csv", "branch_1_bif1p.csv", "branch_2_bif1m.csv"}));
+            (std::vector<std::string>{"branch_0_primary.csv", "branch_1_bif1+.csv", "branch_2_bif1-.csv"}));
   EXPECT_EQ(script.text.find("summary.json"), std::string::npos) << "the script must not need summary.json";
   EXPECT_EQ(script.outputs,
             (std::vector<std::string>{"bifurcation.png", "bifurcation.svg", "frequencies.png", "frequencies.svg",
@@ -112,7 +112,7 @@ TEST(PlotScript, SplitsEachBranchIntoStableAndUnstableRuns) {
   const std::string bifurcation = text.substr(0, text.find("# ---- 2."));
   EXPECT_EQ(Count(bifurcation, "'branch_0_primary.csv' using (column('tip')):(on_stable_run(column('lambda')))"), 1);
   EXPECT_EQ(Count(bifurcation, "'branch_0_primary.csv' using (column('tip')):(on_unstable_run(column('lambda')))"), 1);
-  EXPECT_EQ(Count(bifurcation, "'branch_1_bif1p.csv'"), 1);
+  EXPECT_EQ(Count(bifurcation, "'branch_1_bif1+.csv'"), 1);
   EXPECT_EQ(Count(bifurcation,
                   "on_unstable_run(column('lambda'))) with lines lw line_width lc rgb color_0 dt "
                   "unstable_dash notitle"),
@@ -130,7 +130,7 @@ TEST(PlotScript, FrequencyDiagramDrawsAMirrorImageOnceWithItsSource) {
   const std::string text = MakePlotScript(Translation(), PlotOptions()).text;
   const std::size_t begin = text.find("# ---- 2.");
   const std::string frequencies = text.substr(begin, text.find("# ---- 3.") - begin);
-  EXPECT_EQ(Count(frequencies, "'branch_2_bif1m.csv'"), 0) << "a mirror image has its source's frequencies";
+  EXPECT_EQ(Count(frequencies, "'branch_2_bif1-.csv'"), 0) << "a mirror image has its source's frequencies";
   // Without parity columns the modes are tracked by order (track t is varpi_t+1).
   EXPECT_EQ(Count(frequencies, "title 'bif1+ (= bif1-, mirror image): mode 1' noenhanced"), 1);
   EXPECT_EQ(Count(frequencies, "track_value(track_0_0[int(column(0)) + 1], 'varpi_')"), 2)
