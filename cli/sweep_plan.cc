@@ -47,9 +47,10 @@ std::string SweepPlanText(const SweepPlan& plan) {
   writer.Field("schema", kJsonSchema);
   writer.Field("kind", "sweep");
   writer.Field("command", plan.command);
-  writer.Key("scene");
+  // Not "scene": that name is the scene block of the result documents (output/scene_json.h).
+  writer.Key("scene_file");
   writer.BeginObject();
-  writer.Field("file", plan.scene_file);
+  writer.Field("path", plan.scene_file);
   writer.Field("hash", plan.scene_hash);
   writer.EndObject();
   writer.Field("zip", plan.grid.zip);
@@ -80,16 +81,16 @@ bool ParseSweepPlan(const std::string& text, SweepPlan* plan, std::string* error
   if (!ParseJson(text, &document, error)) return false;
   const JsonValue* kind = document.Find("kind");
   const JsonValue* command = document.Find("command");
-  const JsonValue* scene = document.Find("scene");
+  const JsonValue* scene = document.Find("scene_file");
   const JsonValue* vary = document.Find("vary");
   if (kind == nullptr || kind->AsString() != "sweep" || command == nullptr || scene == nullptr || vary == nullptr ||
       !vary->IsArray() || vary->Elements().empty()) {
-    *error = "not a sweep file (kind sweep with command, scene and vary)";
+    *error = "not a sweep file (kind sweep with command, scene_file and vary)";
     return false;
   }
   *plan = SweepPlan();
   plan->command = command->AsString();
-  if (const JsonValue* file = scene->Find("file")) plan->scene_file = file->AsString();
+  if (const JsonValue* file = scene->Find("path")) plan->scene_file = file->AsString();
   if (const JsonValue* hash = scene->Find("hash")) plan->scene_hash = hash->AsString();
   if (const JsonValue* zip = document.Find("zip")) plan->grid.zip = zip->AsBool();
   for (const JsonValue& entry : vary->Elements()) {

@@ -7,10 +7,6 @@
 namespace platebif {
 namespace {
 
-std::optional<double> Finite(double value) {
-  return std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
-}
-
 // A name that a scene at rest does not have: null there.
 void NameOrNull(const Scene& scene, const std::string& name, JsonWriter* json) {
   if (scene.kind == SceneKind::kRest) {
@@ -55,7 +51,8 @@ void WriteSceneJson(const Scene& scene, JsonWriter* json) {
   NameOrNull(scene, scene.PhysicalLoadName(), json);
   json->Key("physical_load_unit");
   NameOrNull(scene, scene.PhysicalLoadUnit(), json);
-  json->Field("physical_load", Finite(scene.PhysicalLoad(scene.load)));
+  // NaN without a physical plate: the writer makes it null (io/json_writer.h).
+  json->Field("physical_load", scene.PhysicalLoad(scene.load));
   WritePhysicalPlate(scene, json);
   json->Field("R", scene.has_physical_hub ? std::optional<double>(scene.hub_radius) : std::nullopt);
   json->EndObject();
