@@ -40,7 +40,7 @@
 #include "settings/tolerance_option.h"
 #include "settings/trace_options.h"
 #include "settings/trace_settings.h"
-#include "studies/buckled_tip_estimate.h"
+#include "studies/diagram_state_errors.h"
 #include "studies/discretization_choice.h"
 #include "studies/estimated_modes.h"
 
@@ -140,46 +140,97 @@ const RefinementError* CriticalLoadError(const EstimatedModes& estimate, const S
   return distance <= std::max(1e3 * point.precision, 1e-8) * scale ? nearest : nullptr;
 }
 
-// The tip error of a first pitchfork's buckled branch end (bif1+, bif1-).
-struct BranchTipError {
-  int branch = -1;
-  std::string label;
-  double load = 0.0;
-  RefinementError error;
-};
-
-bool IsFirstPitchforkBranch(const Branch& branch) { return branch.label == "bif1+" || branch.label == "bif1-"; }
-
-// docs/accuracy.md: the end states of the first pitchfork's buckled branches
-// carry the estimate of their tip; the other branches' states none.
-std::vector<BranchTipError> EstimateBranchTips(const SceneSetup& setup, const BifurcationDiagram& diagram) {
-  std::vector<BranchTipError> errors;
-  for (const Branch& branch : diagram.branches) {
-    if (!IsFirstPitchforkBranch(branch) || branch.points.empty()) continue;
-    BranchTipError entry;
-    entry.branch = branch.id;
-    entry.label = branch.label;
-    entry.load = branch.points.back().parameter;
-    const auto same_load = [&](const BranchTipError& other) { return other.load == entry.load; };
-    const auto found = std::find_if(errors.begin(), errors.end(), same_load);
-    entry.error = found != errors.end() ? found->error : EstimateBuckledTip(setup, entry.load);
-    errors.push_back(entry);
-  }
-  return errors;
+std::string BranchErrorText(const Branch& branch, const DiagramStateErrors& state_errors) {
+  const BranchStateErrors* errors = state_errors.ForBranch(branch.id);
+  if (errors != nullptr) return ", error estimates " + errors->Describe();
+  return branch.depth == 0 ? "" : ", discretization error not estimated (a branch of depth 2 or more)";
 }
 
-std::string BranchTipErrorText(const Branch& branch, const std::vector<BranchTipError>& errors) {
-  for (const BranchTipError& entry : errors) {
-    if (entry.branch == branch.id) return ", tip error estimate " + entry.error.Describe();
+// The branch files' error columns (docs/outputs.md): the relative error
+// estimates of a buckled state's tip and of its worst reported varpi^2;
+// nan where not estimated or not certified.
+std::vector<ExtraColumn> StateErrorColumns(const PlateModel& model, const DiagramStateErrors& state_errors) {
+  const auto lookup = [&model, &state_errors](const Eigen::VectorXd& state, double parameter) {
+    return state_errors.ForState(parameter, std::abs(model.TipDeflection(state)));
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {{"tip_error",
+           [lookup, nan](const Eigen::VectorXd& state, double parameter) {
+             const BuckledStateEstimate* estimate = lookup(state, parameter);
+             return estimate && estimate->tip.Certified() ? estimate->tip.relative_error : nan;
+           }},
+          {"varpi2_error", [lookup, nan](const Eigen::VectorXd& state, double parameter) {
+             const BuckledStateEstimate* estimate = lookup(state, parameter);
+             if (estimate == nullptr || estimate->varpi2.empty()) return nan;
+             double worst = 0.0;
+             for (const RefinementError& error : estimate->varpi2) {
+               if (!error.Certified()) return nan;
+               worst = std::max(worst, error.relative_error);
+             }
+             return worst;
+           }}};
+}
+
+void WriteErrorFields(const char* key, const RefinementError& error, JsonWriter* json) {
+  json->Field(key, error.Certified() ? std::optional<double>(error.relative_error) : std::nullopt);
+  json->Field(error.Certified() ? "error_method" : "error_reason", error.Certified() ? error.method : error.reason);
+}
+
+void WriteBranchErrorsJson(const BranchStateErrors& errors, JsonWriter* json) {
+  json->BeginObject();
+  json->Field("branch", errors.branch);
+  json->Field("branch_label", errors.label);
+  json->Field("critical_load", errors.critical_load);
+  json->Field("points", static_cast<int>(errors.points.size()));
+  json->Field("certified_points", errors.CertifiedPoints());
+  const auto finite = [](double value) { return std::isfinite(value) ? std::optional<double>(value) : std::nullopt; };
+  json->Field("worst_tip_error_estimate", finite(errors.WorstTipError()));
+  json->Field("worst_varpi2_error_estimate", finite(errors.WorstVarpi2Error()));
+  const BuckledStateEstimate& end = errors.points.back();
+  json->Key("end");
+  json->BeginObject();
+  json->Field("load", end.load);
+  WriteErrorFields("tip_error_estimate", end.tip, json);
+  json->Key("varpi2");
+  json->BeginArray();
+  for (const RefinementError& error : end.varpi2) {
+    json->BeginObject();
+    json->Field("value", error.value);
+    WriteErrorFields("error_estimate", error, json);
+    json->EndObject();
   }
-  return branch.label == "primary" ? "" : ", tip error not estimated";
+  json->EndArray();
+  json->EndObject();
+  json->EndObject();
+}
+
+// "reached": every written buckled state certified within the tolerance
+// the discretization was chosen for; "not_reached" otherwise; "explicit"
+// for the scene's own ritz sizes (estimates reported, no tolerance asked).
+std::string BuckledStatesStatus(const EstimatedModes& estimate, const DiagramStateErrors& state_errors) {
+  if (!std::isfinite(estimate.tolerance)) return "explicit";
+  const double worst = state_errors.WorstError();
+  return state_errors.AllCertified() && !(worst > estimate.tolerance) ? "reached" : "not_reached";
+}
+
+// What falls short of the tolerance, in one line.
+std::string BuckledStatesShortfall(const EstimatedModes& estimate, const DiagramStateErrors& state_errors) {
+  for (const BranchStateErrors& errors : state_errors.branches) {
+    const double worst = std::max(std::isnan(errors.WorstTipError()) ? 0.0 : errors.WorstTipError(),
+                                  std::isnan(errors.WorstVarpi2Error()) ? 0.0 : errors.WorstVarpi2Error());
+    if (worst > estimate.tolerance || errors.CertifiedPoints() == 0) {
+      return "branch " + errors.label + ": " + errors.Describe() + ", above the tolerance " +
+             FormatScientific(estimate.tolerance, 1) + " (give larger ritz.nx, ritz.ny for a finer run)";
+    }
+  }
+  return "some states are not certified (" + std::to_string(state_errors.branches.size()) +
+         " branches; summary.json accuracy.buckled_branches says which)";
 }
 
 // summary.json "accuracy": the discretization's error estimates of the
 // trivial branch's critical loads and frequencies at the scene's load
 // (docs/accuracy.md); the buckled branches' states carry none.
-void WriteAccuracyJson(const EstimatedModes& estimate, const std::vector<BranchTipError>& tip_errors,
-                       JsonWriter* json) {
+void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors& state_errors, JsonWriter* json) {
   json->Key("accuracy");
   json->BeginObject();
   json->Field("status", ToString(estimate.status));
@@ -204,27 +255,20 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const std::vector<BranchT
   };
   values("critical_loads", estimate.critical_loads);
   values("frequencies_varpi2", estimate.frequencies);
-  json->Key("buckled_branch_ends");
+  json->Key("buckled_branches");
   json->BeginArray();
-  for (const BranchTipError& entry : tip_errors) {
-    json->BeginObject();
-    json->Field("branch", entry.branch);
-    json->Field("branch_label", entry.label);
-    json->Field("load", entry.load);
-    json->Field("tip_error_estimate",
-                entry.error.Certified() ? std::optional<double>(entry.error.relative_error) : std::nullopt);
-    json->Field(entry.error.Certified() ? "error_method" : "error_reason",
-                entry.error.Certified() ? entry.error.method : entry.error.reason);
-    json->EndObject();
-  }
+  for (const BranchStateErrors& errors : state_errors.branches) WriteBranchErrorsJson(errors, json);
   json->EndArray();
-  json->Field("other_states", "discretization error not estimated (frequencies along branches, other branches)");
+  json->Field("buckled_states_status", BuckledStatesStatus(estimate, state_errors));
+  json->Field("other_states",
+              "discretization error not estimated: branches of depth 2 and more, the special and user points "
+              "(a special point's critical load carries its own estimate)");
   json->EndObject();
 }
 
 void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBuilder::Summary& summary,
                   const Scene& scene, const PlateModel& model, const EstimatedModes& estimate,
-                  const std::vector<BranchTipError>& tip_errors, const std::string& directory, std::ostream& out) {
+                  const DiagramStateErrors& state_errors, const std::string& directory, std::ostream& out) {
   out << Printf("%s\n", summary.BriefReport().c_str());
   const std::string name = scene.LoadName(), physical = scene.PhysicalLoadName();
   for (const SpecialPoint& point : diagram.special_points) {
@@ -264,7 +308,7 @@ void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBui
     out << Printf("  branch %d %-10s %4zu points, ends at %s = %.10g with tip W/h = %.10g%s%s\n", branch.id,
                   branch.label.c_str(), branch.points.size(), name.c_str(), last.parameter,
                   model.TipDeflection(last.state), branch.mirrored ? " (mirror image, verified)" : "",
-                  BranchTipErrorText(branch, tip_errors).c_str());
+                  BranchErrorText(branch, state_errors).c_str());
   }
   if (summary.status != BifurcationDiagramBuilder::Summary::Status::kCompleted) {
     out << Printf("  %s: %s\n", ToString(summary.status).c_str(), summary.message.c_str());
@@ -405,20 +449,26 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif trace: numerical failure, no diagram written: " << summary.message << "\n";
     return kExitNumerical;
   }
-  // The buckled branch ends' tips with their error estimates (a few
-  // post-buckled solves on the three smaller runs of the family).
-  const std::vector<BranchTipError> tip_errors = EstimateBranchTips(setup, diagram);
+  // The buckled states' tips and frequencies with their error estimates:
+  // each branch from a pitchfork walked by the family of its discretization
+  // (studies/diagram_state_errors.h).
+  const DiagramStateErrors state_errors = EstimateDiagramStates(setup, model, diagram, interrupt.Poll());
+  if (BuckledStatesStatus(estimate, state_errors) == "not_reached") {
+    io.err << "platebif trace: warning: buckled states: " << BuckledStatesShortfall(estimate, state_errors) << "\n";
+  }
   DiagramPresentation presentation = MakePlatePresentation(setup.scene, settings.frequency_count);
   presentation.extra_columns = PlateObservableColumns(model, direct.success && !direct.critical_loads.empty()
                                                                  ? direct.critical_loads.front().shape
                                                                  : Eigen::VectorXd());
   const std::vector<ExtraColumn> characters = PlateModeCharacterColumns(model, settings.frequency_count);
   presentation.extra_columns.insert(presentation.extra_columns.end(), characters.begin(), characters.end());
+  const std::vector<ExtraColumn> error_columns = StateErrorColumns(model, state_errors);
+  presentation.extra_columns.insert(presentation.extra_columns.end(), error_columns.begin(), error_columns.end());
   presentation.diagram_observable = settings.observable;
   const DiagramWriter writer(system, presentation);
   const auto header = [&](JsonWriter* json) {
     WriteSceneHeader(setup, settings, model, direct, direct_seconds, json);
-    WriteAccuracyJson(estimate, tip_errors, json);
+    WriteAccuracyJson(estimate, state_errors, json);
   };
   if (!settings.at_lambda.empty()) {
     UserPointLocator::Options at_options;
@@ -448,7 +498,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif trace: cannot write the diagram: " << error << "\n";
     return kExitFailure;
   }
-  PrintSummary(diagram, summary, setup.scene, model, estimate, tip_errors, staging.target(), io.out);
+  PrintSummary(diagram, summary, setup.scene, model, estimate, state_errors, staging.target(), io.out);
   if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
     io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
            << " branch(es) traced until then are written to " << staging.target()

@@ -80,9 +80,13 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
   if (!buckling.success) return finish(Summary::Status::kFailed, "critical loads: " + buckling.message);
   int first = -1;
   for (int j = 0; j < buckling.eigenvalues.size(); ++j) {
-    if (buckling.eigenvalues(j) > 0.0) {
+    if (!(buckling.eigenvalues(j) > 0.0)) continue;
+    if (first < 0) {
       first = j;
-      break;
+      if (std::isnan(options_.near_critical_load)) break;
+    } else if (std::abs(buckling.eigenvalues(j) - options_.near_critical_load) <
+               std::abs(buckling.eigenvalues(first) - options_.near_critical_load)) {
+      first = j;
     }
   }
   if (first < 0) return finish(Summary::Status::kNoCriticalLoad, "the trivial branch has no positive critical load");
@@ -90,10 +94,17 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
   summary.critical_load = critical;
   if (!(load > critical)) {
     return finish(Summary::Status::kBelowCritical,
-                  "lambda = " + Report(load) + " is not above the first critical load " + Report(critical));
+                  "lambda = " + Report(load) + " is not above the critical load " + Report(critical));
   }
   Eigen::VectorXd mode = buckling.eigenvectors.col(first).normalized();
-  if (model.TipDeflection(mode) < 0.0) mode = -mode;
+  // An eta-antisymmetric mode has no tip deflection (W(1, 1/2) = 0 by its
+  // parity): its largest coefficient fixes the sign instead.
+  Eigen::Index largest = 0;
+  mode.cwiseAbs().maxCoeff(&largest);
+  const double tip_scale = 1e-12 * mode.lpNorm<Eigen::Infinity>();
+  const double orientation =
+      std::abs(model.TipDeflection(mode)) > tip_scale ? model.TipDeflection(mode) : mode(largest);
+  if (orientation < 0.0) mode = -mode;
 
   // 3/2 Q[v] = PiBar(v, 0) - 1/2 v^T K_b v; G[v] = v^T G v (docs/model.md 3).
   const double quartic = (model.Energy(mode, 0.0) - 0.5 * mode.dot(model.BendingMatrix() * mode)) / 1.5;
@@ -125,8 +136,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
     const KinsolNewton::Summary solve = corrector.CorrectAtParameter(lambda, &y);
     summary.newton_iterations += solve.iterations;
     const Eigen::VectorXd state = y.head(n);
-    const bool on_branch = solve.IsUsable() && model.TipDeflection(state) * model.TipDeflection(guess) > 0.0 &&
-                           state.norm() >= 0.25 * guess.norm();
+    const bool on_branch = solve.IsUsable() && state.dot(guess) > 0.0 && state.norm() >= 0.25 * guess.norm();
     if (on_branch) {
       ++summary.load_steps;
       retries = 0;
@@ -161,7 +171,53 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
   summary.state = accepted;
   summary.tip = model.TipDeflection(accepted);
   summary.morse_index = ComputeInertia(model.Hessian(accepted, load)).negative;
-  return finish(Summary::Status::kConverged, "buckled state of the first pitchfork");
+  return finish(Summary::Status::kConverged, "buckled state of the pitchfork at lambda_c = " + Report(critical));
+}
+
+PostBuckledSolver::Summary PostBuckledSolver::Continue(const PlateModel& model, const Summary& previous,
+                                                       double load) const {
+  if (!std::isfinite(load)) throw std::invalid_argument("PostBuckledSolver::Continue: load not finite");
+  if (!previous.IsUsable()) throw std::invalid_argument("PostBuckledSolver::Continue: previous state not converged");
+  const auto start_time = std::chrono::steady_clock::now();
+  const double critical = previous.critical_load;
+  if (!(load > critical)) {
+    Summary summary = previous;
+    summary.status = Summary::Status::kBelowCritical;
+    summary.message = "lambda = " + Report(load) + " is not above the critical load " + Report(critical);
+    summary.state.resize(0);
+    summary.load = load;
+    return summary;
+  }
+  const Eigen::VectorXd guess = previous.state * std::sqrt((load - critical) / (previous.load - critical));
+  KinsolNewton::Options newton = options_.newton;
+  newton.residual_tolerance *= std::max(1.0, (load * (model.LoadMatrix() * guess)).lpNorm<Eigen::Infinity>());
+  const PlateSystem system(model);
+  ArclengthCorrector corrector(system, newton);
+  const int n = model.Size();
+  Eigen::VectorXd y(n + 1);
+  y.head(n) = guess;
+  y(n) = load;
+  const KinsolNewton::Summary solve = corrector.CorrectAtParameter(load, &y);
+  const Eigen::VectorXd state = y.head(n);
+  if (!solve.IsUsable() || !(state.dot(guess) > 0.0) || state.norm() < 0.25 * guess.norm()) {
+    Summary fresh = Solve(model, load);
+    if (fresh.IsUsable() && !(fresh.state.dot(previous.state) > 0.0)) fresh.state = -fresh.state;
+    if (fresh.IsUsable()) fresh.tip = model.TipDeflection(fresh.state);
+    return fresh;
+  }
+  Summary summary = previous;
+  summary.load = load;
+  summary.state = state;
+  summary.tip = model.TipDeflection(state);
+  summary.predicted_tip = previous.predicted_tip * std::sqrt((load - critical) / (previous.load - critical));
+  summary.residual_norm = solve.residual_norm;
+  summary.morse_index = ComputeInertia(model.Hessian(state, load)).negative;
+  summary.load_steps = 1;
+  summary.rejected_steps = 0;
+  summary.newton_iterations = solve.iterations;
+  summary.message = "buckled state of the pitchfork at lambda_c = " + Report(critical) + ", continued";
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return summary;
 }
 
 }  // namespace platebif

@@ -11,13 +11,16 @@
 
 namespace platebif {
 
-// The buckled equilibrium of the first pitchfork of the trivial branch at one
-// load above it, by the engine's corrector (ArclengthCorrector at fixed
+// The buckled equilibrium of one pitchfork of the trivial branch (the first,
+// or the one whose critical load is nearest Options::near_critical_load) at
+// one load above it, by the engine's corrector (ArclengthCorrector at fixed
 // lambda, exact Newton by KINSOL) started from Koiter's normal-form
 // predictor, without tracing the whole diagram:
 //
 //   1. lambda_c, v: the first positive critical load and mode of
-//      (K_b + lambda G) v = 0, v scaled to ||v||_2 = 1 with tip W(1, 1/2) >= 0.
+//      (K_b + lambda G) v = 0 (or the positive one nearest
+//      near_critical_load), v scaled to ||v||_2 = 1 with tip W(1, 1/2) >= 0
+//      (an eta-antisymmetric mode has tip 0: its largest coefficient > 0).
 //   2. kappa = -D4 PiBar[v^4] / (6 v^T G v) = -6 Q[v] / G[v] (docs/model.md 3:
 //      D4 PiBar[v^4] = 36 Q[v]), so lambda - lambda_c = kappa eps^2 along
 //      q = eps v (Koiter; the paper's one-mode basis has kappa = 8 * 2592 / 91
@@ -34,8 +37,8 @@ namespace platebif {
 //      The residual tolerance of each solve is residual_tolerance *
 //      max(1, ||lambda G q_pred||_inf): relative to the terms that balance at
 //      large loads, where the residual grows like lambda^(3/2).
-//   4. A converged state must keep the sign of the predictor's tip deflection
-//      and at least a quarter of its norm (not the trivial state); its Morse
+//   4. A converged state must point the predictor's way (q . q_pred > 0)
+//      and keep at least a quarter of its norm (not the trivial state); its Morse
 //      index (negative eigenvalues of K_T, Bunch-Kaufman inertia) is reported.
 class PostBuckledSolver {
  public:
@@ -46,6 +49,10 @@ class PostBuckledSolver {
     int max_load_steps = 200;
     // Newton per solve: residual_tolerance is scaled as in step 3 above.
     KinsolNewton::Options newton;
+    // NaN: the first positive critical load; otherwise the positive critical
+    // load nearest this value (the pitchfork a traced branch leaves, located
+    // on a finer discretization).
+    double near_critical_load = std::numeric_limits<double>::quiet_NaN();
     bool IsValid(std::string* error) const;
   };
 
@@ -83,6 +90,15 @@ class PostBuckledSolver {
 
   // `load` finite. The model is not modified.
   Summary Solve(const PlateModel& model, double load) const;
+
+  // The same branch at another `load` above its critical load, from a
+  // converged `previous` state of it on the same model: one exact Newton
+  // solve at fixed lambda from previous.state sqrt((load - lambda_c) /
+  // (previous.load - lambda_c)) (the Koiter parabola's scaling), accepted
+  // under step 4's test against previous.state; if that solve fails,
+  // Solve(model, load) from the pitchfork (whose state must then also point
+  // previous.state's way). Cheaper than Solve along a list of loads.
+  Summary Continue(const PlateModel& model, const Summary& previous, double load) const;
 
  private:
   Options options_;

@@ -2,7 +2,8 @@
 # May include: io, core, continuation, problems, settings, studies (cmake/CheckLayers.cmake); links the layers it uses.
 platebif_add_layer(platebif_studies
   SOURCES
-    buckled_tip_estimate.cc
+    buckled_state_estimate.cc
+    diagram_state_errors.cc
     convergence_study.cc
     discretization_choice.cc
     estimated_modes.cc
@@ -10,7 +11,8 @@ platebif_add_layer(platebif_studies
     refinement_error.cc
     root_layer_series.cc
     softening_threshold.cc
-    buckled_tip_estimate.h
+    buckled_state_estimate.h
+    diagram_state_errors.h
     convergence_study.h
     discretization_choice.h
     estimated_modes.h

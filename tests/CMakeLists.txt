@@ -51,6 +51,7 @@ platebif_add_tests(platebif_settings_tests LAYER platebif_settings
   settings/sweep_grid_test.cc
 )
 platebif_add_tests(platebif_studies_tests LAYER platebif_studies
+  studies/buckled_state_estimate_test.cc
   studies/convergence_study_test.cc
   studies/discretization_choice_test.cc
   studies/estimated_modes_test.cc

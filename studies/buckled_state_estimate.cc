@@ -1,0 +1,237 @@
+#include "studies/buckled_state_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/linalg/generalized_eigen.h"
+#include "io/report_format.h"
+#include "problems/plate_model.h"
+#include "problems/post_buckled_state.h"
+#include "studies/estimated_modes.h"
+
+namespace platebif {
+namespace {
+
+// How closely the finest run of the family must reproduce the trace's own
+// state on the same discretization: both are Newton solutions of one system
+// to residual tolerances near 1e-10 (relative), so a difference above 1e-6
+// is another equilibrium, not the corrector's tolerance.
+constexpr double kSameStateTolerance = 1e-6;
+
+// The level below which two runs' buckled values count as equal: each is a
+// Newton solution at a residual tolerance of 1e-10 of the balancing terms
+// (PostBuckledSolver), so they scatter above rounding (measured: the
+// converged Legendre strip's buckled tip by 1e-13 relative between nx = 34
+// and 40, where the critical load scatters by 2e-15).
+constexpr double kBuckledStateNoise = 1e-12;
+
+// No buckled-state estimate from runs smaller than this nx: the higher
+// frequencies about a buckled state are pre-asymptotic there (measured: the
+// Legendre strip's runs 6 .. 12 underestimate the error of varpi_3^2 at
+// 2 p_c by a factor 3.2 against nx = 40).
+constexpr int kBuckledMinimumSize = 8;
+
+// |tip| below this fraction of ||q||_inf is zero by the eta-antisymmetry of
+// the state (W(1, 1/2) = 0 on the centre line), not a value with an error.
+constexpr double kZeroTipFraction = 1e-12;
+
+double Noise(const RefinementFamily& family) { return std::max(family.noise, kBuckledStateNoise); }
+
+// No buckled value is known better than its solves' scatter: a certified
+// estimate is at least twice the noise level.
+RefinementError Floored(RefinementError error, const RefinementFamily& family) {
+  if (error.Certified()) error.relative_error = std::max(error.relative_error, 2.0 * Noise(family));
+  return error;
+}
+
+RefinementError NotCertified(const std::string& reason) {
+  RefinementError error;
+  error.reason = reason;
+  return error;
+}
+
+// One run of the family at the target: its tip, ||q|| and lowest varpi^2.
+struct BuckledRun {
+  bool usable = false;
+  std::string message;
+  double tip = 0.0;
+  double state_norm = 0.0;
+  double state_max = 0.0;
+  Eigen::VectorXd varpi2;
+};
+
+// One run of the family walked along the targets' loads.
+std::vector<BuckledRun> WalkRun(const SceneSetup& setup, const RitzSettings& ritz,
+                                const std::vector<BuckledStateTarget>& targets,
+                                const InterruptPoll& interrupt_requested) {
+  std::vector<BuckledRun> runs(targets.size());
+  PostBuckledSolver::Options options;
+  options.near_critical_load = targets.front().critical_load;
+  const PostBuckledSolver solver(options);
+  const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
+  PostBuckledSolver::Summary previous;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    BuckledRun& run = runs[i];
+    if (StopRequested(interrupt_requested)) {
+      run.message = kInterruptedMessage;
+      continue;
+    }
+    const BuckledStateTarget& target = targets[i];
+    const PostBuckledSolver::Summary state =
+        previous.IsUsable() ? solver.Continue(model, previous, target.load) : solver.Solve(model, target.load);
+    if (!state.IsUsable()) {
+      run.message = "the buckled state of " + ritz.Describe() + " at this load: " + state.BriefReport();
+      continue;
+    }
+    previous = state;
+    const int count = static_cast<int>(target.varpi2.size());
+    if (count > model.Size()) {
+      run.message = ritz.Describe() + " has " + std::to_string(model.Size()) + " frequencies, fewer than the " +
+                    std::to_string(count) + " reported";
+      continue;
+    }
+    run.tip = state.tip;
+    run.state_norm = state.state.norm();
+    run.state_max = state.state.lpNorm<Eigen::Infinity>();
+    if (count > 0) {
+      const SymmetricEigenResult spectrum =
+          SolveGeneralizedSymmetric(model.Hessian(state.state, target.load), model.MassMatrix(), false);
+      if (!spectrum.success) {
+        run.message = "the frequencies of " + ritz.Describe() + " at this state: " + spectrum.message;
+        continue;
+      }
+      run.varpi2 = spectrum.eigenvalues.head(count);
+    }
+    run.usable = true;
+  }
+  return runs;
+}
+
+double RelativeGap(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300}); }
+
+// The finest run is the trace's own discretization: "" if it reproduces the
+// trace's state, else why not.
+std::string SameStateProblem(const BuckledRun& finest, const BuckledStateTarget& target) {
+  if (RelativeGap(std::abs(finest.tip), std::abs(target.tip)) > kSameStateTolerance &&
+      std::abs(finest.tip - std::abs(target.tip)) > kZeroTipFraction * finest.state_max) {
+    return "the family's buckled state is another equilibrium than the branch's (tip " +
+           FormatForReport(finest.tip, 10) + " against " + FormatForReport(std::abs(target.tip), 10) + ")";
+  }
+  if (RelativeGap(finest.state_norm, target.state_norm) > kSameStateTolerance) {
+    return "the family's buckled state is another equilibrium than the branch's (||q|| " +
+           FormatForReport(finest.state_norm, 10) + " against " + FormatForReport(target.state_norm, 10) + ")";
+  }
+  const double scale = target.varpi2.size() > 0 ? target.varpi2.cwiseAbs().maxCoeff() : 0.0;
+  for (Eigen::Index k = 0; k < target.varpi2.size(); ++k) {
+    if (std::abs(finest.varpi2(k) - target.varpi2(k)) > kSameStateTolerance * scale) {
+      return "the family's frequencies at its buckled state differ from the branch's (varpi_" + std::to_string(k + 1) +
+             "^2 " + FormatForReport(finest.varpi2(k), 10) + " against " + FormatForReport(target.varpi2(k), 10) + ")";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+double BuckledStateEstimate::WorstError() const {
+  double worst = tip.Certified() ? tip.relative_error : std::numeric_limits<double>::infinity();
+  for (const RefinementError& error : varpi2) {
+    worst = std::max(worst, error.Certified() ? error.relative_error : std::numeric_limits<double>::infinity());
+  }
+  return worst;
+}
+
+std::string BuckledStateEstimate::Describe() const {
+  std::string text = "tip " + tip.Describe();
+  if (varpi2.empty()) return text;
+  double worst = 0.0;
+  for (const RefinementError& error : varpi2) {
+    if (!error.Certified()) return text + ", varpi^2 " + error.Describe();
+    worst = std::max(worst, error.relative_error);
+  }
+  return text + ", varpi^2 <= " + FormatScientific(worst, 1);
+}
+
+namespace {
+
+// The estimate of one target from its four runs (ascending size).
+BuckledStateEstimate EstimateTarget(const RefinementFamily& family, const std::vector<double>& sizes,
+                                    const std::vector<const BuckledRun*>& runs, const BuckledStateTarget& target) {
+  BuckledStateEstimate estimate;
+  estimate.load = target.load;
+  const auto all = [&](const RefinementError& error) {
+    estimate.tip = error;
+    estimate.varpi2.assign(target.varpi2.size(), error);
+    return estimate;
+  };
+  for (const BuckledRun* run : runs) {
+    if (!run->usable) return all(NotCertified(run->message));
+  }
+  const BuckledRun& finest = *runs.back();
+  const std::string problem = SameStateProblem(finest, target);
+  if (!problem.empty()) return all(NotCertified(problem));
+  std::vector<double> values;
+  if (std::abs(finest.tip) <= kZeroTipFraction * finest.state_max) {
+    estimate.tip.status = RefinementError::Status::kCertified;
+    estimate.tip.value = 0.0;
+    estimate.tip.relative_error = 0.0;
+    estimate.tip.method = "zero by the eta-antisymmetry of the state (W(1, 1/2) = 0 on the centre line)";
+  } else {
+    for (const BuckledRun* run : runs) values.push_back(std::abs(run->tip));
+    estimate.tip = Floored(EstimateRefinementError(sizes, values, false, family.max_rate, Noise(family)), family);
+  }
+  for (Eigen::Index k = 0; k < target.varpi2.size(); ++k) {
+    values.clear();
+    for (const BuckledRun* run : runs) values.push_back(run->varpi2(k));
+    estimate.varpi2.push_back(
+        Floored(EstimateRefinementError(sizes, values, false, family.max_rate, Noise(family)), family));
+  }
+  return estimate;
+}
+
+}  // namespace
+
+std::vector<BuckledStateEstimate> EstimateBuckledBranch(const SceneSetup& setup,
+                                                        const std::vector<BuckledStateTarget>& targets,
+                                                        const InterruptPoll& interrupt_requested) {
+  std::vector<BuckledStateEstimate> estimates;
+  if (targets.empty()) return estimates;
+  const auto all = [&](const std::string& reason) {
+    for (const BuckledStateTarget& target : targets) {
+      BuckledStateEstimate estimate;
+      estimate.load = target.load;
+      estimate.tip = NotCertified(reason);
+      estimate.varpi2.assign(target.varpi2.size(), estimate.tip);
+      estimates.push_back(estimate);
+    }
+    return estimates;
+  };
+  const RefinementFamily family = FamilyEndingAt(setup);
+  if (family.steps.size() < 4 || setup.ritz.basis == RitzBasisKind::kPaper) {
+    return all("the basis is too small to estimate its error (the three runs below it do not exist)");
+  }
+  const int smallest = family.steps[family.steps.size() - 4].nx;
+  if (smallest < std::max(family.min_estimating_size, kBuckledMinimumSize)) {
+    return all(
+        "runs too coarse to show an asymptotic regime (the smallest of the four, nx = " + std::to_string(smallest) +
+        ", is below " + std::to_string(std::max(family.min_estimating_size, kBuckledMinimumSize)) + ")");
+  }
+  std::vector<double> sizes;
+  std::vector<std::vector<BuckledRun>> runs;
+  for (size_t step = family.steps.size() - 4; step < family.steps.size(); ++step) {
+    RitzSettings ritz = family.steps[step];
+    ritz.symmetry = setup.ritz.symmetry;
+    runs.push_back(WalkRun(setup, ritz, targets, interrupt_requested));
+    sizes.push_back(ritz.nx);
+  }
+  for (size_t i = 0; i < targets.size(); ++i) {
+    std::vector<const BuckledRun*> at_target;
+    for (const std::vector<BuckledRun>& run : runs) at_target.push_back(&run[i]);
+    estimates.push_back(EstimateTarget(family, sizes, at_target, targets[i]));
+  }
+  return estimates;
+}
+
+}  // namespace platebif

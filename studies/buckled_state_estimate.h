@@ -1,0 +1,69 @@
+#ifndef PLATEBIF_STUDIES_BUCKLED_STATE_ESTIMATE_H_
+#define PLATEBIF_STUDIES_BUCKLED_STATE_ESTIMATE_H_
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/run_status.h"
+#include "settings/scene_file.h"
+#include "studies/refinement_error.h"
+
+namespace platebif {
+
+// One buckled equilibrium of a traced diagram, as the trace found it on the
+// scene's own discretization (setup.ritz): a state of a branch that leaves a
+// pitchfork of the trivial branch.
+struct BuckledStateTarget {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double critical_load = kNaN;  // lambda_c of the pitchfork the branch leaves, as located
+  double load = kNaN;           // lambda of the state, above lambda_c
+  double tip = kNaN;            // the trace's W(1, 1/2) / h there
+  double state_norm = kNaN;     // ||q||_2 there (invariant under the plate's symmetries)
+  Eigen::VectorXd varpi2;       // the trace's lowest varpi^2 there, ascending (what it reports)
+};
+
+// The discretization error of what the trace reports of one buckled state:
+// its tip deflection and its lowest frequencies (varpi^2 of K_T(q) phi =
+// varpi^2 M phi, docs/model.md 3), each a RefinementError relative to its own
+// value. Neither is a Rayleigh-Ritz bound, so only monotone or shrinking
+// oscillating refinements count (EstimateRefinementError, decreasing = false).
+struct BuckledStateEstimate {
+  double load = std::numeric_limits<double>::quiet_NaN();
+  RefinementError tip;
+  std::vector<RefinementError> varpi2;  // parallel to BuckledStateTarget::varpi2
+  // The largest relative estimate; +inf when a value is not certified.
+  double WorstError() const;
+  // "tip 3.1e-11, varpi^2 <= 2.0e-10" or "tip not certified (...)".
+  std::string Describe() const;
+};
+
+// The family of the scene's own discretization (FamilyEndingAt: nx, ny 6, 4,
+// 2, 0 smaller, in the scene's subspace), each run walked along the loads of
+// `targets` (one branch, in its order, all from the pitchfork nearest
+// targets' critical_load): PostBuckledSolver::Solve at the first load above
+// that run's own critical load, PostBuckledSolver::Continue from there on;
+// then EstimateRefinementError over the four runs for the tip and each
+// varpi^2 of every target. One estimate per target.
+//
+// The finest run is the trace's own discretization, so it must reproduce
+// the trace's state (|tip| and ||q|| to 1e-6 relative, and the varpi^2 to
+// 1e-6 of the largest |varpi^2|): otherwise the family followed another
+// equilibrium (a fold or a secondary bifurcation on the way) and that
+// target is not certified, with the reason. A tip that is zero by the
+// state's eta-antisymmetry is reported as such (certified, error 0). Not
+// certified either: a basis too small for three smaller runs, runs below the
+// family's asymptotic range, the paper basis, a load below a smaller run's
+// own critical load (the states nearest the pitchfork, whose relative error
+// is of the order of one there), or a failed solve (the reason says which).
+// interrupt_requested is polled before every solve: when it says stop, the
+// targets not reached are not certified (reason kInterruptedMessage).
+std::vector<BuckledStateEstimate> EstimateBuckledBranch(const SceneSetup& setup,
+                                                        const std::vector<BuckledStateTarget>& targets,
+                                                        const InterruptPoll& interrupt_requested = {});
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_STUDIES_BUCKLED_STATE_ESTIMATE_H_

@@ -1,0 +1,60 @@
+#ifndef PLATEBIF_STUDIES_DIAGRAM_STATE_ERRORS_H_
+#define PLATEBIF_STUDIES_DIAGRAM_STATE_ERRORS_H_
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "continuation/bifurcation_diagram.h"
+#include "core/run_status.h"
+#include "problems/plate_model.h"
+#include "settings/scene_file.h"
+#include "studies/buckled_state_estimate.h"
+
+namespace platebif {
+
+// The discretization error of every written state of one buckled branch
+// (docs/accuracy.md, "Buckled states"): its tip and its reported varpi^2.
+struct BranchStateErrors {
+  int branch = -1;
+  std::string label;
+  double critical_load = 0.0;                // the pitchfork it leaves
+  std::vector<BuckledStateEstimate> points;  // parallel to the branch's points
+  int CertifiedPoints() const;               // points whose tip and every varpi^2 are certified
+  // The largest certified estimate over the branch's points (NaN when none).
+  double WorstTipError() const;
+  double WorstVarpi2Error() const;
+  // "tip <= 3.1e-11, varpi^2 <= 2.0e-10 at 40 of 41 points" or why none is certified.
+  std::string Describe() const;
+};
+
+struct DiagramStateErrors {
+  std::vector<BranchStateErrors> branches;  // the branches leaving pitchforks of a primary branch
+  const BranchStateErrors* ForBranch(int id) const;
+  // The estimate of a written state (lambda and |tip| as the branch file has
+  // them, mirror images included), or nullptr: the trivial branch's states,
+  // special and user points, deeper branches.
+  const BuckledStateEstimate* ForState(double lambda, double abs_tip) const;
+  // The largest certified estimate over all branches (NaN when none), and
+  // whether some written buckled state is not certified.
+  double WorstError() const;
+  bool AllCertified() const;
+
+  // (lambda, |tip|) of each estimated state -> its estimate in `branches`.
+  std::map<std::pair<double, double>, std::pair<int, int>> by_state;
+};
+
+// Every branch of depth 1 that leaves a pitchfork of a primary branch:
+// EstimateBuckledBranch over its points above the pitchfork (the point at
+// the pitchfork itself is the trivial state, whose critical load carries its
+// own estimate). A verified mirror image shares its source's estimates (the
+// symmetry maps tip, ||q|| and the spectrum onto themselves). Branches of
+// depth 2 and more are not estimated (their ForBranch is nullptr).
+DiagramStateErrors EstimateDiagramStates(const SceneSetup& setup, const PlateModel& model,
+                                         const BifurcationDiagram& diagram,
+                                         const InterruptPoll& interrupt_requested = {});
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_STUDIES_DIAGRAM_STATE_ERRORS_H_
