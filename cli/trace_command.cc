@@ -51,7 +51,6 @@ namespace {
 // pitchfork its buckled branches leave from) and its lowest frequency at the
 // scene's load. Two of each double the basis (the antisymmetric second
 // frequency converges slowly) and make the trace 20 times slower.
-constexpr int kTraceEstimatedModes = 1;
 
 namespace po = boost::program_options;
 
@@ -140,6 +139,40 @@ const RefinementError* CriticalLoadError(const EstimatedModes& estimate, const S
   return distance <= std::max(1e3 * point.precision, 1e-8) * scale ? nearest : nullptr;
 }
 
+// The critical loads and frequencies the tolerance chooses the
+// discretization on: every reported one for the strip (its series converges
+// geometrically: nx = 24 for five to 1e-10, microseconds per step); the
+// first of each for a plate.
+int ChosenOnModes(const SceneSetup& setup) {
+  return setup.plate_model == PlateModelKind::kStrip ? setup.mode_count : std::min(setup.mode_count, 1);
+}
+
+// docs/accuracy.md "Along the branches": buckled-state estimates need a family whose
+// smallest run has nx >= kBuckledStateMinimumRun. A strip chosen by the
+// tolerance below that (its critical loads converge geometrically, so the
+// choice is often nx = 10 or 12) is raised to the smallest size that has
+// one, a few functions more at microseconds per step, and estimated there.
+// Plates keep the choice (a larger plate basis costs seconds): their
+// buckled states may then be reported as not certified.
+EstimatedModes RaisedForBuckledStates(const SceneSetup& setup, const EstimatedModes& chosen) {
+  constexpr int kRaisedSize = kBuckledStateMinimumRun + 6;
+  if (setup.ritz_sizes_given || setup.plate_model != PlateModelKind::kStrip || chosen.ritz.nx >= kRaisedSize ||
+      (chosen.status != EstimatedModes::Status::kReached && chosen.status != EstimatedModes::Status::kNotReached)) {
+    return chosen;
+  }
+  SceneSetup raised = setup;
+  raised.ritz = chosen.ritz;
+  raised.ritz.nx = kRaisedSize;
+  raised.ritz_sizes_given = true;
+  raised.mode_count = ChosenOnModes(setup);
+  EstimatedModes estimate = EstimateModesAt(raised);
+  if (estimate.status != EstimatedModes::Status::kExplicit) return chosen;
+  estimate.tolerance = chosen.tolerance;
+  estimate.status = estimate.WorstError() <= chosen.tolerance ? EstimatedModes::Status::kReached
+                                                              : EstimatedModes::Status::kNotReached;
+  return estimate;
+}
+
 std::string BranchErrorText(const Branch& branch, const DiagramStateErrors& state_errors) {
   const BranchStateErrors* errors = state_errors.ForBranch(branch.id);
   if (errors != nullptr) return ", error estimates " + errors->Describe();
@@ -156,11 +189,11 @@ std::vector<ExtraColumn> StateErrorColumns(const PlateModel& model, const Diagra
   const double nan = std::numeric_limits<double>::quiet_NaN();
   return {{"tip_error",
            [lookup, nan](const Eigen::VectorXd& state, double parameter) {
-             const BuckledStateEstimate* estimate = lookup(state, parameter);
+             const StateErrorEstimate* estimate = lookup(state, parameter);
              return estimate && estimate->tip.Certified() ? estimate->tip.relative_error : nan;
            }},
           {"varpi2_error", [lookup, nan](const Eigen::VectorXd& state, double parameter) {
-             const BuckledStateEstimate* estimate = lookup(state, parameter);
+             const StateErrorEstimate* estimate = lookup(state, parameter);
              if (estimate == nullptr || estimate->varpi2.empty()) return nan;
              double worst = 0.0;
              for (const RefinementError& error : estimate->varpi2) {
@@ -186,7 +219,7 @@ void WriteBranchErrorsJson(const BranchStateErrors& errors, JsonWriter* json) {
   const auto finite = [](double value) { return std::isfinite(value) ? std::optional<double>(value) : std::nullopt; };
   json->Field("worst_tip_error_estimate", finite(errors.WorstTipError()));
   json->Field("worst_varpi2_error_estimate", finite(errors.WorstVarpi2Error()));
-  const BuckledStateEstimate& end = errors.points.back();
+  const StateErrorEstimate& end = errors.points.back();
   json->Key("end");
   json->BeginObject();
   json->Field("load", end.load);
@@ -204,27 +237,36 @@ void WriteBranchErrorsJson(const BranchStateErrors& errors, JsonWriter* json) {
   json->EndObject();
 }
 
-// "reached": every written buckled state certified within the tolerance
-// the discretization was chosen for; "not_reached" otherwise; "explicit"
-// for the scene's own ritz sizes (estimates reported, no tolerance asked).
-std::string BuckledStatesStatus(const EstimatedModes& estimate, const DiagramStateErrors& state_errors) {
+// docs/accuracy.md "Along the branches": "explicit" for the scene's own
+// ritz sizes (estimates reported, no tolerance asked); "not_reached" when a
+// certified estimate of a written state exceeds the tolerance the
+// discretization was chosen for, or a branch has no certified state;
+// "reached" when every written state is certified within it;
+// "reached_where_certified" when the certified ones are and some are not
+// (the states nearest a pitchfork, whose relative errors the smaller runs
+// cannot give).
+std::string StatesStatus(const EstimatedModes& estimate, const DiagramStateErrors& state_errors) {
   if (!std::isfinite(estimate.tolerance)) return "explicit";
-  const double worst = state_errors.WorstError();
-  return state_errors.AllCertified() && !(worst > estimate.tolerance) ? "reached" : "not_reached";
+  for (const BranchStateErrors& errors : state_errors.branches) {
+    if (errors.CertifiedPoints() == 0) return "not_reached";
+  }
+  if (state_errors.WorstError() > estimate.tolerance) return "not_reached";
+  return state_errors.AllCertified() ? "reached" : "reached_where_certified";
 }
 
 // What falls short of the tolerance, in one line.
-std::string BuckledStatesShortfall(const EstimatedModes& estimate, const DiagramStateErrors& state_errors) {
+std::string StatesShortfall(const EstimatedModes& estimate, const DiagramStateErrors& state_errors) {
   for (const BranchStateErrors& errors : state_errors.branches) {
     const double worst = std::max(std::isnan(errors.WorstTipError()) ? 0.0 : errors.WorstTipError(),
                                   std::isnan(errors.WorstVarpi2Error()) ? 0.0 : errors.WorstVarpi2Error());
     if (worst > estimate.tolerance || errors.CertifiedPoints() == 0) {
-      return "branch " + errors.label + ": " + errors.Describe() + ", above the tolerance " +
-             FormatScientific(estimate.tolerance, 1) + " (give larger ritz.nx, ritz.ny for a finer run)";
+      return "the states of branch " + errors.label + ": " + errors.Describe() + ", not within the tolerance " +
+             FormatScientific(estimate.tolerance, 1) +
+             " the discretization was chosen for (on the trivial branch at the scene's load); give larger "
+             "ritz.nx and ritz.ny for a finer run";
     }
   }
-  return "some states are not certified (" + std::to_string(state_errors.branches.size()) +
-         " branches; summary.json accuracy.buckled_branches says which)";
+  return "";
 }
 
 // summary.json "accuracy": the discretization's error estimates of the
@@ -255,11 +297,21 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors&
   };
   values("critical_loads", estimate.critical_loads);
   values("frequencies_varpi2", estimate.frequencies);
+  json->Key("trivial_branch");
+  const auto trivial = std::find_if(state_errors.branches.begin(), state_errors.branches.end(),
+                                    [](const BranchStateErrors& errors) { return errors.trivial; });
+  if (trivial != state_errors.branches.end()) {
+    WriteBranchErrorsJson(*trivial, json);
+  } else {
+    json->Null();
+  }
   json->Key("buckled_branches");
   json->BeginArray();
-  for (const BranchStateErrors& errors : state_errors.branches) WriteBranchErrorsJson(errors, json);
+  for (const BranchStateErrors& errors : state_errors.branches) {
+    if (!errors.trivial) WriteBranchErrorsJson(errors, json);
+  }
   json->EndArray();
-  json->Field("buckled_states_status", BuckledStatesStatus(estimate, state_errors));
+  json->Field("states_status", StatesStatus(estimate, state_errors));
   json->Field("other_states",
               "discretization error not estimated: branches of depth 2 and more, the special and user points "
               "(a special point's critical load carries its own estimate)");
@@ -387,13 +439,15 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   }
 
   // The discretization from --tol, the default tolerance or the scene's own
-  // sizes (studies/estimated_modes.h), certified on what the trace reports
-  // of the trivial branch: its lowest kTraceEstimatedModes critical loads
-  // (the pitchforks it branches from) and frequencies at the scene's load.
+  // sizes (studies/estimated_modes.h), chosen on the trivial branch's
+  // critical loads and frequencies at the scene's load (ChosenOnModes: on a
+  // plate the first of each; all five frequencies to 1e-8 need enriched
+  // 24 x 24 on the shipped panel, minutes of continuation); every written value is estimated after the trace
+  // and checked against the same tolerance (studies/diagram_state_errors.h).
   SceneSetup estimated_setup = setup;
-  estimated_setup.mode_count = std::min(setup.mode_count, kTraceEstimatedModes);
+  estimated_setup.mode_count = ChosenOnModes(setup);
   const InterruptPoll interrupted = InterruptSignal::PendingPoll();
-  const EstimatedModes estimate = EstimateModes(estimated_setup, tolerance, interrupted);
+  const EstimatedModes estimate = RaisedForBuckledStates(setup, EstimateModes(estimated_setup, tolerance, interrupted));
   if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err);
   if (estimate.status == EstimatedModes::Status::kFailed) {
     io.err << "platebif trace: numerical failure: " << estimate.message << "\n";
@@ -453,8 +507,8 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   // each branch from a pitchfork walked by the family of its discretization
   // (studies/diagram_state_errors.h).
   const DiagramStateErrors state_errors = EstimateDiagramStates(setup, model, diagram, interrupt.Poll());
-  if (BuckledStatesStatus(estimate, state_errors) == "not_reached") {
-    io.err << "platebif trace: warning: buckled states: " << BuckledStatesShortfall(estimate, state_errors) << "\n";
+  if (StatesStatus(estimate, state_errors) == "not_reached") {
+    io.err << "platebif trace: warning: " << StatesShortfall(estimate, state_errors) << "\n";
   }
   DiagramPresentation presentation = MakePlatePresentation(setup.scene, settings.frequency_count);
   presentation.extra_columns = PlateObservableColumns(model, direct.success && !direct.critical_loads.empty()

@@ -4,6 +4,7 @@ platebif_add_layer(platebif_studies
   SOURCES
     buckled_state_estimate.cc
     diagram_state_errors.cc
+    trivial_branch_estimate.cc
     convergence_study.cc
     discretization_choice.cc
     estimated_modes.cc
@@ -13,6 +14,7 @@ platebif_add_layer(platebif_studies
     softening_threshold.cc
     buckled_state_estimate.h
     diagram_state_errors.h
+    trivial_branch_estimate.h
     convergence_study.h
     discretization_choice.h
     estimated_modes.h

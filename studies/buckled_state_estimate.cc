@@ -20,24 +20,11 @@ namespace {
 // is another equilibrium, not the corrector's tolerance.
 constexpr double kSameStateTolerance = 1e-6;
 
-// The level below which two runs' buckled values count as equal: each is a
-// Newton solution at a residual tolerance of 1e-10 of the balancing terms
-// (PostBuckledSolver), so they scatter above rounding (measured: the
-// converged Legendre strip's buckled tip by 1e-13 relative between nx = 34
-// and 40, where the critical load scatters by 2e-15).
-constexpr double kBuckledStateNoise = 1e-12;
-
-// No buckled-state estimate from runs smaller than this nx: the higher
-// frequencies about a buckled state are pre-asymptotic there (measured: the
-// Legendre strip's runs 6 .. 12 underestimate the error of varpi_3^2 at
-// 2 p_c by a factor 3.2 against nx = 40).
-constexpr int kBuckledMinimumSize = 8;
-
 // |tip| below this fraction of ||q||_inf is zero by the eta-antisymmetry of
 // the state (W(1, 1/2) = 0 on the centre line), not a value with an error.
 constexpr double kZeroTipFraction = 1e-12;
 
-double Noise(const RefinementFamily& family) { return std::max(family.noise, kBuckledStateNoise); }
+double Noise(const RefinementFamily& family) { return std::max(family.noise, kStateEstimateNoise); }
 
 // No buckled value is known better than its solves' scatter: a certified
 // estimate is at least twice the noise level.
@@ -135,7 +122,7 @@ std::string SameStateProblem(const BuckledRun& finest, const BuckledStateTarget&
 
 }  // namespace
 
-double BuckledStateEstimate::WorstError() const {
+double StateErrorEstimate::WorstError() const {
   double worst = tip.Certified() ? tip.relative_error : std::numeric_limits<double>::infinity();
   for (const RefinementError& error : varpi2) {
     worst = std::max(worst, error.Certified() ? error.relative_error : std::numeric_limits<double>::infinity());
@@ -143,7 +130,7 @@ double BuckledStateEstimate::WorstError() const {
   return worst;
 }
 
-std::string BuckledStateEstimate::Describe() const {
+std::string StateErrorEstimate::Describe() const {
   std::string text = "tip " + tip.Describe();
   if (varpi2.empty()) return text;
   double worst = 0.0;
@@ -157,9 +144,9 @@ std::string BuckledStateEstimate::Describe() const {
 namespace {
 
 // The estimate of one target from its four runs (ascending size).
-BuckledStateEstimate EstimateTarget(const RefinementFamily& family, const std::vector<double>& sizes,
-                                    const std::vector<const BuckledRun*>& runs, const BuckledStateTarget& target) {
-  BuckledStateEstimate estimate;
+StateErrorEstimate EstimateTarget(const RefinementFamily& family, const std::vector<double>& sizes,
+                                  const std::vector<const BuckledRun*>& runs, const BuckledStateTarget& target) {
+  StateErrorEstimate estimate;
   estimate.load = target.load;
   const auto all = [&](const RefinementError& error) {
     estimate.tip = error;
@@ -193,14 +180,14 @@ BuckledStateEstimate EstimateTarget(const RefinementFamily& family, const std::v
 
 }  // namespace
 
-std::vector<BuckledStateEstimate> EstimateBuckledBranch(const SceneSetup& setup,
-                                                        const std::vector<BuckledStateTarget>& targets,
-                                                        const InterruptPoll& interrupt_requested) {
-  std::vector<BuckledStateEstimate> estimates;
+std::vector<StateErrorEstimate> EstimateBuckledBranch(const SceneSetup& setup,
+                                                      const std::vector<BuckledStateTarget>& targets,
+                                                      const InterruptPoll& interrupt_requested) {
+  std::vector<StateErrorEstimate> estimates;
   if (targets.empty()) return estimates;
   const auto all = [&](const std::string& reason) {
     for (const BuckledStateTarget& target : targets) {
-      BuckledStateEstimate estimate;
+      StateErrorEstimate estimate;
       estimate.load = target.load;
       estimate.tip = NotCertified(reason);
       estimate.varpi2.assign(target.varpi2.size(), estimate.tip);
@@ -213,10 +200,10 @@ std::vector<BuckledStateEstimate> EstimateBuckledBranch(const SceneSetup& setup,
     return all("the basis is too small to estimate its error (the three runs below it do not exist)");
   }
   const int smallest = family.steps[family.steps.size() - 4].nx;
-  if (smallest < std::max(family.min_estimating_size, kBuckledMinimumSize)) {
+  if (smallest < std::max(family.min_estimating_size, kBuckledStateMinimumRun)) {
     return all(
         "runs too coarse to show an asymptotic regime (the smallest of the four, nx = " + std::to_string(smallest) +
-        ", is below " + std::to_string(std::max(family.min_estimating_size, kBuckledMinimumSize)) + ")");
+        ", is below " + std::to_string(std::max(family.min_estimating_size, kBuckledStateMinimumRun)) + ")");
   }
   std::vector<double> sizes;
   std::vector<std::vector<BuckledRun>> runs;

@@ -13,6 +13,22 @@
 
 namespace platebif {
 
+// No buckled-state estimate from runs smaller than this nx: the higher
+// frequencies about a buckled state are pre-asymptotic there (measured: the
+// Legendre strip's runs 6 .. 12 underestimate the error of varpi_3^2 at
+// 2 p_c by a factor 3.2 against nx = 40). A discretization needs nx >=
+// kBuckledStateMinimumRun + 6 for its buckled states to be estimated.
+inline constexpr int kBuckledStateMinimumRun = 8;
+
+// The level below which two runs' values of a state along a branch count as
+// equal: a buckled state is a Newton solution at a residual tolerance of
+// 1e-10 of the balancing terms (PostBuckledSolver), so its values scatter
+// above rounding (measured: the converged Legendre strip's buckled tip by
+// 1e-13 relative between nx = 34 and 40, where the critical load scatters by
+// 2e-15); the strip's higher frequencies along the trivial branch by up to
+// 4e-13 (nx = 22 .. 28). No estimate of such a value is below twice this.
+inline constexpr double kStateEstimateNoise = 1e-12;
+
 // One buckled equilibrium of a traced diagram, as the trace found it on the
 // scene's own discretization (setup.ritz): a state of a branch that leaves a
 // pitchfork of the trivial branch.
@@ -25,12 +41,10 @@ struct BuckledStateTarget {
   Eigen::VectorXd varpi2;       // the trace's lowest varpi^2 there, ascending (what it reports)
 };
 
-// The discretization error of what the trace reports of one buckled state:
-// its tip deflection and its lowest frequencies (varpi^2 of K_T(q) phi =
-// varpi^2 M phi, docs/model.md 3), each a RefinementError relative to its own
-// value. Neither is a Rayleigh-Ritz bound, so only monotone or shrinking
-// oscillating refinements count (EstimateRefinementError, decreasing = false).
-struct BuckledStateEstimate {
+// The discretization error of what the trace reports of one state: its tip
+// deflection and its lowest frequencies (varpi^2 of K_T(q) phi = varpi^2 M
+// phi, docs/model.md 3), each a RefinementError relative to its own value.
+struct StateErrorEstimate {
   double load = std::numeric_limits<double>::quiet_NaN();
   RefinementError tip;
   std::vector<RefinementError> varpi2;  // parallel to BuckledStateTarget::varpi2
@@ -60,9 +74,9 @@ struct BuckledStateEstimate {
 // is of the order of one there), or a failed solve (the reason says which).
 // interrupt_requested is polled before every solve: when it says stop, the
 // targets not reached are not certified (reason kInterruptedMessage).
-std::vector<BuckledStateEstimate> EstimateBuckledBranch(const SceneSetup& setup,
-                                                        const std::vector<BuckledStateTarget>& targets,
-                                                        const InterruptPoll& interrupt_requested = {});
+std::vector<StateErrorEstimate> EstimateBuckledBranch(const SceneSetup& setup,
+                                                      const std::vector<BuckledStateTarget>& targets,
+                                                      const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
 

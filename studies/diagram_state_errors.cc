@@ -5,13 +5,14 @@
 #include <limits>
 
 #include "io/report_format.h"
+#include "studies/trivial_branch_estimate.h"
 
 namespace platebif {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool PointCertified(const BuckledStateEstimate& point) {
+bool PointCertified(const StateErrorEstimate& point) {
   if (!point.tip.Certified()) return false;
   return std::all_of(point.varpi2.begin(), point.varpi2.end(),
                      [](const RefinementError& error) { return error.Certified(); });
@@ -19,9 +20,9 @@ bool PointCertified(const BuckledStateEstimate& point) {
 
 // The largest certified value of `select` over the points (NaN when none).
 template <typename Select>
-double WorstCertified(const std::vector<BuckledStateEstimate>& points, Select select) {
+double WorstCertified(const std::vector<StateErrorEstimate>& points, Select select) {
   double worst = kNaN;
-  for (const BuckledStateEstimate& point : points) {
+  for (const StateErrorEstimate& point : points) {
     const double error = select(point);
     if (std::isfinite(error)) worst = std::isnan(worst) ? error : std::max(worst, error);
   }
@@ -56,13 +57,36 @@ BranchStateErrors EstimateBranch(const SceneSetup& setup, const PlateModel& mode
   }
   errors.points.resize(branch.points.size());
   for (size_t i = 0; i < branch.points.size(); ++i) {
-    BuckledStateEstimate& point = errors.points[i];
+    StateErrorEstimate& point = errors.points[i];
     point.load = branch.points[i].parameter;
     point.tip.reason = "at or below the pitchfork (the trivial state: see its critical load's estimate)";
     point.varpi2.assign(branch.points[i].eigenvalues.size(), point.tip);
   }
-  const std::vector<BuckledStateEstimate> estimates = EstimateBuckledBranch(setup, targets, interrupt_requested);
+  const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, targets, interrupt_requested);
   for (size_t k = 0; k < estimates.size(); ++k) errors.points[target_point[k]] = estimates[k];
+  return errors;
+}
+
+bool IsTrivialBranch(const Branch& branch) {
+  if (branch.depth != 0 || branch.points.empty()) return false;
+  return std::all_of(branch.points.begin(), branch.points.end(),
+                     [](const BranchPoint& point) { return point.state.lpNorm<Eigen::Infinity>() == 0.0; });
+}
+
+BranchStateErrors EstimateTrivialBranch(const SceneSetup& setup, const Branch& branch,
+                                        const InterruptPoll& interrupt_requested) {
+  BranchStateErrors errors;
+  errors.branch = branch.id;
+  errors.label = branch.label;
+  errors.trivial = true;
+  errors.critical_load = -std::numeric_limits<double>::infinity();
+  std::vector<double> loads;
+  std::vector<Eigen::VectorXd> varpi2;
+  for (const BranchPoint& point : branch.points) {
+    loads.push_back(point.parameter);
+    varpi2.push_back(point.eigenvalues);
+  }
+  errors.points = EstimateTrivialStates(setup, loads, varpi2, interrupt_requested);
   return errors;
 }
 
@@ -73,13 +97,12 @@ int BranchStateErrors::CertifiedPoints() const {
 }
 
 double BranchStateErrors::WorstTipError() const {
-  return WorstCertified(points, [](const BuckledStateEstimate& point) {
-    return point.tip.Certified() ? point.tip.relative_error : kNaN;
-  });
+  return WorstCertified(
+      points, [](const StateErrorEstimate& point) { return point.tip.Certified() ? point.tip.relative_error : kNaN; });
 }
 
 double BranchStateErrors::WorstVarpi2Error() const {
-  return WorstCertified(points, [](const BuckledStateEstimate& point) {
+  return WorstCertified(points, [](const StateErrorEstimate& point) {
     double worst = kNaN;
     for (const RefinementError& error : point.varpi2) {
       if (error.Certified()) worst = std::isnan(worst) ? error.relative_error : std::max(worst, error.relative_error);
@@ -91,12 +114,12 @@ double BranchStateErrors::WorstVarpi2Error() const {
 std::string BranchStateErrors::Describe() const {
   const int certified = CertifiedPoints();
   if (certified == 0) {
-    for (const BuckledStateEstimate& point : points) {
+    for (const StateErrorEstimate& point : points) {
       if (!point.tip.Certified() && point.load > critical_load) return "not certified (" + point.tip.reason + ")";
     }
     return "not certified";
   }
-  std::string text = "tip <= " + FormatScientific(WorstTipError(), 1);
+  std::string text = trivial ? "tip 0 exactly" : "tip <= " + FormatScientific(WorstTipError(), 1);
   if (!std::isnan(WorstVarpi2Error())) text += ", varpi^2 <= " + FormatScientific(WorstVarpi2Error(), 1);
   return text + " at " + std::to_string(certified) + " of " + std::to_string(points.size()) + " points";
 }
@@ -108,7 +131,7 @@ const BranchStateErrors* DiagramStateErrors::ForBranch(int id) const {
   return nullptr;
 }
 
-const BuckledStateEstimate* DiagramStateErrors::ForState(double lambda, double abs_tip) const {
+const StateErrorEstimate* DiagramStateErrors::ForState(double lambda, double abs_tip) const {
   const auto found = by_state.find({lambda, abs_tip});
   if (found == by_state.end()) return nullptr;
   return &branches[found->second.first].points[found->second.second];
@@ -126,7 +149,7 @@ double DiagramStateErrors::WorstError() const {
 
 bool DiagramStateErrors::AllCertified() const {
   for (const BranchStateErrors& errors : branches) {
-    for (const BuckledStateEstimate& point : errors.points) {
+    for (const StateErrorEstimate& point : errors.points) {
       if (point.load > errors.critical_load && !PointCertified(point)) return false;
     }
   }
@@ -137,9 +160,12 @@ DiagramStateErrors EstimateDiagramStates(const SceneSetup& setup, const PlateMod
                                          const BifurcationDiagram& diagram, const InterruptPoll& interrupt_requested) {
   DiagramStateErrors errors;
   for (const Branch& branch : diagram.branches) {
-    if (!LeavesPrimaryPitchfork(diagram, branch)) continue;
+    const bool trivial = IsTrivialBranch(branch);
+    if (!trivial && !LeavesPrimaryPitchfork(diagram, branch)) continue;
     const BranchStateErrors* source = branch.mirrored ? errors.ForBranch(branch.mirror_of) : nullptr;
-    if (source != nullptr && source->points.size() == branch.points.size()) {
+    if (trivial) {
+      errors.branches.push_back(EstimateTrivialBranch(setup, branch, interrupt_requested));
+    } else if (source != nullptr && source->points.size() == branch.points.size()) {
       BranchStateErrors mirror = *source;
       mirror.branch = branch.id;
       mirror.label = branch.label;

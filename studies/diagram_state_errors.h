@@ -15,13 +15,14 @@
 namespace platebif {
 
 // The discretization error of every written state of one buckled branch
-// (docs/accuracy.md, "Buckled states"): its tip and its reported varpi^2.
+// (docs/accuracy.md, "Along the branches"): its tip and its reported varpi^2.
 struct BranchStateErrors {
   int branch = -1;
   std::string label;
-  double critical_load = 0.0;                // the pitchfork it leaves
-  std::vector<BuckledStateEstimate> points;  // parallel to the branch's points
-  int CertifiedPoints() const;               // points whose tip and every varpi^2 are certified
+  bool trivial = false;                    // the trivial branch (W = 0 at every point)
+  double critical_load = 0.0;              // the pitchfork it leaves; -inf for the trivial branch
+  std::vector<StateErrorEstimate> points;  // parallel to the branch's points
+  int CertifiedPoints() const;             // points whose tip and every varpi^2 are certified
   // The largest certified estimate over the branch's points (NaN when none).
   double WorstTipError() const;
   double WorstVarpi2Error() const;
@@ -30,12 +31,13 @@ struct BranchStateErrors {
 };
 
 struct DiagramStateErrors {
-  std::vector<BranchStateErrors> branches;  // the branches leaving pitchforks of a primary branch
+  // The trivial branch, then the branches leaving its pitchforks.
+  std::vector<BranchStateErrors> branches;
   const BranchStateErrors* ForBranch(int id) const;
   // The estimate of a written state (lambda and |tip| as the branch file has
-  // them, mirror images included), or nullptr: the trivial branch's states,
-  // special and user points, deeper branches.
-  const BuckledStateEstimate* ForState(double lambda, double abs_tip) const;
+  // them, mirror images included), or nullptr: special and user points,
+  // deeper branches.
+  const StateErrorEstimate* ForState(double lambda, double abs_tip) const;
   // The largest certified estimate over all branches (NaN when none), and
   // whether some written buckled state is not certified.
   double WorstError() const;
@@ -45,10 +47,11 @@ struct DiagramStateErrors {
   std::map<std::pair<double, double>, std::pair<int, int>> by_state;
 };
 
-// Every branch of depth 1 that leaves a pitchfork of a primary branch:
-// EstimateBuckledBranch over its points above the pitchfork (the point at
-// the pitchfork itself is the trivial state, whose critical load carries its
-// own estimate). A verified mirror image shares its source's estimates (the
+// The primary branch when it is the trivial state (every point q = 0):
+// EstimateTrivialStates at its points. Every branch of depth 1 that leaves a
+// pitchfork of it: EstimateBuckledBranch over its points above the
+// pitchfork (the point at the pitchfork itself is the trivial state, whose
+// critical load carries its own estimate). A verified mirror image shares its source's estimates (the
 // symmetry maps tip, ||q|| and the spectrum onto themselves). Branches of
 // depth 2 and more are not estimated (their ForBranch is nullptr).
 DiagramStateErrors EstimateDiagramStates(const SceneSetup& setup, const PlateModel& model,

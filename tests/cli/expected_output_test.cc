@@ -5,7 +5,8 @@
 // lines of kModesCases and kTraceCases below (with --out DIR for trace and
 // stdout for modes --json), and rewritten only where the layout changed on
 // purpose, each time checked value by value against the files they replace
-// (the last time for the one scene block of schema platebif/3, io/json_writer.h).
+// (the last time for the error estimates of the states along the branches:
+// summary.json accuracy and the branch files' tip_error and varpi2_error).
 // Everything must match:
 //   - strings exactly;
 //   - numbers to 1e-9 relative: every value is deterministic for a given

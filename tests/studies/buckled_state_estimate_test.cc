@@ -55,11 +55,11 @@ std::vector<BuckledStateTarget> StatesAt(const SceneSetup& setup, const std::vec
 // half the true error (the promise of docs/accuracy.md); returns how many
 // values were compared.
 int CheckAgainstReference(const std::vector<BuckledStateTarget>& coarse,
-                          const std::vector<BuckledStateEstimate>& estimates,
+                          const std::vector<StateErrorEstimate>& estimates,
                           const std::vector<BuckledStateTarget>& reference, bool frequencies) {
   int compared = 0;
   for (size_t i = 0; i < coarse.size(); ++i) {
-    const BuckledStateEstimate& estimate = estimates[i];
+    const StateErrorEstimate& estimate = estimates[i];
     if (estimate.tip.Certified()) {
       const double truth = RelativeError(coarse[i].tip, reference[i].tip);
       EXPECT_LE(truth, 2.0 * estimate.tip.relative_error + 1e-15)
@@ -92,7 +92,7 @@ TEST(BuckledStateEstimate, StripEstimatesBoundTheTrueErrorAlongTheBranch) {
   for (const int nx : {14, 18}) {
     const SceneSetup setup = Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, nx, 1);
     const std::vector<BuckledStateTarget> coarse = StatesAt(setup, loads, 5);
-    const std::vector<BuckledStateEstimate> estimates = EstimateBuckledBranch(setup, coarse);
+    const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, coarse);
     ASSERT_EQ(estimates.size(), loads.size());
     const int compared = CheckAgainstReference(coarse, estimates, reference, true);
     // Most values certified: 5 tips and 25 frequencies, a few of the
@@ -102,7 +102,7 @@ TEST(BuckledStateEstimate, StripEstimatesBoundTheTrueErrorAlongTheBranch) {
   // Runs below nx = 8 are not used: nx = 12 (runs 6 .. 12) is not certified.
   {
     const SceneSetup setup = Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 1);
-    const std::vector<BuckledStateEstimate> estimates = EstimateBuckledBranch(setup, StatesAt(setup, {12.0}, 1));
+    const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, StatesAt(setup, {12.0}, 1));
     EXPECT_FALSE(estimates[0].tip.Certified());
     EXPECT_NE(estimates[0].tip.reason.find("too coarse"), std::string::npos) << estimates[0].tip.reason;
   }
@@ -118,7 +118,7 @@ TEST(BuckledStateEstimate, PoissonFreePlateTipEstimatesBoundTheirErrorAgainstThe
       StatesAt(Translation(PlateModelKind::kStrip, 1.0, 0.0, RitzBasisKind::kLegendre, 40, 1), loads, 0);
   const SceneSetup plate = Translation(PlateModelKind::kPlate, 1.0, 0.0, RitzBasisKind::kLegendre, 14, 14);
   const std::vector<BuckledStateTarget> coarse = StatesAt(plate, loads, 0);
-  const std::vector<BuckledStateEstimate> estimates = EstimateBuckledBranch(plate, coarse);
+  const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(plate, coarse);
   EXPECT_GE(CheckAgainstReference(coarse, estimates, reference, false), 3);
 }
 
@@ -130,7 +130,7 @@ TEST(BuckledStateEstimate, AStateOfAnotherEquilibriumIsNotCertified) {
   std::vector<BuckledStateTarget> targets = StatesAt(setup, {10.0}, 2);
   targets[0].tip *= 1.01;
   targets[0].state_norm *= 1.01;
-  const std::vector<BuckledStateEstimate> estimates = EstimateBuckledBranch(setup, targets);
+  const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, targets);
   ASSERT_EQ(estimates.size(), 1u);
   EXPECT_FALSE(estimates[0].tip.Certified());
   EXPECT_NE(estimates[0].tip.reason.find("another equilibrium"), std::string::npos) << estimates[0].tip.reason;
@@ -161,7 +161,7 @@ TEST(BuckledStateEstimate, TheSecondPitchforkIsFollowedByItsCriticalLoad) {
   target.load = 1.2 * second;
   target.tip = state.tip;
   target.state_norm = state.state.norm();
-  const std::vector<BuckledStateEstimate> estimates = EstimateBuckledBranch(setup, {target});
+  const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, {target});
   ASSERT_EQ(estimates.size(), 1u);
   EXPECT_TRUE(estimates[0].tip.Certified()) << estimates[0].tip.reason;
 }
