@@ -73,10 +73,12 @@ const char* InterruptSignal::SignalName() const { return PendingName(); }
 
 std::function<bool()> InterruptSignal::Poll() const { return PendingPoll(); }
 
-std::function<bool()> InterruptSignal::PendingPoll() {
-  return [] {
+std::function<bool()> InterruptSignal::PendingPoll() { return PendingPollIn("poll"); }
+
+std::function<bool()> InterruptSignal::PendingPollIn(const char* phase) {
+  return [phase] {
     // Once: a second SIGTERM would end the process by the default action.
-    if (!Pending()) SignalHereIfTesting("poll");
+    if (!Pending()) SignalHereIfTesting(phase);
     return Pending();
   };
 }

@@ -39,11 +39,16 @@ class InterruptSignal {
   // Pending() as an InterruptPoll for the computations (core/run_status.h),
   // with the test seam "poll": the first poll signals.
   static std::function<bool()> PendingPoll();
+  // The same with the test seam `phase` instead ("newton": the first poll
+  // inside a Newton iteration of the continuation, KinsolNewton's callbacks).
+  static std::function<bool()> PendingPollIn(const char* phase);
   static const char* PendingName();
 
   // A test seam: if the environment variable PLATEBIF_TEST_SIGNAL_IN equals
-  // `phase` ("direct", "shapes", "write", "locus", "converge", "plot", "poll":
-  // the first poll of a long computation's loops), the process sends itself
+  // `phase` ("direct", "shapes", "analysis": after trace's continuation,
+  // "write", "locus", "converge", "plot", "poll":
+  // the first poll of a long computation's loops, "newton": see
+  // PendingPollIn), the process sends itself
   // SIGTERM here, as if the signal arrived at that moment.
   static void SignalHereIfTesting(const char* phase);
 };

@@ -84,16 +84,24 @@ LocusSettings ReadSettings(const po::variables_map& values, const Scene& scene) 
     throw UsageError("--to = " + FormatOptionValue(settings.to) +
                      ": the range is empty; --to must exceed --from = " + FormatOptionValue(settings.from));
   }
-  // motion.r's own bound (settings/scene_options.cc): beyond, the load matrix overflows.
-  constexpr double kLargestHubRatio = 1e100;
-  if (settings.vary == LocusParameter::kR && std::max(-settings.from, settings.to) > kLargestHubRatio) {
-    const bool low = -settings.from > kLargestHubRatio;
+  // The extended system (sigma K_b + G) v = 0 has entries that grow as |r|
+  // (G, docs/model.md 3) and as c^-4 for a narrow plate (the eta
+  // derivatives): beyond these ranges its rounding reaches the corrector's
+  // residual tolerance and the locus stalls midway (measured with the default
+  // basis: r = -1e5 and c = 0.012 stall, |r| <= 1e4 and 0.015 <= c <= 1e5 run).
+  constexpr double kLargestLocusHubRatio = 1e4, kSmallestLocusAspect = 0.02, kLargestLocusAspect = 1e4;
+  if (settings.vary == LocusParameter::kR && std::max(-settings.from, settings.to) > kLargestLocusHubRatio) {
+    const bool low = -settings.from > kLargestLocusHubRatio;
     throw UsageError(std::string(low ? "--from = " : "--to = ") + FormatOptionValue(low ? settings.from : settings.to) +
-                     ": r must satisfy |r| <= 1e100 (beyond, the load matrix G is not representable in double "
-                     "precision)");
+                     ": the locus in r needs |r| <= 1e4 (beyond, the extended system's rounding, which grows as "
+                     "|r|, reaches the corrector's tolerance)");
   }
-  if (settings.vary == LocusParameter::kC && !(settings.from > 0.0)) {
-    throw UsageError("--from = " + FormatOptionValue(settings.from) + ": c = b/a must stay > 0");
+  if (settings.vary == LocusParameter::kC &&
+      !(settings.from >= kSmallestLocusAspect && settings.to <= kLargestLocusAspect)) {
+    const bool low = !(settings.from >= kSmallestLocusAspect);
+    throw UsageError(std::string(low ? "--from = " : "--to = ") + FormatOptionValue(low ? settings.from : settings.to) +
+                     ": the locus in c = b/a needs 0.02 <= c <= 1e4 (beyond, the extended system's rounding, which "
+                     "grows as c^-4 and c^4, reaches the corrector's tolerance)");
   }
   if (settings.vary == LocusParameter::kNu && !(settings.from > kMinPoissonRatio && settings.to < kMaxPoissonRatio)) {
     throw UsageError("--from/--to = " + FormatOptionValue(settings.from) + ".." + FormatOptionValue(settings.to) +
@@ -106,6 +114,12 @@ LocusSettings ReadSettings(const po::variables_map& values, const Scene& scene) 
     throw UsageError("locus.ds_max", "locus.ds_max = " + FormatOptionValue(ds_max) + ": must be >= " +
                                          FormatOptionValue(smallest / std::abs(settings.to - settings.from)) +
                                          " |to - from| = " + FormatOptionValue(smallest));
+  }
+  // A step as long as the range crosses it at once: a curve of two points, its events unlocated.
+  const double longest = (settings.to - settings.from) / 10.0;
+  if (ds_max > longest) {
+    throw UsageError("locus.ds_max", "locus.ds_max = " + FormatOptionValue(ds_max) + ": must be <= 0.1 |to - from| = " +
+                                         FormatOptionValue(longest) + " (ten steps at least across the range)");
   }
   const int mode = values["locus.mode"].as<int>();
   if (mode > kMaxModeCount) {
@@ -209,6 +223,7 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
   const InterruptSignal interrupt;
   EigenvalueLocus::Options options = settings.locus;
   options.continuation.interrupt_requested = interrupt.Poll();
+  options.continuation.newton.interrupt_requested = InterruptSignal::PendingPollIn("newton");
   options.kappa = [&family](const Eigen::VectorXd& v, double lambda, double mu) { return family.Kappa(v, lambda, mu); };
   EigenvalueLocus locus(family, options);
   InterruptSignal::SignalHereIfTesting("locus");
@@ -219,6 +234,11 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
     // what was traced is kept, and the run ends as asked.
     result.summary.status = EigenvalueLocus::Summary::Status::kInterrupted;
     result.summary.message = std::string("interrupted by ") + interrupt.SignalName();
+  }
+  if (!result.summary.IsUsable() && interrupt.Requested()) {
+    // Stopped before the locus had a point (inside the start's Newton iterations).
+    io.err << "platebif locus: interrupted by " << interrupt.SignalName() << " at the locus's start; nothing written\n";
+    return kExitInterrupted;
   }
   if (!result.summary.IsUsable()) {
     io.err << "platebif locus: numerical failure, nothing written: " << result.summary.message << "\n";

@@ -227,11 +227,13 @@ std::string Indented(const std::string& text) {
 }  // namespace
 
 int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command,
-                   const CommandIo& io) {
+                   const CommandIo& io, const std::string& shown_directory) {
   // A shapes directory of its own (platebif modes --shapes DIR) has no diagram: its pictures only.
   if (IsShapeDirectory(directory) && !fs::exists(fs::path(directory) / "summary.json")) {
-    return RenderShapePictures(directory, command, io);
+    return RenderShapePictures(directory, command, io, shown_directory);
   }
+  const std::string shown = shown_directory.empty() ? directory : shown_directory;
+  const fs::path shown_script = fs::path(shown) / "plot.gp";
   PlotScript script;
   try {
     // A locus directory (platebif locus) gets its own picture; a trace directory the diagrams.
@@ -245,7 +247,7 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
   const fs::path script_path = root / "plot.gp";
   std::string error;
   if (!WriteFileAtomically(script_path.string(), script.text, &error)) {
-    io.err << command << ": cannot write the gnuplot script: " << error << "\n";
+    io.err << command << ": cannot write the gnuplot script " << shown_script.string() << ": " << error << "\n";
     return 1;
   }
   for (const auto& table : script.tables) {
@@ -256,8 +258,8 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
   }
   const std::string gnuplot = FindGnuplot();
   if (gnuplot.empty()) {
-    io.err << command << ": " << GnuplotMissingMessage() << "; then run platebif plot " << directory
-           << " again (the script " << script_path.string() << " is written)\n";
+    io.err << command << ": " << GnuplotMissingMessage() << "; then run platebif plot " << shown
+           << " again (the script " << shown_script.string() << " is written)\n";
     return 1;
   }
 
@@ -279,7 +281,7 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
     return kExitInterrupted;
   }
   if (!ran) {
-    io.err << command << ": " << problem << " on " << script_path.string() << "; no picture was changed"
+    io.err << command << ": " << problem << " on " << shown_script.string() << "; no picture was changed"
            << (messages.empty() ? std::string("\n") : ":\n" + Indented(messages));
     return 1;
   }
@@ -288,11 +290,13 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
     io.err << command << ": " << error << "\n";
     return 1;
   }
-  io.out << "pictures written to " << directory << ":";
+  io.out << "pictures written to " << shown << ":";
   for (const std::string& picture : script.outputs) io.out << " " << picture;
-  io.out << "\n  restyle: edit " << script_path.string() << ", then run `gnuplot plot.gp` in " << directory << "\n";
+  io.out << "\n  restyle: edit " << shown_script.string() << ", then run `gnuplot plot.gp` in " << shown << "\n";
   // platebif trace --shapes wrote DIR/shapes/.
-  if (IsShapeDirectory((root / "shapes").string())) return RenderShapePictures((root / "shapes").string(), command, io);
+  if (IsShapeDirectory((root / "shapes").string())) {
+    return RenderShapePictures((root / "shapes").string(), command, io, (fs::path(shown) / "shapes").string());
+  }
   return 0;
 }
 

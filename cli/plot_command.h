@@ -21,9 +21,13 @@ int RunPlotCommand(int argc, char** argv, const CommandIo& io);
 // `platebif trace --plot`): reads DIR, writes DIR/plot.gp atomically, runs
 // gnuplot and moves each finished picture into DIR atomically (a picture is
 // complete or keeps its old version). Reports on stdout, errors on stderr
-// prefixed with `command` ("platebif plot"). Returns the exit code above.
+// prefixed with `command` ("platebif plot"). Returns the exit code above,
+// or 130 when SIGINT or SIGTERM stopped gnuplot (no picture changed).
+// `shown_directory` names DIR in the messages when DIR is a staging
+// directory (trace --plot draws before the rename that publishes its
+// result); empty: DIR itself.
 int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command,
-                   const CommandIo& io);
+                   const CommandIo& io, const std::string& shown_directory = "");
 
 }  // namespace platebif
 

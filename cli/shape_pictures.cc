@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/exit_codes.h"
 #include "cli/gnuplot_runner.h"
+#include "cli/interrupt_signal.h"
 #include "io/atomic_file.h"
 #include "io/usage_error.h"
 #include "output/shape_plot_script.h"
@@ -21,7 +23,9 @@ constexpr double kShapeGnuplotTimeoutSeconds = 120.0;
 
 }  // namespace
 
-int RenderShapePictures(const std::string& directory, const std::string& command, const CommandIo& io) {
+int RenderShapePictures(const std::string& directory, const std::string& command, const CommandIo& io,
+                        const std::string& shown_directory) {
+  const std::string shown = shown_directory.empty() ? directory : shown_directory;
   ShapePlotScript script;
   try {
     script = MakeShapePlotScript(ReadShapeIndex(directory));
@@ -52,14 +56,17 @@ int RenderShapePictures(const std::string& directory, const std::string& command
   const bool ran = RunGnuplot(gnuplot, directory, "shapes.gp", "output_prefix = '" + staging_name + "/'",
                               kShapeGnuplotTimeoutSeconds, &messages, &problem);
   int result = 0;
-  if (!ran) {
-    io.err << command << ": " << problem << " on " << (root / "shapes.gp").string() << "\n" << messages;
+  if (!ran && InterruptSignal::Pending()) {
+    io.err << command << ": " << problem << "; no shape picture was changed\n";
+    result = kExitInterrupted;
+  } else if (!ran) {
+    io.err << command << ": " << problem << " on " << (fs::path(shown) / "shapes.gp").string() << "\n" << messages;
     result = 1;
   } else {
     for (const std::string& picture : script.outputs) {
       fs::rename(staging / picture, root / picture, code);
       if (code) {
-        io.err << command << ": cannot move " << picture << " into " << directory << ": " << code.message() << "\n";
+        io.err << command << ": cannot move " << picture << " into " << shown << ": " << code.message() << "\n";
         result = 1;
         break;
       }
@@ -67,7 +74,7 @@ int RenderShapePictures(const std::string& directory, const std::string& command
   }
   fs::remove_all(staging, code);
   if (result == 0) {
-    io.out << "shape pictures written to " << directory << ": " << script.outputs.size()
+    io.out << "shape pictures written to " << shown << ": " << script.outputs.size()
            << " (gallery.png and one per shape)\n";
   }
   return result;

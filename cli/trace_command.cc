@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -283,6 +284,24 @@ void RefuseTwoSpellings(const boost::program_options::variables_map& values, con
                                    ": two spellings of one option on the command line; give one");
 }
 
+// A branch keeps every accepted point: its state and tangent (2n + 1
+// doubles), its eigenvalues, and, while written, its CSV row (about 25
+// characters a number). A max_points whose branch would not fit the memory
+// budget is refused before the work instead of growing until the system
+// kills the process.
+void CheckBranchMemory(const TraceSettings& settings, int n) {
+  const int k = settings.frequency_count;
+  const double per_point = 8.0 * (2.0 * n + k + 24) + 25.0 * (20 + 5 * k);
+  const double budget = DiscretizationMemoryBudget();
+  const int max_points = settings.builder.continuation.max_points;
+  if (max_points * per_point <= budget) return;
+  throw UsageError(
+      "continuation.max_points",
+      Printf("continuation.max_points = %d: a branch of that many points of n = %d unknowns would need "
+             "about %.2g GB (%.0f bytes a point), beyond the memory budget of %.2g GB; give at most %.0f",
+             max_points, n, max_points * per_point / 1e9, per_point, budget / 1e9, std::floor(budget / per_point)));
+}
+
 // A signal during the discretization's choice or the direct eigensolve:
 // they stop at their next poll, before anything is written.
 int TraceInterruptedBeforeTheContinuation(std::ostream& err) {
@@ -373,6 +392,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   try {
     // A basis of n functions has n frequencies: modes.count above n means all of them.
     settings = TraceSettingsFromOptions(values, setup.scene, std::min(setup.mode_count, model.Size()), first_critical);
+    CheckBranchMemory(settings, model.Size());
   } catch (const UsageError& error) {
     io.err << "platebif trace: " << sources.Describe(error) << "\n";
     return kExitBadInput;
@@ -391,6 +411,8 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   // and the diagram found so far is written, marked interrupted.
   const InterruptSignal interrupt;
   settings.builder.continuation.interrupt_requested = interrupt.Poll();
+  // Inside a corrector's iterations too: one Newton step of a large basis takes seconds.
+  settings.builder.continuation.newton.interrupt_requested = InterruptSignal::PendingPollIn("newton");
   const PlateSystem system(model);
   ProgressReporter progress(io.err, ProgressOptions(setup.scene, quiet, verbose, io));
   if (progress.Active()) {
@@ -401,6 +423,12 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   BifurcationDiagramBuilder::Summary summary =
       builder.Build(Eigen::VectorXd::Zero(model.Size()), settings.lambda_start, &diagram);
   progress.Finish();
+  InterruptSignal::SignalHereIfTesting("analysis");
+  if (!summary.IsUsable() && interrupt.Requested()) {
+    // Stopped before the diagram had a branch (inside the start's Newton iterations).
+    io.err << "platebif trace: interrupted by " << interrupt.SignalName() << " at the start; nothing written\n";
+    return kExitInterrupted;
+  }
   if (!summary.IsUsable()) {
     io.err << "platebif trace: numerical failure, no diagram written: " << summary.message << "\n";
     return kExitNumerical;
@@ -434,13 +462,40 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
       return kExitFailure;
     }
   }
+  // A signal before the write (in the continuation or the analysis after it)
+  // is told in summary.json; one during the write stops it at the next row and
+  // nothing is published: the output is complete or absent, and an old result
+  // stays (its write takes seconds at n = 784: a mode-character eigensolve a row).
+  const bool interrupted_before_write = interrupt.Requested();
   InterruptSignal::SignalHereIfTesting("write");
-  bool written = writer.Write(staging.path(), diagram, summary, header, &error);
-  if (written && interrupt.Requested() && summary.status != BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
-    // A signal after the last step (in the final analysis or the write, which
-    // cannot stop): the diagram is whole, but the run ends as asked, and says so.
+  const InterruptPoll write_interrupted =
+      interrupted_before_write ? InterruptPoll() : InterruptPoll([] { return InterruptSignal::Pending(); });
+  bool written = writer.Write(staging.path(), diagram, summary, header, &error, write_interrupted);
+  if (!written && StopRequested(write_interrupted)) {
+    io.err << "platebif trace: interrupted by " << interrupt.SignalName()
+           << " while the diagram was written; nothing written (" << staging.target() << " is as it was)\n";
+    return kExitInterrupted;
+  }
+  const bool interrupted_before_pictures = interrupt.Requested();
+  // The pictures are drawn into the staging directory, before the one rename
+  // that publishes the result: the directory appears with its pictures, and a
+  // signal while gnuplot runs is told in its summary.json (docs/outputs.md).
+  std::ostringstream pictures_report;
+  int plotted = kExitSuccess;
+  if (written && plot && !interrupted_before_pictures) {
+    const CommandIo plot_io{pictures_report, io.err, io.err_is_terminal, io.err_columns};
+    plotted = RenderPictures(staging.path(), PlotOptions(), "platebif trace --plot", plot_io, staging.target());
+  }
+  const bool whole = summary.status != BifurcationDiagramBuilder::Summary::Status::kInterrupted;
+  if (written && interrupt.Requested() && whole) {
+    // A signal after the last step (in the final analysis, or while gnuplot
+    // ran: it is stopped): the diagram is whole, but the run ends as asked,
+    // and says so.
     summary.status = BifurcationDiagramBuilder::Summary::Status::kInterrupted;
-    summary.message = std::string("interrupted by ") + interrupt.SignalName() + " while the diagram was written";
+    summary.message = std::string("interrupted by ") + interrupt.SignalName() +
+                      (interrupted_before_pictures ? " after the continuation, before the diagram was written"
+                                                   : " while the pictures were drawn: the diagram is whole, its "
+                                                     "pictures are not (platebif plot DIR draws them)");
     written = WriteFileAtomically(staging.path() + "/" + DiagramFileNames().summary,
                                   writer.SummaryJson(diagram, summary, header), &error);
   }
@@ -449,9 +504,13 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     return kExitFailure;
   }
   PrintSummary(diagram, summary, setup.scene, model, estimate, tip_errors, staging.target(), io.out);
+  io.out << pictures_report.str();
   if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
-    io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
-           << " branch(es) traced until then are written to " << staging.target()
+    const std::string what =
+        !whole ? "the " + std::to_string(diagram.branches.size()) + " branch(es) traced until then are written to "
+        : interrupted_before_pictures ? "the whole diagram is written to "
+                                      : "the whole diagram is written, without its pictures, to ";
+    io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": " << what << staging.target()
            << " (summary.json status \"interrupted\")\n";
     return kExitInterrupted;
   }
@@ -460,12 +519,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif trace: warning: some branches ended early (summary.json status \"incomplete\"): "
            << summary.message << "\n";
   }
-  if (plot) {
-    io.out << std::flush;
-    const int plotted = RenderPictures(staging.target(), PlotOptions(), "platebif trace --plot", io);
-    if (plotted != 0) return plotted;
-  }
-  return kExitSuccess;
+  return plotted;
 }
 
 }  // namespace platebif

@@ -84,10 +84,10 @@ bool BifurcationDiagramBuilder::Options::IsValid(std::string* error, std::string
     if (field) *field = "location." + *field;
     return false;
   }
-  if (!(switch_amplitude > 0.0 && std::isfinite(switch_amplitude))) {
+  if (!(switch_amplitude > 0.0 && switch_amplitude <= kMaxSwitchAmplitude)) {
     if (error)
       *error = "BifurcationDiagramBuilder::Options::switch_amplitude = " + Report(switch_amplitude) +
-               ". Violated: switch_amplitude > 0";
+               ". Violated: 0 < switch_amplitude <= " + Report(kMaxSwitchAmplitude);
     if (field) *field = "switch_amplitude";
     return false;
   }
@@ -110,6 +110,13 @@ BifurcationLocator::Options LocationOptions(const BifurcationDiagramBuilder::Opt
   return location;
 }
 
+// The branch switch's corrector polls inside KINSOL's iterations: its own poll, else the continuation's.
+KinsolNewton::Options SwitchNewtonOptions(const BifurcationDiagramBuilder::Options& options) {
+  KinsolNewton::Options newton = options.continuation.newton;
+  if (!newton.interrupt_requested) newton.interrupt_requested = options.continuation.interrupt_requested;
+  return newton;
+}
+
 }  // namespace
 
 BifurcationDiagramBuilder::BifurcationDiagramBuilder(const ParameterizedSystem& system, const Options& options)
@@ -117,7 +124,7 @@ BifurcationDiagramBuilder::BifurcationDiagramBuilder(const ParameterizedSystem& 
       options_(options),
       continuation_(system, options.continuation),
       locator_(system, options.continuation.newton, LocationOptions(options)),
-      corrector_(system, options.continuation.newton) {
+      corrector_(system, SwitchNewtonOptions(options)) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
 }
@@ -340,8 +347,19 @@ bool BifurcationDiagramBuilder::StartOnBifurcatingBranch(const SpecialPoint& poi
     direction *= sign / direction.norm();
     Eigen::VectorXd y = predicted;
     const KinsolNewton::Summary summary = corrector.Correct(direction, predicted, &y);
+    if (summary.status == KinsolNewton::Summary::Status::kInterrupted) {
+      *message = "interrupted while switching branches";
+      return false;
+    }
     if (!summary.IsUsable()) {
       *message = "corrector failed on the bifurcating branch at eps = " + Report(eps) + ": " + summary.message;
+      continue;
+    }
+    // A first point beyond the load range would be reported as a branch point
+    // there: a smaller eps starts nearer the pitchfork (lambda_c + kappa eps^2).
+    if (y(n) > options_.continuation.parameter_max || y(n) < options_.continuation.parameter_min) {
+      *message = "the first point on the bifurcating branch lies outside the load range (lambda = " + Report(y(n)) +
+                 ") at eps = " + Report(eps);
       continue;
     }
     // It must not have fallen back onto the primary branch.

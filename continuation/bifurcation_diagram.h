@@ -26,6 +26,12 @@ struct BifurcationDiagram {
   std::vector<UserPoint> user_points;
 };
 
+// The largest first step onto a bifurcating branch: |eps| = 1 with a unit
+// null vector is a deflection of the order of the plate's thickness (the
+// state is W/h, docs/model.md 3), where the normal form's predictor
+// lambda_c + kappa eps^2 no longer follows the branch.
+inline constexpr double kMaxSwitchAmplitude = 1.0;
+
 // Traces the primary branch through a start point in both directions,
 // locates every change of the Jacobian's negative eigenvalue count, classifies
 // it, switches onto both halves of each pitchfork (recursively up to
@@ -36,7 +42,9 @@ class BifurcationDiagramBuilder {
     PseudoArclength::Options continuation;
     BifurcationLocator::Options location;
     // |eps| of the first predicted point x_c + eps v + eps^2 w on a bifurcating
-    // branch, with ||v||_2 = 1. > 0. Halved (up to 5 times) if the corrector fails.
+    // branch, with ||v||_2 = 1. 0 < switch_amplitude <= kMaxSwitchAmplitude.
+    // Halved (up to 5 times) if the corrector fails or its point lies
+    // outside [parameter_min, parameter_max].
     double switch_amplitude = 0.05;
     // Pitchfork generations to switch onto: 0 primary only, 1 the primary's
     // pitchforks, 2 also pitchforks on those branches, ... >= 0.

@@ -92,7 +92,8 @@ Eigen::VectorXd DiagramWriter::SpecialPointEigenvalues(const SpecialPoint& point
 }
 
 std::string DiagramWriter::BranchCsv(const Branch& branch, const std::vector<UserPoint>& user_points,
-                                     const std::vector<SpecialPoint>& special_points) const {
+                                     const std::vector<SpecialPoint>& special_points,
+                                     const InterruptPoll& interrupt_requested) const {
   std::ostringstream out;
   const int k = presentation_.frequency_count;
   out << "point,arclength,lambda,physical," << presentation_.observable_column << ","
@@ -121,7 +122,7 @@ std::string DiagramWriter::BranchCsv(const Branch& branch, const std::vector<Use
   };
   const int n = system_.Dimension();
   Eigen::VectorXd residual(n);
-  for (size_t p = 0; p < branch.points.size(); ++p) {
+  for (size_t p = 0; p < branch.points.size() && !StopRequested(interrupt_requested); ++p) {
     const BranchPoint& point = branch.points[p];
     const bool end = p == 0 || p + 1 == branch.points.size();
     row(static_cast<int>(p), point.arclength, point.parameter, point.state, point.morse_index, point.eigenvalues,
@@ -361,14 +362,21 @@ std::string DiagramWriter::SummaryJson(const BifurcationDiagram& diagram,
 
 bool DiagramWriter::Write(const std::string& directory, const BifurcationDiagram& diagram,
                           const BifurcationDiagramBuilder::Summary& summary,
-                          const std::function<void(JsonWriter*)>& header, std::string* error) const {
+                          const std::function<void(JsonWriter*)>& header, std::string* error,
+                          const InterruptPoll& interrupt_requested) const {
   const DiagramFileNames names = FileNames(diagram);
+  const auto stopped = [&] {
+    if (!StopRequested(interrupt_requested)) return false;
+    if (error != nullptr) *error = kInterruptedMessage;
+    return true;
+  };
   for (size_t b = 0; b < diagram.branches.size(); ++b) {
-    if (!WriteFileAtomically(directory + "/" + names.branch_files[b],
-                             BranchCsv(diagram.branches[b], diagram.user_points, diagram.special_points), error)) {
-      return false;
-    }
+    if (stopped()) return false;
+    const std::string csv =
+        BranchCsv(diagram.branches[b], diagram.user_points, diagram.special_points, interrupt_requested);
+    if (stopped() || !WriteFileAtomically(directory + "/" + names.branch_files[b], csv, error)) return false;
   }
+  if (stopped()) return false;
   return WriteFileAtomically(directory + "/" + names.auto_table, AutoTable(diagram), error) &&
          WriteFileAtomically(directory + "/" + names.summary, SummaryJson(diagram, summary, header), error);
 }

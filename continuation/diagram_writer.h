@@ -8,6 +8,7 @@
 
 #include "continuation/bifurcation_diagram.h"
 #include "continuation/parameterized_system.h"
+#include "core/run_status.h"
 #include "io/json_writer.h"
 
 namespace platebif {
@@ -59,9 +60,13 @@ class DiagramWriter {
 
   static DiagramFileNames FileNames(const BifurcationDiagram& diagram);
 
+  // interrupt_requested is polled before every file and every row (a row's
+  // extra columns may cost an eigensolve): when it says stop, Write returns
+  // false with *error = kInterruptedMessage, leaving the files written so far
+  // (the caller discards its staging directory; summary.json comes last).
   bool Write(const std::string& directory, const BifurcationDiagram& diagram,
              const BifurcationDiagramBuilder::Summary& summary, const std::function<void(JsonWriter*)>& header,
-             std::string* error) const;
+             std::string* error, const InterruptPoll& interrupt_requested = {}) const;
 
   // The text of one branch CSV (documented in docs/outputs.md):
   // the branch's points, and after point p each special point and each
@@ -69,8 +74,10 @@ class DiagramWriter {
   // passes them (same point number; column `at` = a user point's 1-based
   // target index, else 0; column `type` = the AUTO type code of the row, as
   // TY in the b.-file: 0 regular, 9 end, 1 branch point, 2 fold, -4 user).
+  // interrupt_requested as for Write: when it says stop, the text ends there.
   std::string BranchCsv(const Branch& branch, const std::vector<UserPoint>& user_points = {},
-                        const std::vector<SpecialPoint>& special_points = {}) const;
+                        const std::vector<SpecialPoint>& special_points = {},
+                        const InterruptPoll& interrupt_requested = {}) const;
   // The AUTO b.-file text: BR PT TY LAB PAR L2-NORM <observable>; PT < 0 is a
   // stable point (AUTO's convention); TY 1 BP, 2 LP, 9 EP, 0 regular.
   std::string AutoTable(const BifurcationDiagram& diagram) const;

@@ -77,10 +77,22 @@ bool PseudoArclength::Options::IsValid(std::string* error, std::string* field) c
   return false;
 }
 
+namespace {
+
+// The corrector polls inside KINSOL's iterations too (one Newton step of a
+// large basis takes seconds): its own poll if given, else the trace's.
+KinsolNewton::Options CorrectorOptions(const PseudoArclength::Options& options) {
+  KinsolNewton::Options newton = options.newton;
+  if (!newton.interrupt_requested) newton.interrupt_requested = options.interrupt_requested;
+  return newton;
+}
+
+}  // namespace
+
 PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Options& options)
     : system_(system),
       options_(options),
-      corrector_(system, options.newton),
+      corrector_(system, CorrectorOptions(options)),
       monitor_(system, options.eigenvalue_count, options.monitor_eigenvalues) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
@@ -188,6 +200,12 @@ PseudoArclength::StepOutcome PseudoArclength::Step(const StopCondition& stop, Tr
   const BranchPoint& current = state->result.points.back();
   Predict(current, state->ds);
   const Correction correction = Correct(current, state);
+  if (correction.summary.status == KinsolNewton::Summary::Status::kInterrupted) {
+    // Stopped inside the corrector: the accepted points stand, nothing was rejected.
+    state->result.end = BranchEnd::kInterrupted;
+    state->result.message = "interrupted in the corrector after lambda = " + Report(current.parameter);
+    return StepOutcome::kEnded;
+  }
   if (!correction.failure.empty()) return Reject(correction.failure, state);
   Workspace& work = workspace_;
   const Eigen::VectorXd& t = current.tangent;
@@ -253,6 +271,7 @@ bool PseudoArclength::CorrectOntoBound(const BranchPoint& current, double bound,
   KinsolNewton::Summary bound_summary = corrector_.CorrectAtParameter(bound, &y_bound);
   state->result.corrector_iterations += bound_summary.iterations;
   if (!bound_summary.IsUsable()) {
+    if (bound_summary.status == KinsolNewton::Summary::Status::kInterrupted) correction->summary = bound_summary;
     correction->failure = "corrector at the parameter bound: " + bound_summary.message;
     return false;
   }

@@ -171,7 +171,9 @@ bool StagingDirectory::RefuseForeignTarget(std::string* error) {
   std::error_code code;
   const fs::file_status status = fs::symlink_status(target_, code);
   if (!fs::exists(status)) return false;
-  const std::string rule = "; --force replaces only an output directory platebif wrote (one holding " +
+  // Every command that writes a directory comes here, with or without a --force of its own (modes --shapes and
+  // converge --plot replace without one): the rule names no option.
+  const std::string rule = "; platebif replaces only an output directory it wrote (one holding " +
                            std::string(kOutputMarker) + "): give another output directory, or move " + target_ +
                            " away yourself";
   std::string what;

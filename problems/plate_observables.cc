@@ -1,10 +1,13 @@
 #include "problems/plate_observables.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 
+#include "core/linalg/bunch_kaufman.h"
 #include "core/linalg/generalized_eigen.h"
+#include "core/linalg/lowest_eigenpairs.h"
 #include "problems/shape_field.h"
 
 namespace platebif {
@@ -84,7 +87,58 @@ struct CharacterCache {
   double parameter = std::numeric_limits<double>::quiet_NaN();
   std::vector<ModeCharacter> characters;
   bool valid = false;
+  // The previous row's Ritz vectors: the rows follow a branch, so they start
+  // the next row's subspace iteration a few iterations from convergence.
+  Eigen::MatrixXd warm_basis;
 };
+
+// True when every wanted Ritz pair (theta_k, v_k) has a relative residual
+// ||H v - theta M v|| <= 1e-10 |theta|_max ||M v||: the subspace iteration
+// stops on its values, which converge twice as fast as its vectors, and a
+// character needs the vector (ClassifyEtaSymmetry's off-parity tolerance is
+// 1e-8; the vector's error is the residual over the gap to the next mode).
+bool RitzVectorsConverged(const Eigen::MatrixXd& hessian, const Eigen::MatrixXd& mass, const LowestEigenpairs& lowest,
+                          int count) {
+  const double scale = lowest.eigenvalues.head(count).cwiseAbs().maxCoeff();
+  for (int k = 0; k < count; ++k) {
+    const Eigen::VectorXd mv = mass.selfadjointView<Eigen::Lower>() * lowest.basis.col(k);
+    const Eigen::VectorXd residual =
+        hessian.selfadjointView<Eigen::Lower>() * lowest.basis.col(k) - lowest.eigenvalues(k) * mv;
+    if (!(residual.norm() <= 1e-10 * scale * mv.norm())) return false;
+  }
+  return true;
+}
+
+// The lowest `count` modes of the pencil (H, M) at one row. The per-point
+// subspace iteration of the stability monitor (core/linalg/lowest_eigenpairs.h,
+// certified by the inertia of H), continued from its own basis until the
+// vectors converge too, where it applies: a full dense solve with every
+// eigenvector cost 0.23 s CPU a row at n = 784, 70% of a short trace
+// (measured with perf); the dense solve where it cannot certify its result.
+void CharacterizeLowestModes(const PlateModel& plate, const ModeCharacterizer& characterizer, int count,
+                             CharacterCache* cache) {
+  const Eigen::MatrixXd hessian = plate.Hessian(cache->state, cache->parameter);
+  const Eigen::MatrixXd& mass = plate.MassMatrix();
+  if (hessian.rows() >= LowestEigenpairsOptions().min_size) {
+    const BunchKaufman factorization(hessian);
+    constexpr int kMaxRefinements = 6;  // each at least two more iterations of the subspace iteration
+    for (int refinement = 0; refinement < kMaxRefinements; ++refinement) {
+      const LowestEigenpairs lowest =
+          ComputeLowestEigenpairs(hessian, mass, count, cache->warm_basis, {}, &factorization);
+      if (!lowest.success || lowest.basis.cols() < count || lowest.eigenvalues.size() < count) break;
+      cache->warm_basis = lowest.basis;
+      if (!RitzVectorsConverged(hessian, mass, lowest, count)) continue;
+      for (int k = 0; k < count; ++k) cache->characters.push_back(characterizer.Characterize(lowest.basis.col(k)));
+      return;
+    }
+  }
+  cache->warm_basis.resize(0, 0);
+  const SymmetricEigenResult eigen = SolveGeneralizedSymmetric(hessian, mass, true);
+  if (!eigen.success) return;
+  for (int k = 0; k < count && k < eigen.eigenvalues.size(); ++k) {
+    cache->characters.push_back(characterizer.Characterize(eigen.eigenvectors.col(k)));
+  }
+}
 
 }  // namespace
 
@@ -100,12 +154,8 @@ std::vector<ExtraColumn> PlateModeCharacterColumns(const PlateModel& model, int 
     cache->state = q;
     cache->parameter = lambda;
     cache->characters.clear();
-    const SymmetricEigenResult eigen = SolveGeneralizedSymmetric(plate->Hessian(q, lambda), plate->MassMatrix(), true);
     cache->valid = true;
-    if (!eigen.success) return *cache;
-    for (int k = 0; k < count && k < eigen.eigenvalues.size(); ++k) {
-      cache->characters.push_back(characterizer->Characterize(eigen.eigenvectors.col(k)));
-    }
+    CharacterizeLowestModes(*plate, *characterizer, count, cache.get());
     return *cache;
   };
   std::vector<ExtraColumn> columns;

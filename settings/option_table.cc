@@ -151,8 +151,8 @@ OptionTable MakeTraceOptionTable() {
                    "produce the second half of a symmetric pitchfork as the verified mirror image (true | false)", "",
                    ""),
       Continuation("continuation.switch_amplitude", kReal, Text(builder.switch_amplitude),
-                   "size of the first step onto a bifurcating branch (unit null vector), > 0", kPositiveRule,
-                   "switch_amplitude"),
+                   "size of the first step onto a bifurcating branch (unit null vector), 0 < value <= 1",
+                   "must be > 0 and <= 1 (|eps| = 1 deflects the plate by about its thickness)", "switch_amplitude"),
       Continuation("continuation.at", kWord, "",
                    "loads at which the state of every branch that crosses them is solved exactly (AUTO's UZ "
                    "points), in continuation.parameter's units, comma separated: 'v1, v2, ...'; default none",

@@ -169,6 +169,8 @@ struct KinsolNewton::Impl {
   std::string last_kinsol_message;
   int nonfinite_residuals = 0;
   int nonfinite_jacobians = 0;
+  // Options::interrupt_requested said stop in a callback.
+  bool interrupted = false;
   long jacobian_evaluations = 0;
   Eigen::VectorXd residual;
   // The last residual evaluated and where. KINSOL's first evaluation is at
@@ -204,6 +206,7 @@ struct KinsolNewton::Impl {
     last_kinsol_message.clear();
     nonfinite_residuals = 0;
     nonfinite_jacobians = 0;
+    interrupted = false;
     jacobian_evaluations = 0;
     has_last_residual = false;
     residual_evaluations = 0;
@@ -216,12 +219,18 @@ struct KinsolNewton::Impl {
     }
   }
 
+  // The interrupt poll, remembered: a negative return then means "stop", not a bad residual.
+  bool StopRequestedNow() {
+    if (!interrupted && StopRequested(options.interrupt_requested)) interrupted = true;
+    return interrupted;
+  }
+
   // A C++ exception must not unwind through KINSOL's C frames, so the
   // callbacks catch everything, park it and return a negative
   // (unrecoverable) code; Solve rethrows once KINSol has returned.
   static int ResidualCallback(N_Vector y, N_Vector f, void* user_data) {
     Impl* impl = static_cast<Impl*>(user_data);
-    if (impl->pending_exception) return -1;
+    if (impl->pending_exception || impl->StopRequestedNow()) return -1;
     try {
       const Eigen::Map<const Eigen::VectorXd> y_view(N_VGetArrayPointer(y), impl->size);
       Eigen::Map<Eigen::VectorXd> f_view(N_VGetArrayPointer(f), impl->size);
@@ -242,7 +251,7 @@ struct KinsolNewton::Impl {
   static int JacobianCallback(N_Vector y, N_Vector /*f*/, SUNMatrix jacobian, void* user_data, N_Vector /*work1*/,
                               N_Vector /*work2*/) {
     Impl* impl = static_cast<Impl*>(user_data);
-    if (impl->pending_exception) return -1;
+    if (impl->pending_exception || impl->StopRequestedNow()) return -1;
     try {
       ++impl->jacobian_evaluations;
       const Eigen::Map<const Eigen::VectorXd> y_view(N_VGetArrayPointer(y), impl->size);
@@ -323,14 +332,16 @@ std::string KinsolNewton::ToString(Summary::Status status) {
     case Summary::Status::kLinearSolverFailed: return "linear_solver_failed";
     case Summary::Status::kCallbackFailed: return "callback_failed";
     case Summary::Status::kFailed: return "failed";
+    case Summary::Status::kInterrupted: return "interrupted";
   }
   return "unknown";
 }
 
 bool KinsolNewton::FromString(const std::string& name, Summary::Status* status) {
   using Status = Summary::Status;
-  for (Status candidate : {Status::kNotRun, Status::kConverged, Status::kMaxIterations, Status::kLineSearchFailed,
-                           Status::kStalled, Status::kLinearSolverFailed, Status::kCallbackFailed, Status::kFailed}) {
+  for (Status candidate :
+       {Status::kNotRun, Status::kConverged, Status::kMaxIterations, Status::kLineSearchFailed, Status::kStalled,
+        Status::kLinearSolverFailed, Status::kCallbackFailed, Status::kFailed, Status::kInterrupted}) {
     if (ToString(candidate) == name) {
       *status = candidate;
       return true;
@@ -593,6 +604,11 @@ KinsolNewton::Summary KinsolNewton::Solve(const NonlinearSystem& system, Eigen::
     // The common case, once per corrector call: no formatting (see above).
     summary.status = Summary::Status::kConverged;
     summary.message = "converged: ||F||_inf <= residual_tolerance";
+    return summary;
+  }
+  if (impl.interrupted) {
+    summary.status = Summary::Status::kInterrupted;
+    summary.message = kInterruptedMessage;
     return summary;
   }
   DescribeFailure({flag, &impl.options, &impl.last_kinsol_message, impl.nonfinite_residuals, impl.nonfinite_jacobians},

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "core/newton/nonlinear_system.h"
+#include "core/run_status.h"
 
 namespace platebif {
 
@@ -51,6 +52,11 @@ class KinsolNewton {
     // initial guess is y0 = 0: set it when starting from zero far from the
     // root. Range: >= 0, finite.
     double max_newton_step = 0.0;
+    // Polled at every residual and Jacobian evaluation inside KINSOL (one
+    // Newton step of an n = 784 basis takes seconds): when it says stop, the
+    // callback returns KINSOL's unrecoverable code and Solve ends with
+    // kInterrupted. Empty: never.
+    InterruptPoll interrupt_requested;
 
     // True if every field is in range; otherwise false and, if error is not
     // null, *error names the first offending field, its value and the rule,
@@ -80,6 +86,9 @@ class KinsolNewton {
       // Anything else, e.g. five consecutive steps of length max_newton_step
       // (diverging, KIN_MXNEWT_5X_EXCEEDED).
       kFailed,
+      // Options::interrupt_requested said stop inside the iteration: not a
+      // failure of Newton's method (message kInterruptedMessage).
+      kInterrupted,
     };
 
     Status status = Status::kNotRun;

@@ -3,10 +3,15 @@
 // asserts what must not happen (a command run, a file lost) and the exit code
 // and message the documentation promises (docs/exit_codes.md).
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -133,8 +138,8 @@ TEST_F(HostileOutput, ForceNeverReplacesARegularFile) {
   const RunResult result = Run("trace --scene '" + Scene() + "' --out '" + file + "' --force");
   EXPECT_EQ(result.exit_code, 2) << result.err;
   EXPECT_EQ(result.err, "platebif trace: " + file +
-                            " is a file, not an output directory of platebif; --force replaces only an output "
-                            "directory platebif wrote (one holding .platebif-output): give another output "
+                            " is a file, not an output directory of platebif; platebif replaces only an output "
+                            "directory it wrote (one holding .platebif-output): give another output "
                             "directory, or move " +
                             file + " away yourself\n");
   EXPECT_EQ(ReadFile(file), "my thesis");
@@ -202,6 +207,59 @@ TEST_F(HostileOutput, ShapesNeverReplaceARegularFileAndReplaceTheirOwnDirectory)
   for (const auto& entry : fs::directory_iterator(directory_)) {
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
   }
+}
+
+// The options a message names ("--force", "--plot"): every "--word" in it.
+std::vector<std::string> NamedOptions(const std::string& text) {
+  std::vector<std::string> names;
+  for (size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at + 2)) {
+    size_t end = at + 2;
+    while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '.' ||
+                                 text[end] == '_' || text[end] == '-')) {
+      ++end;
+    }
+    if (end > at + 2) names.push_back(text.substr(at, end - at));
+  }
+  return names;
+}
+
+// A refusal names only options of the command that gave it (its --help lists
+// them all): modes --shapes and converge --plot replace their own directory
+// without a --force, so theirs must not tell the user to pass one.
+TEST_F(HostileOutput, EveryRefusalNamesOnlyOptionsOfItsCommand) {
+  fs::create_directories(Path("thesis"));
+  WriteFile("thesis/index.json", "my own index");
+  const std::string file = WriteFile("notes.txt", "my notes");
+  ASSERT_EQ(Run("locus --scene.kind rotation --motion.r -2 --plate.model strip --ritz.nx 4 --vary r --from -5 --to -1 "
+                "--out '" +
+                Path("locus") + "'")
+                .exit_code,
+            0);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"modes", "modes --scene.kind rest --plate.model strip --ritz.nx 6 --shapes '" + Path("thesis") + "'"},
+      {"modes", "modes --scene.kind rest --plate.model strip --ritz.nx 6 --shapes '" + file + "'"},
+      {"converge", "converge --scene.kind translation --plate.model strip --plot '" + Path("thesis") + "'"},
+      {"converge", "converge --scene.kind translation --plate.model strip --plot '" + file + "'"},
+      {"trace", "trace --scene '" + Scene() + "' --out '" + Path("thesis") + "'"},
+      {"trace", "trace --scene '" + Scene() + "' --out '" + file + "' --force"},
+      {"locus", "locus --scene.kind rotation --vary r --from -5 --to -1 --out '" + Path("locus") + "'"},
+      {"locus", "locus --scene.kind rotation --vary r --from -5 --to -1 --out '" + Path("thesis") + "' --force"},
+  };
+  for (const auto& [command, arguments] : cases) {
+    const RunResult result = Run(arguments);
+    EXPECT_EQ(result.exit_code, 2) << arguments << "\n" << result.err;
+    const std::string help = Run(command + " --help").out;
+    const std::vector<std::string> named = NamedOptions(result.err);
+    for (const std::string& option : named) {
+      EXPECT_NE(help.find(option), std::string::npos)
+          << command << " has no option " << option << ", but its refusal names it:\n"
+          << result.err;
+    }
+    if (command == "modes" || command == "converge") {
+      EXPECT_EQ(result.err.find("--force"), std::string::npos) << result.err;
+    }
+  }
+  EXPECT_EQ(ReadFile(file), "my notes");
 }
 
 TEST_F(HostileOutput, AnUnwritableOutputIsAnEnvironmentFailureNamingThePath) {
@@ -404,9 +462,128 @@ TEST_F(HostileSizes, AHubRadiusBeyondDoublePrecisionIsNamed) {
           Path("out") + "'");
   EXPECT_EQ(locus.exit_code, 2) << locus.err;
   EXPECT_EQ(locus.err,
-            "platebif locus: --from = -1e+300: r must satisfy |r| <= 1e100 (beyond, the load matrix G is not "
-            "representable in double precision)\n");
+            "platebif locus: --from = -1e+300: the locus in r needs |r| <= 1e4 (beyond, the extended system's "
+            "rounding, which grows as |r|, reaches the corrector's tolerance)\n");
   EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+// The first step onto a bifurcating branch x_c + eps v + eps^2 w (unit v):
+// |eps| above 1, a deflection beyond the plate's thickness, is refused before
+// the work; up to it the first point never lies beyond the load range (eps is
+// halved until it does not), so the branch it starts is the one a small eps
+// starts: at the range's end p = 12 both solve F(x, 12) = 0 on the same
+// branch, whatever the path, to the corrector's tolerance (1e-10 in the
+// residual; 1e-8 in W/h is that with the strip's Jacobian's condition).
+TEST_F(HostileSizes, ASwitchAmplitudeBeyondTheThicknessIsRefused) {
+  for (const std::string amplitude : {"1e300", "100", "1.5"}) {
+    const RunResult result =
+        Run("trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 12 "
+            "--continuation.switch_amplitude " +
+            amplitude + " --out '" + Path("out") + "'");
+    EXPECT_EQ(result.exit_code, 2) << amplitude << "\n" << result.err;
+    EXPECT_NE(result.err.find(": must be > 0 and <= 1 (|eps| = 1 deflects the plate by about its thickness)\n"),
+              std::string::npos)
+        << result.err;
+    EXPECT_EQ(result.err.rfind("platebif trace: continuation.switch_amplitude = ", 0), 0u) << result.err;
+    EXPECT_FALSE(fs::exists(Path("out")));
+  }
+}
+
+// The last row of a branch CSV: {lambda, tip}; every lambda of it into *lambdas.
+std::pair<double, double> LastLoadAndTip(const std::string& csv, std::vector<double>* lambdas) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = testing_cli::SplitCsvLine(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const size_t lambda = column("lambda"), tip = column("tip");
+  std::pair<double, double> last{std::nan(""), std::nan("")};
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = testing_cli::SplitCsvLine(line);
+    if (cells.size() != header.size()) continue;
+    last = {std::stod(cells[lambda]), std::stod(cells[tip])};
+    lambdas->push_back(last.first);
+  }
+  return last;
+}
+
+TEST_F(HostileSizes, TheLargestSwitchAmplitudeStartsInsideTheLoadRange) {
+  const std::string scene = "trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 12 ";
+  ASSERT_EQ(Run(scene + "--out '" + Path("small") + "'").exit_code, 0);
+  const RunResult large = Run(scene + "--continuation.switch_amplitude 1 --out '" + Path("large") + "'");
+  ASSERT_EQ(large.exit_code, 0) << large.err;
+  EXPECT_NE(ReadFile(fs::path(Path("large")) / "summary.json").find("\"status\": \"completed\""), std::string::npos);
+  std::vector<double> small_loads, large_loads;
+  const auto small = LastLoadAndTip(ReadFile(fs::path(Path("small")) / "branch_1_bif1+.csv"), &small_loads);
+  const auto end = LastLoadAndTip(ReadFile(fs::path(Path("large")) / "branch_1_bif1+.csv"), &large_loads);
+  ASSERT_GE(large_loads.size(), 2u);
+  for (const double lambda : large_loads) {
+    EXPECT_GE(lambda, 0.0);
+    EXPECT_LE(lambda, 12.0) << "a point beyond the load range";
+  }
+  EXPECT_EQ(end.first, 12.0);
+  EXPECT_NEAR(end.second, small.second, 1e-8);
+}
+
+// A branch's points beyond the memory budget: refused before the continuation.
+// n = 6, 5 frequencies: 8 (2 n + k + 24) + 25 (20 + 5 k) = 1453 bytes a point
+// (cli/trace_command.cc), 3.1e3 GB for 2^31 - 1 points.
+TEST_F(HostileSizes, AMaxPointsBeyondTheMemoryBudgetIsRefused) {
+  const RunResult result =
+      Run("trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 12 "
+          "--continuation.max_points 2147483647 --out '" +
+          Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(result.err.rfind("platebif trace: continuation.max_points = 2147483647: a branch of that many points of "
+                             "n = 6 unknowns would need about 3.1e+03 GB (1453 bytes a point), beyond the memory "
+                             "budget of ",
+                             0),
+            0u)
+      << result.err;
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+// The locus's parameters at their representable limits: refused before the
+// work, naming the option, the value and the range (docs/commands/locus.md),
+// never an exit 0 with a locus that stalled midway. The measured edges: with
+// the default basis r = -1e5 and c = 0.012 stall; r = -1e4 and c = 0.015 run.
+TEST_F(HostileSizes, LocusRangesBeyondDoublePrecisionAreRefusedBeforeTheWork) {
+  struct Case {
+    std::string arguments, message;
+  };
+  const std::vector<Case> cases = {
+      {"--scene.kind translation --vary c --from 1e-300 --to 1",
+       "--from = 1e-300: the locus in c = b/a needs 0.02 <= c <= 1e4"},
+      {"--scene.kind translation --vary c --from 1e-4 --to 1", "--from = 1e-04: the locus in c = b/a needs"},
+      {"--scene.kind translation --vary c --from 0.01 --to 1e300", "--from = 0.01: the locus in c = b/a needs"},
+      {"--scene.kind translation --vary c --from 0.5 --to 1e300", "--to = 1e+300: the locus in c = b/a needs"},
+      {"--scene.kind rotation --motion.r -2 --vary r --from -1e10 --to -1", "--from = -1e+10: the locus in r needs"},
+      {"--scene.kind rotation --motion.r -2 --vary r --from -5 --to 1e5", "--to = 1e+05: the locus in r needs"},
+      {"--scene.kind translation --vary c --from 0.1 --to 1 --locus.ds_max 1e300",
+       "locus.ds_max = 1e+300: must be <= 0.1 |to - from| = 0.09 (ten steps at least across the range)"},
+  };
+  for (const Case& c : cases) {
+    const RunResult result = Run("locus " + c.arguments + " --out '" + Path("out") + "'");
+    EXPECT_EQ(result.exit_code, 2) << c.arguments << "\n" << result.err;
+    EXPECT_EQ(result.err.rfind("platebif locus: " + c.message, 0), 0u) << c.arguments << "\n" << result.err;
+    EXPECT_EQ(result.out, "");
+    EXPECT_FALSE(fs::exists(Path("out")));
+  }
+}
+
+// The edges themselves run to the end of their range (status completed).
+TEST_F(HostileSizes, LocusAtTheEdgesOfItsRangesRunsToTheEnd) {
+  for (const std::string& arguments : {std::string("--scene.kind translation --ritz.nx 6 --vary c --from 0.02 --to 1"),
+                                       std::string("--scene.kind translation --ritz.nx 6 --vary c --from 1 --to 1e4"),
+                                       std::string("--scene.kind rotation --motion.r -2 --ritz.nx 6 --vary r --from "
+                                                   "-1e4 --to -1")}) {
+    const RunResult result = Run("locus " + arguments + " --out '" + Path("out") + "' --force");
+    ASSERT_EQ(result.exit_code, 0) << arguments << "\n" << result.err;
+    const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
+    EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << arguments << "\n" << result.err;
+  }
 }
 
 TEST_F(HostileSizes, ALocusModeAboveTheBasisSizeIsAUsageError) {

@@ -168,7 +168,8 @@ TEST_F(SceneFileErrors, OutOfRangeValuesNameFileLineAndRule) {
        "line 4: continuation.max_iterations = 0: must be >= 1"},
       {"trace", translation + "[continuation]\ndepth = -1\n", "line 4: continuation.depth = -1: must be >= 0"},
       {"trace", translation + "[continuation]\nswitch_amplitude = 0\n",
-       "line 4: continuation.switch_amplitude = 0: must be finite and > 0"},
+       "line 4: continuation.switch_amplitude = 0: must be > 0 and <= 1 (|eps| = 1 deflects the plate by about "
+       "its thickness)"},
       {"trace", rotation + "[continuation]\nfrom = -1\n",
        "line 4: continuation.from = -1: gamma2 = Omega^2 a^4 rho h / D must be >= 0"},
       {"trace", translation + "[continuation]\nfrom = 5\nto = 5\n",

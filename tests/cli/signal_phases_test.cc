@@ -61,13 +61,57 @@ TEST_F(SignalPhases, TraceDuringTheDirectEigensolveWritesNothing) {
   EXPECT_FALSE(fs::exists(Path("out")));
 }
 
-TEST_F(SignalPhases, TraceDuringTheFinalWriteKeepsTheWholeDiagramMarkedInterrupted) {
-  const RunResult result = RunSignalledIn("write", "trace --scene '" + Strip() + "' --out '" + Path("out") + "'");
+// The write polls between files and rows: a signal in it publishes nothing,
+// and an old result it was to replace stays as it was (complete or absent).
+TEST_F(SignalPhases, TraceDuringTheFinalWriteWritesNothingAndKeepsTheOldResult) {
+  const std::string out = Path("out");
+  ASSERT_EQ(Run("trace --scene '" + Strip() + "' --out '" + out + "'").exit_code, 0);
+  const std::string old_summary = ReadFile(fs::path(out) / "summary.json");
+  const RunResult result = RunSignalledIn("write", "trace --scene '" + Strip() + "' --out '" + out + "' --force");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif trace: interrupted by SIGTERM while the diagram was written; nothing written (" +
+                            out + " is as it was)\n");
+  EXPECT_EQ(result.out, "");
+  EXPECT_EQ(ReadFile(fs::path(out) / "summary.json"), old_summary);
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+  }
+}
+
+// A signal after the continuation, before the write (the tip estimates, the
+// user points): the diagram is whole and is written, marked interrupted.
+TEST_F(SignalPhases, TraceAfterTheContinuationKeepsTheWholeDiagramMarkedInterrupted) {
+  const RunResult result = RunSignalledIn("analysis", "trace --scene '" + Strip() + "' --out '" + Path("out") + "'");
   EXPECT_EQ(result.exit_code, 130) << result.err;
   const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("while the diagram was written"), std::string::npos);
+  EXPECT_NE(summary.find("after the continuation, before the diagram was written"), std::string::npos);
   EXPECT_TRUE(fs::exists(fs::path(Path("out")) / "branch_0_primary.csv"));
+  EXPECT_TRUE(fs::exists(fs::path(Path("out")) / "branch_1_bif1+.csv"));
+}
+
+// The seam "newton" signals at the first poll inside a Newton iteration of
+// the continuation (KINSOL's callbacks; the trivial branch needs none, so it
+// is the first step off it): the corrector stops there, and the run ends
+// interrupted, not with a convergence failure.
+TEST_F(SignalPhases, TraceStopsInsideANewtonIteration) {
+  const RunResult result = RunSignalledIn("newton", "trace --scene '" + Strip() + "' --out '" + Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("failed"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("not converged"), std::string::npos) << summary;
+  EXPECT_NE(result.err.find("platebif trace: interrupted by SIGTERM: the "), std::string::npos) << result.err;
+}
+
+TEST_F(SignalPhases, LocusStopsInsideANewtonIteration) {
+  const RunResult result = RunSignalledIn("newton",
+                                          "locus --scene.kind rotation --motion.r -2 --ritz.nx 8 --vary r "
+                                          "--from -5 --to 0 --out '" +
+                                              Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
 }
 
 TEST_F(SignalPhases, LocusEndsInterrupted) {
@@ -207,6 +251,55 @@ TEST_F(SignalPhases, PlotKilledTakesGnuplotAlongAndTheNextPlotRemovesTheStaging)
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   for (const fs::directory_entry& entry : fs::directory_iterator(Path("out"))) {
     EXPECT_NE(entry.path().filename().string().rfind(".plot-staging-", 0), 0u) << entry.path();
+  }
+}
+
+// trace --plot draws into its staging directory before the one rename that
+// publishes the result: SIGINT or SIGTERM while gnuplot runs stops gnuplot
+// and publishes the whole diagram marked interrupted, the phase named, no
+// picture and no staging directory left.
+TEST_F(SignalPhases, TracePlotStopsGnuplotAndMarksTheDiagramInterrupted) {
+  const std::string bin = Path("bin");
+  fs::create_directories(bin);
+  for (const auto& [signal_number, name] : {std::pair<int, std::string>{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}}) {
+    const std::string pid_file = Path("gnuplot-" + name + ".pid"), out = Path("out-" + name);
+    std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
+    fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
+    const std::string err = Path("stderr"), scene = Strip();
+    const pid_t child = fork();
+    if (child == 0) {
+      const std::string path = bin + ":" + std::getenv("PATH");
+      setenv("PATH", path.c_str(), 1);
+      freopen("/dev/null", "w", stdout);
+      freopen(err.c_str(), "w", stderr);
+      execl(PLATEBIF_EXECUTABLE, PLATEBIF_EXECUTABLE, "trace", "--scene", scene.c_str(), "--out", out.c_str(), "--plot",
+            nullptr);
+      _exit(127);
+    }
+    for (int wait = 0; wait < 400 && !fs::exists(pid_file); ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(fs::exists(pid_file)) << ReadFile(err);
+    const pid_t gnuplot = static_cast<pid_t>(std::stol(ReadFile(pid_file)));
+    EXPECT_FALSE(fs::exists(out)) << "nothing is published before the pictures";
+    kill(child, signal_number);
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << ReadFile(err);
+    const std::string summary = ReadFile(fs::path(out) / "summary.json");
+    EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+    EXPECT_NE(summary.find("interrupted by " + name + " while the pictures were drawn"), std::string::npos) << summary;
+    EXPECT_TRUE(fs::exists(fs::path(out) / "branch_1_bif1+.csv"));
+    EXPECT_FALSE(fs::exists(fs::path(out) / "bifurcation.png"));
+    EXPECT_FALSE(fs::exists(fs::path(out) / "bifurcation.svg"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    EXPECT_FALSE(Alive(gnuplot)) << "gnuplot orphaned";
+    for (const fs::directory_entry& entry : fs::recursive_directory_iterator(directory_)) {
+      const std::string file = entry.path().filename().string();
+      EXPECT_EQ(file.find(".partial"), std::string::npos) << entry.path();
+      EXPECT_NE(file.rfind(".plot-staging-", 0), 0u) << entry.path();
+    }
   }
 }
 

@@ -181,6 +181,51 @@ TEST(ContinuationStep, FailedCorrectorHalvesTheStepAndTheRunGoesOn) {
   }
 }
 
+// A stop requested inside the corrector's Newton iterations (the poll of
+// KinsolNewton::Options, which a large basis needs: one step takes seconds)
+// ends the trace at once as interrupted, not as a rejected step or a
+// convergence failure; the points accepted before stay on the fold's branch
+// x^2 = 1 - lambda.
+TEST(ContinuationStep, AStopInsideTheCorrectorEndsTheTraceInterrupted) {
+  const LambdaSystem system = testing_systems::Fold();
+  PseudoArclength::Options options = LineOptions(-3.0, 0.99);
+  int polls = 0;
+  options.newton.interrupt_requested = [&polls] { return ++polls >= 10; };
+  int rejected = 0;
+  options.on_step = [&rejected](const StepReport& report) { rejected += report.accepted ? 0 : 1; };
+  PseudoArclength continuation(system, options);
+  BranchPoint start;
+  std::string message;
+  ASSERT_TRUE(continuation.MakeStartPoint(Vec({2.0}), -3.0, +1.0, &start, &message)) << message;
+  const PseudoArclength::Result result = continuation.Trace(start);
+  EXPECT_EQ(result.end, BranchEnd::kInterrupted) << result.message;
+  EXPECT_EQ(result.message.rfind("interrupted in the corrector after lambda = ", 0), 0u) << result.message;
+  EXPECT_EQ(rejected, 0);
+  EXPECT_EQ(result.rejected_steps, 0);
+  EXPECT_EQ(polls, 10) << "nothing polled after the stop";
+  ASSERT_GE(result.points.size(), 2u);
+  for (const BranchPoint& point : result.points) {
+    EXPECT_NEAR(point.state(0) * point.state(0), 1.0 - point.parameter, kStateTolerance);
+  }
+}
+
+// Without a poll of its own the corrector polls the trace's: more polls than
+// the one before each step.
+TEST(ContinuationStep, TheCorrectorPollsTheTracesInterruptToo) {
+  const LambdaSystem system = testing_systems::Fold();
+  PseudoArclength::Options options = LineOptions(-3.0, 0.99);
+  int polls = 0, steps = 0;
+  options.interrupt_requested = [&polls] { return ++polls < 0; };
+  options.on_step = [&steps](const StepReport&) { ++steps; };
+  PseudoArclength continuation(system, options);
+  BranchPoint start;
+  std::string message;
+  ASSERT_TRUE(continuation.MakeStartPoint(Vec({2.0}), -3.0, +1.0, &start, &message)) << message;
+  const PseudoArclength::Result result = continuation.Trace(start);
+  EXPECT_EQ(result.end, BranchEnd::kParameterBound) << result.message;
+  EXPECT_GT(polls, steps + 1) << "the corrector's callbacks polled";
+}
+
 // F = x - 2 lambda, undefined (NaN) for lambda > 0.3: no step can pass 0.3,
 // so the step is halved down to ds_min there.
 TEST(ContinuationStep, StepBelowDsMinEndsTheRunWithStepTooSmall) {

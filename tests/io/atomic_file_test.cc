@@ -77,8 +77,8 @@ TEST_F(AtomicFileTest, ForceRefusesARegularFileAndLeavesItAlone) {
   EXPECT_FALSE(staging.Open(true, &error));
   EXPECT_TRUE(staging.refused()) << "a usage error, not a system failure";
   EXPECT_EQ(error, target_ +
-                       " is a file, not an output directory of platebif; --force replaces only an output "
-                       "directory platebif wrote (one holding .platebif-output): give another output "
+                       " is a file, not an output directory of platebif; platebif replaces only an output "
+                       "directory it wrote (one holding .platebif-output): give another output "
                        "directory, or move " +
                        target_ + " away yourself");
   EXPECT_EQ(Read(target_), "my thesis");

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "core/linalg/generalized_eigen.h"
 #include "core/ritz/gauss_legendre.h"
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
+#include "problems/plate_observables.h"
 #include "problems/trivial_state_modes.h"
 
 namespace platebif {
@@ -157,6 +159,57 @@ TEST(CharacterizeMode, StripBucklingModeIsFirstBending) {
   ASSERT_TRUE(modes.success) << modes.message;
   EXPECT_EQ(CharacterizeMode(model.basis(), modes.critical_loads[0].shape).Name(), "1st bending");
   EXPECT_EQ(CharacterizeMode(model.basis(), modes.critical_loads[1].shape).Name(), "2nd bending");
+}
+
+// The mode-character columns of a trace's CSVs (parity_k, across_k, along_k):
+// from n = 48 the per-row subspace iteration, warm-started from the previous
+// row. Checked (1) on the square plate at rest against the converged modes'
+// characters of SquareCantileverPlateFirstFiveModes (Legendre 10 x 10, n = 100:
+// the subspace route), and (2) on the translation plate's trivial state below
+// and above its first critical load (an indefinite Hessian there) against a
+// dense solve with every eigenvector, a different method, row after row as a
+// branch visits them.
+int SymmetryCode(ModeSymmetry symmetry) {
+  return symmetry == ModeSymmetry::kSymmetric ? 1 : symmetry == ModeSymmetry::kAntisymmetric ? -1 : 0;
+}
+
+TEST(PlateModeCharacterColumns, SquarePlateAtRestHasTheConvergedModesCharacters) {
+  const PlateModelParameters plate = Plate(SceneKind::kRest, 1.0);
+  const PlateModel model(
+      plate, MakePlateBasis(MakeRitzSettings(RitzBasisKind::kLegendre, 10, 10, ParitySubspace::kAll), plate));
+  ASSERT_GE(model.Size(), 48) << "the subspace route";
+  const std::vector<ExtraColumn> columns = PlateModeCharacterColumns(model, 5);
+  ASSERT_EQ(columns.size(), 15u);
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(model.Size());
+  const int parity[5] = {1, -1, 1, 1, -1}, across[5] = {0, 0, 1, 0, 1}, along[5] = {0, 1, 0, 2, 1};
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(columns[3 * k].value(rest, 0.0), parity[k]) << columns[3 * k].name;
+    EXPECT_EQ(columns[3 * k + 1].value(rest, 0.0), across[k]) << columns[3 * k + 1].name;
+    EXPECT_EQ(columns[3 * k + 2].value(rest, 0.0), along[k]) << columns[3 * k + 2].name;
+  }
+}
+
+TEST(PlateModeCharacterColumns, RowAfterRowTheyAreTheDenseSolvesCharacters) {
+  const PlateModelParameters plate = Plate(SceneKind::kTranslation, 0.5);
+  const PlateModel model(plate,
+                         MakePlateBasis(MakeRitzSettings(RitzBasisKind::kLegendre, 8, 8, ParitySubspace::kAll), plate));
+  ASSERT_GE(model.Size(), 48);
+  const int count = 4;
+  const std::vector<ExtraColumn> columns = PlateModeCharacterColumns(model, count);
+  const ModeCharacterizer characterizer(model.basis());
+  const Eigen::VectorXd trivial = Eigen::VectorXd::Zero(model.Size());
+  // p_c = 7.47 for c = 0.5 (docs/model.md 7): rows up to twice it, as a primary branch visits them.
+  for (const double load : {0.0, 2.0, 4.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0}) {
+    const SymmetricEigenResult dense =
+        SolveGeneralizedSymmetric(model.Hessian(trivial, load), model.MassMatrix(), true);
+    ASSERT_TRUE(dense.success) << dense.message;
+    for (int k = 0; k < count; ++k) {
+      const ModeCharacter expected = characterizer.Characterize(dense.eigenvectors.col(k));
+      EXPECT_EQ(columns[3 * k].value(trivial, load), SymmetryCode(expected.symmetry)) << "p = " << load;
+      EXPECT_EQ(columns[3 * k + 1].value(trivial, load), expected.nodal_across) << "p = " << load;
+      EXPECT_EQ(columns[3 * k + 2].value(trivial, load), expected.nodal_along) << "p = " << load;
+    }
+  }
 }
 
 }  // namespace

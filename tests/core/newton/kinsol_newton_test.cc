@@ -407,6 +407,37 @@ TEST(KinsolNewton, InvalidSizeThrows) {
   }
 }
 
+// The interrupt poll inside KINSOL's iterations: atan(x) = 0 from x = 1.3
+// converges in ~5 Newton iterations (each residual cubes the previous one);
+// a poll that says stop from its `stop_at`-th call ends the solve at that
+// callback with kInterrupted and no further evaluations, whichever callback
+// (residual or Jacobian) it comes in, and a later solve with the poll quiet
+// converges as if nothing happened.
+TEST(KinsolNewton, AnInterruptInsideTheIterationsEndsItAtOnce) {
+  for (int stop_at = 1; stop_at <= 4; ++stop_at) {
+    ScalarEquation system = Arctangent();
+    int polls = 0;
+    bool quiet = false;
+    KinsolNewton::Options options;
+    options.interrupt_requested = [&] { return !quiet && ++polls >= stop_at; };
+    KinsolNewton solver(1, options);
+    Eigen::VectorXd y(1);
+    y << 1.3;
+    const KinsolNewton::Summary summary = solver.Solve(system, &y);
+    EXPECT_EQ(summary.status, Status::kInterrupted) << "stop at poll " << stop_at << ": " << summary.FullReport();
+    EXPECT_EQ(summary.message, "interrupted");
+    EXPECT_FALSE(summary.IsUsable());
+    EXPECT_EQ(polls, stop_at) << "no poll after the one that said stop";
+    // The wrapper's own two evaluations (initial guess, returned y) and one per callback before the stop.
+    EXPECT_LE(system.residual_calls() + system.jacobian_calls(), stop_at + 2);
+    quiet = true;
+    y << 1.3;
+    const KinsolNewton::Summary again = solver.Solve(system, &y);
+    EXPECT_EQ(again.status, Status::kConverged) << again.FullReport();
+    EXPECT_NEAR(y(0), 0.0, 1e-10) << "the root of atan";
+  }
+}
+
 TEST(KinsolNewton, SummaryStartsNotRunAndStatusNamesRoundTrip) {
   const KinsolNewton::Summary summary;
   EXPECT_EQ(summary.status, Status::kNotRun) << "expected kNotRun";
@@ -416,7 +447,7 @@ TEST(KinsolNewton, SummaryStartsNotRunAndStatusNamesRoundTrip) {
   EXPECT_EQ(summary.BriefReport(), "KinsolNewton: not_run, 0 iterations, 0 residual evaluations, ||F||_inf = nan");
   for (const Status status :
        {Status::kNotRun, Status::kConverged, Status::kMaxIterations, Status::kLineSearchFailed, Status::kStalled,
-        Status::kLinearSolverFailed, Status::kCallbackFailed, Status::kFailed}) {
+        Status::kLinearSolverFailed, Status::kCallbackFailed, Status::kFailed, Status::kInterrupted}) {
     Status parsed = Status::kNotRun;
     const std::string name = KinsolNewton::ToString(status);
     ASSERT_TRUE(KinsolNewton::FromString(name, &parsed)) << "expected to parse " << name;
