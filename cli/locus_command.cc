@@ -300,7 +300,8 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
     json.EndArray();
     const double converged = ConvergedSofteningThreshold(40);
     json.Field("converged", converged);
-    json.Field("converged_uncertainty", std::abs(converged - ConvergedSofteningThreshold(30)));
+    const double uncertainty = std::abs(converged - ConvergedSofteningThreshold(30));
+    json.Field("converged_uncertainty", uncertainty);
     json.Field("converged_note",
                "H^1 limit (pinned Legendre, 40 functions; uncertainty = difference to 30): the clamped Ritz "
                "thresholds increase towards it through a root boundary layer");
@@ -323,9 +324,10 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
     json.EndObject();
     char line[256];
     std::snprintf(line, sizeof(line),
-                  "softening threshold r* = %.12g in this basis (one-mode -1/9 = %.6g, converged H^1 limit %.10g); "
-                  "near it lambda_c = %.6g (r* - r)^-%.6f (+- %.1e, %d points)",
-                  ritz, -1.0 / 9.0, converged, fit.prefactor, fit.exponent, fit.exponent_standard_error, fit.points);
+                  "softening threshold r* = %.12g in this basis (one-mode -1/9 = %.6g, converged H^1 limit %.2g +- "
+                  "%.1g); near it lambda_c = %.6g (r* - r)^-%.6f (+- %.1e, %d points)",
+                  ritz, -1.0 / 9.0, converged, uncertainty, fit.prefactor, fit.exponent, fit.exponent_standard_error,
+                  fit.points);
     report.push_back(line);
   }
   json.EndObject();

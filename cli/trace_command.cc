@@ -495,7 +495,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     summary.message = std::string("interrupted by ") + interrupt.SignalName() +
                       (interrupted_before_pictures ? " after the continuation, before the diagram was written"
                                                    : " while the pictures were drawn: the diagram is whole, its "
-                                                     "pictures are not (platebif plot DIR draws them)");
+                                                     "pictures are not all drawn (platebif plot DIR draws them)");
     written = WriteFileAtomically(staging.path() + "/" + DiagramFileNames().summary,
                                   writer.SummaryJson(diagram, summary, header), &error);
   }
