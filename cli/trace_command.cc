@@ -434,8 +434,11 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     return kExitNumerical;
   }
   // The buckled branch ends' tips with their error estimates (a few
-  // post-buckled solves on the three smaller runs of the family).
-  const std::vector<BranchTipError> tip_errors = EstimateBranchTips(setup, diagram);
+  // post-buckled solves on the three smaller runs of the family, which do not
+  // poll): after a signal the ends are where the trace stopped, and the run
+  // is to end soon, so none is estimated ("tip error not estimated").
+  const std::vector<BranchTipError> tip_errors =
+      interrupt.Requested() ? std::vector<BranchTipError>() : EstimateBranchTips(setup, diagram);
   DiagramPresentation presentation = MakePlatePresentation(setup.scene, settings.frequency_count);
   presentation.extra_columns = PlateObservableColumns(model, direct.success && !direct.critical_loads.empty()
                                                                  ? direct.critical_loads.front().shape
@@ -465,7 +468,8 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   // A signal before the write (in the continuation or the analysis after it)
   // is told in summary.json; one during the write stops it at the next row and
   // nothing is published: the output is complete or absent, and an old result
-  // stays (its write takes seconds at n = 784: a mode-character eigensolve a row).
+  // stays (a row's mode characters cost a subspace iteration: a long branch at
+  // n = 784 writes for seconds).
   const bool interrupted_before_write = interrupt.Requested();
   InterruptSignal::SignalHereIfTesting("write");
   const InterruptPoll write_interrupted =

@@ -86,6 +86,9 @@ TEST_F(SignalPhases, TraceAfterTheContinuationKeepsTheWholeDiagramMarkedInterrup
   const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("after the continuation, before the diagram was written"), std::string::npos);
+  // The tip error estimates do not poll: after a signal they are skipped, and said to be.
+  EXPECT_NE(summary.find("\"buckled_branch_ends\": []"), std::string::npos) << summary;
+  EXPECT_NE(result.out.find("tip error not estimated"), std::string::npos) << result.out;
   EXPECT_TRUE(fs::exists(fs::path(Path("out")) / "branch_0_primary.csv"));
   EXPECT_TRUE(fs::exists(fs::path(Path("out")) / "branch_1_bif1+.csv"));
 }
