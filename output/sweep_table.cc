@@ -34,12 +34,13 @@ CommandColumns ColumnsOf(const std::string& command) {
              {"frequencies", {"varpi2", "varpi", "hz", "symmetry", "error_estimate", "certified"}}}};
   }
   if (command == "trace") {
-    return {
-        {"status.status", "accuracy.status", "accuracy.worst_error_estimate", "discretization.nx", "discretization.ny"},
-        {{"special_points", {"type", "branch", "lambda", "physical", "precision", "criticality", "tip"}},
-         {"accuracy.critical_loads", {"value", "error_estimate"}},
-         {"accuracy.buckled_branch_ends", {"branch_label", "load", "tip_error_estimate"}},
-         {"branch_ends", {"label", "lambda", "physical", "tip"}}}};
+    return {{"status.status", "accuracy.status", "accuracy.worst_error_estimate", "accuracy.states_status",
+             "discretization.nx", "discretization.ny"},
+            {{"special_points", {"type", "branch", "lambda", "physical", "precision", "criticality", "tip"}},
+             {"accuracy.critical_loads", {"value", "error_estimate"}},
+             {"accuracy.buckled_branches",
+              {"branch_label", "certified_points", "worst_tip_error_estimate", "worst_varpi2_error_estimate"}},
+             {"branch_ends", {"label", "lambda", "physical", "tip"}}}};
   }
   if (command == "locus") {
     return {{"summary.status", "summary.points", "vary"},

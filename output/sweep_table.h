@@ -50,8 +50,8 @@ bool ParseSweepCaseRecord(const std::string& text, SweepCaseRecord* record, std:
 // element as <list>.<k>.<field> with k from 1 (docs/sweeps.md lists them):
 //   modes  critical_loads.<k>.{lambda, physical, symmetry, error_estimate, certified},
 //          frequencies.<k>.{varpi2, varpi, hz, symmetry, error_estimate, certified}, accuracy.*, discretization.*
-//   trace  status.status, special_points.<k>.{type, branch, lambda, physical, precision, criticality, tip},
-//          accuracy.critical_loads.<k>.{value, error_estimate}, accuracy.buckled_branch_ends.<k>.*,
+//   trace  status.status, accuracy.states_status, special_points.<k>.{type, branch, lambda, physical, precision,
+//          criticality, tip}, accuracy.critical_loads.<k>.{value, error_estimate}, accuracy.buckled_branches.<k>.*,
 //          branch_ends.<k>.{label, lambda, physical, tip}
 //   locus  summary.status, summary.points, vary, events.<k>.{type, <vary>, lambda, precision, converged}
 // A list has as many column groups as its longest occurrence; shorter rows are null there.

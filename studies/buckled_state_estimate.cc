@@ -195,6 +195,7 @@ std::vector<StateErrorEstimate> EstimateBuckledBranch(const SceneSetup& setup,
     }
     return estimates;
   };
+  if (StopRequested(interrupt_requested)) return all(kInterruptedMessage);
   const RefinementFamily family = FamilyEndingAt(setup);
   if (family.steps.size() < 4 || setup.ritz.basis == RitzBasisKind::kPaper) {
     return all("the basis is too small to estimate its error (the three runs below it do not exist)");

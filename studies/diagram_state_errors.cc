@@ -115,7 +115,11 @@ std::string BranchStateErrors::Describe() const {
   const int certified = CertifiedPoints();
   if (certified == 0) {
     for (const StateErrorEstimate& point : points) {
-      if (!point.tip.Certified() && point.load > critical_load) return "not certified (" + point.tip.reason + ")";
+      if (!(point.load > critical_load)) continue;
+      if (!point.tip.Certified()) return "not certified (" + point.tip.reason + ")";
+      for (const RefinementError& error : point.varpi2) {
+        if (!error.Certified()) return "not certified (" + error.reason + ")";
+      }
     }
     return "not certified";
   }

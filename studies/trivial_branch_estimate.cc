@@ -46,6 +46,7 @@ std::vector<StateErrorEstimate> EstimateTrivialStates(const SceneSetup& setup, c
     for (size_t i = 0; i < loads.size(); ++i) estimates[i].varpi2.assign(varpi2[i].size(), NotCertified(reason));
     return estimates;
   };
+  if (StopRequested(interrupt_requested)) return all(kInterruptedMessage);
   const RefinementFamily family = FamilyEndingAt(setup);
   if (family.steps.size() < 4 || setup.ritz.basis == RitzBasisKind::kPaper) {
     return all("the basis is too small to estimate its error (the three runs below it do not exist)");
