@@ -1,5 +1,6 @@
 #include "cli/converge_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -351,12 +352,24 @@ std::string ConvergePlotScript(const ConvergeReport& report, const std::string& 
     }
     return text + "\n";
   };
+  // The n axis spans the data (a factor 1.25 of margin, so the end labels
+  // fit), not the enclosing decades, which would leave most of it empty.
+  int n_min = 0, n_max = 0;
+  for (const ConvergenceRun& run : summary.runs) {
+    if (run.size <= 0) continue;
+    n_min = n_min == 0 ? run.size : std::min(n_min, run.size);
+    n_max = std::max(n_max, run.size);
+  }
   std::ostringstream out;
   out << "# platebif converge: error against the problem size n, points labelled with nx (gnuplot " << data_file
       << " -> " << picture_stem << ".png/.svg)\n"
       << "set datafile missing '?'\n"
-      << "set logscale xy\nset grid\nset key top right\nset format y '10^{%L}'\n"
-      << "do for [format in 'png svg'] {\n"
+      << "set logscale xy\nset grid\nset key top right\nset format y '10^{%L}'\n";
+  if (n_min > 0) {
+    out << "set xrange [" << Printf("%.6g", n_min / 1.25) << ":" << Printf("%.6g", n_max * 1.25)
+        << "]\nset xtics 1, 2   # powers of 2: labels inside a range narrower than a decade\n";
+  }
+  out << "do for [format in 'png svg'] {\n"
       << "  if (format eq 'png') { set terminal pngcairo size 1000," << (with_tip ? 1000 : 700)
       << " enhanced font 'DejaVu Sans,12' }"
       << " else { set terminal svg size 1000," << (with_tip ? 1000 : 700) << " enhanced font 'DejaVu Sans,12' }\n"

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -23,6 +24,9 @@
 #include "output/diagram_files.h"
 #include "output/locus_plot_script.h"
 #include "output/shape_plot_script.h"
+#include "problems/plate_basis.h"
+#include "settings/scene_file.h"
+#include "studies/campbell_crossing.h"
 
 namespace platebif {
 namespace {
@@ -224,6 +228,64 @@ std::string Indented(const std::string& text) {
   return indented;
 }
 
+// The model a rotation diagram was traced with, from summary.json's scene
+// (c, nu, r) and discretization (basis, nx, ny, symmetry); nullptr if they
+// do not make one. The graded basis's degree and grading are not in the
+// summary: the locator's check against the branch file refuses a model that
+// does not reproduce its frequencies.
+std::shared_ptr<const PlateModel> RebuildRotationModel(const DiagramFiles& files) {
+  if (files.scene_kind != "rotation") return nullptr;
+  RitzBasisKind basis;
+  ParitySubspace symmetry;
+  if (!FromString(files.basis, &basis) || !FromString(files.symmetry, &symmetry)) return nullptr;
+  const PlateModelParameters plate{SceneKind::kRotation, files.aspect_ratio, files.poisson_ratio,
+                                   files.hub_radius_ratio};
+  const RitzSettings ritz = MakeRitzSettings(basis, files.nx, files.ny, symmetry);
+  if (!plate.IsValid(nullptr) || !ritz.IsValid(nullptr)) return nullptr;
+  // Sizes read from a file: never beyond what a trace may allocate.
+  if (DiscretizationMemoryEstimate(ritz) > DiscretizationMemoryBudget()) return nullptr;
+  try {
+    return std::make_shared<const PlateModel>(plate, MakePlateBasis(ritz, plate));
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+// Re-solves a Campbell crossing (studies/campbell_crossing.h) of the trivial
+// state or of the first pitchfork's buckled state once the rebuilt model
+// reproduces the file's varpi_k at the bracket's low end: to 1e-9 relative on
+// the trivial state (the file holds 17 digits, the eigensolver's rounding is
+// ~1e-13), to 1e-7 on a buckled one (both states are Newton solutions to a
+// residual of 1e-10, which moves varpi by far less).
+CampbellLocator MakeCampbellLocator(std::shared_ptr<const PlateModel> model) {
+  if (!model) return {};
+  return [model](const CampbellCrossing& crossing, double* gamma) {
+    CampbellBracket bracket;
+    bracket.order = crossing.order;
+    bracket.gamma_low = crossing.gamma_low;
+    bracket.gamma_high = crossing.gamma_high;
+    bracket.buckled = !crossing.trivial_state;
+    bracket.mode = crossing.mode_low;
+    double varpi = 0.0;
+    const double agreement = bracket.buckled ? 1e-7 : 1e-9;
+    if (!CampbellFrequency(*model, bracket, crossing.gamma_low, &varpi) ||
+        !(std::abs(varpi - crossing.varpi_low) <= agreement * std::max(1.0, std::abs(crossing.varpi_low)))) {
+      return false;
+    }
+    // Two modes crossing inside the bracket swap their order: the ordered
+    // eigenvalue that changes sign against n gamma is the one to follow.
+    for (const int mode : {crossing.mode_low, crossing.mode_high}) {
+      bracket.mode = mode;
+      const LocatedCampbellCrossing located = LocateCampbellCrossing(*model, bracket);
+      if (located.status == LocatedCampbellCrossing::Status::kLocated) {
+        *gamma = located.gamma;
+        return true;
+      }
+    }
+    return false;
+  };
+}
+
 }  // namespace
 
 int RenderPictures(const std::string& directory, const PlotOptions& options, const std::string& command,
@@ -235,8 +297,14 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
   PlotScript script;
   try {
     // A locus directory (platebif locus) gets its own picture; a trace directory the diagrams.
-    script = IsLocusDirectory(directory) ? MakeLocusPlotScript(directory, options)
-                                         : MakePlotScript(ReadDiagramFiles(directory), options);
+    if (IsLocusDirectory(directory)) {
+      script = MakeLocusPlotScript(directory, options);
+    } else {
+      const DiagramFiles files = ReadDiagramFiles(directory);
+      const CampbellLocator locate =
+          options.campbell ? MakeCampbellLocator(RebuildRotationModel(files)) : CampbellLocator();
+      script = MakePlotScript(files, options, locate);
+    }
   } catch (const UsageError& error) {
     io.err << command << ": " << error.what() << "\n";
     return 2;

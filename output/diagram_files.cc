@@ -271,6 +271,8 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
   files.hub_radius_ratio = SummaryReader::NumberOrNaN(scene, "r");
   if (const JsonValue* discretization = summary.Find("discretization")) {
     files.basis = discretization->Find("basis") ? discretization->Find("basis")->AsString() : "";
+    const JsonValue* symmetry = discretization->Find("symmetry");
+    files.symmetry = symmetry != nullptr && symmetry->IsString() ? symmetry->AsString() : "";
     // A size from a file someone else wrote: absent, NaN or absurd is 0
     // (unknown), never a conversion of NaN to int (found by the plot-file fuzzer).
     const auto size = [&](const char* key) {

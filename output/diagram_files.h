@@ -47,6 +47,7 @@ struct DiagramFiles {
   double poisson_ratio = kNaN;     // scene.nu
   double hub_radius_ratio = kNaN;  // scene.r
   std::string basis;               // discretization.basis
+  std::string symmetry;            // discretization.symmetry: "all", "symmetric", ...
   int nx = 0;                      // discretization.nx, ny
   int ny = 0;
   std::string parameter;                // "p" / "gamma2"

@@ -98,7 +98,7 @@ PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& 
      << "if (!exists('output_prefix')) output_prefix = ''\n"
      << "set datafile separator ','\n"
      << "set datafile missing 'nan'\n"
-     << "set key top right box opaque\n"
+     << "set key tmargin center horizontal box   # outside the plot: it covers no curve\n"
      << "set grid\n"
      << "set encoding utf8\n"
      << (logarithmic ? "set logscale y\n" : "") << "set xlabel " << GnuplotString(parameter_symbol) << " noenhanced\n"
@@ -108,6 +108,7 @@ PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& 
      << GnuplotString("Pitchfork locus: critical " + load_symbol + " against " + parameter_symbol + basis)
      << " noenhanced\n";
   int label = 0;
+  std::string event_keys;  // each event's caption is a key entry, never text over the curves
   if (const JsonValue* events = summary.Find("events")) {
     for (const JsonValue& event : events->Elements()) {
       const JsonValue* type = event.Find("type");
@@ -127,10 +128,10 @@ PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& 
       if (!std::isfinite(x)) continue;
       ++label;
       gp << "set arrow " << label << " from first " << x << ", graph 0 to first " << x
-         << ", graph 1 nohead dashtype 3 linecolor rgb '#888888'\n"
-         << "set label " << label << " "
-         << GnuplotString(type->AsString() + ", " + parameter + " = " + FormatForReport(x, 6)) << " at first " << x
-         << ", graph " << 0.95 - 0.05 * label << " right offset -0.5,0\n";
+         << ", graph 1 nohead dashtype 3 linecolor rgb '#666666'\n";
+      event_keys += ", \\\n     keyentry with lines dashtype 3 linecolor rgb '#666666' title " +
+                    GnuplotString(type->AsString() + ", " + parameter_symbol + " = " + FormatForReport(x, 6)) +
+                    " noenhanced";
     }
   }
   for (const PictureFormat format : options.formats) {
@@ -142,7 +143,8 @@ PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& 
           "title "
        << GnuplotString("Ritz critical " + load_symbol) << " noenhanced, \\\n"
        << "     'locus.csv' using 1:($7 > 0 ? $7 : 1/0) skip 1 with lines dt 2 lw 1.5 "
-          "title 'one-mode estimate (docs/model.md 4)'\n"
+          "title 'one-mode estimate (docs/model.md 4)'"
+       << event_keys << "\n"
        << "unset output\n";
   }
   script.text = gp.str();

@@ -17,10 +17,12 @@
 namespace platebif {
 namespace {
 
-// Okabe-Ito first (colour-blind safe, without its yellow, which is barely
-// visible on white), then Paul Tol's muted scheme; branch i takes entry i mod 14.
-const char* const kBranchColors[] = {"#000000", "#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9",
-                                     "#332288", "#882255", "#117733", "#999933", "#44aa99", "#aa4499", "#888888"};
+// Okabe-Ito first, without its yellow, orange, sky blue and pink, then dark
+// entries of Paul Tol's muted scheme and ColorBrewer: every colour has a
+// contrast of at least 3.4:1 on white (WCAG 2.1's 3:1 for graphics); curve i
+// takes entry i mod 12.
+const char* const kBranchColors[] = {"#000000", "#0072b2", "#d55e00", "#009e73", "#aa4499", "#332288",
+                                     "#8c510a", "#117733", "#882255", "#666666", "#c51b7d", "#01665e"};
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kBranchColorCount = sizeof(kBranchColors) / sizeof(kBranchColors[0]);
@@ -231,16 +233,6 @@ std::string SpecialLoadMarkers(std::vector<LoadMarker> markers, std::pair<double
   return text;
 }
 
-// Titles of the branches drawn in the frequency charts: a verified mirror
-// image has the same frequencies as its source, so it is named there.
-std::string FrequencyTitle(const DiagramFiles& files, const DiagramFiles::BranchFile& branch) {
-  std::string title = branch.label;
-  for (const DiagramFiles::BranchFile& other : files.branches) {
-    if (other.mirrored && other.mirror_of == branch.id) title += " (= " + other.label + ", mirror image)";
-  }
-  return title;
-}
-
 std::string TrackArray(int branch_index, int track) {
   return "track_" + std::to_string(branch_index) + "_" + std::to_string(track);
 }
@@ -284,22 +276,27 @@ double Lowest(const DiagramFiles::BranchFile& branch, const ModeTrack& track, co
 }
 
 // One curve per mode track of every branch drawn (a verified mirror image is
-// not: its frequencies are its source's), titled with the branch and the
-// track's character where it starts; each curve in a colour of its own (the
-// branch colours' palette in turn), so the key tells the modes apart.
+// not: its frequencies are its source's). The colour and the key entry belong
+// to the mode's character where its track starts ("1st bending (sym)"): the
+// same mode on the primary and on a buckled branch shares both, the style
+// tells the branches apart (stable solid, unstable dashed), and the key holds
+// each character once.
 void AppendTracks(const DiagramFiles& files, const std::vector<std::vector<ModeTrack>>& tracks, const std::string& x,
                   const std::string& column_prefix, std::vector<std::string>* elements,
                   const std::string& function = "", double top = HUGE_VAL) {
-  int curve = 0;
+  std::vector<std::string> characters;  // in the order of their first curve
   for (std::size_t b = 0; b < files.branches.size(); ++b) {
     const DiagramFiles::BranchFile& branch = files.branches[b];
     if (branch.mirrored) continue;
-    for (std::size_t t = 0; t < tracks[b].size(); ++t, ++curve) {
+    for (std::size_t t = 0; t < tracks[b].size(); ++t) {
       if (Lowest(branch, tracks[b][t], column_prefix) > top) continue;  // wholly above the chart: not in its key
+      const std::string character = tracks[b][t].Label();
+      const std::size_t colour = std::find(characters.begin(), characters.end(), character) - characters.begin();
+      const bool first = colour == characters.size();
+      if (first) characters.push_back(character);
       const std::string value = TrackValue(static_cast<int>(b), static_cast<int>(t), column_prefix);
-      AppendRunsOf(branch, Quote(kBranchColors[curve % kBranchColorCount]), x,
-                   function.empty() ? value : function + "(" + value + ")",
-                   FrequencyTitle(files, branch) + ": " + tracks[b][t].Label(), elements);
+      AppendRunsOf(branch, Quote(kBranchColors[colour % kBranchColorCount]), x,
+                   function.empty() ? value : function + "(" + value + ")", first ? character : "", elements);
     }
   }
 }
@@ -428,24 +425,32 @@ std::string Header(const DiagramFiles& files, const PlotOptions& options, int k)
   return out.str();
 }
 
+// The datablock of the i-th special point, and its marker: filled circle,
+// square, triangles up and down, diamond, pentagon, then their open forms.
+std::string SpecialPointBlock(int i) { return "$special_point_" + std::to_string(i + 1); }
+int SpecialPointType(int i) {
+  const int types[] = {7, 5, 9, 11, 13, 15, 6, 4, 8, 10, 12, 14};
+  return types[i % 12];
+}
+
 std::string BifurcationChart(const DiagramFiles& files, const PlotOptions& options) {
   const LoadAxis axis = MakeLoadAxis(files, options.load);
   const bool physical = options.load == PlotLoad::kPhysical;
   const LoadAxis other_axis = MakeLoadAxis(files, physical ? PlotLoad::kDimensionless : PlotLoad::kPhysical);
   std::string text = "# ---- 1. Bifurcation diagram: load against tip deflection ----\n";
+  std::string data;  // the special points, as datablocks before the chart
   text += BeginChart("bifurcation", "Bifurcation diagram: " + SceneCaption(files));
   text += "  set xlabel '" + ObservableLabel(files.observable_column) + "' noenhanced\n";
   text += "  set ylabel " + Quote(axis.label) + " noenhanced\n";
-  text += "  set offsets graph 0.05, graph 0.05, graph 0.04, graph 0.02\n";
-  // Labels start right of and below their point; one that would overlap an
-  // earlier one (in fractions of the data range, a label is ~0.3 wide and a
-  // line of 1.3 characters ~0.05 high)
-  // moves one line further down.
-  const auto x_range = DataRange(files, [&](const DiagramFiles::BranchFile& branch, int row) {
-    return branch.Value(row, files.observable_column);
-  });
-  const auto y_range =
+  // A load axis that starts at a zero load starts at zero: a margin below it
+  // would show negative loads no branch reaches.
+  const auto loads =
       DataRange(files, [&](const DiagramFiles::BranchFile& branch, int row) { return branch.Value(row, axis.column); });
+  if (loads.first >= 0.0) {
+    text += "  set offsets graph 0.05, graph 0.05, graph 0.04, 0\n  set yrange [0:*]\n";
+  } else {
+    text += "  set offsets graph 0.05, graph 0.05, graph 0.04, graph 0.02\n";
+  }
   // A diagram of the unbuckled state alone (e.g. external rotation, R > 0,
   // docs/model.md 2) has W = 0 on every row: an axis of width zero, which
   // gnuplot cannot autoscale ("empty x range"). It gets a unit range around it.
@@ -457,35 +462,35 @@ std::string BifurcationChart(const DiagramFiles& files, const PlotOptions& optio
     }
   }
   if (largest_deflection < 1e-9) text += "  set xrange [-1:1]\n";
-  std::vector<std::pair<double, double>> placed;
-  for (const DiagramFiles::SpecialPointEntry& point : files.special_points) {
-    const double load = axis.Of(point, physical);
-    if (!std::isfinite(load) || !std::isfinite(point.observable)) continue;
-    const double x = (point.observable - x_range.first) / (x_range.second - x_range.first);
-    const double y = (load - y_range.first) / (y_range.second - y_range.first);
-    int line = 0;
-    for (bool overlaps = true; overlaps && line < 20;) {
-      overlaps = false;
-      for (const auto& other : placed) {
-        if (std::abs(other.first - x) < 0.3 && std::abs(other.second - (y - 0.05 * line)) < 0.045) overlaps = true;
-      }
-      if (overlaps) ++line;
-    }
-    placed.emplace_back(x, y - 0.05 * line);
-    char offset[64];
-    std::snprintf(offset, sizeof(offset), "offset char 1.2, %.1f", -0.9 - 1.3 * line);
-    text += "  set label " + Quote(PointCaption(files, point, axis, other_axis, physical)) + " at " +
-            Exact(point.observable) + ", " + Exact(load) + " point pt 7 ps 1.6 lc rgb 'black' " + offset +
-            " boxed front noenhanced\n";
-  }
   std::vector<std::string> elements = StabilityKey();
   for (std::size_t b = 0; b < files.branches.size(); ++b) {
     const DiagramFiles::BranchFile& branch = files.branches[b];
     AppendRuns(branch, static_cast<int>(b), "(column(" + Quote(files.observable_column) + "))", axis.column,
                branch.label, &elements);
   }
+  // Each special point a marker of its own, drawn over the curves and named
+  // in the key with its type and load: no text inside the plot can cover a curve.
+  // In the key by increasing load.
+  std::vector<DiagramFiles::SpecialPointEntry> points = files.special_points;
+  const auto key = [&](const DiagramFiles::SpecialPointEntry& point) {
+    const double load = axis.Of(point, physical);
+    return std::isfinite(load) ? load : HUGE_VAL;  // NaN would break the ordering
+  };
+  std::stable_sort(points.begin(), points.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  int marker = 0;
+  for (const DiagramFiles::SpecialPointEntry& point : points) {
+    const double load = axis.Of(point, physical);
+    if (!std::isfinite(load) || !std::isfinite(point.observable)) continue;
+    const std::string name = SpecialPointBlock(marker);
+    data += name + " << EOD\nx,y\n" + Exact(point.observable) + "," + Exact(load) + "\nEOD\n";
+    elements.push_back(name + " using 1:2 with points pt " + std::to_string(SpecialPointType(marker)) +
+                       " ps 1.6 lw 1.5 lc rgb 'black' title " +
+                       Quote(PointCaption(files, point, axis, other_axis, physical)) + " noenhanced");
+    ++marker;
+  }
   text += PlotCommand(elements);
-  return text + EndChart();
+  if (!data.empty()) data = "# Special points, written in as numbers: one marker each.\n" + data;
+  return data + text + EndChart();
 }
 
 // The frequency diagram (squared = false) or varpi_i |varpi_i| = mu_i against the
@@ -546,16 +551,29 @@ CampbellAxes MakeCampbellAxes(const DiagramFiles& files) {
   return axes;
 }
 
-// Where a mode track meets an excitation line n x Omega: between the two
-// computed points around each sign change of y - n slope x, by linear
-// interpolation of that difference (its error is second order in the step).
+// The chart's x per unit of gamma (rpm per gamma on a physical plate), from
+// the branch's own rows: Omega = gamma sqrt(D / (rho h a^4)) (docs/model.md 3).
+double ChartXPerGamma(const DiagramFiles::BranchFile& branch, const CampbellAxes& axes) {
+  if (!axes.physical) return 1.0;
+  for (int row = static_cast<int>(branch.rows.size()) - 1; row >= 0; --row) {
+    const double lambda = branch.Value(row, "lambda"), rpm = axes.X(branch, row);
+    if (lambda > 0.0 && std::isfinite(rpm)) return rpm / std::sqrt(lambda);
+  }
+  return kNaN;
+}
+
+// Where a mode track meets an excitation line n x Omega: bracketed by each
+// sign change of y - n slope x between two computed points; located by
+// `locate` (the trivial state) or else by linear interpolation of that
+// difference (error second order in the step).
 std::vector<CampbellCrossing> FindCrossings(const DiagramFiles& files,
-                                            const std::vector<std::vector<ModeTrack>>& tracks,
-                                            const CampbellAxes& axes) {
+                                            const std::vector<std::vector<ModeTrack>>& tracks, const CampbellAxes& axes,
+                                            const CampbellLocator& locate) {
   std::vector<CampbellCrossing> crossings;
   for (std::size_t b = 0; b < files.branches.size(); ++b) {
     const DiagramFiles::BranchFile& branch = files.branches[b];
     if (branch.mirrored) continue;
+    const double per_gamma = ChartXPerGamma(branch, axes);
     for (const ModeTrack& track : tracks[b]) {
       for (int n = 1; n <= CampbellCrossing::kOrders; ++n) {
         const auto gap = [&](int row, double* x) {
@@ -568,8 +586,28 @@ std::vector<CampbellCrossing> FindCrossings(const DiagramFiles& files,
           const double g0 = gap(row, &x0), g1 = gap(row + 1, &x1);
           if (!std::isfinite(g0) || !std::isfinite(g1) || !std::isfinite(x0) || !std::isfinite(x1)) continue;
           if (g0 == 0.0 || (g0 < 0.0) == (g1 < 0.0)) continue;
-          const double x = x0 + (x1 - x0) * g0 / (g0 - g1);
-          crossings.push_back({branch.label, track.Label(), n, x, n * axes.slope * x});
+          CampbellCrossing crossing;
+          crossing.branch = branch.label;
+          crossing.mode = track.Label();
+          crossing.order = n;
+          crossing.gamma_low = x0 / per_gamma;
+          crossing.gamma_high = x1 / per_gamma;
+          crossing.mode_low = track.index[row];
+          crossing.mode_high = track.index[row + 1];
+          crossing.varpi_low = branch.Value(row, "varpi_" + std::to_string(track.index[row]));
+          crossing.trivial_state = branch.label == "primary";
+          crossing.first_buckled = branch.label == "bif1+" || branch.label == "bif1-";
+          crossing.x = x0 + (x1 - x0) * g0 / (g0 - g1);
+          crossing.gamma = crossing.x / per_gamma;
+          double gamma = 0.0;
+          if ((crossing.trivial_state || crossing.first_buckled) && locate && std::isfinite(per_gamma) &&
+              locate(crossing, &gamma)) {
+            crossing.located = true;
+            crossing.gamma = gamma;
+            crossing.x = gamma * per_gamma;
+          }
+          crossing.y = n * axes.slope * crossing.x;
+          crossings.push_back(crossing);
         }
       }
     }
@@ -653,16 +691,23 @@ std::string CampbellChart(const DiagramFiles& files, int k, const std::vector<st
   return text + EndChart();
 }
 
-// The crossings as CSV: the branch and mode, n, and the crossing's speed and
-// frequency in the chart's units.
+// The crossings as CSV: the branch and mode, n, the crossing's speed and
+// frequency in the chart's units, and how it was found: "solved" (the
+// eigenproblem re-solved at trial speeds to 1e-10 relative in gamma) or
+// "interpolated" (between the two computed points, error second order in the step).
 std::string CrossingsCsv(const std::vector<CampbellCrossing>& crossings, bool physical) {
-  std::string text = physical ? "branch,mode,n,omega_rpm,omega_rad_s,f_hz\n" : "branch,mode,n,gamma,gamma2,varpi\n";
+  std::string text = physical ? "branch,mode,n,omega_rpm,omega_rad_s,f_hz,gamma2,located\n"
+                              : "branch,mode,n,gamma,gamma2,varpi,located\n";
   for (const CampbellCrossing& crossing : crossings) {
     const double second = physical ? crossing.x * kPi / 30.0 : crossing.x * crossing.x;
+    // Digits: 10 for a solved crossing (its tolerance), 4 for an interpolated one.
+    const int digits = crossing.located ? 10 : 4;
     // A mode label may hold a comma ("symmetric (0, 2) (sym)"): quoted; it has no quote.
     text += crossing.branch + ",\"" + crossing.mode + "\"," + std::to_string(crossing.order) + "," +
-            FormatForReport(crossing.x, 10) + "," + FormatForReport(second, 10) + "," +
-            FormatForReport(crossing.y, 10) + "\n";
+            FormatForReport(crossing.x, digits) + "," + FormatForReport(second, digits) + "," +
+            FormatForReport(crossing.y, digits);
+    if (physical) text += "," + FormatForReport(crossing.gamma * crossing.gamma, digits);
+    text += std::string(",") + (crossing.located ? "solved" : "interpolated") + "\n";
   }
   return text;
 }
@@ -769,7 +814,7 @@ bool PlotOptions::IsValid(std::string* error) const {
   return true;
 }
 
-PlotScript MakePlotScript(const DiagramFiles& files, const PlotOptions& options) {
+PlotScript MakePlotScript(const DiagramFiles& files, const PlotOptions& options, const CampbellLocator& locate) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   if (files.branches.empty()) throw std::invalid_argument("MakePlotScript: a diagram without branches");
@@ -788,7 +833,7 @@ PlotScript MakePlotScript(const DiagramFiles& files, const PlotOptions& options)
                 FrequencyChart(files, options, k, tracks, false) + FrequencyChart(files, options, k, tracks, true);
   std::vector<std::string> charts = {"bifurcation", "frequencies", "frequencies_squared"};
   if (options.campbell) {
-    const std::vector<CampbellCrossing> crossings = FindCrossings(files, tracks, MakeCampbellAxes(files));
+    const std::vector<CampbellCrossing> crossings = FindCrossings(files, tracks, MakeCampbellAxes(files), locate);
     script.text += CampbellChart(files, k, tracks, crossings);
     charts.push_back("campbell");
     script.tables.emplace_back("campbell_crossings.csv", CrossingsCsv(crossings, files.physical_plate));

@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_OUTPUT_PLOT_SCRIPT_H_
 #define PLATEBIF_OUTPUT_PLOT_SCRIPT_H_
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,16 +85,33 @@ struct PlotScript {
 };
 
 // A resonance of the Campbell chart: where mode `mode` of branch `branch`
-// meets the excitation line n x Omega (f = n Omega / (2 pi)), located between
-// the two computed points around it (campbell_crossings.csv).
+// meets the excitation line n x Omega (f = n Omega / (2 pi); dimensionless
+// varpi = n gamma, docs/model.md 3), bracketed by two computed points of the
+// branch (campbell_crossings.csv).
 struct CampbellCrossing {
   static constexpr int kOrders = 2;  // excitation lines n = 1..kOrders
   std::string branch;                // "primary"
   std::string mode;                  // the mode track's label, "1st bending (sym)"
   int order = 0;                     // n
-  double x = 0.0;                    // Omega [rpm] (physical plate) or gamma
-  double y = 0.0;                    // f [Hz] or varpi: n Omega / (2 pi), n gamma
+  // The bracket: gamma = sqrt(gamma^2) at the two points, and k of varpi_k
+  // the track follows there (equal unless two modes cross in between).
+  double gamma_low = 0.0, gamma_high = 0.0;
+  int mode_low = 0, mode_high = 0;
+  double varpi_low = 0.0;      // varpi_k of the file at the low end (a rebuilt model must reproduce it)
+  bool trivial_state = false;  // on the unbuckled branch W = 0 (the primary)
+  bool first_buckled = false;  // on a buckled half of the first pitchfork (bif1+, bif1-)
+  // Re-solved by a CampbellLocator to its tolerance; otherwise the linear
+  // interpolation between the bracket's points (error second order in the step).
+  bool located = false;
+  double gamma = 0.0;  // the crossing
+  double x = 0.0;      // Omega [rpm] (physical plate) or gamma
+  double y = 0.0;      // f [Hz] or varpi: n Omega / (2 pi), n gamma
 };
+
+// Re-solves a crossing of the trivial state or of the first buckled branch inside its bracket (the model
+// lives above this layer: studies/campbell_crossing.h); true and *gamma on
+// success, false to keep the interpolated value.
+using CampbellLocator = std::function<bool(const CampbellCrossing& bracket, double* gamma)>;
 
 // `text` as a gnuplot single-quoted string literal, safe in any script
 // position: a quote is doubled (gnuplot's only escape there), and every
@@ -119,7 +137,8 @@ std::string GnuplotCommentText(const std::string& text);
 //   --load physical: the diagram in DIR has no physical plate (scene.physical_plate = false); use --load dimensionless
 //   --campbell: the diagram in DIR is a translation scene; a Campbell chart needs a rotation scene
 //   --frequencies 7: the branch files in DIR hold varpi_1..varpi_5; give 1 to 5 (trace with --modes.count 7 for more)
-PlotScript MakePlotScript(const DiagramFiles& files, const PlotOptions& options);
+// `locate`, if given, re-solves each Campbell crossing of the trivial state.
+PlotScript MakePlotScript(const DiagramFiles& files, const PlotOptions& options, const CampbellLocator& locate = {});
 
 }  // namespace platebif
 

@@ -10,6 +10,7 @@ platebif_add_layer(platebif_studies
     refinement_error.cc
     root_layer_series.cc
     softening_threshold.cc
+    campbell_crossing.cc
     buckled_tip_estimate.h
     convergence_study.h
     discretization_choice.h
@@ -18,6 +19,7 @@ platebif_add_layer(platebif_studies
     refinement_error.h
     root_layer_series.h
     softening_threshold.h
+    campbell_crossing.h
   PUBLIC_DEPS
     platebif_settings
     platebif_problems

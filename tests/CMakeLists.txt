@@ -60,6 +60,7 @@ platebif_add_tests(platebif_studies_tests LAYER platebif_studies
   studies/refinement_error_test.cc
   studies/rotating_strip_small_hub_test.cc
   studies/strip_ode_agreement_test.cc
+  studies/campbell_crossing_test.cc
 )
 platebif_add_tests(platebif_output_tests LAYER platebif_output
   output/diagram_files_test.cc

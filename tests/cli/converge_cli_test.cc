@@ -1,5 +1,6 @@
 // `platebif converge` and `--tol` on modes and trace, run as a user would.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -157,6 +158,28 @@ TEST_F(ConvergeCli, PlotWritesTheErrorAgainstSizePicture) {
   ASSERT_NE(svg.find("relative error of the tip W/h"), std::string::npos) << "the scene has a post-buckled load";
   EXPECT_GE(expected.size(), 3u);
   EXPECT_EQ(labels, expected) << "every point with an error, labelled with its nx";
+
+  // The n axis spans the data, not the enclosing decades: the points (marker
+  // centres) cover at least 3/4 of the plot's width (n_min / 1.25 to 1.25 n_max
+  // on a log axis leaves 2 log 1.25 / log(n_max / n_min) of margin; the strip's
+  // 4..24 gives 80 %, the decades 1..100 gave 39 %).
+  double border_left = HUGE_VAL, border_right = -HUGE_VAL;
+  const std::regex border("d='M([-0-9.]+),[-0-9.]+ L[-0-9.]+,[-0-9.]+ L([-0-9.]+),[-0-9.]+ L[-0-9.]+,[-0-9.]+ L");
+  for (std::sregex_iterator it(svg.begin(), svg.end(), border), end; it != end; ++it) {
+    border_left = std::min(border_left, std::stod((*it)[1]));
+    border_right = std::max(border_right, std::stod((*it)[2]));
+  }
+  double left = HUGE_VAL, right = -HUGE_VAL;
+  const std::regex point("<use xlink:href='#gpPt[0-9]+' transform='translate\\(([-0-9.]+),");
+  const std::string plotted = svg.substr(svg.find("<g id=\"gnuplot_plot_"));
+  for (std::sregex_iterator it(plotted.begin(), plotted.end(), point), end; it != end; ++it) {
+    const double x = std::stod((*it)[1]);
+    if (x < border_left || x > border_right) continue;  // the key's sample
+    left = std::min(left, x);
+    right = std::max(right, x);
+  }
+  ASSERT_LT(border_left, border_right) << "the plot's border was not found";
+  EXPECT_GE((right - left) / (border_right - border_left), 0.75) << "the points fill the n axis";
 }
 
 TEST_F(ConvergeCli, RejectsBadInput) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/cli/cli_test_support.h"
+#include "tests/cli/svg_geometry.h"
 
 namespace platebif {
 namespace {
@@ -71,6 +72,17 @@ TEST_F(LocusCli, PlotDrawsTheLocusFromItsCsvOnly) {
   // Towards the softening threshold gamma^2_c diverges (docs/model.md 6): far more than a decade, a log axis.
   EXPECT_NE(script.find("set logscale y"), std::string::npos);
   EXPECT_NE(script.find("critical γ² (log scale)"), std::string::npos) << "gamma^2 as the other pictures write it";
+  // The threshold's caption is a key entry outside the plot (the curve runs
+  // up the plot's right edge towards it), and no text covers a curve.
+  const std::string svg = ReadFile(out / "locus.svg");
+  const testing_svg::SvgBox area = testing_svg::PlotArea(svg);
+  bool in_key = false;
+  for (const testing_svg::SvgText& text : testing_svg::Texts(svg)) {
+    if (text.text.rfind("threshold, r = ", 0) != 0) continue;
+    in_key = text.box.y1 < area.y0;
+  }
+  EXPECT_TRUE(in_key) << "the threshold is named in the key above the plot";
+  testing_svg::ExpectNoTextOnCurves(out / "locus.svg");
 }
 
 // The load axis is chosen from the data: critical loads within a decade

@@ -1,6 +1,7 @@
 // `platebif plot` (and `platebif trace --plot`) end to end: the real
 // executable on a real trace, drawing with the real gnuplot.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/cli/cli_test_support.h"
+#include "tests/cli/svg_geometry.h"
 
 namespace platebif {
 namespace {
@@ -23,6 +25,15 @@ using testing_cli::CliTest;
 using testing_cli::ReadFile;
 using testing_cli::RunResult;
 using testing_cli::ShippedScene;
+using testing_svg::ContrastOnWhite;
+using testing_svg::CurveSegments;
+using testing_svg::ExpectNoTextOnCurves;
+using testing_svg::KeyEntries;
+using testing_svg::PlotArea;
+using testing_svg::SvgBox;
+using testing_svg::SvgSegment;
+using testing_svg::SvgText;
+using testing_svg::Texts;
 
 std::vector<std::string> Matches(const std::string& text, const std::string& pattern) {
   std::vector<std::string> found;
@@ -503,8 +514,130 @@ TEST_F(PlotCli, CampbellCrossingsAreLocatedListedAndLabelled) {
     f2_min = std::min(f2_min, csv["hz_2"][row]);
   }
   ASSERT_GT(f2_min, 1.1 * std::max(f1_max, 2.0 * omega_max / (2.0 * M_PI))) << "the scene's 2nd mode is above";
-  EXPECT_EQ(svg.find("<title>primary: 1st torsion (anti)</title>"), std::string::npos);
-  EXPECT_NE(svg.find("<title>primary: 1st bending (sym)</title>"), std::string::npos);
+  EXPECT_EQ(svg.find("<title>1st torsion (anti)</title>"), std::string::npos);
+  EXPECT_NE(svg.find("<title>1st bending (sym)</title>"), std::string::npos);
+}
+
+// A depth-2 diagram (the square plate, 8 x 4, to p = 60: five special
+// points, four of them on buckled branches within a few units of p and W/h
+// of each other). Each special point is a marker of its own at its point (a
+// row of its branch file, so on a vertex of a drawn curve, to the SVG's 0.01
+// px rounding) and is named in the key with its type and load; no text of
+// any picture covers a curve (text boxes bounded generously, see Texts).
+TEST_F(PlotCli, SpecialPointsAreDistinctMarkersNamedInTheKeyAndNoTextCoversACurve) {
+  const std::string dir = Path("depth2");
+  ASSERT_EQ(Run("trace --scene '" + ShippedScene("paper_translation.ini") +
+                "' --plate.b 1.0 --ritz.nx 8 --ritz.ny 4 --depth 2 --continuation.to 60 --quiet --out '" + dir + "'")
+                .exit_code,
+            0);
+  ASSERT_EQ(Run("plot '" + dir + "' --format svg").exit_code, 0);
+  const std::string summary = ReadFile(fs::path(dir) / "summary.json");
+  const std::vector<std::string> types = Matches(summary, "\"type\": \"([a-z_]+)\"");
+  ASSERT_GE(types.size(), 4u) << "the depth-2 diagram has secondary special points";
+  const std::string svg = ReadFile(fs::path(dir) / "bifurcation.svg");
+  const SvgBox area = PlotArea(svg);
+  const std::vector<SvgSegment> segments = CurveSegments(svg);
+  std::set<std::string> markers;
+  int named = 0;
+  const std::regex use("<use xlink:href='#(gpPt[0-9]+)' transform='translate\\(([-0-9.]+),([-0-9.]+)\\)");
+  for (const std::string& entry : KeyEntries(svg)) {
+    if (entry.find(", p = ") == std::string::npos) continue;  // a branch or the stability key
+    ++named;
+    const std::size_t at = svg.find("<title>" + entry + "</title>");
+    const std::string group = svg.substr(at, svg.find("<g id=\"gnuplot_plot_", at) - at);
+    int inside = 0;
+    for (std::sregex_iterator it(group.begin(), group.end(), use), end; it != end; ++it) {
+      const double x = std::stod((*it)[2]), y = std::stod((*it)[3]);
+      if (!area.Contains(x, y)) continue;  // the key's sample
+      ++inside;
+      markers.insert((*it)[1]);
+      bool on_curve = false;
+      for (const SvgSegment& segment : segments) {
+        for (const auto& vertex : {segment.first, segment.second}) {
+          if (std::hypot(vertex.first - x, vertex.second - y) < 0.02) on_curve = true;
+        }
+      }
+      EXPECT_TRUE(on_curve) << entry << ": the marker at (" << x << ", " << y << ") is not on a vertex of a curve";
+    }
+    EXPECT_EQ(inside, 1) << entry << ": one marker at the point";
+    bool in_key = false;
+    for (const SvgText& text : Texts(svg))
+      in_key = in_key || (text.text == entry && !area.Contains(text.box.x0, text.box.y1));
+    EXPECT_TRUE(in_key) << entry << ": its caption is in the key, outside the plot";
+  }
+  EXPECT_EQ(named, static_cast<int>(types.size())) << "every special point of summary.json is named in the key";
+  EXPECT_EQ(markers.size(), types.size()) << "each special point a marker of its own";
+  for (const char* picture : {"bifurcation.svg", "frequencies.svg", "frequencies_squared.svg"}) {
+    ExpectNoTextOnCurves(fs::path(dir) / picture);
+  }
+  // The frequency key: each mode character once, however many branches carry it.
+  const std::vector<std::string> entries = KeyEntries(ReadFile(fs::path(dir) / "frequencies.svg"));
+  EXPECT_EQ(std::set<std::string>(entries.begin(), entries.end()).size(), entries.size()) << "no entry twice";
+  EXPECT_LE(entries.size(), 12u) << "2 styles, the special loads and the characters, not one per curve";
+}
+
+// The paper's translation scene: the frequency key is the two styles, the
+// pitchfork and the three modes' characters (6 entries, not one per branch
+// and mode), and every colour drawn has a contrast of at least 3:1 on white
+// (WCAG 2.1 SC 1.4.11, non-text contrast), in every picture.
+TEST_F(PlotCli, FrequencyKeyIsCompactAndEveryColourIsVisibleOnWhite) {
+  const std::string dir = Trace("paper_translation.ini", "paper");
+  ASSERT_EQ(Run("plot '" + dir + "' --format svg").exit_code, 0);
+  const std::string frequencies = ReadFile(fs::path(dir) / "frequencies.svg");
+  const std::vector<std::string> entries = KeyEntries(frequencies);
+  ASSERT_EQ(entries.size(), 6u) << ::testing::PrintToString(entries);
+  EXPECT_EQ(entries[0], "stable");
+  EXPECT_EQ(entries[1], "unstable");
+  EXPECT_EQ(entries[2].rfind("pitchfork, p = ", 0), 0u);
+  EXPECT_EQ(std::vector<std::string>(entries.begin() + 3, entries.end()),
+            (std::vector<std::string>{"1st bending (sym)", "1st torsion (anti)", "2nd bending (sym)"}));
+  // Every load of the trace is >= 0 (from p = 0): the load axis starts at 0,
+  // no tick label left of the plot is negative.
+  const std::string bifurcation = ReadFile(fs::path(dir) / "bifurcation.svg");
+  const SvgBox area = PlotArea(bifurcation);
+  int ticks = 0;
+  for (const SvgText& text : Texts(bifurcation)) {
+    if (text.box.x1 >= area.x0 || text.text.find_first_of("0123456789") == std::string::npos) continue;
+    ++ticks;
+    EXPECT_EQ(text.text.find('-'), std::string::npos) << "load tick " << text.text;
+  }
+  EXPECT_GE(ticks, 3);
+  for (const char* picture : {"bifurcation.svg", "frequencies.svg", "frequencies_squared.svg"}) {
+    const std::string svg = ReadFile(fs::path(dir) / picture);
+    // The colours of the plot groups (curves, markers, lines), not the grid's light grey.
+    const std::size_t first = svg.find("<g id=\"gnuplot_plot_");
+    ASSERT_NE(first, std::string::npos) << picture;
+    const std::string plotted = svg.substr(first);
+    int colours = 0;
+    for (const std::string& rgb : Matches(plotted, "(?:stroke|color)='(rgb\\([^']*\\))'")) {
+      ++colours;
+      EXPECT_GE(ContrastOnWhite(rgb), 3.0) << picture << ": " << rgb;
+    }
+    EXPECT_GT(colours, 3) << picture;
+    ExpectNoTextOnCurves(fs::path(dir) / picture);
+  }
+}
+
+// A crossing is re-solved, not read off the grid: with the paper's one-mode
+// basis (docs/model.md 4) varpi_1^2 = 162/13 + (9/52)(1 + 9 r) gamma^2 meets
+// varpi = 2 gamma at gamma^2 = (162/13) / (4 - (9/52)(1 + 9 r)); Omega =
+// gamma sqrt(D / (rho h a^4)). The locator's tolerance is 1e-10 relative in
+// gamma and the one-mode eigenvalue is exact to rounding, so 1e-9 holds; the
+// linear interpolation of the grid (steps of 0.66 in gamma^2) is off by ~1e-2.
+TEST_F(PlotCli, CampbellCrossingIsResolvedToTheOneModeClosedForm) {
+  const std::string dir = Trace("external_rotation.ini", "paper_rotation", "--ritz.basis paper");
+  ASSERT_EQ(Run("plot '" + dir + "' --campbell --format svg").exit_code, 0);
+  const auto crossings = CsvRecords(fs::path(dir) / "campbell_crossings.csv");
+  ASSERT_EQ(crossings.size(), 1u) << "n = 1 meets varpi_1 only at gamma^2 = 259, beyond the traced range";
+  const double r = 0.5, a = 1.0, h = 0.005, E = 7.0e10, rho = 2700.0, nu = 0.3;  // scenes/external_rotation.ini
+  const double D = E * h * h * h / (12.0 * (1.0 - nu * nu));
+  const double gamma2 = (162.0 / 13.0) / (4.0 - (9.0 / 52.0) * (1.0 + 9.0 * r));
+  const double omega = std::sqrt(gamma2 * D / (rho * h * a * a * a * a));
+  EXPECT_EQ(crossings[0].at("n"), "2");
+  EXPECT_EQ(crossings[0].at("located"), "solved");
+  EXPECT_NEAR(std::stod(crossings[0].at("gamma2")), gamma2, 2e-9 * gamma2);
+  EXPECT_NEAR(std::stod(crossings[0].at("omega_rad_s")), omega, 1e-9 * omega);
+  EXPECT_NEAR(std::stod(crossings[0].at("f_hz")), omega / M_PI, 1e-9 * omega / M_PI);
 }
 
 // External rotation (R > 0) stays unbuckled (W = 0 on every row): no empty
@@ -563,10 +696,11 @@ TEST_F(PlotCli, FrequencyCurvesKeepTheirModeThroughACrossingOfOppositeParities) 
   }
   std::vector<std::string> titles;
   for (const SvgCurve& curve : Curves(svg)) {
-    if (curve.title.rfind("primary: ", 0) == 0) titles.push_back(curve.title);
+    if (curve.title.find(" (sym)") != std::string::npos || curve.title.find(" (anti)") != std::string::npos)
+      titles.push_back(curve.title);
   }
   std::vector<std::string> want;
-  for (const auto& entry : expected) want.push_back("primary: " + entry.first);
+  for (const auto& entry : expected) want.push_back(entry.first);
   EXPECT_EQ(titles, want);
 
   // SVG y = a + b varpi: from the 1st bending curve, varpi_1 at every row.

@@ -121,9 +121,13 @@ TEST(PlotScript, SplitsEachBranchIntoStableAndUnstableRuns) {
       << bifurcation;
   EXPECT_EQ(Count(bifurcation, "title 'primary' noenhanced"), 1);
   EXPECT_EQ(Count(bifurcation, "title 'bif1-' noenhanced"), 1);
-  // The special point is marked at (tip, load) and labelled with type and both loads.
-  EXPECT_NE(bifurcation.find("set label 'pitchfork, p = 8 (A = 474.83 m/s²)' at 0, 8 point pt 7"), std::string::npos)
+  // The special point is a marker at (tip, load), named in the key with its type and both loads.
+  EXPECT_NE(bifurcation.find("$special_point_1 << EOD\nx,y\n0,8\nEOD\n"), std::string::npos) << bifurcation;
+  EXPECT_NE(bifurcation.find("$special_point_1 using 1:2 with points pt 7 ps 1.6 lw 1.5 lc rgb 'black' title "
+                             "'pitchfork, p = 8 (A = 474.83 m/s²)' noenhanced"),
+            std::string::npos)
       << bifurcation;
+  EXPECT_EQ(bifurcation.find("set label"), std::string::npos) << "no text inside the plot";
 }
 
 TEST(PlotScript, FrequencyDiagramDrawsAMirrorImageOnceWithItsSource) {
@@ -132,7 +136,9 @@ TEST(PlotScript, FrequencyDiagramDrawsAMirrorImageOnceWithItsSource) {
   const std::string frequencies = text.substr(begin, text.find("# ---- 3.") - begin);
   EXPECT_EQ(Count(frequencies, "'branch_2_bif1-.csv'"), 0) << "a mirror image has its source's frequencies";
   // Without parity columns the modes are tracked by order (track t is varpi_t+1).
-  EXPECT_EQ(Count(frequencies, "title 'bif1+ (= bif1-, mirror image): mode 1' noenhanced"), 1);
+  // The key names each mode once, however many branches carry it.
+  EXPECT_EQ(Count(frequencies, "title 'mode 1' noenhanced"), 1);
+  EXPECT_EQ(Count(frequencies, "title 'mode 2' noenhanced"), 1);
   EXPECT_EQ(Count(frequencies, "track_value(track_0_0[int(column(0)) + 1], 'varpi_')"), 2)
       << "primary: stable and unstable runs";
   EXPECT_EQ(Count(frequencies, "track_value(track_1_0[int(column(0)) + 1], 'varpi_')"), 1) << "bif1+: stable";
@@ -148,7 +154,8 @@ TEST(PlotScript, PhysicalLoadAxisUsesThePhysicalColumnAndUnit) {
   const PlotScript script = MakePlotScript(Translation(), options);
   EXPECT_NE(script.text.find("set ylabel 'hub acceleration A [m/s²]' noenhanced"), std::string::npos);
   EXPECT_NE(script.text.find("on_stable_run(column('physical'))"), std::string::npos);
-  EXPECT_NE(script.text.find("set label 'pitchfork, A = 474.83 m/s² (p = 8)' at 0, 474.8"), std::string::npos);
+  EXPECT_NE(script.text.find("x,y\n0,474.8"), std::string::npos);
+  EXPECT_NE(script.text.find("title 'pitchfork, A = 474.83 m/s² (p = 8)' noenhanced"), std::string::npos);
   EXPECT_EQ(script.outputs,
             (std::vector<std::string>{"bifurcation.svg", "frequencies.svg", "frequencies_squared.svg"}));
   EXPECT_NE(script.text.find("formats = 'svg'"), std::string::npos);
