@@ -523,8 +523,22 @@ std::string FrequencyChart(const DiagramFiles& files, const PlotOptions& options
       &elements);
   if (!squared)
     text += ModeLabels(files.branches.front(), axis.column, false, false, frequency.symbol, frequency.column_prefix, k);
+  // The squared chart is where the critical load is read off mu_1's straight
+  // line: ranged to mu_1 (10 % above, 5 % below), so the higher modes leave it
+  // at the top (and its key when wholly above) instead of squashing that line.
+  double top = HUGE_VAL;
+  if (squared) {
+    const auto first = DataRange(files, [&](const DiagramFiles::BranchFile& branch, int row) {
+      const double v = branch.Value(row, frequency.column_prefix + "1");
+      return v * std::abs(v);
+    });
+    const double span = std::max(first.second - first.first, 1e-300);
+    top = first.second + 0.1 * span;
+    text += "  set yrange [" + Exact(first.first - 0.05 * span) + ":" + Exact(top) + "]\n";
+    top = std::copysign(std::sqrt(std::abs(top)), top);  // in varpi: v |v| is increasing
+  }
   AppendTracks(files, tracks, "(column(" + Quote(axis.column) + "))", frequency.column_prefix, &elements,
-               squared ? "signed_square" : "");
+               squared ? "signed_square" : "", top);
   text += PlotCommand(elements);
   return text + EndChart();
 }

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -591,6 +592,12 @@ TEST_F(PlotCli, FrequencyKeyIsCompactAndEveryColourIsVisibleOnWhite) {
   EXPECT_EQ(entries[2].rfind("pitchfork, p = ", 0), 0u);
   EXPECT_EQ(std::vector<std::string>(entries.begin() + 3, entries.end()),
             (std::vector<std::string>{"1st bending (sym)", "1st torsion (anti)", "2nd bending (sym)"}));
+  // The squared chart is ranged to mu_1 = varpi_1 |varpi_1| (the line the
+  // critical load is read from): the higher modes (varpi_2^2 >= 190 here,
+  // against mu_1 <= 18) are wholly above it and leave its key.
+  const std::vector<std::string> squared = KeyEntries(ReadFile(fs::path(dir) / "frequencies_squared.svg"));
+  ASSERT_EQ(squared.size(), 4u) << ::testing::PrintToString(squared);
+  EXPECT_EQ(squared[3], "1st bending (sym)");
   // Every load of the trace is >= 0 (from p = 0): the load axis starts at 0,
   // no tick label left of the plot is negative.
   const std::string bifurcation = ReadFile(fs::path(dir) / "bifurcation.svg");
@@ -638,6 +645,31 @@ TEST_F(PlotCli, CampbellCrossingIsResolvedToTheOneModeClosedForm) {
   EXPECT_NEAR(std::stod(crossings[0].at("gamma2")), gamma2, 2e-9 * gamma2);
   EXPECT_NEAR(std::stod(crossings[0].at("omega_rad_s")), omega, 1e-9 * omega);
   EXPECT_NEAR(std::stod(crossings[0].at("f_hz")), omega / M_PI, 1e-9 * omega / M_PI);
+}
+
+// Inside a ring (r = -2) the one-mode plate buckles at gamma_c^2 = 72/17; its
+// trivial varpi_1 meets n gamma at (162/13) / (n^2 - (9/52)(1 + 9 r)) (n = 1:
+// 3.1610, n = 2: 1.7950), and on the buckled state varpi^2 = -2 (162/13 + (9/52)
+// (1 + 9 r) gamma^2) (K_T = -2 k of a one-mode quartic energy) meets gamma at
+// -(324/13) / (1 + (18/52)(1 + 9 r)) = 5.1024. All three are re-solved
+// (tolerances as above: 1e-10 located, the buckled state to a residual of 1e-12).
+TEST_F(PlotCli, CampbellCrossingsOfTheBuckledBranchAreResolvedToo) {
+  const std::string dir = Trace("internal_rotation.ini", "paper_ring", "--ritz.basis paper");
+  ASSERT_EQ(Run("plot '" + dir + "' --campbell --format svg").exit_code, 0);
+  const auto crossings = CsvRecords(fs::path(dir) / "campbell_crossings.csv");
+  const double r = -2.0, k = 1.0 + 9.0 * r;
+  const std::vector<std::tuple<std::string, std::string, double>> want = {
+      {"primary", "1", (162.0 / 13.0) / (1.0 - (9.0 / 52.0) * k)},
+      {"primary", "2", (162.0 / 13.0) / (4.0 - (9.0 / 52.0) * k)},
+      {"bif1+", "1", -(324.0 / 13.0) / (1.0 + (18.0 / 52.0) * k)}};
+  ASSERT_EQ(crossings.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(crossings[i].at("branch"), std::get<0>(want[i]));
+    EXPECT_EQ(crossings[i].at("n"), std::get<1>(want[i]));
+    EXPECT_EQ(crossings[i].at("located"), "solved");
+    const double gamma2 = std::get<2>(want[i]);
+    EXPECT_NEAR(std::stod(crossings[i].at("gamma2")), gamma2, 2e-9 * gamma2) << crossings[i].at("branch");
+  }
 }
 
 // External rotation (R > 0) stays unbuckled (W = 0 on every row): no empty
