@@ -146,9 +146,21 @@ std::string PlotCommand(const std::vector<std::string>& elements) {
   return text;
 }
 
-std::vector<std::string> StabilityKey() {
-  return {"keyentry with lines lw line_width lc rgb 'gray40' dt stable_dash title 'stable' noenhanced",
-          "keyentry with lines lw line_width lc rgb 'gray40' dt unstable_dash title 'unstable' noenhanced"};
+// The key's style entries: only the styles some branch has (a diagram that
+// stays stable throughout names no unstable style).
+std::vector<std::string> StabilityKey(const DiagramFiles& files) {
+  int stable = 0, rows = 0;
+  for (const DiagramFiles::BranchFile& branch : files.branches) {
+    stable += branch.StableRows();
+    rows += static_cast<int>(branch.rows.size());
+  }
+  std::vector<std::string> key;
+  if (stable > 0)
+    key.push_back("keyentry with lines lw line_width lc rgb 'gray40' dt stable_dash title 'stable' noenhanced");
+  if (stable < rows) {
+    key.push_back("keyentry with lines lw line_width lc rgb 'gray40' dt unstable_dash title 'unstable' noenhanced");
+  }
+  return key;
 }
 
 // Opens one chart: the loop over formats and what every chart shares.
@@ -439,7 +451,10 @@ std::string BifurcationChart(const DiagramFiles& files, const PlotOptions& optio
   const LoadAxis other_axis = MakeLoadAxis(files, physical ? PlotLoad::kDimensionless : PlotLoad::kPhysical);
   std::string text = "# ---- 1. Bifurcation diagram: load against tip deflection ----\n";
   std::string data;  // the special points, as datablocks before the chart
-  text += BeginChart("bifurcation", "Bifurcation diagram: " + SceneCaption(files));
+  // A diagram without a special point is the unbuckled state alone (a lone
+  // vertical line at W = 0): the title says so, not only the picture.
+  text += BeginChart("bifurcation", "Bifurcation diagram: " + SceneCaption(files) +
+                                        (files.special_points.empty() ? "; no special point in the traced range" : ""));
   text += "  set xlabel '" + ObservableLabel(files.observable_column) + "' noenhanced\n";
   text += "  set ylabel " + Quote(axis.label) + " noenhanced\n";
   // A load axis that starts at a zero load starts at zero: a margin below it
@@ -462,7 +477,7 @@ std::string BifurcationChart(const DiagramFiles& files, const PlotOptions& optio
     }
   }
   if (largest_deflection < 1e-9) text += "  set xrange [-1:1]\n";
-  std::vector<std::string> elements = StabilityKey();
+  std::vector<std::string> elements = StabilityKey(files);
   for (std::size_t b = 0; b < files.branches.size(); ++b) {
     const DiagramFiles::BranchFile& branch = files.branches[b];
     AppendRuns(branch, static_cast<int>(b), "(column(" + Quote(files.observable_column) + "))", axis.column,
@@ -516,7 +531,7 @@ std::string FrequencyChart(const DiagramFiles& files, const PlotOptions& options
     markers.push_back({x, point.type, axis.symbol + " = " + Short(x) + axis.unit,
                        PointCaption(files, point, axis, other_axis, physical)});
   }
-  std::vector<std::string> elements = StabilityKey();
+  std::vector<std::string> elements = StabilityKey(files);
   text += SpecialLoadMarkers(
       markers,
       DataRange(files, [&](const DiagramFiles::BranchFile& branch, int row) { return branch.Value(row, axis.column); }),
@@ -677,7 +692,7 @@ std::string CampbellChart(const DiagramFiles& files, int k, const std::vector<st
   const double bottom = std::min(0.0, first_mode.first - 0.05 * top);
   text += "  set xrange [0:" + Exact(x_max) + "]\n";
   text += "  set yrange [" + Exact(bottom) + ":" + Exact(top) + "]\n";
-  std::vector<std::string> elements = StabilityKey();
+  std::vector<std::string> elements = StabilityKey(files);
   text += SpecialLoadMarkers(markers, {0.0, x_max}, &elements);
   text += ModeLabels(files.branches.front(), physical ? "physical" : "lambda", physical, !physical, prefix,
                      axes.column_prefix, k);

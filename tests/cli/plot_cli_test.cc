@@ -687,7 +687,15 @@ TEST_F(PlotCli, UnbuckledDiagramDrawsWithoutWarningsOrNegativeNotes) {
   }
   for (const char* chart : {"bifurcation.svg", "frequencies.svg", "frequencies_squared.svg", "campbell.svg"}) {
     EXPECT_EQ(ReadFile(fs::path(dir) / chart).find("negative"), std::string::npos) << chart;
+    // Every row is stable (checked on the CSV): the key names no unstable style.
+    const std::vector<std::string> entries = KeyEntries(ReadFile(fs::path(dir) / chart));
+    EXPECT_EQ(std::count(entries.begin(), entries.end(), "unstable"), 0) << chart;
+    EXPECT_EQ(std::count(entries.begin(), entries.end(), "stable"), 1) << chart;
   }
+  for (const double stable : csv["stable"]) ASSERT_EQ(stable, 1.0);
+  // The lone vertical line of the unbuckled state is explained in the title.
+  EXPECT_NE(ReadFile(fs::path(dir) / "bifurcation.svg").find("; no special point in the traced range"),
+            std::string::npos);
 }
 
 // The frequency diagram follows modes through a crossing of opposite
@@ -735,13 +743,19 @@ TEST_F(PlotCli, FrequencyCurvesKeepTheirModeThroughACrossingOfOppositeParities) 
   for (const auto& entry : expected) want.push_back(entry.first);
   EXPECT_EQ(titles, want);
 
-  // SVG y = a + b varpi: from the 1st bending curve, varpi_1 at every row.
-  const std::vector<double> bending = CurveYs(svg, want[0]);
+  // SVG y = a + b varpi, fitted at rest (row 0, where each curve starts at
+  // its own varpi_k by definition) between the lowest and the highest curve,
+  // so that every value is interpolated, never extrapolated, from the fit.
+  const std::vector<double> bending = CurveYs(svg, want[0]), highest = CurveYs(svg, want[4]);
   ASSERT_EQ(static_cast<int>(bending.size()), rows) << "one vertex per point (the branch is stable)";
-  const double b = (bending.back() - bending.front()) / (csv["varpi_1"].back() - csv["varpi_1"].front());
+  ASSERT_FALSE(highest.empty());
+  const double b = (highest.front() - bending.front()) / (csv["varpi_5"].front() - csv["varpi_1"].front());
   const double a = bending.front() - b * csv["varpi_1"].front();
-  // SVG coordinates have 2 decimals: 0.005 / |b| in varpi, doubled for the fit.
-  const double resolution = 0.01 / std::abs(b);
+  // gnuplot maps to integer terminal units of 0.01 px (the SVG's 2 decimals),
+  // each off by up to one unit (measured: 0.01005 px at worst on this chart);
+  // the point's own and the fit's (interpolated: a convex combination of its
+  // two ends) give 0.02 px, 0.0015 in varpi, against modes 0.7 or more apart.
+  const double resolution = 0.02 / std::abs(b);
   for (std::size_t t = 0; t < expected.size(); ++t) {
     const std::vector<double> ys = CurveYs(svg, want[t]);
     ASSERT_EQ(static_cast<int>(ys.size()), rows) << want[t];
