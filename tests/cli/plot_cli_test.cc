@@ -508,6 +508,7 @@ TEST_F(PlotCli, CampbellCrossingsAreLocatedListedAndLabelled) {
   EXPECT_NE(svg.find("1 × Ω/2π"), std::string::npos);
   EXPECT_NE(svg.find("2 × Ω/2π"), std::string::npos);
   EXPECT_NE(svg.find("<title>resonance (campbell_crossings.csv)</title>"), std::string::npos);
+  ExpectNoTextOnCurves(fs::path(dir) / "campbell.svg");  // the line labels and f_k sit beside the curves
   double omega_max = 0.0, f1_max = 0.0, f2_min = HUGE_VAL;
   for (std::size_t row = 0; row < omega.size(); ++row) {
     omega_max = std::max(omega_max, omega[row]);

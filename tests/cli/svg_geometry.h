@@ -57,6 +57,7 @@ inline std::vector<SvgText> Texts(const std::string& svg) {
   for (std::sregex_iterator it(svg.begin(), svg.end(), text), end; it != end; ++it) {
     SvgText entry;
     entry.text = std::regex_replace(std::string((*it)[6]), std::regex("<[^>]*>"), "");
+    if (entry.text.empty()) continue;  // a label of a point alone (a marker) draws no text
     const double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
     const double width = 0.65 * 12.0 * CodePoints(entry.text), above = 0.8 * 12.0, below = 0.25 * 12.0;
     const std::string anchor = (*it)[5];
