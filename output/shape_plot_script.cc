@@ -1,5 +1,7 @@
 #include "output/shape_plot_script.h"
 
+#include "output/plot_script.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -47,10 +49,9 @@ std::string Title(const ShapeIndex& index, const ShapeIndex::Entry& shape) {
   std::string title = KindText(shape.kind);
   if (shape.branch >= 0) title += ", branch " + std::to_string(shape.branch);
   if (!index.load_name.empty() && std::isfinite(shape.lambda))
-    title += ", " + index.load_name + " = " + Format(shape.lambda);
+    title += ", " + PlotSymbol(index.load_name) + " = " + Format(shape.lambda);
   if (std::isfinite(shape.varpi2)) {
-    title +=
-        shape.varpi2 >= 0.0 ? ", varpi = " + Format(std::sqrt(shape.varpi2)) : ", varpi^2 = " + Format(shape.varpi2);
+    title += shape.varpi2 >= 0.0 ? ", ϖ = " + Format(std::sqrt(shape.varpi2)) : ", ϖ² = " + Format(shape.varpi2);
   }
   if (shape.kind != "state") title += ", " + shape.character.Name();
   return title;
@@ -68,9 +69,7 @@ std::string Panel(const ShapeIndex::Entry& shape, const std::string& panel_title
          " skip 3 using 1:2:5 with pm3d notitle, \\\n"
          // From the second xi block: W = 0 on the clamped root itself is no nodal line.
          "      " +
-         file +
-         " skip 3 every :::1 using 1:2:5 nosurface with lines lc rgb 'black' lw 2 "
-         "title 'nodal lines W = 0'\n";
+         file + " skip 3 every :::1 using 1:2:5 nosurface with lines lc rgb 'black' lw 2 notitle\n";
 }
 
 std::string Preamble() {
@@ -81,12 +80,15 @@ std::string Preamble() {
          "set cntrparam levels discrete 0\n"
          "unset clabel\n"
          "set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
-         "set xlabel 'xi = x / a (root to tip)'\n"
-         "set ylabel 'eta = y / b'\n"
+         "set encoding utf8\n"
+         "set xlabel 'ξ = x/a (root to tip)'\n"
+         "set ylabel 'η = y/b'\n"
          "set size ratio -1\n"
          "set xrange [0:1]\n"
          "set yrange [0:1]\n"
-         "set key below\n";
+         // The nodal lines are named in the (multiplot) title or a line at the
+         // picture's foot, never by a key squeezed between a panel and its tics.
+         "unset key\n";
 }
 
 }  // namespace
@@ -143,7 +145,9 @@ ShapePlotScript MakeShapePlotScript(const ShapeIndex& index) {
   ShapePlotScript script;
   std::string& text = script.text;
   text = "# platebif shape pictures: W(xi, eta) with its nodal lines (docs/shapes.md)\n" + Preamble();
-  text += "set terminal pngcairo size 900,700 noenhanced\n";
+  text +=
+      "set terminal pngcairo size 900,700 noenhanced\n"
+      "set label 1 'black lines: nodal lines W = 0' at screen 0.5, screen 0.03 center\n";
   for (const ShapeIndex::Entry& shape : index.shapes) {
     const std::string picture = shape.name + ".png";
     text += "set output output_prefix.'" + picture + "'\n" + Panel(shape, Title(index, shape)) + "unset output\n";
@@ -158,15 +162,15 @@ ShapePlotScript MakeShapePlotScript(const ShapeIndex& index) {
   if (!gallery.empty()) {
     const int columns = gallery.size() <= 3 ? static_cast<int>(gallery.size()) : 3;
     const int rows = (static_cast<int>(gallery.size()) + columns - 1) / columns;
-    text += "set terminal pngcairo size " + std::to_string(520 * columns) + "," + std::to_string(460 * rows) +
-            " noenhanced font ',9'\nset output output_prefix.'gallery.png'\n";
+    text += "unset label 1\nset terminal pngcairo size " + std::to_string(520 * columns) + "," +
+            std::to_string(460 * rows) + " noenhanced font ',9'\nset output output_prefix.'gallery.png'\n";
     text += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
-            " title 'lowest vibration modes of the straight plate'\nunset colorbox\n";
+            " title 'lowest vibration modes of the straight plate (black lines: nodal lines W = 0)'\nunset "
+            "colorbox\n";
     int k = 1;
     for (const ShapeIndex::Entry* shape : gallery) {
       std::string title = "mode " + std::to_string(k++) + ": " + shape->character.Name();
-      if (std::isfinite(shape->varpi2) && shape->varpi2 >= 0.0)
-        title += ", varpi = " + Format(std::sqrt(shape->varpi2));
+      if (std::isfinite(shape->varpi2) && shape->varpi2 >= 0.0) title += ", ϖ = " + Format(std::sqrt(shape->varpi2));
       text += Panel(*shape, title);
     }
     text += "unset multiplot\nset colorbox\nunset output\n";
@@ -184,8 +188,9 @@ ShapePlotScript MakeShapePlotScript(const ShapeIndex& index) {
   }
   if (critical != nullptr && buckled != nullptr) {
     text +=
-        "set terminal pngcairo size 1100,520 noenhanced font ',10'\nset output output_prefix.'buckling.png'\n"
-        "set multiplot layout 1,2 title 'critical mode and buckled state'\n";
+        "unset label 1\nset terminal pngcairo size 1100,520 noenhanced font ',10'\nset output "
+        "output_prefix.'buckling.png'\n"
+        "set multiplot layout 1,2 title 'critical mode and buckled state (black lines: nodal lines W = 0)'\n";
     text += Panel(*critical, Title(index, *critical)) + Panel(*buckled, Title(index, *buckled));
     text += "unset multiplot\nunset output\n";
     script.outputs.push_back("buckling.png");

@@ -46,8 +46,15 @@ TEST_F(ShapeIndexTest, ScriptCarriesOnlyCheckedNamesNumbersAndFixedText) {
   const ShapePlotScript script = MakeShapePlotScript(ReadShapeIndex(directory_.string()));
   EXPECT_EQ(script.text.find("system"), std::string::npos);
   EXPECT_EQ(script.text.find("quit"), std::string::npos);
-  EXPECT_NE(script.text.find("set title 'critical mode, branch 0, p = 7.5, varpi = 2, 2nd torsion'"), std::string::npos)
+  EXPECT_NE(script.text.find("set title 'critical mode, branch 0, p = 7.5, ϖ = 2, 2nd torsion'"), std::string::npos)
       << script.text;
+  // The pictures' symbols, as in every other picture; the nodal lines named
+  // outside the panels, not by a key between a panel and its tics.
+  EXPECT_NE(script.text.find("set xlabel 'ξ = x/a (root to tip)'"), std::string::npos);
+  EXPECT_NE(script.text.find("set encoding utf8"), std::string::npos);
+  EXPECT_EQ(script.text.find("title 'nodal lines"), std::string::npos);
+  EXPECT_NE(script.text.find("unset key"), std::string::npos);
+  EXPECT_NE(script.text.find("(black lines: nodal lines W = 0)'"), std::string::npos) << "the gallery's title";
   EXPECT_NE(script.text.find("'sp01_pitchfork_mode.csv' skip 3 using 1:2:5 with pm3d"), std::string::npos);
   EXPECT_EQ(script.outputs, (std::vector<std::string>{"sp01_pitchfork_mode.png", "end_b1_bif1p_state.png",
                                                       "vibration_01.png", "gallery.png", "buckling.png"}));
