@@ -12,6 +12,7 @@ platebif_add_layer(platebif_studies
     refinement_error.cc
     root_layer_series.cc
     softening_threshold.cc
+    campbell_crossing.cc
     buckled_state_estimate.h
     diagram_state_errors.h
     trivial_branch_estimate.h
@@ -22,6 +23,7 @@ platebif_add_layer(platebif_studies
     refinement_error.h
     root_layer_series.h
     softening_threshold.h
+    campbell_crossing.h
   PUBLIC_DEPS
     platebif_settings
     platebif_problems
