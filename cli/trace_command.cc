@@ -319,20 +319,31 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors&
   json->EndObject();
 }
 
+// docs/accuracy.md: "= value" with the digits its estimate (and the
+// location's precision) supports, or "not certified" in the value's place
+// (summary.json and the branch files keep every digit).
+std::string EstimatedText(double value, const RefinementError* error, double precision) {
+  if (error == nullptr || !error->Certified()) return "not certified";
+  RefinementError bound = *error;
+  bound.relative_error = std::max(error->relative_error, precision);
+  return "= " + FormatEstimated(value, bound);
+}
+
 void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBuilder::Summary& summary,
                   const Scene& scene, const PlateModel& model, const EstimatedModes& estimate,
                   const DiagramStateErrors& state_errors, const std::string& directory, std::ostream& out) {
   out << Printf("%s\n", summary.BriefReport().c_str());
   const std::string name = scene.LoadName(), physical = scene.PhysicalLoadName();
   for (const SpecialPoint& point : diagram.special_points) {
-    out << Printf("  %-13s on branch %d: %s = %.15g", ToString(point.type).c_str(), point.branch, name.c_str(),
-                  point.parameter);
-    if (scene.has_physical_plate) {
-      out << Printf(" (%s = %.10g %s)", physical.c_str(), scene.PhysicalLoad(point.parameter),
+    const RefinementError* error = CriticalLoadError(estimate, point);
+    out << Printf("  %-13s on branch %d: %s %s", ToString(point.type).c_str(), point.branch, name.c_str(),
+                  EstimatedText(point.parameter, error, point.precision).c_str());
+    if (scene.has_physical_plate && error != nullptr && error->Certified()) {
+      out << Printf(" (%s = %s %s)", physical.c_str(),
+                    EstimatedText(scene.PhysicalLoad(point.parameter), error, point.precision).substr(2).c_str(),
                     scene.PhysicalLoadUnit().c_str());
     }
     out << Printf(", precision %.1e%s", point.precision, point.converged ? "" : " NOT CONVERGED");
-    const RefinementError* error = CriticalLoadError(estimate, point);
     out << Printf(", %s",
                   error ? ("error estimate " + error->Describe()).c_str() : "discretization error not estimated");
     if (point.type == SpecialPointType::kPitchfork && std::isfinite(point.kappa)) {
@@ -358,10 +369,12 @@ void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBui
   }
   for (const Branch& branch : diagram.branches) {
     const BranchPoint& last = branch.points.back();
-    out << Printf("  branch %d %-10s %4zu points, ends at %s = %.10g with tip W/h = %.10g%s%s\n", branch.id,
+    const BranchStateErrors* errors = state_errors.ForBranch(branch.id);
+    const RefinementError* tip_error = errors != nullptr ? &errors->points.back().tip : nullptr;
+    out << Printf("  branch %d %-10s %4zu points, ends at %s = %.10g with tip W/h %s%s%s\n", branch.id,
                   branch.label.c_str(), branch.points.size(), name.c_str(), last.parameter,
-                  model.TipDeflection(last.state), branch.mirrored ? " (mirror image, verified)" : "",
-                  BranchErrorText(branch, state_errors).c_str());
+                  EstimatedText(model.TipDeflection(last.state), tip_error, 0.0).c_str(),
+                  branch.mirrored ? " (mirror image, verified)" : "", BranchErrorText(branch, state_errors).c_str());
   }
   if (summary.status != BifurcationDiagramBuilder::Summary::Status::kCompleted) {
     out << Printf("  %s: %s\n", ToString(summary.status).c_str(), summary.message.c_str());
