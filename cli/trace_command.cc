@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -291,77 +292,93 @@ int TraceInterruptedBeforeTheContinuation(std::ostream& err) {
   return kExitInterrupted;
 }
 
-}  // namespace
-
-int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
+// What the command line asks of a trace, parsed and checked.
+struct TraceRequest {
   SceneSetup setup;
   std::string out_directory;
   bool force = false, plot = false, quiet = false, verbose = false, shapes = false;
   po::variables_map values;
   OptionSources sources;  // names the scene file line in a message about its value
   std::optional<double> tolerance;
-  try {
-    po::options_description options;
-    AddSceneOptions(&options);
-    AddTraceOptions(&options);
-    AddToleranceOption(&options);
-    options.add_options()("out", po::value<std::string>(),
-                          "output directory (same as output.dir); must not exist unless --force")(
-        "force", po::bool_switch(), "replace an existing output directory")(
-        "plot", po::bool_switch(), "then draw the pictures into DIR with gnuplot (as platebif plot DIR)")(
-        "shapes", po::bool_switch(),
-        "also write DIR/shapes/: W(xi, eta) of every special point's critical mode, user point and branch end "
-        "(state and lowest vibration modes) as CSV, VTK and coefficients (docs/shapes.md)")("quiet", po::bool_switch(),
-                                                                                            "no progress on stderr")(
-        "verbose", po::bool_switch(),
-        "progress of every continuation step on stderr (corrector iterations, residual, why a step was "
-        "rejected), also when stderr is not a terminal");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), options, io.out);
-    if (parsed.help_printed) return 0;
-    values = parsed.values;
-    sources = parsed.sources;
-    RefuseTwoSpellings(values, sources, "out", "output.dir");
-    RefuseTwoSpellings(values, sources, "depth", "continuation.depth");
-    setup = SceneSetupFromOptions(values);
-    tolerance = ToleranceFromOptions(values, setup);
-    out_directory = OptionOr<std::string>(values, "out", OptionOr<std::string>(values, "output.dir", ""));
-    force = OptionOr<bool>(values, "force", false);
-    plot = OptionOr<bool>(values, "plot", false);
-    shapes = OptionOr<bool>(values, "shapes", false);
-    quiet = OptionOr<bool>(values, "quiet", false);
-    verbose = OptionOr<bool>(values, "verbose", false);
-    if (out_directory.empty()) throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
-    if (quiet && verbose) throw UsageError("--quiet and --verbose: give at most one");
-  } catch (const UsageError& error) {
-    io.err << "platebif trace: " << sources.Describe(error) << "\n";
-    return kExitBadInput;
-  }
-  // Before the work, not after it: a run must not end without its pictures.
-  if (plot && FindGnuplot().empty()) {
-    io.err << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
-    return kExitFailure;
-  }
+};
 
-  // The discretization from --tol, the default tolerance or the scene's own
-  // sizes (studies/estimated_modes.h), certified on what the trace reports
-  // of the trivial branch: its lowest kTraceEstimatedModes critical loads
-  // (the pitchforks it branches from) and frequencies at the scene's load.
+po::options_description TraceCommandOptions() {
+  po::options_description options;
+  AddSceneOptions(&options);
+  AddTraceOptions(&options);
+  AddToleranceOption(&options);
+  options.add_options()("out", po::value<std::string>(),
+                        "output directory (same as output.dir); must not exist unless --force")(
+      "force", po::bool_switch(), "replace an existing output directory")(
+      "plot", po::bool_switch(), "then draw the pictures into DIR with gnuplot (as platebif plot DIR)")(
+      "shapes", po::bool_switch(),
+      "also write DIR/shapes/: W(xi, eta) of every special point's critical mode, user point and branch end "
+      "(state and lowest vibration modes) as CSV, VTK and coefficients (docs/shapes.md)")("quiet", po::bool_switch(),
+                                                                                          "no progress on stderr")(
+      "verbose", po::bool_switch(),
+      "progress of every continuation step on stderr (corrector iterations, residual, why a step was "
+      "rejected), also when stderr is not a terminal");
+  return options;
+}
+
+// Fills *request from the command line; false when --help was printed.
+// Throws UsageError (request->sources names the scene file line).
+bool ParseTraceRequest(int argc, char** argv, const CommandIo& io, TraceRequest* request) {
+  const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), TraceCommandOptions(), io.out);
+  if (parsed.help_printed) return false;
+  request->values = parsed.values;
+  request->sources = parsed.sources;
+  const po::variables_map& values = request->values;
+  RefuseTwoSpellings(values, request->sources, "out", "output.dir");
+  RefuseTwoSpellings(values, request->sources, "depth", "continuation.depth");
+  request->setup = SceneSetupFromOptions(values);
+  request->tolerance = ToleranceFromOptions(values, request->setup);
+  request->out_directory = OptionOr<std::string>(values, "out", OptionOr<std::string>(values, "output.dir", ""));
+  request->force = OptionOr<bool>(values, "force", false);
+  request->plot = OptionOr<bool>(values, "plot", false);
+  request->shapes = OptionOr<bool>(values, "shapes", false);
+  request->quiet = OptionOr<bool>(values, "quiet", false);
+  request->verbose = OptionOr<bool>(values, "verbose", false);
+  if (request->out_directory.empty()) {
+    throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
+  }
+  if (request->quiet && request->verbose) throw UsageError("--quiet and --verbose: give at most one");
+  return true;
+}
+
+// The discretization and the trivial branch's direct modes the trace starts from.
+struct TraceStart {
+  EstimatedModes estimate;
+  std::optional<PlateModel> model;
+  TrivialStateModes direct;
+  double direct_seconds = 0.0;
+  TraceSettings settings;
+};
+
+// The discretization from --tol, the default tolerance or the scene's own
+// sizes (studies/estimated_modes.h), certified on what the trace reports
+// of the trivial branch: its lowest kTraceEstimatedModes critical loads
+// (the pitchforks it branches from) and frequencies at the scene's load.
+// Returns an exit code, or -1 to go on with *start filled.
+int PrepareTrace(TraceRequest* request, const CommandIo& io, TraceStart* start) {
+  SceneSetup& setup = request->setup;
   SceneSetup estimated_setup = setup;
   estimated_setup.mode_count = std::min(setup.mode_count, kTraceEstimatedModes);
   const InterruptPoll interrupted = InterruptSignal::PendingPoll();
-  const EstimatedModes estimate = EstimateModes(estimated_setup, tolerance, interrupted);
+  start->estimate = EstimateModes(estimated_setup, request->tolerance, interrupted);
   if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err);
-  if (estimate.status == EstimatedModes::Status::kFailed) {
-    io.err << "platebif trace: numerical failure: " << estimate.message << "\n";
+  if (start->estimate.status == EstimatedModes::Status::kFailed) {
+    io.err << "platebif trace: numerical failure: " << start->estimate.message << "\n";
     return kExitNumerical;
   }
-  setup.ritz = estimate.ritz;
-  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
+  setup.ritz = start->estimate.ritz;
+  const PlateModel& model = start->model.emplace(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
   const auto direct_start = std::chrono::steady_clock::now();
-  const TrivialStateModes direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupted);
-  const double direct_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
+  start->direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupted);
+  start->direct_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
   InterruptSignal::SignalHereIfTesting("direct");
   if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err);
+  const TrivialStateModes& direct = start->direct;
   if (!direct.success) {
     // A discretization that contradicts itself (docs/model.md 3) gives no trustworthy branch either.
     io.err << "platebif trace: numerical failure, no diagram written: " << direct.message << "\n";
@@ -369,21 +386,123 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   }
   const double first_critical =
       direct.success && !direct.critical_loads.empty() ? direct.critical_loads.front().load : std::nan("");
-  TraceSettings settings;
   try {
     // A basis of n functions has n frequencies: modes.count above n means all of them.
-    settings = TraceSettingsFromOptions(values, setup.scene, std::min(setup.mode_count, model.Size()), first_critical);
+    start->settings = TraceSettingsFromOptions(request->values, setup.scene, std::min(setup.mode_count, model.Size()),
+                                               first_critical);
   } catch (const UsageError& error) {
-    io.err << "platebif trace: " << sources.Describe(error) << "\n";
+    io.err << "platebif trace: " << request->sources.Describe(error) << "\n";
     return kExitBadInput;
   }
+  return -1;
+}
 
-  if (estimate.status == EstimatedModes::Status::kNotReached) {
-    io.err << "platebif trace: warning: " << estimate.Describe() << "\n";
+// The branch CSVs' columns: the plate's observables and mode characters.
+DiagramPresentation TracePresentation(const SceneSetup& setup, const TraceStart& start) {
+  const PlateModel& model = *start.model;
+  const TraceSettings& settings = start.settings;
+  DiagramPresentation presentation = MakePlatePresentation(setup.scene, settings.frequency_count);
+  presentation.extra_columns = PlateObservableColumns(
+      model, start.direct.success && !start.direct.critical_loads.empty() ? start.direct.critical_loads.front().shape
+                                                                          : Eigen::VectorXd());
+  const std::vector<ExtraColumn> characters = PlateModeCharacterColumns(model, settings.frequency_count);
+  presentation.extra_columns.insert(presentation.extra_columns.end(), characters.begin(), characters.end());
+  presentation.diagram_observable = settings.observable;
+  return presentation;
+}
+
+// Writes the diagram (and with --shapes its shapes) into the staging
+// directory and commits it; false with *error on a failed write.
+bool WriteTrace(const TraceRequest& request, const TraceStart& start, const PlateSystem& system,
+                const InterruptSignal& interrupt, const std::vector<BranchTipError>& tip_errors,
+                StagingDirectory* staging, BifurcationDiagram* diagram, BifurcationDiagramBuilder::Summary* summary,
+                const CommandIo& io, std::string* error) {
+  const PlateModel& model = *start.model;
+  const TraceSettings& settings = start.settings;
+  const DiagramWriter writer(system, TracePresentation(request.setup, start));
+  const auto header = [&](JsonWriter* json) {
+    WriteSceneHeader(request.setup, settings, model, start.direct, start.direct_seconds, json);
+    WriteAccuracyJson(start.estimate, tip_errors, json);
+  };
+  if (!settings.at_lambda.empty()) {
+    UserPointLocator::Options at_options;
+    at_options.residual_tolerance = settings.builder.continuation.newton.residual_tolerance;
+    at_options.eigenvalue_count = settings.frequency_count;
+    diagram->user_points = UserPointLocator(system, at_options).Locate(*diagram, settings.at_lambda);
   }
-  StagingDirectory staging(out_directory);
+  if (request.shapes) {
+    const ShapeWriter shape_writer(request.setup.scene, request.setup.ritz, model.basis(), settings.shape_grid);
+    if (!shape_writer.WriteAll(staging->path() + "/shapes", DiagramShapes(model, *diagram, settings.frequency_count),
+                               error)) {
+      io.err << "platebif trace: cannot write the shapes: " << *error << "\n";
+      return false;
+    }
+  }
+  InterruptSignal::SignalHereIfTesting("write");
+  bool written = writer.Write(staging->path(), *diagram, *summary, header, error);
+  if (written && interrupt.Requested() && summary->status != BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
+    // A signal after the last step (in the final analysis or the write, which
+    // cannot stop): the diagram is whole, but the run ends as asked, and says so.
+    summary->status = BifurcationDiagramBuilder::Summary::Status::kInterrupted;
+    summary->message = std::string("interrupted by ") + interrupt.SignalName() + " while the diagram was written";
+    written = WriteFileAtomically(staging->path() + "/" + DiagramFileNames().summary,
+                                  writer.SummaryJson(*diagram, *summary, header), error);
+  }
+  if (!written || !staging->Commit(error)) {
+    io.err << "platebif trace: cannot write the diagram: " << *error << "\n";
+    return false;
+  }
+  return true;
+}
+
+// The exit code of a written diagram: interrupted, incomplete (said
+// loudly) or complete, then the pictures with --plot.
+int FinishTrace(const TraceRequest& request, const BifurcationDiagram& diagram,
+                const BifurcationDiagramBuilder::Summary& summary, const InterruptSignal& interrupt,
+                const std::string& target, const CommandIo& io) {
+  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
+    io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
+           << " branch(es) traced until then are written to " << target << " (summary.json status \"interrupted\")\n";
+    return kExitInterrupted;
+  }
+  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kIncomplete) {
+    // Valid data with a numerical reason for an early end: a result (exit 0), said loudly.
+    io.err << "platebif trace: warning: some branches ended early (summary.json status \"incomplete\"): "
+           << summary.message << "\n";
+  }
+  if (request.plot) {
+    io.out << std::flush;
+    const int plotted = RenderPictures(target, PlotOptions(), "platebif trace --plot", io);
+    if (plotted != 0) return plotted;
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
+  TraceRequest request;
+  try {
+    if (!ParseTraceRequest(argc, argv, io, &request)) return 0;
+  } catch (const UsageError& error) {
+    io.err << "platebif trace: " << request.sources.Describe(error) << "\n";
+    return kExitBadInput;
+  }
+  // Before the work, not after it: a run must not end without its pictures.
+  if (request.plot && FindGnuplot().empty()) {
+    io.err << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
+    return kExitFailure;
+  }
+  TraceStart start;
+  if (const int exit_code = PrepareTrace(&request, io, &start); exit_code >= 0) return exit_code;
+  TraceSettings& settings = start.settings;
+  const PlateModel& model = *start.model;
+  if (start.estimate.status == EstimatedModes::Status::kNotReached) {
+    io.err << "platebif trace: warning: " << start.estimate.Describe() << "\n";
+  }
+  StagingDirectory staging(request.out_directory);
   std::string error;
-  if (!staging.Open(force, &error)) {
+  if (!staging.Open(request.force, &error)) {
     io.err << "platebif trace: " << error << "\n";
     return staging.refused() ? kExitBadInput : kExitFailure;
   }
@@ -392,7 +511,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   const InterruptSignal interrupt;
   settings.builder.continuation.interrupt_requested = interrupt.Poll();
   const PlateSystem system(model);
-  ProgressReporter progress(io.err, ProgressOptions(setup.scene, quiet, verbose, io));
+  ProgressReporter progress(io.err, ProgressOptions(request.setup.scene, request.quiet, request.verbose, io));
   if (progress.Active()) {
     settings.builder.continuation.on_step = [&progress](const StepReport& step) { progress.OnStep(step); };
   }
@@ -407,65 +526,12 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   }
   // The buckled branch ends' tips with their error estimates (a few
   // post-buckled solves on the three smaller runs of the family).
-  const std::vector<BranchTipError> tip_errors = EstimateBranchTips(setup, diagram);
-  DiagramPresentation presentation = MakePlatePresentation(setup.scene, settings.frequency_count);
-  presentation.extra_columns = PlateObservableColumns(model, direct.success && !direct.critical_loads.empty()
-                                                                 ? direct.critical_loads.front().shape
-                                                                 : Eigen::VectorXd());
-  const std::vector<ExtraColumn> characters = PlateModeCharacterColumns(model, settings.frequency_count);
-  presentation.extra_columns.insert(presentation.extra_columns.end(), characters.begin(), characters.end());
-  presentation.diagram_observable = settings.observable;
-  const DiagramWriter writer(system, presentation);
-  const auto header = [&](JsonWriter* json) {
-    WriteSceneHeader(setup, settings, model, direct, direct_seconds, json);
-    WriteAccuracyJson(estimate, tip_errors, json);
-  };
-  if (!settings.at_lambda.empty()) {
-    UserPointLocator::Options at_options;
-    at_options.residual_tolerance = settings.builder.continuation.newton.residual_tolerance;
-    at_options.eigenvalue_count = settings.frequency_count;
-    diagram.user_points = UserPointLocator(system, at_options).Locate(diagram, settings.at_lambda);
-  }
-  if (shapes) {
-    const ShapeWriter shape_writer(setup.scene, setup.ritz, model.basis(), settings.shape_grid);
-    if (!shape_writer.WriteAll(staging.path() + "/shapes", DiagramShapes(model, diagram, settings.frequency_count),
-                               &error)) {
-      io.err << "platebif trace: cannot write the shapes: " << error << "\n";
-      return kExitFailure;
-    }
-  }
-  InterruptSignal::SignalHereIfTesting("write");
-  bool written = writer.Write(staging.path(), diagram, summary, header, &error);
-  if (written && interrupt.Requested() && summary.status != BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
-    // A signal after the last step (in the final analysis or the write, which
-    // cannot stop): the diagram is whole, but the run ends as asked, and says so.
-    summary.status = BifurcationDiagramBuilder::Summary::Status::kInterrupted;
-    summary.message = std::string("interrupted by ") + interrupt.SignalName() + " while the diagram was written";
-    written = WriteFileAtomically(staging.path() + "/" + DiagramFileNames().summary,
-                                  writer.SummaryJson(diagram, summary, header), &error);
-  }
-  if (!written || !staging.Commit(&error)) {
-    io.err << "platebif trace: cannot write the diagram: " << error << "\n";
+  const std::vector<BranchTipError> tip_errors = EstimateBranchTips(request.setup, diagram);
+  if (!WriteTrace(request, start, system, interrupt, tip_errors, &staging, &diagram, &summary, io, &error)) {
     return kExitFailure;
   }
-  PrintSummary(diagram, summary, setup.scene, model, estimate, tip_errors, staging.target(), io.out);
-  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
-    io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": the " << diagram.branches.size()
-           << " branch(es) traced until then are written to " << staging.target()
-           << " (summary.json status \"interrupted\")\n";
-    return kExitInterrupted;
-  }
-  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kIncomplete) {
-    // Valid data with a numerical reason for an early end: a result (exit 0), said loudly.
-    io.err << "platebif trace: warning: some branches ended early (summary.json status \"incomplete\"): "
-           << summary.message << "\n";
-  }
-  if (plot) {
-    io.out << std::flush;
-    const int plotted = RenderPictures(staging.target(), PlotOptions(), "platebif trace --plot", io);
-    if (plotted != 0) return plotted;
-  }
-  return kExitSuccess;
+  PrintSummary(diagram, summary, request.setup.scene, model, start.estimate, tip_errors, staging.target(), io.out);
+  return FinishTrace(request, diagram, summary, interrupt, staging.target(), io);
 }
 
 }  // namespace platebif
