@@ -31,13 +31,15 @@ inline std::string ToString(RunStatus status) {
 
 // A request to stop a long computation at its next safe point (SIGINT or
 // SIGTERM in the command-line tool): the loops of the eigensolvers, the
-// assembly and the studies poll it and end early with a result that says
-// kInterruptedMessage. Empty means never.
+// assembly and the studies poll it and end early with a result whose status
+// says RunStatus::kInterrupted (read the status, never the message). Empty
+// means never.
 using InterruptPoll = std::function<bool()>;
 inline bool StopRequested(const InterruptPoll& interrupt_requested) {
   return interrupt_requested && interrupt_requested();
 }
-// The message of a result ended early by an InterruptPoll.
+// The human-readable message of a result ended early by an InterruptPoll;
+// code tells such a result by its RunStatus::kInterrupted.
 inline constexpr char kInterruptedMessage[] = "interrupted";
 
 // A status whose Summary comes with a result worth reading or writing.

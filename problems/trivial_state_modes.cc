@@ -107,7 +107,8 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
   const Eigen::MatrixXd tangent = model.BendingMatrix() + load * model.LoadMatrix();
   const SymmetricEigenResult vibration = SolveGeneralizedSymmetric(
       tangent, model.MassMatrix(), true, std::numeric_limits<double>::quiet_NaN(), 0, interrupt_requested);
-  if (vibration.message == kInterruptedMessage || StopRequested(interrupt_requested)) {
+  if (vibration.status == RunStatus::kInterrupted || StopRequested(interrupt_requested)) {
+    modes.status = RunStatus::kInterrupted;
     modes.message = kInterruptedMessage;
     return modes;
   }
@@ -128,8 +129,9 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
   }
   const SymmetricEigenResult buckling =
       SolveBucklingEigenproblem(model.BendingMatrix(), model.LoadMatrix(), true, interrupt_requested);
-  if (buckling.message == kInterruptedMessage) {
+  if (buckling.status == RunStatus::kInterrupted) {
     modes.frequencies.clear();
+    modes.status = RunStatus::kInterrupted;
     modes.message = kInterruptedMessage;
     return modes;
   }
@@ -144,6 +146,7 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
                                     buckling.eigenvectors.col(j)});
   }
   modes.success = true;
+  modes.status = RunStatus::kCompleted;
   modes.message = "ok";
   return modes;
 }

@@ -46,6 +46,9 @@ struct CriticalLoad {
 // The direct (eigenvalue) route to frequencies and critical loads.
 struct TrivialStateModes {
   bool success = false;  // usable only when true
+  // kCompleted with success, kInterrupted when an InterruptPoll stopped it,
+  // kFailed otherwise.
+  RunStatus status = RunStatus::kFailed;
   std::string message = "not run";
   std::vector<NaturalFrequency> frequencies;  // ascending varpi^2
   std::vector<CriticalLoad> critical_loads;   // positive lambdas, ascending
@@ -57,7 +60,7 @@ struct TrivialStateModes {
 // every mode). An eigensolver failure gives success = false with its reason.
 // interrupt_requested is polled before and between the two eigensolves (and
 // inside them, core/linalg/generalized_eigen.h): when it says stop, success =
-// false with message kInterruptedMessage.
+// false with status RunStatus::kInterrupted.
 // Throws std::invalid_argument for count < 1 or a non-finite load.
 TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load, int count,
                                            const InterruptPoll& interrupt_requested = {});

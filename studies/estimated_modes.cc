@@ -72,7 +72,7 @@ struct ParityRun {
 };
 
 // An interrupt_requested that says stop (polled before the assembly, after
-// it and inside the solves) gives success = false, message kInterruptedMessage.
+// it and inside the solves) gives success = false; the callers read the poll.
 ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz,
                            const InterruptPoll& interrupt_requested) {
   ParityRun run;
@@ -213,6 +213,7 @@ EstimatedModes Assemble(const SceneSetup& setup, FamilyRuns* runs, const Refinem
     result.modes.critical_loads.push_back({value.value, value.symmetry});
   }
   result.modes.success = true;
+  result.modes.status = RunStatus::kCompleted;
   result.modes.message = "ok";
   result.status = EstimatedModes::Status::kExplicit;
   result.message = "ok";

@@ -60,7 +60,7 @@ struct EstimatedModes {
     kNotReached,  // the best run found; some value above the tolerance or not certified
     kExplicit,    // the scene's own ritz sizes, with their estimates
     kFailed,      // no run succeeded
-    // interrupt_requested said stop before the last run: no values (message kInterruptedMessage).
+    // interrupt_requested said stop before the last run: no values.
     kInterrupted,
   };
   Status status = Status::kFailed;

@@ -59,7 +59,7 @@ void FixSigns(Eigen::MatrixXd* vectors) {
 // wanted, and ComputeLargestEigenvalues gives them where it certifies them and
 // the block is small beside n (below, the whole spectrum is as cheap).
 // An interrupt_requested that says stop before the QR iteration gives false
-// with *failure = kInterruptedMessage.
+// with result->status = RunStatus::kInterrupted.
 bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eigen::LLT<Eigen::MatrixXd>& cholesky,
                    bool compute_vectors, SymmetricEigenResult* result, std::string* failure, int largest_count,
                    const InterruptPoll& interrupt_requested) {
@@ -67,6 +67,7 @@ bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eig
   cholesky.matrixL().solveInPlace(reduced);
   cholesky.matrixU().solveInPlace<Eigen::OnTheRight>(reduced);
   if (StopRequested(interrupt_requested)) {
+    result->status = RunStatus::kInterrupted;
     *failure = kInterruptedMessage;
     return false;
   }
@@ -118,6 +119,7 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
                                          const InterruptPoll& interrupt_requested = {}) {
   SymmetricEigenResult result;
   if (StopRequested(interrupt_requested)) {
+    result.status = RunStatus::kInterrupted;
     result.message = kInterruptedMessage;
     return result;
   }
@@ -131,6 +133,8 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
     result.eigenvalues.resize(0);
     if (compute_vectors) result.eigenvectors.resize(0, 0);
     result.success = true;
+    result.status = RunStatus::kCompleted;
+    result.status = RunStatus::kCompleted;
     result.message = "ok";
     return result;
   }
@@ -149,7 +153,7 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
   if (!ReducedPencil(symmetric, cholesky, compute_vectors, &result, &failure, largest_count, interrupt_requested)) {
     result.eigenvalues.resize(0);
     result.eigenvectors.resize(0, 0);
-    result.message = failure == kInterruptedMessage ? failure : function + ": " + failure;
+    result.message = result.status == RunStatus::kInterrupted ? failure : function + ": " + failure;
     return result;
   }
   if (!result.eigenvalues.allFinite() || (compute_vectors && !result.eigenvectors.allFinite())) {
@@ -159,6 +163,7 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
     return result;
   }
   result.success = true;
+  result.status = RunStatus::kCompleted;
   result.message = "ok";
   return result;
 }
@@ -178,6 +183,7 @@ SymmetricEigenResult FromReversedPencil(const SymmetricEigenResult& reversed, do
   }
   if (compute_vectors) FixSigns(&result.eigenvectors);
   result.success = true;
+  result.status = RunStatus::kCompleted;
   result.message = "ok";
   return result;
 }
@@ -213,7 +219,7 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
         SymmetricEigenResult reversed =
             SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass", nullptr,
                                 largest_count, interrupt_requested);
-        if (reversed.message == kInterruptedMessage) {
+        if (reversed.status == RunStatus::kInterrupted) {
           *result = reversed;
           return true;
         }
@@ -228,7 +234,7 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
         try_shifts(3.0 * std::abs(lowest_estimate), 4, &result)) {
       return result;
     }
-    const SymmetricEigenResult estimate =
+    SymmetricEigenResult estimate =
         SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass", nullptr, 0, interrupt_requested);
     if (!estimate.success || estimate.eigenvalues.size() == 0) return estimate;
     const double scale = estimate.eigenvalues.cwiseAbs().maxCoeff();
@@ -245,7 +251,7 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   SymmetricEigenResult reversed =
       SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass",
                           shift == 0.0 ? &stiffness_cholesky : nullptr, largest_count, interrupt_requested);
-  if (reversed.message == kInterruptedMessage) return reversed;
+  if (reversed.status == RunStatus::kInterrupted) return reversed;
   if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
     // Not definite after all (rounding at the edge): the plain reduction.
     SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
@@ -261,7 +267,7 @@ SymmetricEigenResult SolveBucklingEigenproblem(const Eigen::Ref<const Eigen::Mat
   CheckShapes("SolveBucklingEigenproblem", "positive_definite", positive_definite, "load_matrix", load_matrix);
   // B v = mu A v keeps the definite matrix on the right, where the Cholesky
   // reduction needs it; (A + lambda B) v = 0 then gives lambda = -1 / mu.
-  const SymmetricEigenResult pencil =
+  SymmetricEigenResult pencil =
       SolveDefinitePencil(load_matrix, positive_definite, compute_vectors, "SolveBucklingEigenproblem", "load_matrix",
                           "positive_definite", nullptr, 0, interrupt_requested);
   if (!pencil.success) return pencil;
@@ -292,6 +298,7 @@ SymmetricEigenResult SolveBucklingEigenproblem(const Eigen::Ref<const Eigen::Mat
   }
   if (compute_vectors) FixSigns(&result.eigenvectors);
   result.success = true;
+  result.status = RunStatus::kCompleted;
   result.message = "ok";
   return result;
 }

@@ -21,6 +21,9 @@ struct SymmetricEigenResult {
   // largest magnitude is positive, so repeated solves agree.
   Eigen::MatrixXd eigenvectors;
   bool success = false;
+  // kCompleted with success, kInterrupted when an InterruptPoll stopped the
+  // solve, kFailed otherwise.
+  RunStatus status = RunStatus::kFailed;
   // Names the problem on failure; "ok" on success.
   std::string message;
 };
@@ -55,7 +58,7 @@ struct SymmetricEigenResult {
 // Lanczos cannot certify them, all n, as with 0.
 // interrupt_requested is polled between the factorizations, the reduction
 // and the QR iteration (each of which runs whole): when it says stop,
-// success = false with message kInterruptedMessage.
+// success = false with status RunStatus::kInterrupted.
 // Throws std::invalid_argument if the matrices are not square of equal size.
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass, bool compute_vectors,

@@ -53,13 +53,14 @@ TEST(InterruptPolling, TheDenseSolveStopsAtEveryPollAndIsUnchangedByOneThatNever
   CountingPoll never;
   const SymmetricEigenResult whole = SolveGeneralizedSymmetric(stiffness, mass, true, std::nan(""), 0, never.Poll());
   ASSERT_TRUE(whole.success) << whole.message;
+  EXPECT_EQ(whole.status, RunStatus::kCompleted);
   for (int j = 0; j < 4; ++j) EXPECT_NEAR(whole.eigenvalues(j), (j + 1.0) * (j + 1.0), 1e-13 * 16.0);
   ASSERT_GE(never.calls, 2) << "polled before and after the reduction";
   for (int k = 1; k <= never.calls; ++k) {
     CountingPoll stop{k};
     const SymmetricEigenResult result = SolveGeneralizedSymmetric(stiffness, mass, true, std::nan(""), 0, stop.Poll());
     EXPECT_FALSE(result.success) << "stop at poll " << k;
-    EXPECT_EQ(result.message, kInterruptedMessage);
+    EXPECT_EQ(result.status, RunStatus::kInterrupted);
     EXPECT_EQ(stop.calls, k) << "no poll after the stop";
   }
 }
@@ -77,6 +78,7 @@ TEST(InterruptPolling, TheTrivialStateStopsBetweenAndInsideItsTwoEigensolves) {
   CountingPoll never;
   const TrivialStateModes whole = ComputeTrivialStateModes(model, 0.0, 1, never.Poll());
   ASSERT_TRUE(whole.success) << whole.message;
+  EXPECT_EQ(whole.status, RunStatus::kCompleted);
   ASSERT_EQ(whole.critical_loads.size(), 1u);
   EXPECT_NEAR(whole.critical_loads[0].load, kGreenhill, 1e-3 * kGreenhill) << "nx = 6 is within 1e-3 of Greenhill";
   ASSERT_GE(never.calls, 4) << "polled inside both eigensolves";
@@ -84,7 +86,7 @@ TEST(InterruptPolling, TheTrivialStateStopsBetweenAndInsideItsTwoEigensolves) {
     CountingPoll stop{k};
     const TrivialStateModes result = ComputeTrivialStateModes(model, 0.0, 1, stop.Poll());
     EXPECT_FALSE(result.success) << "stop at poll " << k;
-    EXPECT_EQ(result.message, kInterruptedMessage);
+    EXPECT_EQ(result.status, RunStatus::kInterrupted);
     EXPECT_TRUE(result.frequencies.empty());
     EXPECT_TRUE(result.critical_loads.empty());
   }
@@ -101,7 +103,6 @@ TEST(InterruptPolling, TheRefinementFamiliesStopBeforeTheirLastRun) {
     CountingPoll stop{k};
     const EstimatedModes result = EstimateModesToTolerance(setup, 1e-12, stop.Poll());
     EXPECT_EQ(result.status, EstimatedModes::Status::kInterrupted) << "stop at poll " << k;
-    EXPECT_EQ(result.message, kInterruptedMessage);
     EXPECT_TRUE(result.critical_loads.empty());
     EXPECT_LE(result.solves, whole.solves);
     EXPECT_LE(stop.calls, k + 1) << "nothing computed after the stop (one poll more reads it)";
