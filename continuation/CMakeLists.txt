@@ -6,6 +6,7 @@ platebif_add_layer(platebif_continuation
     bifurcation_diagram.cc
     bifurcation_locator.cc
     branch.cc
+    branch_file_name.cc
     diagram_writer.cc
     eigenvalue_locus.cc
     location_status.cc
@@ -22,6 +23,7 @@ platebif_add_layer(platebif_continuation
     bifurcation_diagram.h
     bifurcation_locator.h
     branch.h
+    branch_file_name.h
     diagram_writer.h
     eigenvalue_locus.h
     location_status.h

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "continuation/branch_file_name.h"
 #include "core/linalg/generalized_eigen.h"
 #include "io/atomic_file.h"
 
@@ -22,18 +23,6 @@ std::string Number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.17g", value);
   return buffer;
-}
-
-// A branch file carries its label as written everywhere else ("bif1+",
-// "bif1+.2-"): letters, digits and + - . are safe in a file name (the label
-// never starts with one of the three); anything else becomes '_'.
-std::string FileLabel(const std::string& label) {
-  std::string safe;
-  for (const char c : label) {
-    const bool kept = std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.';
-    safe += kept ? c : '_';
-  }
-  return safe;
 }
 
 }  // namespace
@@ -69,7 +58,8 @@ double DiagramWriter::Physical(double lambda) const {
 DiagramFileNames DiagramWriter::FileNames(const BifurcationDiagram& diagram) {
   DiagramFileNames names;
   for (const Branch& branch : diagram.branches) {
-    names.branch_files.push_back("branch_" + std::to_string(branch.id) + "_" + FileLabel(branch.label) + ".csv");
+    // A branch file carries its label as written everywhere else ("bif1+", "bif1+.2-").
+    names.branch_files.push_back(BranchFileName(branch.id, branch.label));
   }
   return names;
 }

@@ -168,22 +168,6 @@ void CheckNames(const std::string& summary_path, const DiagramFiles& files) {
 
 }  // namespace
 
-bool IsBranchLabel(const std::string& text) { return AllOf(text, 1, 64, "_.+-"); }
-
-bool IsBranchFileName(const std::string& text) {
-  const std::string prefix = "branch_", suffix = ".csv";
-  if (text.size() < prefix.size() + suffix.size() + 3 || text.compare(0, prefix.size(), prefix) != 0 ||
-      text.compare(text.size() - suffix.size(), suffix.size(), suffix) != 0) {
-    return false;
-  }
-  const std::string middle = text.substr(prefix.size(), text.size() - prefix.size() - suffix.size());
-  const std::size_t separator = middle.find('_');
-  if (separator == 0 || separator == std::string::npos || separator > 9) return false;
-  const std::string id = middle.substr(0, separator), label = middle.substr(separator + 1);
-  return AllOf(id, 1, 9, "") && std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-         IsBranchLabel(label) && label.front() != '.' && label.front() != '+' && label.front() != '-';
-}
-
 bool IsPlainName(const std::string& text) { return AllOf(text, 1, 32, "_"); }
 
 bool IsUnitName(const std::string& text) { return AllOf(text, 0, 32, "/^*_."); }
@@ -232,7 +216,8 @@ const DiagramFiles::BranchFile* DiagramFiles::FindBranch(int id) const {
 
 namespace {
 
-DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
+// summary.json of a trace directory, parsed and of a schema this reader takes.
+JsonValue ReadSummaryJson(const std::string& directory, const std::string& summary_path) {
   std::error_code code;
   if (!fs::exists(directory, code)) {
     throw UsageError(directory + ": no such directory; give the output directory of platebif trace");
@@ -240,7 +225,6 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
   if (!fs::is_directory(directory, code)) {
     throw UsageError(directory + ": not a directory; give the output directory of platebif trace");
   }
-  const std::string summary_path = Join(directory, "summary.json");
   std::string text;
   if (!fs::exists(summary_path, code)) {
     throw UsageError(directory +
@@ -252,15 +236,17 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
   JsonValue summary;
   std::string error;
   if (!ParseJson(text, &summary, &error)) throw UsageError(summary_path + ": " + error);
-  const SummaryReader read(summary_path);
   if (!summary.IsObject())
     throw UsageError(summary_path + ": expected a JSON object; was it written by platebif trace?");
   if (const std::string problem = SchemaProblem(summary); !problem.empty()) {
     throw UsageError(summary_path + ": " + problem);
   }
+  return summary;
+}
 
-  DiagramFiles files;
-  files.directory = directory;
+// The scene block, the discretization and the load names.
+void ReadSceneFields(const SummaryReader& read, const JsonValue& summary, DiagramFiles* out) {
+  DiagramFiles& files = *out;
   const JsonValue& scene = read.Member(summary, "scene", JsonValue::Kind::kObject, "");
   files.scene_kind = read.String(scene, "kind", "scene");
   // "physical" since platebif/3 (the one scene block, output/scene_json.h), "physical_plate" before.
@@ -286,8 +272,10 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
   if (const JsonValue* status = summary.Find("status")) {
     files.complete = status->Find("complete") != nullptr && status->Find("complete")->AsBool();
   }
+}
 
-  // The ordinate the trace chose (output.observable); older directories plot the tip.
+// The ordinate the trace chose (output.observable); older directories plot the tip.
+void ReadObservable(const std::string& summary_path, const JsonValue& summary, DiagramFiles* files) {
   // Only a name of the fixed grammar [a-z0-9_]+: it becomes a column reference of the plot script.
   if (const JsonValue* observable = summary.Find("observable"); observable != nullptr && observable->IsString()) {
     const std::string& name = observable->AsString();
@@ -295,8 +283,13 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
         name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
       throw UsageError(summary_path + ": observable '" + name + "' is not a column name ([a-z0-9_]+)");
     }
-    files.observable_column = name;
+    files->observable_column = name;
   }
+}
+
+// The special points drawn as markers.
+void ReadSpecialPoints(const SummaryReader& read, const JsonValue& summary, DiagramFiles* out) {
+  DiagramFiles& files = *out;
   for (const JsonValue& entry : read.Member(summary, "special_points", JsonValue::Kind::kArray, "").Elements()) {
     DiagramFiles::SpecialPointEntry point;
     point.type = read.String(entry, "type", "special_points[]");
@@ -311,8 +304,12 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
     if (const JsonValue* converged = entry.Find("converged")) point.converged = converged->AsBool();
     files.special_points.push_back(point);
   }
+}
 
-  CheckNames(summary_path, files);
+// Every branch with its CSV, each file a name of this directory.
+void ReadBranches(const std::string& directory, const std::string& summary_path, const SummaryReader& read,
+                  const JsonValue& summary, DiagramFiles* out) {
+  DiagramFiles& files = *out;
   const JsonValue& branches = read.Member(summary, "branches", JsonValue::Kind::kArray, "");
   if (branches.Elements().empty()) throw UsageError(summary_path + ": lists no branches; nothing to plot");
   for (const JsonValue& entry : branches.Elements()) {
@@ -321,7 +318,7 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
     branch.label = read.String(entry, "label", "branches[]");
     branch.file = read.String(entry, "file", "branches[]");
     Require(IsBranchLabel(branch.label), summary_path, "branches[].label", branch.label,
-            "a branch label (1 to 64 of A-Z a-z 0-9 _ . + -)");
+            "a branch label (" + BranchLabelGrammar() + ")");
     // The picture must be drawn from this directory's own files only.
     Require(IsBranchFileName(branch.file) &&
                 branch.file.compare(7, std::to_string(branch.id).size() + 1, std::to_string(branch.id) + "_") == 0,
@@ -342,6 +339,19 @@ DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
   for (const DiagramFiles::BranchFile& branch : files.branches) {
     files.frequency_count = std::min(files.frequency_count, FrequencyColumns(branch));
   }
+}
+
+DiagramFiles ReadDiagramFilesOnce(const std::string& directory) {
+  const std::string summary_path = Join(directory, "summary.json");
+  const JsonValue summary = ReadSummaryJson(directory, summary_path);
+  const SummaryReader read(summary_path);
+  DiagramFiles files;
+  files.directory = directory;
+  ReadSceneFields(read, summary, &files);
+  ReadObservable(summary_path, summary, &files);
+  ReadSpecialPoints(read, summary, &files);
+  CheckNames(summary_path, files);
+  ReadBranches(directory, summary_path, read, summary, &files);
   return files;
 }
 

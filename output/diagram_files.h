@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "continuation/branch_file_name.h"
+
 namespace platebif {
 
 // A `platebif trace` output directory read back: summary.json and every
@@ -68,15 +70,12 @@ struct DiagramFiles {
 // A string outside it is refused, so no text of a received file reaches a
 // gnuplot script as anything but a label or a plain file name (a gnuplot file
 // name "< cmd" runs cmd; a newline ends a command).
-//   branch label  1 to 64 of [A-Za-z0-9_.+-]          "primary", "bif1+", "bif1+.2-"
-//   branch file   branch_<id>_<branch label, not starting with . + ->.csv, <id> the branch's id
-//                 (before platebif/3 the label's + and - were written p and m)
+//   branch label, branch file: continuation/branch_file_name.h, the writer's
+//                 own definition (before platebif/3 the label's + and - were written p and m)
 //   name          1 to 32 of [A-Za-z0-9_]              scene.kind, discretization.basis,
 //                                                      parameter, physical_parameter,
 //                                                      special_points[].type, criticality
 //   unit          0 to 32 of [A-Za-z0-9/^*_.]          "m/s^2", "rad/s"
-bool IsBranchLabel(const std::string& text);
-bool IsBranchFileName(const std::string& text);
 bool IsPlainName(const std::string& text);
 bool IsUnitName(const std::string& text);
 

@@ -123,6 +123,15 @@ def _character(row, key):
     return character.get(key, "" if key == "name" else -1)
 
 
+# A branch label's punctuation and length, as continuation/branch_file_name.h defines them for the writer
+# (kBranchLabelPunctuation, kMaxBranchLabelLength; tests/python/test_trace.py holds the two equal).
+BRANCH_LABEL_PUNCTUATION = "_.+-"
+MAX_BRANCH_LABEL_LENGTH = 64
+_LABEL_CHARACTERS = "A-Za-z0-9" + re.escape(BRANCH_LABEL_PUNCTUATION)
+# A label does not start with . + - (the header's IsBranchFileName).
+_LABEL_FIRST_CHARACTERS = "A-Za-z0-9" + re.escape("".join(c for c in BRANCH_LABEL_PUNCTUATION if c not in ".+-"))
+
+
 _MODE_FIELDS = [
     ("index", np.int64, lambda row: row["index"]),
     ("error_estimate", np.float64, lambda row: _number(row.get("error_estimate"))),
@@ -264,7 +273,8 @@ def _branch_file(directory, branch):
     """The branch's CSV, its name checked against the grammar platebif writes (docs/exit_codes.md), so that a
     directory from elsewhere cannot point the reader at another file."""
     name = str(branch.get("file", ""))
-    if not re.fullmatch(rf"branch_{int(branch['id'])}_[A-Za-z0-9_][A-Za-z0-9_.+-]{{0,63}}\.csv", name):
+    label = rf"[{_LABEL_FIRST_CHARACTERS}][{_LABEL_CHARACTERS}]{{0,{MAX_BRANCH_LABEL_LENGTH - 1}}}"
+    if not re.fullmatch(rf"branch_{int(branch['id'])}_{label}\.csv", name):
         raise ValueError(f"{directory}: branch {branch['id']}'s file {name[:40]!r} is not branch_<id>_<name>.csv")
     return os.path.join(directory, name)
 

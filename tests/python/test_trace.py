@@ -98,3 +98,15 @@ def test_read_refuses_a_branch_file_outside_the_grammar(tmp_path):
     (hostile / "summary.json").write_text(json.dumps(summary))
     with pytest.raises(ValueError, match="is not branch_<id>_<name>.csv"):
         platebif.read(hostile)
+
+
+def test_the_reader_takes_the_branch_label_set_of_the_writer():
+    """python/platebif/_results.py restates continuation/branch_file_name.h's two constants: they must agree."""
+    import re
+    from conftest import REPOSITORY
+    from platebif import _results
+    header = (REPOSITORY / "continuation" / "branch_file_name.h").read_text()
+    punctuation = re.search(r'kBranchLabelPunctuation\[\] = "([^"]*)";', header).group(1)
+    length = int(re.search(r"kMaxBranchLabelLength = (\d+);", header).group(1))
+    assert _results.BRANCH_LABEL_PUNCTUATION == punctuation
+    assert _results.MAX_BRANCH_LABEL_LENGTH == length
