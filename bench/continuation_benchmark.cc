@@ -242,11 +242,12 @@ void BM_ContinuationStep(benchmark::State& state) {
   double iterations = 0.0;
   long steps = 0;
   for (auto _ : state) {
-    const PseudoArclength::Result result = continuation.Trace(buckled.point);
-    benchmark::DoNotOptimize(result.points.data());
+    std::vector<BranchPoint> points;
+    const PseudoArclength::Summary result = continuation.Trace(buckled.point, &points);
+    benchmark::DoNotOptimize(points.data());
     iterations += result.corrector_iterations;
     ++steps;
-    if (result.points.size() != 2) {
+    if (points.size() != 2) {
       state.SkipWithError("the step was not accepted");
       break;
     }

@@ -88,12 +88,13 @@ void RunStep(benchmark::State& state, int eigenvalue_count, RitzBasisKind basis 
   long steps = 0;
   counting.Reset();
   for (auto _ : state) {
-    const PseudoArclength::Result result = continuation.Trace(step.start);
-    benchmark::DoNotOptimize(result.points.data());
+    std::vector<BranchPoint> points;
+    const PseudoArclength::Summary result = continuation.Trace(step.start, &points);
+    benchmark::DoNotOptimize(points.data());
     iterations += result.corrector_iterations;
     rejected += result.rejected_steps;
     ++steps;
-    if (result.points.size() != 2) {
+    if (points.size() != 2) {
       state.SkipWithError("the step was not accepted");
       break;
     }

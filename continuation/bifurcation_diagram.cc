@@ -159,17 +159,18 @@ bool BifurcationDiagramBuilder::TracePrimary(const Eigen::VectorXd& x0, double l
   PhaseClock clock;
   BranchPoint start;
   if (!continuation_.MakeStartPoint(x0, lambda0, +1.0, &start, message)) return false;
-  const PseudoArclength::Result forward = continuation_.Trace(start);
+  std::vector<BranchPoint> forward_points, backward_points;
+  const PseudoArclength::Summary forward = continuation_.Trace(start, &forward_points);
   BranchPoint backward_start = start;
   backward_start.tangent = -start.tangent;
   // After an interrupt this returns at once (kInterrupted, the start only).
-  const PseudoArclength::Result backward = continuation_.Trace(backward_start);
+  const PseudoArclength::Summary backward = continuation_.Trace(backward_start, &backward_points);
   summary->seconds_continuation += clock.Lap();
 
   Branch primary;
   primary.id = 0;
   primary.label = "primary";
-  primary.points = JoinDirections(backward, forward);
+  primary.points = JoinDirections(backward_points, forward_points);
   primary.end_forward = forward.end;
   primary.end_backward = backward.end;
   primary.end_message = "forward: " + forward.message + "; backward: " + backward.message;
@@ -481,12 +482,14 @@ void BifurcationDiagramBuilder::SwitchAt(int special_index, BifurcationDiagram* 
     // the branch's own, so that the origin raises no event of its own.
     origin.morse_index = start.morse_index;
     summary->seconds_switching += clock->Lap();
-    const PseudoArclength::Result traced = continuation_.Trace(start, ConnectionStop(*diagram, special_index));
+    std::vector<BranchPoint> traced_points;
+    const PseudoArclength::Summary traced =
+        continuation_.Trace(start, &traced_points, ConnectionStop(*diagram, special_index));
     summary->seconds_continuation += clock->Lap();
     summary->corrector_iterations += traced.corrector_iterations;
     summary->rejected_steps += traced.rejected_steps;
     half.points.push_back(origin);
-    half.points.insert(half.points.end(), traced.points.begin(), traced.points.end());
+    half.points.insert(half.points.end(), traced_points.begin(), traced_points.end());
     half.end_forward = traced.end;
     half.end_message = traced.message;
     if (traced.end == BranchEnd::kConnected) {

@@ -128,16 +128,17 @@ EigenvalueLocus::Result EigenvalueLocus::Trace(double mu0) {
     result.summary.message = message;
     return result;
   }
-  const PseudoArclength::Result forward = continuation.Trace(start);
+  std::vector<BranchPoint> forward_points, backward_points;
+  const PseudoArclength::Summary forward = continuation.Trace(start, &forward_points);
   BranchPoint backward_start = start;
   backward_start.tangent = -start.tangent;
   // After an interrupt this returns at once (kInterrupted, the start only).
-  const PseudoArclength::Result backward = continuation.Trace(backward_start);
-  const std::vector<BranchPoint> branch = JoinDirections(backward, forward);
+  const PseudoArclength::Summary backward = continuation.Trace(backward_start, &backward_points);
+  const std::vector<BranchPoint> branch = JoinDirections(backward_points, forward_points);
   result.summary.seconds_trace = SecondsSince(phase);
   result.summary.corrector_iterations = forward.corrector_iterations + backward.corrector_iterations;
   std::vector<std::string> problems;
-  for (const PseudoArclength::Result* direction : {&forward, &backward}) {
+  for (const PseudoArclength::Summary* direction : {&forward, &backward}) {
     if (direction->end != BranchEnd::kParameterBound && direction->end != BranchEnd::kInterrupted) {
       problems.push_back(direction->message);
     }

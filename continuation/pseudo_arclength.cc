@@ -3,6 +3,7 @@
 #include "io/report_format.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -20,11 +21,11 @@ Eigen::VectorXd StackedState(const BranchPoint& point) {
   return y;
 }
 
-std::vector<BranchPoint> JoinDirections(const PseudoArclength::Result& backward,
-                                        const PseudoArclength::Result& forward) {
-  std::vector<BranchPoint> points(backward.points.rbegin(), backward.points.rend() - 1);
+std::vector<BranchPoint> JoinDirections(const std::vector<BranchPoint>& backward,
+                                        const std::vector<BranchPoint>& forward) {
+  std::vector<BranchPoint> points(backward.rbegin(), backward.rend() - 1);
   for (BranchPoint& point : points) point.tangent = -point.tangent;
-  points.insert(points.end(), forward.points.begin(), forward.points.end());
+  points.insert(points.end(), forward.begin(), forward.end());
   RecomputeArclength(&points);
   return points;
 }
@@ -41,8 +42,8 @@ void RecomputeArclength(std::vector<BranchPoint>* points) {
   }
 }
 
-std::string PseudoArclength::Result::BriefReport() const {
-  return ToString(end) + ": " + std::to_string(points.size()) + " points, " + std::to_string(rejected_steps) +
+std::string PseudoArclength::Summary::BriefReport() const {
+  return ToString(end) + ": " + std::to_string(points) + " points, " + std::to_string(rejected_steps) +
          " rejected steps, " + std::to_string(corrector_iterations) + " corrector iterations: " + message;
 }
 
@@ -88,8 +89,24 @@ PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Option
 
 // The iterator state of one traced direction (BifurcationKit's separation of
 // the problem, its options and the state of the run).
+PseudoArclength::Summary::Status PseudoArclength::StatusOf(BranchEnd end) {
+  switch (end) {
+    case BranchEnd::kNotRun: return Summary::Status::kNotRun;
+    case BranchEnd::kParameterBound:
+    case BranchEnd::kStateNormBound:
+    case BranchEnd::kConnected: return Summary::Status::kCompleted;
+    case BranchEnd::kMaxPoints:
+    case BranchEnd::kMaxSteps:
+    case BranchEnd::kStepTooSmall: return Summary::Status::kIncomplete;
+    case BranchEnd::kStartFailed: return Summary::Status::kFailed;
+    case BranchEnd::kInterrupted: return Summary::Status::kInterrupted;
+  }
+  return Summary::Status::kFailed;
+}
+
 struct PseudoArclength::TraceState {
-  Result result;
+  Summary result;
+  std::vector<BranchPoint>* points = nullptr;
   double ds = 0.0;
 };
 
@@ -149,19 +166,27 @@ bool PseudoArclength::MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, 
   return true;
 }
 
-PseudoArclength::Result PseudoArclength::Trace(const BranchPoint& start, const StopCondition& stop) {
+PseudoArclength::Summary PseudoArclength::Trace(const BranchPoint& start, std::vector<BranchPoint>* points,
+                                                const StopCondition& stop) {
+  const auto begin = std::chrono::steady_clock::now();
   TraceState state;
-  state.result.points.push_back(start);
+  state.points = points;
+  points->assign(1, start);
   state.ds = options_.ds_initial;
   for (int steps = 0; !EndsBeforeStep(steps, &state); ++steps) {
     if (Step(stop, &state) == StepOutcome::kEnded) break;
   }
-  return std::move(state.result);
+  Summary& summary = state.result;
+  summary.points = static_cast<int>(points->size());
+  summary.status = StatusOf(summary.end);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return std::move(summary);
 }
 
 bool PseudoArclength::EndsBeforeStep(int steps, TraceState* state) const {
-  Result& result = state->result;
-  const BranchPoint& current = result.points.back();
+  Summary& result = state->result;
+  std::vector<BranchPoint>& points = *state->points;
+  const BranchPoint& current = points.back();
   if (options_.InterruptRequested()) {
     result.end = BranchEnd::kInterrupted;
     result.message = "interrupted at lambda = " + Report(current.parameter);
@@ -169,7 +194,7 @@ bool PseudoArclength::EndsBeforeStep(int steps, TraceState* state) const {
     result.end = BranchEnd::kMaxSteps;
     result.message = "reached max_steps = " + std::to_string(options_.max_steps) + " (" +
                      std::to_string(result.rejected_steps) + " rejected) at lambda = " + Report(current.parameter);
-  } else if (static_cast<int>(result.points.size()) >= options_.max_points) {
+  } else if (static_cast<int>(points.size()) >= options_.max_points) {
     result.end = BranchEnd::kMaxPoints;
     result.message = "reached max_points = " + std::to_string(options_.max_points);
   } else {
@@ -185,7 +210,7 @@ bool PseudoArclength::EndsBeforeStep(int steps, TraceState* state) const {
 }
 
 PseudoArclength::StepOutcome PseudoArclength::Step(const StopCondition& stop, TraceState* state) {
-  const BranchPoint& current = state->result.points.back();
+  const BranchPoint& current = state->points->back();
   Predict(current, state->ds);
   const Correction correction = Correct(current, state);
   if (!correction.failure.empty()) return Reject(correction.failure, state);
@@ -280,14 +305,15 @@ BranchPoint PseudoArclength::MakePoint(const BranchPoint& current, const Correct
 
 PseudoArclength::StepOutcome PseudoArclength::Accept(BranchPoint point, const Correction& correction,
                                                      const StopCondition& stop, TraceState* state) const {
-  Result& result = state->result;
-  result.points.push_back(std::move(point));
-  const BranchPoint& accepted = result.points.back();
+  Summary& result = state->result;
+  std::vector<BranchPoint>& points = *state->points;
+  points.push_back(std::move(point));
+  const BranchPoint& accepted = points.back();
   ReportStep(*state, true, accepted.parameter, accepted.iterations, accepted.residual_norm, accepted.morse_index, "");
-  const int index = static_cast<int>(result.points.size()) - 1;
-  if (accepted.morse_index != result.points[index - 1].morse_index) result.events.push_back(index);
+  const int index = static_cast<int>(points.size()) - 1;
+  if (accepted.morse_index != points[index - 1].morse_index) result.events.push_back(index);
   if (stop) {
-    StopDecision decision = stop(result.points[index - 1], accepted);
+    StopDecision decision = stop(points[index - 1], accepted);
     if (decision.Stops()) {
       result.end = BranchEnd::kConnected;
       result.message = decision.reason;
@@ -311,7 +337,7 @@ PseudoArclength::StepOutcome PseudoArclength::Accept(BranchPoint point, const Co
 }
 
 PseudoArclength::StepOutcome PseudoArclength::Reject(const std::string& why, TraceState* state) const {
-  const BranchPoint& current = state->result.points.back();
+  const BranchPoint& current = state->points->back();
   ReportStep(*state, false, current.parameter, 0, std::numeric_limits<double>::quiet_NaN(), current.morse_index, why);
   ++state->result.rejected_steps;
   state->ds *= 0.5;
@@ -345,7 +371,7 @@ void PseudoArclength::ReportStep(const TraceState& state, bool accepted, double 
   if (!options_.on_step) return;
   StepReport step;
   step.accepted = accepted;
-  step.points = static_cast<int>(state.result.points.size());
+  step.points = static_cast<int>(state.points->size());
   step.parameter = tried_lambda;
   step.ds = state.ds;
   step.iterations = iterations;

@@ -13,6 +13,7 @@
 #include "continuation/parameterized_system.h"
 #include "continuation/stability_monitor.h"
 #include "core/newton/kinsol_newton.h"
+#include "core/run_status.h"
 
 namespace platebif {
 
@@ -79,7 +80,7 @@ class PseudoArclength {
 
   // What a stop condition decides after an accepted point: stop (with a
   // reason) or go on. A condition that recognizes a known special point names
-  // it, so the caller learns what was reached from the Result, not from state
+  // it, so the caller learns what was reached from the Summary, not from state
   // kept inside the condition.
   struct StopDecision {
     std::string reason;      // empty: go on
@@ -88,18 +89,27 @@ class PseudoArclength {
     bool Stops() const { return !reason.empty(); }
   };
 
-  struct Result {
-    std::vector<BranchPoint> points;  // points[0] is the start
-    // Indices i >= 1 with points[i].morse_index != points[i - 1].morse_index.
+  // What one Trace call did (the Options/Summary convention of the other
+  // layers, core/run_status.h); the points themselves go to Trace's output.
+  struct Summary {
+    using Status = RunStatus;
+    // From `end`: kCompleted at a parameter bound, the state norm bound or a
+    // connection; kIncomplete at max_points, max_steps or ds_min (the branch
+    // ended early for a numerical reason); kInterrupted; kNotRun before Trace.
+    Status status = Status::kNotRun;
+    BranchEnd end = BranchEnd::kNotRun;  // how the branch ended, in detail
+    std::string message = "not run";
+    int points = 0;  // accepted points, the start included
+    // Indices i >= 1 of the traced points with a Morse index other than at i - 1.
     std::vector<int> events;
-    BranchEnd end = BranchEnd::kNotRun;
-    std::string message;
     int rejected_steps = 0;
     int corrector_iterations = 0;
+    double seconds = 0.0;
     StopDecision stop;  // for end kConnected: the stop condition's decision
     // One line: how the branch ended, points, rejections, iterations, message.
     std::string BriefReport() const;
   };
+  static Summary::Status StatusOf(BranchEnd end);
 
   // Throws std::invalid_argument for invalid options.
   PseudoArclength(const ParameterizedSystem& system, const Options& options);
@@ -114,10 +124,11 @@ class PseudoArclength {
   using StopCondition = std::function<StopDecision(const BranchPoint& previous, const BranchPoint& current)>;
 
   // Continues from a corrected start point along its tangent until an end
-  // condition. The start is copied as points[0]. Each step is Predict,
+  // condition, into *points (replaced; the start is copied as (*points)[0]).
+  // Each step is Predict,
   // Correct, Linearize (tangent), the stability monitor, then Accept and
   // AdaptStep, or a rejection that shortens the step.
-  Result Trace(const BranchPoint& start, const StopCondition& stop = nullptr);
+  Summary Trace(const BranchPoint& start, std::vector<BranchPoint>* points, const StopCondition& stop = nullptr);
 
   // Fills morse_index, eigenvalues and residual_norm of a point at y,
   // evaluating J there (StabilityMonitor::Observe).
@@ -189,8 +200,8 @@ Eigen::VectorXd StackedState(const BranchPoint& point);
 // One branch from the two directions traced from a common start: the backward
 // points reversed (tangents flipped), then the forward ones; arclength and
 // step recomputed along the joined branch.
-std::vector<BranchPoint> JoinDirections(const PseudoArclength::Result& backward,
-                                        const PseudoArclength::Result& forward);
+std::vector<BranchPoint> JoinDirections(const std::vector<BranchPoint>& backward,
+                                        const std::vector<BranchPoint>& forward);
 
 // Recomputes arclength (cumulative chord length) and step of every point.
 void RecomputeArclength(std::vector<BranchPoint>* points);

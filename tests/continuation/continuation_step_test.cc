@@ -67,11 +67,15 @@ TEST(ContinuationStep, NonSymmetricJacobianFollowsTheClosedFormBranch) {
   BranchPoint start;
   std::string message;
   ASSERT_TRUE(continuation.MakeStartPoint(Vec({-0.3, 0.1}), -3.0, +1.0, &start, &message)) << message;
-  const PseudoArclength::Result result = continuation.Trace(start);
+  std::vector<BranchPoint> points;
+  const PseudoArclength::Summary result = continuation.Trace(start, &points);
   EXPECT_EQ(result.end, BranchEnd::kParameterBound) << result.message;
-  EXPECT_DOUBLE_EQ(result.points.back().parameter, 3.0);
+  EXPECT_EQ(result.status, RunStatus::kCompleted);
+  EXPECT_EQ(result.points, static_cast<int>(points.size()));
+  EXPECT_GE(result.seconds, 0.0);
+  EXPECT_DOUBLE_EQ(points.back().parameter, 3.0);
   EXPECT_TRUE(result.events.empty());
-  for (const BranchPoint& point : result.points) {
+  for (const BranchPoint& point : points) {
     const double l = point.parameter;
     EXPECT_NEAR(point.state(0), l / (1.0 + l * l), kStateTolerance) << "at lambda = " << l;
     EXPECT_NEAR(point.state(1), 1.0 / (1.0 + l * l), kStateTolerance) << "at lambda = " << l;
@@ -161,7 +165,8 @@ TEST(ContinuationStep, FailedCorrectorHalvesTheStepAndTheRunGoesOn) {
   BranchPoint start;
   std::string message;
   ASSERT_TRUE(continuation.MakeStartPoint(Vec({0.0}), 0.0, +1.0, &start, &message)) << message;
-  const PseudoArclength::Result result = continuation.Trace(start);
+  std::vector<BranchPoint> points;
+  const PseudoArclength::Summary result = continuation.Trace(start, &points);
   ASSERT_GE(reports.size(), 2u);
   EXPECT_FALSE(reports[0].accepted);
   EXPECT_DOUBLE_EQ(reports[0].ds, 0.15);
@@ -170,13 +175,13 @@ TEST(ContinuationStep, FailedCorrectorHalvesTheStepAndTheRunGoesOn) {
   EXPECT_DOUBLE_EQ(reports[1].ds, 0.075);
   // The hyperplane through the predictor orthogonal to the tangent (0, 1)
   // fixes lambda = 0.075; the point is (0.075^2, 0.075).
-  ASSERT_GE(result.points.size(), 2u);
-  EXPECT_NEAR(result.points[1].parameter, 0.075, 1e-15);
-  EXPECT_NEAR(result.points[1].state(0), 0.075 * 0.075, 1e-12);
+  ASSERT_GE(points.size(), 2u);
+  EXPECT_NEAR(points[1].parameter, 0.075, 1e-15);
+  EXPECT_NEAR(points[1].state(0), 0.075 * 0.075, 1e-12);
   EXPECT_GE(result.rejected_steps, 1);
   EXPECT_EQ(result.end, BranchEnd::kParameterBound) << result.message;
-  EXPECT_DOUBLE_EQ(result.points.back().parameter, 1.0);
-  for (const BranchPoint& point : result.points) {
+  EXPECT_DOUBLE_EQ(points.back().parameter, 1.0);
+  for (const BranchPoint& point : points) {
     EXPECT_NEAR(point.state(0), point.parameter * point.parameter, kStateTolerance);
   }
 }
@@ -197,17 +202,19 @@ TEST(ContinuationStep, StepBelowDsMinEndsTheRunWithStepTooSmall) {
   BranchPoint start;
   std::string message;
   ASSERT_TRUE(continuation.MakeStartPoint(Vec({0.0}), 0.0, +1.0, &start, &message)) << message;
-  const PseudoArclength::Result result = continuation.Trace(start);
+  std::vector<BranchPoint> points;
+  const PseudoArclength::Summary result = continuation.Trace(start, &points);
   EXPECT_EQ(result.end, BranchEnd::kStepTooSmall) << result.message;
+  EXPECT_EQ(result.status, RunStatus::kIncomplete) << "a numerical early end";
   EXPECT_EQ(result.message.rfind("step below ds_min = 0.001 at lambda = ", 0), 0u) << result.message;
   EXPECT_EQ(result.BriefReport().rfind("step_too_small: ", 0), 0u) << result.BriefReport();
   // The last failed step was shorter than 2 ds_min and reached past 0.3
   // along the unit tangent (2, 1) / sqrt(5): the last point is within
   // 2 ds_min / sqrt(5) below 0.3.
-  const double last = result.points.back().parameter;
+  const double last = points.back().parameter;
   EXPECT_LE(last, 0.3);
   EXPECT_GT(last, 0.3 - 2.0 * options.ds_min / std::sqrt(5.0));
-  EXPECT_NEAR(result.points.back().state(0), 2.0 * last, kStateTolerance);
+  EXPECT_NEAR(points.back().state(0), 2.0 * last, kStateTolerance);
 }
 
 // lambda = x - x^3 / 3, i.e. F = x - x^3 / 3 - lambda: folds where

@@ -144,11 +144,13 @@ TEST(NumericalFailure, MaxStepsBoundsATraceWhoseStepsAllFail) {
   BranchPoint start;
   std::string message;
   ASSERT_TRUE(continuation.MakeStartPoint(Eigen::VectorXd::Zero(1), 0.0, +1.0, &start, &message)) << message;
-  const PseudoArclength::Result result = continuation.Trace(start);
+  std::vector<BranchPoint> points;
+  const PseudoArclength::Summary result = continuation.Trace(start, &points);
   EXPECT_EQ(result.end, BranchEnd::kMaxSteps) << result.message;
+  EXPECT_EQ(result.status, RunStatus::kIncomplete);
   EXPECT_EQ(result.message.rfind("reached max_steps = 50", 0), 0u) << result.message;
   // Every tried step was counted: accepted points - 1 + rejections = max_steps.
-  EXPECT_EQ(static_cast<int>(result.points.size()) - 1 + result.rejected_steps, 50);
+  EXPECT_EQ(static_cast<int>(points.size()) - 1 + result.rejected_steps, 50);
 }
 
 // F = x for lambda < 1 and F = 0 (with J = 0, dF/dlambda = 0) beyond: there
