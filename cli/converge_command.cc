@@ -81,63 +81,64 @@ bool WritePlot(const ConvergeReport& report, const std::string& directory, const
   return true;
 }
 
-}  // namespace
-
-int RunConvergeCommand(int argc, char** argv, const CommandIo& io) {
+// What the command line asks of a convergence study.
+struct ConvergeRequest {
   ConvergeReport report;
   bool json = false;
   std::string plot_directory;
   ConvergenceStudy::Options options;
-  OptionSources sources;  // names the scene file line in a message about its value
-  try {
-    po::options_description described;
-    AddSceneOptions(&described);
-    AddToleranceOption(&described);
-    described.add_options()(
-        "plot", po::value<std::string>()->value_name("DIR"),
-        "also write the error-against-time picture: DIR/convergence.png and .svg (gnuplot), with its data "
-        "convergence.dat and script convergence.gp; DIR is created if missing")(
-        "load-factor",
-        po::value<double>()->default_value(options.post_load_factor, FormatOptionValue(options.post_load_factor)),
-        "the tip deflection is computed at load-factor x the reference's first critical load; 0 skips it, "
-        "otherwise > 1");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ConvergeCommandSpec(), described, io.out);
-    if (parsed.help_printed) return 0;
-    sources = parsed.sources;
-    json = parsed.json;
-    report.setup = SceneSetupFromOptions(parsed.values);
-    if (report.setup.ritz.basis == RitzBasisKind::kPaper) {
-      throw UsageError("ritz.basis = paper: has one function, nothing to converge; use ritz.basis = legendre");
-    }
-    if (const std::optional<double> tolerance = ToleranceFromOptions(parsed.values, report.setup)) {
-      report.tolerance = *tolerance;
-      options.tolerance = *tolerance;
-    }
-    options.post_load_factor = parsed.values["load-factor"].as<double>();
-    if (!(options.post_load_factor == 0.0 ||
-          (options.post_load_factor > 1.0 && std::isfinite(options.post_load_factor)))) {
-      throw UsageError("--load-factor " + FormatOptionValue(options.post_load_factor) +
-                       ": must be 0 (no post-buckled state) or finite and > 1");
-    }
-    plot_directory = OptionOr<std::string>(parsed.values, "plot", "");
-  } catch (const UsageError& error) {
-    io.err << "platebif converge: " << sources.Describe(error) << "\n";
-    return kExitBadInput;
+};
+
+po::options_description ConvergeCommandOptions(const ConvergenceStudy::Options& defaults) {
+  po::options_description described;
+  AddSceneOptions(&described);
+  AddToleranceOption(&described);
+  described.add_options()(
+      "plot", po::value<std::string>()->value_name("DIR"),
+      "also write the error-against-time picture: DIR/convergence.png and .svg (gnuplot), with its data "
+      "convergence.dat and script convergence.gp; DIR is created if missing")(
+      "load-factor",
+      po::value<double>()->default_value(defaults.post_load_factor, FormatOptionValue(defaults.post_load_factor)),
+      "the tip deflection is computed at load-factor x the reference's first critical load; 0 skips it, "
+      "otherwise > 1");
+  return described;
+}
+
+// Fills *request; false when --help was printed. Throws UsageError
+// (*sources names the scene file line).
+bool ParseConvergeRequest(int argc, char** argv, const CommandIo& io, ConvergeRequest* request,
+                          OptionSources* sources) {
+  ConvergenceStudy::Options& options = request->options;
+  const ParsedCommandLine parsed =
+      ParseCommandLine(argc, argv, ConvergeCommandSpec(), ConvergeCommandOptions(options), io.out);
+  if (parsed.help_printed) return false;
+  *sources = parsed.sources;
+  request->json = parsed.json;
+  ConvergeReport& report = request->report;
+  report.setup = SceneSetupFromOptions(parsed.values);
+  if (report.setup.ritz.basis == RitzBasisKind::kPaper) {
+    throw UsageError("ritz.basis = paper: has one function, nothing to converge; use ritz.basis = legendre");
   }
-  // --plot DIR is an output directory (io/atomic_file.h), refused before the work
-  // when it is a file or a directory platebif did not write.
-  std::optional<StagingDirectory> plot_staging;
-  if (!plot_directory.empty()) {
-    std::string error;
-    if (!plot_staging.emplace(plot_directory).Open(true, &error)) {
-      io.err << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
-      return plot_staging->refused() ? kExitBadInput : kExitFailure;
-    }
+  if (const std::optional<double> tolerance = ToleranceFromOptions(parsed.values, report.setup)) {
+    report.tolerance = *tolerance;
+    options.tolerance = *tolerance;
   }
-  const InterruptSignal interrupt;
+  options.post_load_factor = parsed.values["load-factor"].as<double>();
+  if (!(options.post_load_factor == 0.0 ||
+        (options.post_load_factor > 1.0 && std::isfinite(options.post_load_factor)))) {
+    throw UsageError("--load-factor " + FormatOptionValue(options.post_load_factor) +
+                     ": must be 0 (no post-buckled state) or finite and > 1");
+  }
+  request->plot_directory = OptionOr<std::string>(parsed.values, "plot", "");
+  return true;
+}
+
+// The study, with its progress on a terminal only (a log keeps the report alone).
+ConvergenceStudy::Summary RunStudy(const ConvergeRequest& request, const InterruptSignal& interrupt,
+                                   const CommandIo& io) {
+  ConvergenceStudy::Options options = request.options;
   options.interrupt_requested = interrupt.Poll();
   if (io.err_is_terminal) {
-    // Progress on a terminal only: a log keeps the report alone.
     options.on_run = [&io](int number, int total, const char* phase, const RitzSettings& ritz) {
       io.err << "\rplatebif converge: " << phase << " run " << number << "/" << total << ": " << ritz.Describe()
              << "\033[K" << std::flush;
@@ -145,8 +146,70 @@ int RunConvergeCommand(int argc, char** argv, const CommandIo& io) {
   }
   const ConvergenceStudy study(options);
   InterruptSignal::SignalHereIfTesting("converge");
-  report.summary = study.Run(report.setup);
+  ConvergenceStudy::Summary summary = study.Run(request.report.setup);
   if (io.err_is_terminal) io.err << "\r\033[K" << std::flush;
+  return summary;
+}
+
+// The pictures (with --plot) before the report: a signal while gnuplot runs
+// stops it, and then nothing is printed and the staging directory goes.
+// Returns an exit code.
+int WriteConvergeOutputs(const ConvergeRequest& request, std::optional<StagingDirectory>* plot_staging,
+                         const CommandIo& io) {
+  const ConvergeReport& report = request.report;
+  const std::string& plot_directory = request.plot_directory;
+  std::string error;
+  bool data_written = false, drawn = true;
+  if (!plot_directory.empty()) {
+    drawn = WritePlot(report, (*plot_staging)->path(), plot_directory, &data_written, &error);
+    if (InterruptSignal::Pending()) {
+      io.err << "platebif converge: interrupted by " << InterruptSignal::PendingName()
+             << " while the pictures were drawn; stopped gnuplot; nothing written\n";
+      return kExitInterrupted;
+    }
+  }
+  if (request.json) {
+    WriteConvergeJson(report, io.out);
+  } else {
+    WriteConvergeText(report, io.out);
+  }
+  if (!plot_directory.empty()) {
+    if ((data_written && !(*plot_staging)->Commit(&error)) || !drawn) {
+      io.err << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
+      return kExitFailure;
+    }
+    if (!request.json) io.out << "picture written to " << plot_directory << "/convergence.png and .svg\n";
+  }
+  if (report.summary.status == ConvergenceStudy::Summary::Status::kIncomplete) {
+    io.err << "platebif converge: warning: some runs failed: " << report.summary.message << "\n";
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+int RunConvergeCommand(int argc, char** argv, const CommandIo& io) {
+  ConvergeRequest request;
+  OptionSources sources;  // names the scene file line in a message about its value
+  try {
+    if (!ParseConvergeRequest(argc, argv, io, &request, &sources)) return 0;
+  } catch (const UsageError& error) {
+    io.err << "platebif converge: " << sources.Describe(error) << "\n";
+    return kExitBadInput;
+  }
+  // --plot DIR is an output directory (io/atomic_file.h), refused before the work
+  // when it is a file or a directory platebif did not write.
+  std::optional<StagingDirectory> plot_staging;
+  if (!request.plot_directory.empty()) {
+    std::string error;
+    if (!plot_staging.emplace(request.plot_directory).Open(true, &error)) {
+      io.err << "platebif converge: --plot " << request.plot_directory << ": " << error << "\n";
+      return plot_staging->refused() ? kExitBadInput : kExitFailure;
+    }
+  }
+  const InterruptSignal interrupt;
+  ConvergeReport& report = request.report;
+  report.summary = RunStudy(request, interrupt, io);
   if (report.summary.status == ConvergenceStudy::Summary::Status::kInterrupted) {
     // The error estimates need the whole sequence: nothing half-done is printed.
     io.err << "platebif converge: interrupted by " << interrupt.SignalName() << " (" << report.summary.message
@@ -157,34 +220,7 @@ int RunConvergeCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif converge: numerical failure: " << report.summary.message << "\n";
     return kExitNumerical;
   }
-  // The pictures before the report: a signal while gnuplot runs stops it, and
-  // then nothing is printed and the staging directory goes.
-  std::string error;
-  bool data_written = false, drawn = true;
-  if (!plot_directory.empty()) {
-    drawn = WritePlot(report, plot_staging->path(), plot_directory, &data_written, &error);
-    if (InterruptSignal::Pending()) {
-      io.err << "platebif converge: interrupted by " << InterruptSignal::PendingName()
-             << " while the pictures were drawn; stopped gnuplot; nothing written\n";
-      return kExitInterrupted;
-    }
-  }
-  if (json) {
-    WriteConvergeJson(report, io.out);
-  } else {
-    WriteConvergeText(report, io.out);
-  }
-  if (!plot_directory.empty()) {
-    if ((data_written && !plot_staging->Commit(&error)) || !drawn) {
-      io.err << "platebif converge: --plot " << plot_directory << ": " << error << "\n";
-      return kExitFailure;
-    }
-    if (!json) io.out << "picture written to " << plot_directory << "/convergence.png and .svg\n";
-  }
-  if (report.summary.status == ConvergenceStudy::Summary::Status::kIncomplete) {
-    io.err << "platebif converge: warning: some runs failed: " << report.summary.message << "\n";
-  }
-  return kExitSuccess;
+  return WriteConvergeOutputs(request, &plot_staging, io);
 }
 
 }  // namespace platebif

@@ -86,17 +86,14 @@ constexpr const char* kPostBuckledMethod =
 
 }  // namespace
 
-void WriteConvergeText(const ConvergeReport& report, std::ostream& out) {
+namespace {
+
+// The columns' legend and each quantity's reference run.
+void WriteConvergeLegend(const ConvergeReport& report, const std::string& critical, const std::string& controlled,
+                         std::ostream& out) {
   const Scene& scene = report.setup.scene;
   const ConvergenceStudy::Summary& summary = report.summary;
   const std::string load = scene.LoadName().empty() ? "load" : scene.LoadName();
-  const std::string critical = LoadSymbol(scene);
-  // The quantity --tol controls: the first critical load, or without one the lowest varpi^2.
-  const std::string controlled = summary.has_critical_load ? critical : "varpi_1^2";
-  const auto controlled_value = [&](const ConvergenceRun& run) -> const StudiedValue& {
-    return summary.has_critical_load ? run.critical_load : run.varpi_squared;
-  };
-  out << scene.Describe();
   out << "columns:\n";
   if (summary.has_critical_load) {
     out << "  " << critical << "     first critical load of the trivial branch, (K_b + lambda G) v = 0\n";
@@ -127,42 +124,63 @@ void WriteConvergeText(const ConvergeReport& report, std::ostream& out) {
         << Number((reference.*field).value, "%.16g") << " (its estimate " << Number((reference.*field).estimate, "%.1e")
         << ")\n";
   }
-  for (const ConvergenceStudy::SeriesReport& series : summary.series) {
-    out << "\n" << series.name << "\n";
-    out << Printf("  %3s %3s %5s %18s %8s %8s %2s %18s %8s %14s %8s %9s %9s %8s %8s\n", "nx", "ny", "n",
-                  critical.c_str(), "d_pc", "est", "", "varpi_1^2", "d_w2", "tip W/h", "d_tip", "cond(M)", "cond(K_b)",
-                  "t_direct", "t_post");
-    for (size_t i = 0; i < summary.runs.size(); ++i) {
-      const ConvergenceRun& run = summary.runs[i];
-      if (run.series != series.name) continue;
-      std::string marks;
-      if (static_cast<int>(i) == summary.reference) marks += "  <- reference";
-      if (static_cast<int>(i) == summary.reference_tip && summary.reference_tip != summary.reference) {
-        marks += "  <- tip reference";
-      }
-      if (static_cast<int>(i) == summary.tolerance_pick) marks += "  <- --tol " + Printf("%.0e", report.tolerance);
-      if (!run.success) marks += "  FAILED: " + run.message;
-      if (run.post_buckling.status != PostBuckledSolver::Summary::Status::kNotRun && !run.post_buckling.IsUsable()) {
-        marks += "  post-buckled: " + run.post_buckling.message;
-      }
-      const bool up = run.critical_load.increased || run.varpi_squared.increased;
-      out << Printf("  %3d %3d %5d %18s %8s %8s %2s %18s %8s %14s %8s %9s %9s %8.3f %8s%s\n", run.ritz.nx, run.ritz.ny,
-                    run.size, Number(run.critical_load.value, "%.16g").c_str(), ErrorText(run.critical_load).c_str(),
-                    Number(controlled_value(run).estimate, "%.1e").c_str(), up ? "UP" : "",
-                    Number(run.varpi_squared.value, "%.16g").c_str(), ErrorText(run.varpi_squared).c_str(),
-                    Number(run.tip.value, "%.10g").c_str(), ErrorText(run.tip).c_str(),
-                    Condition(run.mass_condition).c_str(), Condition(run.bending_condition).c_str(), run.seconds_direct,
-                    run.post_buckling.status == PostBuckledSolver::Summary::Status::kNotRun
-                        ? "-"
-                        : Printf("%.1e", run.seconds_post).c_str(),
-                    marks.c_str());
+}
+
+// One series' table of runs and its observed convergence.
+void WriteConvergeSeries(const ConvergeReport& report, const ConvergenceStudy::SeriesReport& series,
+                         const std::string& critical, std::ostream& out) {
+  const ConvergenceStudy::Summary& summary = report.summary;
+  const auto controlled_value = [&](const ConvergenceRun& run) -> const StudiedValue& {
+    return summary.has_critical_load ? run.critical_load : run.varpi_squared;
+  };
+  out << "\n" << series.name << "\n";
+  out << Printf("  %3s %3s %5s %18s %8s %8s %2s %18s %8s %14s %8s %9s %9s %8s %8s\n", "nx", "ny", "n", critical.c_str(),
+                "d_pc", "est", "", "varpi_1^2", "d_w2", "tip W/h", "d_tip", "cond(M)", "cond(K_b)", "t_direct",
+                "t_post");
+  for (size_t i = 0; i < summary.runs.size(); ++i) {
+    const ConvergenceRun& run = summary.runs[i];
+    if (run.series != series.name) continue;
+    std::string marks;
+    if (static_cast<int>(i) == summary.reference) marks += "  <- reference";
+    if (static_cast<int>(i) == summary.reference_tip && summary.reference_tip != summary.reference) {
+      marks += "  <- tip reference";
     }
-    out << "  observed (last three runs): ";
-    if (summary.has_critical_load) out << critical << " " << series.critical_load.Describe() << "; ";
-    out << "varpi_1^2 " << series.varpi_squared.Describe();
-    if (std::isfinite(summary.post_load)) out << "; tip " << series.tip.Describe();
-    out << "\n";
+    if (static_cast<int>(i) == summary.tolerance_pick) marks += "  <- --tol " + Printf("%.0e", report.tolerance);
+    if (!run.success) marks += "  FAILED: " + run.message;
+    if (run.post_buckling.status != PostBuckledSolver::Summary::Status::kNotRun && !run.post_buckling.IsUsable()) {
+      marks += "  post-buckled: " + run.post_buckling.message;
+    }
+    const bool up = run.critical_load.increased || run.varpi_squared.increased;
+    out << Printf("  %3d %3d %5d %18s %8s %8s %2s %18s %8s %14s %8s %9s %9s %8.3f %8s%s\n", run.ritz.nx, run.ritz.ny,
+                  run.size, Number(run.critical_load.value, "%.16g").c_str(), ErrorText(run.critical_load).c_str(),
+                  Number(controlled_value(run).estimate, "%.1e").c_str(), up ? "UP" : "",
+                  Number(run.varpi_squared.value, "%.16g").c_str(), ErrorText(run.varpi_squared).c_str(),
+                  Number(run.tip.value, "%.10g").c_str(), ErrorText(run.tip).c_str(),
+                  Condition(run.mass_condition).c_str(), Condition(run.bending_condition).c_str(), run.seconds_direct,
+                  run.post_buckling.status == PostBuckledSolver::Summary::Status::kNotRun
+                      ? "-"
+                      : Printf("%.1e", run.seconds_post).c_str(),
+                  marks.c_str());
   }
+  out << "  observed (last three runs): ";
+  if (summary.has_critical_load) out << critical << " " << series.critical_load.Describe() << "; ";
+  out << "varpi_1^2 " << series.varpi_squared.Describe();
+  if (std::isfinite(summary.post_load)) out << "; tip " << series.tip.Describe();
+  out << "\n";
+}
+
+}  // namespace
+
+void WriteConvergeText(const ConvergeReport& report, std::ostream& out) {
+  const Scene& scene = report.setup.scene;
+  const ConvergenceStudy::Summary& summary = report.summary;
+  const std::string critical = LoadSymbol(scene);
+  // The quantity --tol controls: the first critical load, or without one the lowest varpi^2.
+  const std::string controlled = summary.has_critical_load ? critical : "varpi_1^2";
+  out << scene.Describe();
+  WriteConvergeLegend(report, critical, controlled, out);
+  for (const ConvergenceStudy::SeriesReport& series : summary.series)
+    WriteConvergeSeries(report, series, critical, out);
   if (std::isfinite(report.tolerance)) {
     const DiscretizationChoice& choice = summary.choice;
     out << "\n--tol " << Printf("%.0e", report.tolerance) << ": " << choice.ritz.Describe() << " (estimated in "
@@ -175,6 +193,130 @@ void WriteConvergeText(const ConvergeReport& report, std::ostream& out) {
   if (summary.status != ConvergenceStudy::Summary::Status::kCompleted) out << "  " << summary.message << "\n";
 }
 
+namespace {
+
+void WriteConvergeRulesJson(JsonWriter* json) {
+  json->Key("rules");
+  json->BeginObject();
+  json->Field("reference", kReferenceRule);
+  json->Field("difference", kDifferenceRule);
+  json->Field("estimate", kEstimateRule);
+  json->Field("increased", "an upper-bound value above the previous run's of its nested series by > 1e-14 relative");
+  json->EndObject();
+}
+
+void WritePostBucklingLoadJson(const Scene& scene, const ConvergenceStudy::Summary& summary, JsonWriter* json) {
+  json->Key("post_buckling");
+  json->BeginObject();
+  json->Field("load_factor", Finite(summary.post_load_factor));
+  json->Field("load", Finite(summary.post_load));
+  json->Field("physical_load", Finite(scene.PhysicalLoad(summary.post_load)));
+  json->Field("method", kPostBuckledMethod);
+  json->EndObject();
+}
+
+void WriteReferenceJson(const ConvergenceStudy::Summary& summary, JsonWriter* json) {
+  json->Key("reference");
+  if (summary.reference >= 0) {
+    const ConvergenceRun& reference = summary.runs[summary.reference];
+    json->BeginObject();
+    json->Field("index", summary.reference);
+    json->Key("discretization");
+    WriteRitzJson(reference.ritz, reference.size, json);
+    json->Field("critical_load", Finite(reference.critical_load.value));
+    json->Field("varpi2", Finite(reference.varpi_squared.value));
+    json->Field("tip", Finite(reference.tip.value));
+    json->EndObject();
+  } else {
+    json->Null();
+  }
+}
+
+// One run's post-buckled state.
+void WriteRunPostBucklingJson(const ConvergenceRun& run, JsonWriter* json) {
+  json->Key("post_buckling");
+  json->BeginObject();
+  json->Field("status", PostBuckledSolver::ToString(run.post_buckling.status));
+  json->Field("message", run.post_buckling.message);
+  json->Field("kappa", Finite(run.post_buckling.kappa));
+  json->Field("predicted_tip", Finite(run.post_buckling.predicted_tip));
+  json->Field("morse_index", run.post_buckling.morse_index);
+  json->Field("load_steps", run.post_buckling.load_steps);
+  json->Field("newton_iterations", run.post_buckling.newton_iterations);
+  json->Field("residual", Finite(run.post_buckling.residual_norm));
+  json->EndObject();
+}
+
+void WriteRunJson(const ConvergenceStudy::Summary& summary, size_t i, JsonWriter* json) {
+  const ConvergenceRun& run = summary.runs[i];
+  json->BeginObject();
+  json->Field("index", static_cast<int>(i));
+  json->Field("series", run.series);
+  json->Key("discretization");
+  WriteRitzJson(run.ritz, run.size, json);
+  json->Field("success", run.success);
+  json->Field("message", run.message);
+  json->Field("reference", static_cast<int>(i) == summary.reference);
+  json->Field("tolerance_pick", static_cast<int>(i) == summary.tolerance_pick);
+  json->Field("cond_mass", Finite(run.mass_condition));
+  json->Field("cond_bending", Finite(run.bending_condition));
+  WriteValueJson("critical_load", run.critical_load, json);
+  WriteValueJson("second_critical_load", run.second_critical_load, json);
+  json->Field("critical_symmetry", std::isfinite(run.critical_load.value) ? ToString(run.critical_symmetry) : "");
+  WriteValueJson("varpi2", run.varpi_squared, json);
+  json->Field("varpi", Finite(run.varpi));
+  WriteValueJson("tip", run.tip, json);
+  WriteRunPostBucklingJson(run, json);
+  json->Field("seconds_direct", run.seconds_direct);
+  json->Field("seconds_post", run.seconds_post);
+  json->Field("seconds_condition", run.seconds_condition);
+  json->EndObject();
+}
+
+void WriteSeriesJson(const ConvergenceStudy::Summary& summary, JsonWriter* json) {
+  json->Key("series");
+  json->BeginArray();
+  for (const ConvergenceStudy::SeriesReport& series : summary.series) {
+    json->BeginObject();
+    json->Field("name", series.name);
+    WriteEstimateJson("critical_load", series.critical_load, json);
+    WriteEstimateJson("varpi2", series.varpi_squared, json);
+    WriteEstimateJson("tip", series.tip, json);
+    json->EndObject();
+  }
+  json->EndArray();
+}
+
+void WriteToleranceJson(const ConvergeReport& report, JsonWriter* json) {
+  const ConvergenceStudy::Summary& summary = report.summary;
+  json->Key("tolerance");
+  if (std::isfinite(report.tolerance)) {
+    const DiscretizationChoice& choice = summary.choice;
+    json->BeginObject();
+    json->Field("tol", report.tolerance);
+    json->Field("reached", choice.reached);
+    json->Field("quantity", choice.quantity);
+    json->Key("pick");
+    WriteRitzJson(choice.ritz, choice.size, json);
+    json->Key("estimated_in");
+    WriteRitzJson(choice.estimated_in, summary.tolerance_pick >= 0 ? summary.runs[summary.tolerance_pick].size : 0,
+                  json);
+    json->Field("run", summary.tolerance_pick);
+    json->Field("value", Finite(choice.value));
+    json->Field("estimate", Finite(choice.estimate));
+    json->Field("model", ToString(choice.refinement.model));
+    json->Field("rate", Finite(choice.refinement.rate));
+    json->Field("rule",
+                "the run of least work n^2 nq (one Jacobian) whose estimate (from it and the next two runs of its "
+                "series) is <= tol");
+    json->EndObject();
+  } else {
+    json->Null();
+  }
+}
+
+}  // namespace
+
 void WriteConvergeJson(const ConvergeReport& report, std::ostream& out) {
   const Scene& scene = report.setup.scene;
   const ConvergenceStudy::Summary& summary = report.summary;
@@ -186,114 +328,15 @@ void WriteConvergeJson(const ConvergeReport& report, std::ostream& out) {
   // The discretization the study was asked about (its runs follow under "runs").
   json.Key("ritz");
   WriteRitzJson(report.setup.ritz, 0, &json);
-
-  json.Key("rules");
-  json.BeginObject();
-  json.Field("reference", kReferenceRule);
-  json.Field("difference", kDifferenceRule);
-  json.Field("estimate", kEstimateRule);
-  json.Field("increased", "an upper-bound value above the previous run's of its nested series by > 1e-14 relative");
-  json.EndObject();
-
-  json.Key("post_buckling");
-  json.BeginObject();
-  json.Field("load_factor", Finite(summary.post_load_factor));
-  json.Field("load", Finite(summary.post_load));
-  json.Field("physical_load", Finite(scene.PhysicalLoad(summary.post_load)));
-  json.Field("method", kPostBuckledMethod);
-  json.EndObject();
-
-  json.Key("reference");
-  if (summary.reference >= 0) {
-    const ConvergenceRun& reference = summary.runs[summary.reference];
-    json.BeginObject();
-    json.Field("index", summary.reference);
-    json.Key("discretization");
-    WriteRitzJson(reference.ritz, reference.size, &json);
-    json.Field("critical_load", Finite(reference.critical_load.value));
-    json.Field("varpi2", Finite(reference.varpi_squared.value));
-    json.Field("tip", Finite(reference.tip.value));
-    json.EndObject();
-  } else {
-    json.Null();
-  }
-
+  WriteConvergeRulesJson(&json);
+  WritePostBucklingLoadJson(scene, summary, &json);
+  WriteReferenceJson(summary, &json);
   json.Key("runs");
   json.BeginArray();
-  for (size_t i = 0; i < summary.runs.size(); ++i) {
-    const ConvergenceRun& run = summary.runs[i];
-    json.BeginObject();
-    json.Field("index", static_cast<int>(i));
-    json.Field("series", run.series);
-    json.Key("discretization");
-    WriteRitzJson(run.ritz, run.size, &json);
-    json.Field("success", run.success);
-    json.Field("message", run.message);
-    json.Field("reference", static_cast<int>(i) == summary.reference);
-    json.Field("tolerance_pick", static_cast<int>(i) == summary.tolerance_pick);
-    json.Field("cond_mass", Finite(run.mass_condition));
-    json.Field("cond_bending", Finite(run.bending_condition));
-    WriteValueJson("critical_load", run.critical_load, &json);
-    WriteValueJson("second_critical_load", run.second_critical_load, &json);
-    json.Field("critical_symmetry", std::isfinite(run.critical_load.value) ? ToString(run.critical_symmetry) : "");
-    WriteValueJson("varpi2", run.varpi_squared, &json);
-    json.Field("varpi", Finite(run.varpi));
-    WriteValueJson("tip", run.tip, &json);
-    json.Key("post_buckling");
-    json.BeginObject();
-    json.Field("status", PostBuckledSolver::ToString(run.post_buckling.status));
-    json.Field("message", run.post_buckling.message);
-    json.Field("kappa", Finite(run.post_buckling.kappa));
-    json.Field("predicted_tip", Finite(run.post_buckling.predicted_tip));
-    json.Field("morse_index", run.post_buckling.morse_index);
-    json.Field("load_steps", run.post_buckling.load_steps);
-    json.Field("newton_iterations", run.post_buckling.newton_iterations);
-    json.Field("residual", Finite(run.post_buckling.residual_norm));
-    json.EndObject();
-    json.Field("seconds_direct", run.seconds_direct);
-    json.Field("seconds_post", run.seconds_post);
-    json.Field("seconds_condition", run.seconds_condition);
-    json.EndObject();
-  }
+  for (size_t i = 0; i < summary.runs.size(); ++i) WriteRunJson(summary, i, &json);
   json.EndArray();
-
-  json.Key("series");
-  json.BeginArray();
-  for (const ConvergenceStudy::SeriesReport& series : summary.series) {
-    json.BeginObject();
-    json.Field("name", series.name);
-    WriteEstimateJson("critical_load", series.critical_load, &json);
-    WriteEstimateJson("varpi2", series.varpi_squared, &json);
-    WriteEstimateJson("tip", series.tip, &json);
-    json.EndObject();
-  }
-  json.EndArray();
-
-  json.Key("tolerance");
-  if (std::isfinite(report.tolerance)) {
-    const DiscretizationChoice& choice = summary.choice;
-    json.BeginObject();
-    json.Field("tol", report.tolerance);
-    json.Field("reached", choice.reached);
-    json.Field("quantity", choice.quantity);
-    json.Key("pick");
-    WriteRitzJson(choice.ritz, choice.size, &json);
-    json.Key("estimated_in");
-    WriteRitzJson(choice.estimated_in, summary.tolerance_pick >= 0 ? summary.runs[summary.tolerance_pick].size : 0,
-                  &json);
-    json.Field("run", summary.tolerance_pick);
-    json.Field("value", Finite(choice.value));
-    json.Field("estimate", Finite(choice.estimate));
-    json.Field("model", ToString(choice.refinement.model));
-    json.Field("rate", Finite(choice.refinement.rate));
-    json.Field("rule",
-               "the run of least work n^2 nq (one Jacobian) whose estimate (from it and the next two runs of its "
-               "series) is <= tol");
-    json.EndObject();
-  } else {
-    json.Null();
-  }
-
+  WriteSeriesJson(summary, &json);
+  WriteToleranceJson(report, &json);
   json.Key("warnings");
   json.BeginArray();
   for (const std::string& warning : summary.warnings) json.String(warning);

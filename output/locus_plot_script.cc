@@ -45,9 +45,17 @@ std::pair<double, double> PositiveLoadRange(const fs::path& csv) {
   return high > 0.0 ? std::make_pair(low, high) : std::make_pair(0.0, 0.0);
 }
 
-}  // namespace
+// Refuses a name outside the documented grammar (output/diagram_files.h):
+// only such names reach the script.
+void RequireName(const std::string& directory, const std::string& key, const std::string& value) {
+  if (!IsPlainName(value)) {
+    throw UsageError(directory + "/summary.json: " + key + " '" + Printable(value) +
+                     "' is not a name (1 to 32 of A-Z a-z 0-9 _); was it written by platebif locus?");
+  }
+}
 
-PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& options) {
+// The locus directory's summary.json, parsed and of a schema this reader takes.
+JsonValue ReadLocusSummary(const std::string& directory) {
   std::ifstream in(fs::path(directory) / "summary.json");
   std::ostringstream text;
   text << in.rdbuf();
@@ -59,26 +67,11 @@ PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& 
   if (const std::string problem = SchemaProblem(summary); !problem.empty()) {
     throw UsageError(directory + "/summary.json: " + problem);
   }
-  const JsonValue* vary = summary.Find("vary");
-  // "load_name" since platebif/3, "load" before.
-  const JsonValue* load = summary.Find("load_name") != nullptr ? summary.Find("load_name") : summary.Find("load");
-  const std::string parameter = vary ? vary->AsString() : "mu";
-  const std::string load_name = load && !load->AsString().empty() ? load->AsString() : "lambda";
-  // Only names of the documented grammar reach the script (output/diagram_files.h).
-  const auto require_name = [&directory](const std::string& key, const std::string& value) {
-    if (!IsPlainName(value)) {
-      throw UsageError(directory + "/summary.json: " + key + " '" + Printable(value) +
-                       "' is not a name (1 to 32 of A-Z a-z 0-9 _); was it written by platebif locus?");
-    }
-  };
-  require_name("vary", parameter);
-  require_name("load", load_name);
+  return summary;
+}
 
-  const std::pair<double, double> range = PositiveLoadRange(fs::path(directory) / "locus.csv");
-  // A log axis only where the loads span more than a decade (towards a
-  // softening threshold they diverge, docs/model.md 6); otherwise it would
-  // flatten them.
-  const bool logarithmic = range.first > 0.0 && range.second > 10.0 * range.first;
+// "; legendre basis 12 × 12" from the discretization block; empty without one.
+std::string BasisCaption(const JsonValue& summary) {
   std::string basis;
   if (const JsonValue* discretization = summary.Find("discretization")) {
     const JsonValue* name = discretization->Find("basis");
@@ -89,31 +82,19 @@ PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& 
               std::to_string(static_cast<int>(ny->AsNumber(0.0)));
     }
   }
-  const std::string load_symbol = PlotSymbol(load_name), parameter_symbol = PlotSymbol(parameter);
-  PlotScript script;
-  script.inputs = {"locus.csv"};
-  std::ostringstream gp;
-  gp << "# plot.gp: the pitchfork locus of `platebif locus` (reads locus.csv only).\n"
-     << "# Restyle here, then run `gnuplot plot.gp` in this directory.\n"
-     << "if (!exists('output_prefix')) output_prefix = ''\n"
-     << "set datafile separator ','\n"
-     << "set datafile missing 'nan'\n"
-     << "set key top right box opaque\n"
-     << "set grid\n"
-     << "set encoding utf8\n"
-     << (logarithmic ? "set logscale y\n" : "") << "set xlabel " << GnuplotString(parameter_symbol) << " noenhanced\n"
-     << "set ylabel " << GnuplotString("critical " + load_symbol + (logarithmic ? " (log scale)" : ""))
-     << " noenhanced\n"
-     << "set title "
-     << GnuplotString("Pitchfork locus: critical " + load_symbol + " against " + parameter_symbol + basis)
-     << " noenhanced\n";
+  return basis;
+}
+
+// A dashed line and a caption at every event of the locus.
+void WriteEventMarkers(const std::string& directory, const JsonValue& summary, const std::string& parameter,
+                       std::ostream& gp) {
   int label = 0;
   if (const JsonValue* events = summary.Find("events")) {
     for (const JsonValue& event : events->Elements()) {
       const JsonValue* type = event.Find("type");
       const JsonValue* where = event.Find(parameter);
       if (!type || !where || !where->IsNumber()) continue;
-      require_name("events[].type", type->AsString());
+      RequireName(directory, "events[].type", type->AsString());
       // Only the event types `platebif locus` writes (continuation/eigenvalue_locus.h).
       const std::string& type_name = type->AsString();
       if (type_name != ToString(LocusEventType::kModeInteraction) &&
@@ -133,6 +114,46 @@ PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& 
          << ", graph " << 0.95 - 0.05 * label << " right offset -0.5,0\n";
     }
   }
+}
+
+}  // namespace
+
+PlotScript MakeLocusPlotScript(const std::string& directory, const PlotOptions& options) {
+  const JsonValue summary = ReadLocusSummary(directory);
+  const JsonValue* vary = summary.Find("vary");
+  // "load_name" since platebif/3, "load" before.
+  const JsonValue* load = summary.Find("load_name") != nullptr ? summary.Find("load_name") : summary.Find("load");
+  const std::string parameter = vary ? vary->AsString() : "mu";
+  const std::string load_name = load && !load->AsString().empty() ? load->AsString() : "lambda";
+  // Only names of the documented grammar reach the script (output/diagram_files.h).
+  RequireName(directory, "vary", parameter);
+  RequireName(directory, "load", load_name);
+
+  const std::pair<double, double> range = PositiveLoadRange(fs::path(directory) / "locus.csv");
+  // A log axis only where the loads span more than a decade (towards a
+  // softening threshold they diverge, docs/model.md 6); otherwise it would
+  // flatten them.
+  const bool logarithmic = range.first > 0.0 && range.second > 10.0 * range.first;
+  const std::string basis = BasisCaption(summary);
+  const std::string load_symbol = PlotSymbol(load_name), parameter_symbol = PlotSymbol(parameter);
+  PlotScript script;
+  script.inputs = {"locus.csv"};
+  std::ostringstream gp;
+  gp << "# plot.gp: the pitchfork locus of `platebif locus` (reads locus.csv only).\n"
+     << "# Restyle here, then run `gnuplot plot.gp` in this directory.\n"
+     << "if (!exists('output_prefix')) output_prefix = ''\n"
+     << "set datafile separator ','\n"
+     << "set datafile missing 'nan'\n"
+     << "set key top right box opaque\n"
+     << "set grid\n"
+     << "set encoding utf8\n"
+     << (logarithmic ? "set logscale y\n" : "") << "set xlabel " << GnuplotString(parameter_symbol) << " noenhanced\n"
+     << "set ylabel " << GnuplotString("critical " + load_symbol + (logarithmic ? " (log scale)" : ""))
+     << " noenhanced\n"
+     << "set title "
+     << GnuplotString("Pitchfork locus: critical " + load_symbol + " against " + parameter_symbol + basis)
+     << " noenhanced\n";
+  WriteEventMarkers(directory, summary, parameter, gp);
   for (const PictureFormat format : options.formats) {
     const std::vector<std::string> files = PictureFiles("locus", format);
     for (const std::string& file : files) script.outputs.push_back(file);

@@ -133,9 +133,231 @@ ConvergenceStudy::ConvergenceStudy(const Options& options) : options_(options) {
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
 }
 
+namespace {
+
+using Summary = ConvergenceStudy::Summary;
+
+// What the passes of one study share: its options, the summary they fill,
+// the failures met so far, and the interrupt test that marks the summary.
+struct StudyPass {
+  const ConvergenceStudy::Options& options;
+  const SceneSetup& setup;
+  Clock::time_point start;
+  Summary* summary;
+  std::vector<std::string> failures;
+
+  // True (and the summary marked interrupted) when interrupt_requested says stop.
+  bool Interrupted() const {
+    if (!options.interrupt_requested || !options.interrupt_requested()) return false;
+    summary->status = Summary::Status::kInterrupted;
+    summary->message = "interrupted after " + std::to_string(summary->runs.size()) + " runs";
+    summary->seconds_total = SecondsSince(start);
+    return true;
+  }
+};
+
+// One run of the direct route: the trivial state's two lowest critical loads
+// and lowest frequency, and the conditioning of M and K_b; false when
+// interrupted (a run stopped midway, in its assembly or eigensolves, is not
+// recorded).
+bool DirectRun(const std::string& series, const RitzSettings& ritz, StudyPass* pass, ConvergenceRun* run) {
+  const SceneSetup& setup = pass->setup;
+  run->series = series;
+  run->ritz = ritz;
+  Clock::time_point phase = Clock::now();
+  const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
+  if (pass->Interrupted()) return false;
+  run->size = model.Size();
+  const TrivialStateModes modes =
+      ComputeTrivialStateModes(model, setup.scene.load, 2, pass->options.interrupt_requested);
+  if (pass->Interrupted()) return false;
+  run->seconds_direct = SecondsSince(phase);
+  run->success = modes.success;
+  run->message = modes.message;
+  if (modes.success) {
+    if (!modes.critical_loads.empty()) {
+      run->critical_load.value = modes.critical_loads[0].load;
+      run->critical_symmetry = modes.critical_loads[0].symmetry;
+    }
+    if (modes.critical_loads.size() > 1) run->second_critical_load.value = modes.critical_loads[1].load;
+    run->varpi_squared.value = modes.frequencies.front().varpi_squared;
+    run->varpi = modes.frequencies.front().Varpi().value_or(std::nan(""));
+  } else {
+    pass->failures.push_back(ritz.Describe() + ": " + modes.message);
+  }
+  phase = Clock::now();
+  run->mass_condition = ConditionNumber(model.MassMatrix());
+  if (pass->Interrupted()) return false;
+  run->bending_condition = ConditionNumber(model.BendingMatrix());
+  if (pass->Interrupted()) return false;
+  run->seconds_condition = SecondsSince(phase);
+  return true;
+}
+
+// Pass 1: the direct route for every run; *members[s] indexes series s's
+// runs. False when interrupted.
+bool DirectPass(const std::vector<DiscretizationSeries>& sequence, StudyPass* pass,
+                std::vector<std::vector<int>>* members) {
+  Summary& summary = *pass->summary;
+  int total = 0;
+  for (const DiscretizationSeries& series : sequence) total += static_cast<int>(series.steps.size());
+  for (size_t s = 0; s < sequence.size(); ++s) {
+    for (const RitzSettings& ritz : sequence[s].steps) {
+      if (pass->Interrupted()) return false;
+      if (pass->options.on_run) pass->options.on_run(static_cast<int>(summary.runs.size()) + 1, total, "direct", ritz);
+      ConvergenceRun run;
+      if (!DirectRun(sequence[s].name, ritz, pass, &run)) return false;
+      (*members)[s].push_back(static_cast<int>(summary.runs.size()));
+      summary.runs.push_back(std::move(run));
+    }
+  }
+  for (const ConvergenceRun& run : summary.runs) {
+    summary.has_critical_load = summary.has_critical_load || (run.success && std::isfinite(run.critical_load.value));
+  }
+  return true;
+}
+
+// The load the buckled state is computed at comes from the critical-load
+// reference, chosen from the direct runs' estimates.
+void ChooseReferences(const std::vector<DiscretizationSeries>& sequence, const std::vector<std::vector<int>>& members,
+                      Summary* summary) {
+  EstimateSeries(sequence, members, summary);
+  summary->reference_critical_load = BestByEstimate(summary->runs, &ConvergenceRun::critical_load, true);
+  summary->reference_second_critical_load = BestByEstimate(summary->runs, &ConvergenceRun::second_critical_load, true);
+  summary->reference_varpi_squared = BestByEstimate(summary->runs, &ConvergenceRun::varpi_squared, true);
+  summary->reference = summary->has_critical_load ? summary->reference_critical_load : summary->reference_varpi_squared;
+}
+
+// Pass 2: the buckled state at one load for every run within the work
+// budget. False when interrupted.
+bool PostBuckledPass(StudyPass* pass) {
+  const ConvergenceStudy::Options& options = pass->options;
+  Summary& summary = *pass->summary;
+  if (!summary.has_critical_load || !(options.post_load_factor > 0.0)) return true;
+  summary.post_load_factor = options.post_load_factor;
+  summary.post_load = options.post_load_factor * summary.runs[summary.reference].critical_load.value;
+  const PostBuckledSolver solver(options.post_buckling);
+  const double budget =
+      std::isfinite(options.post_work_budget)
+          ? options.post_work_budget
+          : DiscretizationWork(MakeRitzSettings(RitzBasisKind::kLegendre, 28, 28, ParitySubspace::kSymmetric));
+  int number = 0;
+  for (ConvergenceRun& run : summary.runs) {
+    ++number;
+    if (!run.success || !std::isfinite(run.critical_load.value)) continue;
+    if (DiscretizationWork(run.ritz) > budget) {
+      run.post_buckling.message =
+          "skipped: its work n^2 nq exceeds the study's budget (that of legendre 28x28 symmetric)";
+      continue;
+    }
+    if (pass->Interrupted()) return false;
+    if (options.on_run) options.on_run(number, static_cast<int>(summary.runs.size()), "post-buckled", run.ritz);
+    const Clock::time_point phase = Clock::now();
+    const PlateModel model(pass->setup.scene.model, MakePlateBasis(run.ritz, pass->setup.scene.model));
+    if (pass->Interrupted()) return false;
+    run.post_buckling = solver.Solve(model, summary.post_load);
+    if (pass->Interrupted()) return false;
+    run.seconds_post = SecondsSince(phase);
+    if (run.post_buckling.IsUsable()) {
+      run.tip.value = run.post_buckling.tip;
+    } else {
+      pass->failures.push_back(run.ritz.Describe() + ": post-buckled state: " + run.post_buckling.BriefReport());
+    }
+  }
+  return true;
+}
+
+// Each value's relative difference to its quantity's reference run.
+void DifferencesToReferences(Summary* summary) {
+  for (const auto& [field, reference_index] :
+       {std::pair<StudiedValue ConvergenceRun::*, int>{&ConvergenceRun::critical_load,
+                                                       summary->reference_critical_load},
+        {&ConvergenceRun::second_critical_load, summary->reference_second_critical_load},
+        {&ConvergenceRun::varpi_squared, summary->reference_varpi_squared},
+        {&ConvergenceRun::tip, summary->reference_tip}}) {
+    if (reference_index < 0) continue;
+    const double target = (summary->runs[reference_index].*field).value;
+    for (size_t i = 0; i < summary->runs.size(); ++i) {
+      StudiedValue& value = summary->runs[i].*field;
+      value.difference = std::numeric_limits<double>::quiet_NaN();
+      if (static_cast<int>(i) != reference_index && std::isfinite(value.value) && std::isfinite(target) &&
+          target != 0.0) {
+        value.difference = std::abs(value.value - target) / std::abs(target);
+      }
+    }
+  }
+}
+
+// Ritz values that increased under nested refinement, and a first critical
+// mode outside the symmetric subspace.
+void CollectWarnings(Summary* summary) {
+  for (const ConvergenceRun& run : summary->runs) {
+    for (const auto& [field, name] :
+         {std::pair<StudiedValue ConvergenceRun::*, const char*>{&ConvergenceRun::critical_load, "first critical load"},
+          {&ConvergenceRun::second_critical_load, "second critical load"},
+          {&ConvergenceRun::varpi_squared, "lowest varpi^2"}}) {
+      if ((run.*field).increased) {
+        summary->warnings.push_back(run.ritz.Describe() + ": the " + name + " " + Report((run.*field).value) +
+                                    " increased over the previous run of " + run.series +
+                                    " (Ritz values of nested spaces must not: ill-conditioning?)");
+      }
+    }
+    if (run.success && run.ritz.symmetry == ParitySubspace::kAll && std::isfinite(run.critical_load.value) &&
+        run.ritz.ny > 1 && run.critical_symmetry != ModeSymmetry::kSymmetric) {
+      summary->warnings.push_back(run.ritz.Describe() + ": the first critical mode is " +
+                                  platebif::ToString(run.critical_symmetry) +
+                                  ", so the symmetric subspace does not hold it");
+    }
+  }
+}
+
+bool SameDiscretization(const RitzSettings& a, const RitzSettings& b) {
+  return a.basis == b.basis && a.nx == b.nx && a.ny == b.ny && a.symmetry == b.symmetry;
+}
+
+// --tol on the study's own runs.
+void ApplyTolerance(const SceneSetup& setup, double tolerance, Summary* summary) {
+  const std::vector<DiscretizationSeries> tolerance_series = ToleranceSequence(setup);
+  const auto quantity = [&](const RitzSettings& ritz) {
+    for (const ConvergenceRun& run : summary->runs) {
+      if (SameDiscretization(run.ritz, ritz) && run.success) {
+        return summary->has_critical_load ? run.critical_load.value : run.varpi_squared.value;
+      }
+    }
+    return std::nan("");
+  };
+  summary->choice = ApplyToleranceRule(tolerance_series, quantity, tolerance);
+  summary->choice.quantity = summary->has_critical_load ? setup.scene.LoadName() : "varpi2";
+  for (size_t i = 0; i < summary->runs.size(); ++i) {
+    if (SameDiscretization(summary->runs[i].ritz, summary->choice.estimated_in)) {
+      summary->tolerance_pick = static_cast<int>(i);
+      break;
+    }
+  }
+  // As ChooseDiscretization applies it: nx and ny in the scene's own family and subspace.
+  summary->choice.ritz = setup.ritz;
+  summary->choice.ritz.basis = summary->choice.estimated_in.basis;
+  summary->choice.ritz.nx = summary->choice.estimated_in.nx;
+  summary->choice.ritz.ny = summary->choice.estimated_in.ny;
+  summary->choice.size = MakePlateBasis(summary->choice.ritz, setup.scene.model).Size();
+}
+
+// Completed when every run succeeded; else incomplete, the failures listed.
+void Conclude(const std::vector<std::string>& failures, Summary* summary) {
+  summary->status = failures.empty() ? Summary::Status::kCompleted : Summary::Status::kIncomplete;
+  if (failures.empty()) {
+    summary->message = "every run succeeded";
+  } else {
+    summary->message.clear();
+    for (const std::string& failure : failures) summary->message += (summary->message.empty() ? "" : "; ") + failure;
+  }
+}
+
+}  // namespace
+
 ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
-  const Clock::time_point start = Clock::now();
   Summary summary;
+  StudyPass pass{options_, setup, Clock::now(), &summary, {}};
   const std::vector<DiscretizationSeries> sequence = ConvergenceSequence(setup);
   if (sequence.empty()) {
     summary.status = Summary::Status::kFailed;
@@ -144,186 +366,23 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
     return summary;
   }
   std::vector<std::vector<int>> members(sequence.size());
-  std::vector<std::string> failures;
-
-  const auto interrupted = [&] {
-    if (!options_.interrupt_requested || !options_.interrupt_requested()) return false;
-    summary.status = Summary::Status::kInterrupted;
-    summary.message = "interrupted after " + std::to_string(summary.runs.size()) + " runs";
-    summary.seconds_total = SecondsSince(start);
-    return true;
-  };
-  int total = 0;
-  for (const DiscretizationSeries& series : sequence) total += static_cast<int>(series.steps.size());
-  // Pass 1: the direct route for every run.
-  for (size_t s = 0; s < sequence.size(); ++s) {
-    for (const RitzSettings& ritz : sequence[s].steps) {
-      if (interrupted()) return summary;
-      if (options_.on_run) options_.on_run(static_cast<int>(summary.runs.size()) + 1, total, "direct", ritz);
-      ConvergenceRun run;
-      run.series = sequence[s].name;
-      run.ritz = ritz;
-      Clock::time_point phase = Clock::now();
-      // A run stopped midway (its assembly, its eigensolves) is not recorded.
-      const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
-      if (interrupted()) return summary;
-      run.size = model.Size();
-      const TrivialStateModes modes =
-          ComputeTrivialStateModes(model, setup.scene.load, 2, options_.interrupt_requested);
-      if (interrupted()) return summary;
-      run.seconds_direct = SecondsSince(phase);
-      run.success = modes.success;
-      run.message = modes.message;
-      if (modes.success) {
-        if (!modes.critical_loads.empty()) {
-          run.critical_load.value = modes.critical_loads[0].load;
-          run.critical_symmetry = modes.critical_loads[0].symmetry;
-        }
-        if (modes.critical_loads.size() > 1) run.second_critical_load.value = modes.critical_loads[1].load;
-        run.varpi_squared.value = modes.frequencies.front().varpi_squared;
-        run.varpi = modes.frequencies.front().Varpi().value_or(std::nan(""));
-      } else {
-        failures.push_back(ritz.Describe() + ": " + modes.message);
-      }
-      phase = Clock::now();
-      run.mass_condition = ConditionNumber(model.MassMatrix());
-      if (interrupted()) return summary;
-      run.bending_condition = ConditionNumber(model.BendingMatrix());
-      if (interrupted()) return summary;
-      run.seconds_condition = SecondsSince(phase);
-      members[s].push_back(static_cast<int>(summary.runs.size()));
-      summary.runs.push_back(std::move(run));
-    }
-  }
-
-  for (const ConvergenceRun& run : summary.runs) {
-    summary.has_critical_load = summary.has_critical_load || (run.success && std::isfinite(run.critical_load.value));
-  }
-  // The load the buckled state is computed at comes from the critical-load
-  // reference, chosen from the direct runs' estimates.
-  EstimateSeries(sequence, members, &summary);
-  summary.reference_critical_load = BestByEstimate(summary.runs, &ConvergenceRun::critical_load, true);
-  summary.reference_second_critical_load = BestByEstimate(summary.runs, &ConvergenceRun::second_critical_load, true);
-  summary.reference_varpi_squared = BestByEstimate(summary.runs, &ConvergenceRun::varpi_squared, true);
-  summary.reference = summary.has_critical_load ? summary.reference_critical_load : summary.reference_varpi_squared;
+  if (!DirectPass(sequence, &pass, &members)) return summary;
+  ChooseReferences(sequence, members, &summary);
   if (summary.reference < 0) {
     summary.status = Summary::Status::kFailed;
-    summary.message = "no run succeeded: " + failures.front();
-    summary.seconds_total = SecondsSince(start);
+    summary.message = "no run succeeded: " + pass.failures.front();
+    summary.seconds_total = SecondsSince(pass.start);
     return summary;
   }
-
-  // Pass 2: the buckled state at one load for every run.
-  if (summary.has_critical_load && options_.post_load_factor > 0.0) {
-    summary.post_load_factor = options_.post_load_factor;
-    summary.post_load = options_.post_load_factor * summary.runs[summary.reference].critical_load.value;
-    const PostBuckledSolver solver(options_.post_buckling);
-    const double budget =
-        std::isfinite(options_.post_work_budget)
-            ? options_.post_work_budget
-            : DiscretizationWork(MakeRitzSettings(RitzBasisKind::kLegendre, 28, 28, ParitySubspace::kSymmetric));
-    int number = 0;
-    for (ConvergenceRun& run : summary.runs) {
-      ++number;
-      if (!run.success || !std::isfinite(run.critical_load.value)) continue;
-      if (DiscretizationWork(run.ritz) > budget) {
-        run.post_buckling.message =
-            "skipped: its work n^2 nq exceeds the study's budget (that of legendre 28x28 symmetric)";
-        continue;
-      }
-      if (interrupted()) return summary;
-      if (options_.on_run) options_.on_run(number, static_cast<int>(summary.runs.size()), "post-buckled", run.ritz);
-      const Clock::time_point phase = Clock::now();
-      const PlateModel model(setup.scene.model, MakePlateBasis(run.ritz, setup.scene.model));
-      if (interrupted()) return summary;
-      run.post_buckling = solver.Solve(model, summary.post_load);
-      if (interrupted()) return summary;
-      run.seconds_post = SecondsSince(phase);
-      if (run.post_buckling.IsUsable()) {
-        run.tip.value = run.post_buckling.tip;
-      } else {
-        failures.push_back(run.ritz.Describe() + ": post-buckled state: " + run.post_buckling.BriefReport());
-      }
-    }
-  }
-
+  if (!PostBuckledPass(&pass)) return summary;
   // Errors: from successive refinements, then against each quantity's reference.
   EstimateSeries(sequence, members, &summary);
   summary.reference_tip = BestByEstimate(summary.runs, &ConvergenceRun::tip, false);
-  for (const auto& [field, reference_index] :
-       {std::pair<StudiedValue ConvergenceRun::*, int>{&ConvergenceRun::critical_load, summary.reference_critical_load},
-        {&ConvergenceRun::second_critical_load, summary.reference_second_critical_load},
-        {&ConvergenceRun::varpi_squared, summary.reference_varpi_squared},
-        {&ConvergenceRun::tip, summary.reference_tip}}) {
-    if (reference_index < 0) continue;
-    const double target = (summary.runs[reference_index].*field).value;
-    for (size_t i = 0; i < summary.runs.size(); ++i) {
-      StudiedValue& value = summary.runs[i].*field;
-      value.difference = kNaN;
-      if (static_cast<int>(i) != reference_index && std::isfinite(value.value) && std::isfinite(target) &&
-          target != 0.0) {
-        value.difference = std::abs(value.value - target) / std::abs(target);
-      }
-    }
-  }
-  for (const ConvergenceRun& run : summary.runs) {
-    for (const auto& [field, name] :
-         {std::pair<StudiedValue ConvergenceRun::*, const char*>{&ConvergenceRun::critical_load, "first critical load"},
-          {&ConvergenceRun::second_critical_load, "second critical load"},
-          {&ConvergenceRun::varpi_squared, "lowest varpi^2"}}) {
-      if ((run.*field).increased) {
-        summary.warnings.push_back(run.ritz.Describe() + ": the " + name + " " + Report((run.*field).value) +
-                                   " increased over the previous run of " + run.series +
-                                   " (Ritz values of nested spaces must not: ill-conditioning?)");
-      }
-    }
-    if (run.success && run.ritz.symmetry == ParitySubspace::kAll && std::isfinite(run.critical_load.value) &&
-        run.ritz.ny > 1 && run.critical_symmetry != ModeSymmetry::kSymmetric) {
-      summary.warnings.push_back(run.ritz.Describe() + ": the first critical mode is " +
-                                 platebif::ToString(run.critical_symmetry) +
-                                 ", so the symmetric subspace does not hold it");
-    }
-  }
-
-  // --tol on the study's own runs.
-  if (std::isfinite(options_.tolerance)) {
-    const std::vector<DiscretizationSeries> tolerance_series = ToleranceSequence(setup);
-    const auto quantity = [&](const RitzSettings& ritz) {
-      for (const ConvergenceRun& run : summary.runs) {
-        if (run.ritz.basis == ritz.basis && run.ritz.nx == ritz.nx && run.ritz.ny == ritz.ny &&
-            run.ritz.symmetry == ritz.symmetry && run.success) {
-          return summary.has_critical_load ? run.critical_load.value : run.varpi_squared.value;
-        }
-      }
-      return std::nan("");
-    };
-    summary.choice = ApplyToleranceRule(tolerance_series, quantity, options_.tolerance);
-    summary.choice.quantity = summary.has_critical_load ? setup.scene.LoadName() : "varpi2";
-    for (size_t i = 0; i < summary.runs.size(); ++i) {
-      const RitzSettings& ritz = summary.runs[i].ritz;
-      const RitzSettings& picked = summary.choice.estimated_in;
-      if (ritz.basis == picked.basis && ritz.nx == picked.nx && ritz.ny == picked.ny &&
-          ritz.symmetry == picked.symmetry) {
-        summary.tolerance_pick = static_cast<int>(i);
-        break;
-      }
-    }
-    // As ChooseDiscretization applies it: nx and ny in the scene's own family and subspace.
-    summary.choice.ritz = setup.ritz;
-    summary.choice.ritz.basis = summary.choice.estimated_in.basis;
-    summary.choice.ritz.nx = summary.choice.estimated_in.nx;
-    summary.choice.ritz.ny = summary.choice.estimated_in.ny;
-    summary.choice.size = MakePlateBasis(summary.choice.ritz, setup.scene.model).Size();
-  }
-
-  summary.status = failures.empty() ? Summary::Status::kCompleted : Summary::Status::kIncomplete;
-  if (failures.empty()) {
-    summary.message = "every run succeeded";
-  } else {
-    summary.message.clear();
-    for (const std::string& failure : failures) summary.message += (summary.message.empty() ? "" : "; ") + failure;
-  }
-  summary.seconds_total = SecondsSince(start);
+  DifferencesToReferences(&summary);
+  CollectWarnings(&summary);
+  if (std::isfinite(options_.tolerance)) ApplyTolerance(setup, options_.tolerance, &summary);
+  Conclude(pass.failures, &summary);
+  summary.seconds_total = SecondsSince(pass.start);
   return summary;
 }
 

@@ -1,10 +1,12 @@
 #include "studies/refinement_error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "io/report_format.h"
 
@@ -69,6 +71,52 @@ std::string RefinementError::Describe() const {
   return Scientific(relative_error);
 }
 
+namespace {
+
+// Monotone refinements in their asymptotic regime (docs/accuracy.md): the
+// tail beyond the last run from the slower of the observed algebraic rates
+// and geometric ratios. n: the four sizes; d: the three successive changes.
+RefinementError AsymptoticError(const std::array<double, 4>& n, const std::array<double, 3>& d, double q3, double noise,
+                                double max_rate, const std::string& runs) {
+  const double n0 = n[0], n1 = n[1], n2 = n[2], n3 = n[3];
+  const double d1 = d[0], d2 = d[1], d3 = d[2];
+  const double scale = std::abs(q3);
+  const double alpha12 = AlgebraicRate(n0, n1, n2, d1 / d2);
+  const double alpha23 = AlgebraicRate(n1, n2, n3, d2 / d3);
+  if (std::isnan(alpha23)) {
+    return NotCertified(q3, "no asymptotic regime: the refinements slow down (" + runs + ")");
+  }
+  // The slower of the two observed rates: a rate that jumps up between the
+  // triples is often one small difference, not a faster regime (measured on
+  // the rotating strip's third critical load: 12.6 then 27.8 underestimated
+  // the error by 14 when the second was used).
+  double alpha = std::min({alpha23, std::isnan(alpha12) ? alpha23 : alpha12, max_rate});
+  if (std::isfinite(alpha12) && alpha23 < alpha12) {
+    if (alpha23 < 0.5 * alpha12) {
+      return NotCertified(q3, "no asymptotic regime: the observed rate falls from " + Scientific(alpha12) + " to " +
+                                  Scientific(alpha23) + " (" + runs + ")");
+    }
+    alpha = std::min(alpha, alpha23 * alpha23 / alpha12);  // expect the fall to continue
+  }
+  // Likewise the slower of the two ratios per step.
+  const double rho = std::max(d3 / d2, d2 / d1);
+  const double geometric_tail = rho < 1.0 ? std::abs(d3) * rho / (1.0 - rho) : std::numeric_limits<double>::infinity();
+  const double algebraic_tail = std::isfinite(alpha) ? std::abs(d3) / (std::pow(n3 / n2, alpha) - 1.0) : 0.0;
+  const double error = (std::max(geometric_tail, algebraic_tail) + noise) / scale;
+  RefinementError result = Certified(q3, error, "");
+  char buffer[96];
+  if (std::isfinite(alpha)) {
+    std::snprintf(buffer, sizeof(buffer), ": algebraic, rate %.3g", alpha);
+    result.rate = alpha;
+  } else {
+    std::snprintf(buffer, sizeof(buffer), ": geometric, ratio %.2g per step", rho);
+  }
+  result.method = runs + buffer;
+  return result;
+}
+
+}  // namespace
+
 RefinementError EstimateRefinementError(const std::vector<double>& sizes, const std::vector<double>& values,
                                         bool decreasing, double max_rate, double noise_level) {
   if (sizes.size() != values.size() || sizes.size() < 4) {
@@ -127,38 +175,7 @@ RefinementError EstimateRefinementError(const std::vector<double>& sizes, const 
     }
     return NotCertified(q3, "no asymptotic regime: non-monotone refinements (" + runs + ")");
   }
-  const double alpha12 = AlgebraicRate(n0, n1, n2, d1 / d2);
-  const double alpha23 = AlgebraicRate(n1, n2, n3, d2 / d3);
-  if (std::isnan(alpha23)) {
-    return NotCertified(q3, "no asymptotic regime: the refinements slow down (" + runs + ")");
-  }
-  // The slower of the two observed rates: a rate that jumps up between the
-  // triples is often one small difference, not a faster regime (measured on
-  // the rotating strip's third critical load: 12.6 then 27.8 underestimated
-  // the error by 14 when the second was used).
-  double alpha = std::min({alpha23, std::isnan(alpha12) ? alpha23 : alpha12, max_rate});
-  if (std::isfinite(alpha12) && alpha23 < alpha12) {
-    if (alpha23 < 0.5 * alpha12) {
-      return NotCertified(q3, "no asymptotic regime: the observed rate falls from " + Scientific(alpha12) + " to " +
-                                  Scientific(alpha23) + " (" + runs + ")");
-    }
-    alpha = std::min(alpha, alpha23 * alpha23 / alpha12);  // expect the fall to continue
-  }
-  // Likewise the slower of the two ratios per step.
-  const double rho = std::max(d3 / d2, d2 / d1);
-  const double geometric_tail = rho < 1.0 ? std::abs(d3) * rho / (1.0 - rho) : std::numeric_limits<double>::infinity();
-  const double algebraic_tail = std::isfinite(alpha) ? std::abs(d3) / (std::pow(n3 / n2, alpha) - 1.0) : 0.0;
-  const double error = (std::max(geometric_tail, algebraic_tail) + noise) / scale;
-  RefinementError result = Certified(q3, error, "");
-  char buffer[96];
-  if (std::isfinite(alpha)) {
-    std::snprintf(buffer, sizeof(buffer), ": algebraic, rate %.3g", alpha);
-    result.rate = alpha;
-  } else {
-    std::snprintf(buffer, sizeof(buffer), ": geometric, ratio %.2g per step", rho);
-  }
-  result.method = runs + buffer;
-  return result;
+  return AsymptoticError({n0, n1, n2, n3}, {d1, d2, d3}, q3, noise, max_rate, runs);
 }
 
 }  // namespace platebif

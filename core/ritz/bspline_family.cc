@@ -18,91 +18,108 @@ std::string Describe(double value) { return FormatForReport(value, 17); }
 constexpr int kMaxDegree = 20;
 constexpr double kMirrorTolerance = 1e-14;
 
-}  // namespace
-
-bool BSplineFamily::Options::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = message;
-    return false;
-  };
-  if (degree < 1 || degree > kMaxDegree) {
-    return fail("BSplineFamily::Options::degree = " + std::to_string(degree) +
-                ". Violated: 1 <= degree <= " + std::to_string(kMaxDegree));
+// The rules of IsValid in three groups, each the message of the first
+// broken rule or empty.
+std::string MeshProblem(const BSplineFamily::Options& options) {
+  if (options.degree < 1 || options.degree > kMaxDegree) {
+    return "BSplineFamily::Options::degree = " + std::to_string(options.degree) +
+           ". Violated: 1 <= degree <= " + std::to_string(kMaxDegree);
   }
-  if (breakpoints.size() < 2) {
-    return fail("BSplineFamily::Options::breakpoints has " + std::to_string(breakpoints.size()) +
-                " entries. Violated: at least 2 (one span)");
+  if (options.breakpoints.size() < 2) {
+    return "BSplineFamily::Options::breakpoints has " + std::to_string(options.breakpoints.size()) +
+           " entries. Violated: at least 2 (one span)";
   }
-  if (breakpoints.front() != 0.0 || breakpoints.back() != 1.0) {
-    return fail("BSplineFamily::Options::breakpoints = [" + Describe(breakpoints.front()) + ", ..., " +
-                Describe(breakpoints.back()) + "]. Violated: first 0 and last 1");
+  if (options.breakpoints.front() != 0.0 || options.breakpoints.back() != 1.0) {
+    return "BSplineFamily::Options::breakpoints = [" + Describe(options.breakpoints.front()) + ", ..., " +
+           Describe(options.breakpoints.back()) + "]. Violated: first 0 and last 1";
   }
-  for (std::size_t k = 1; k < breakpoints.size(); ++k) {
-    if (!(breakpoints[k] > breakpoints[k - 1])) {
-      return fail("BSplineFamily::Options::breakpoints[" + std::to_string(k) + "] = " + Describe(breakpoints[k]) +
-                  ". Violated: strictly increasing");
+  for (std::size_t k = 1; k < options.breakpoints.size(); ++k) {
+    if (!(options.breakpoints[k] > options.breakpoints[k - 1])) {
+      return "BSplineFamily::Options::breakpoints[" + std::to_string(k) + "] = " + Describe(options.breakpoints[k]) +
+             ". Violated: strictly increasing";
     }
   }
-  if (continuity < -1 || continuity > degree - 1) {
-    return fail("BSplineFamily::Options::continuity = " + std::to_string(continuity) +
-                ". Violated: continuity = -1 (maximal) or 0 <= continuity <= degree - 1");
+  if (options.continuity < -1 || options.continuity > options.degree - 1) {
+    return "BSplineFamily::Options::continuity = " + std::to_string(options.continuity) +
+           ". Violated: continuity = -1 (maximal) or 0 <= continuity <= degree - 1";
   }
-  const int max_clamp = std::min(2, degree);
-  for (const auto& [field, order] : {std::pair<const char*, int>{"left_clamp_order", left_clamp_order},
-                                     std::pair<const char*, int>{"right_clamp_order", right_clamp_order}}) {
+  const int max_clamp = std::min(2, options.degree);
+  for (const auto& [field, order] : {std::pair<const char*, int>{"left_clamp_order", options.left_clamp_order},
+                                     std::pair<const char*, int>{"right_clamp_order", options.right_clamp_order}}) {
     if (order < 0 || order > max_clamp) {
-      return fail(std::string("BSplineFamily::Options::") + field + " = " + std::to_string(order) +
-                  ". Violated: 0 <= clamp order <= min(2, degree)");
+      return std::string("BSplineFamily::Options::") + field + " = " + std::to_string(order) +
+             ". Violated: 0 <= clamp order <= min(2, degree)";
     }
   }
-  const double x1 = breakpoints[1], x_last_interior = breakpoints[breakpoints.size() - 2];
+  return "";
+}
+
+// Refinement knots: only at a free end, inside its end span, distinct.
+std::string RefinementProblem(const BSplineFamily::Options& options) {
+  const double x1 = options.breakpoints[1], x_last_interior = options.breakpoints[options.breakpoints.size() - 2];
   for (const auto& [field, knots, low, high, clamp] :
-       {std::tuple<const char*, const std::vector<double>*, double, double, int>{"left_refinement", &left_refinement,
-                                                                                 0.0, x1, left_clamp_order},
+       {std::tuple<const char*, const std::vector<double>*, double, double, int>{
+            "left_refinement", &options.left_refinement, 0.0, x1, options.left_clamp_order},
         std::tuple<const char*, const std::vector<double>*, double, double, int>{
-            "right_refinement", &right_refinement, x_last_interior, 1.0, right_clamp_order}}) {
+            "right_refinement", &options.right_refinement, x_last_interior, 1.0, options.right_clamp_order}}) {
     if (!knots->empty() && clamp != 0) {
-      return fail(std::string("BSplineFamily::Options::") + field + " has " + std::to_string(knots->size()) +
-                  " knots at an end with clamp order " + std::to_string(clamp) +
-                  ". Violated: refinement only at a free end (clamp order 0)");
+      return std::string("BSplineFamily::Options::") + field + " has " + std::to_string(knots->size()) +
+             " knots at an end with clamp order " + std::to_string(clamp) +
+             ". Violated: refinement only at a free end (clamp order 0)";
     }
     for (std::size_t k = 0; k < knots->size(); ++k) {
       const double tau = (*knots)[k];
       if (!(tau > low && tau < high)) {
-        return fail(std::string("BSplineFamily::Options::") + field + "[" + std::to_string(k) + "] = " + Describe(tau) +
-                    ". Violated: " + Describe(low) + " < knot < " + Describe(high) + " (inside the end span)");
+        return std::string("BSplineFamily::Options::") + field + "[" + std::to_string(k) + "] = " + Describe(tau) +
+               ". Violated: " + Describe(low) + " < knot < " + Describe(high) + " (inside the end span)";
       }
       for (std::size_t l = 0; l < k; ++l) {
         if ((*knots)[l] == tau) {
-          return fail(std::string("BSplineFamily::Options::") + field + "[" + std::to_string(k) +
-                      "] = " + Describe(tau) + ". Violated: distinct knots");
+          return std::string("BSplineFamily::Options::") + field + "[" + std::to_string(k) + "] = " + Describe(tau) +
+                 ". Violated: distinct knots";
         }
       }
     }
   }
-  if (symmetrize) {
-    if (left_clamp_order != right_clamp_order) {
-      return fail("BSplineFamily::Options::symmetrize with left_clamp_order = " + std::to_string(left_clamp_order) +
-                  ", right_clamp_order = " + std::to_string(right_clamp_order) + ". Violated: equal clamp orders");
-    }
-    const std::size_t last = breakpoints.size() - 1;
-    for (std::size_t k = 0; k <= last; ++k) {
-      if (std::abs(breakpoints[k] + breakpoints[last - k] - 1.0) > kMirrorTolerance) {
-        return fail("BSplineFamily::Options::symmetrize with breakpoints[" + std::to_string(k) +
-                    "] = " + Describe(breakpoints[k]) + ". Violated: mirror-symmetric mesh, x_k + x_{S-k} = 1");
-      }
-    }
-    bool mirrored = left_refinement.size() == right_refinement.size();
-    for (std::size_t k = 0; mirrored && k < left_refinement.size(); ++k) {
-      mirrored = std::abs(left_refinement[k] + right_refinement[k] - 1.0) <= kMirrorTolerance;
-    }
-    if (!mirrored) {
-      return fail("BSplineFamily::Options::symmetrize with " + std::to_string(left_refinement.size()) + " left and " +
-                  std::to_string(right_refinement.size()) +
-                  " right refinement knots. Violated: right_refinement[k] = 1 - left_refinement[k]");
+  return "";
+}
+
+// symmetrize: a mirror-symmetric mesh and refinement.
+std::string SymmetryProblem(const BSplineFamily::Options& options) {
+  if (!options.symmetrize) return "";
+  if (options.left_clamp_order != options.right_clamp_order) {
+    return "BSplineFamily::Options::symmetrize with left_clamp_order = " + std::to_string(options.left_clamp_order) +
+           ", right_clamp_order = " + std::to_string(options.right_clamp_order) + ". Violated: equal clamp orders";
+  }
+  const std::size_t last = options.breakpoints.size() - 1;
+  for (std::size_t k = 0; k <= last; ++k) {
+    if (std::abs(options.breakpoints[k] + options.breakpoints[last - k] - 1.0) > kMirrorTolerance) {
+      return "BSplineFamily::Options::symmetrize with breakpoints[" + std::to_string(k) +
+             "] = " + Describe(options.breakpoints[k]) + ". Violated: mirror-symmetric mesh, x_k + x_{S-k} = 1";
     }
   }
-  return true;
+  bool mirrored = options.left_refinement.size() == options.right_refinement.size();
+  for (std::size_t k = 0; mirrored && k < options.left_refinement.size(); ++k) {
+    mirrored = std::abs(options.left_refinement[k] + options.right_refinement[k] - 1.0) <= kMirrorTolerance;
+  }
+  if (!mirrored) {
+    return "BSplineFamily::Options::symmetrize with " + std::to_string(options.left_refinement.size()) + " left and " +
+           std::to_string(options.right_refinement.size()) +
+           " right refinement knots. Violated: right_refinement[k] = 1 - left_refinement[k]";
+  }
+  return "";
+}
+
+}  // namespace
+
+bool BSplineFamily::Options::IsValid(std::string* error) const {
+  // In order: the refinement rules read the mesh the first group checks.
+  std::string problem = MeshProblem(*this);
+  if (problem.empty()) problem = RefinementProblem(*this);
+  if (problem.empty()) problem = SymmetryProblem(*this);
+  if (problem.empty()) return true;
+  if (error) *error = problem;
+  return false;
 }
 
 BSplineFamily::BSplineFamily(Options options) : options_(std::move(options)) {
