@@ -97,9 +97,9 @@ LocusSettings ReadSettings(const po::variables_map& values, const Scene& scene) 
   }
   if (settings.vary == LocusParameter::kNu && !(settings.from > kMinPoissonRatio && settings.to < kMaxPoissonRatio)) {
     throw UsageError("--from/--to = " + FormatOptionValue(settings.from) + ".." + FormatOptionValue(settings.to) +
-                     ": nu must stay in -1 < nu < 0.5");
+                     ": nu must stay in " + CheckRange(FindOption(SceneOptionTable(), "plate.nu")));
   }
-  const double ds_max = OptionOr<double>(values, "locus.ds_max", (settings.to - settings.from) / 100.0);
+  const double ds_max = OptionOr<double>(values, "locus.ds_max", (settings.to - settings.from) / kLocusStepsPerRange);
   // The step policy's own bound (studies/locus_study.h); it also keeps ds_max > 0.
   const double smallest = SmallestLocusStepMax(settings.from, settings.to);
   if (!(ds_max >= smallest)) {
@@ -139,74 +139,52 @@ int CountPositiveLoads(const PencilFamily& family, double mu) {
   return result.success ? static_cast<int>((result.eigenvalues.array() > 0.0).count()) : 0;
 }
 
-}  // namespace
+po::options_description LocusCommandOptions() {
+  po::options_description options;
+  AddSceneOptions(&options);
+  AddOptionTable(LocusOptionTable(), &options);
+  options.add_options()("vary", po::value<std::string>(), "parameter to vary: r (rotation: R/a), c (b/a) or nu")(
+      "from", po::value<double>(), "start of its range")("to", po::value<double>(), "end of its range (> from)")(
+      "out", po::value<std::string>(), "output directory; must not exist unless --force")(
+      "force", po::bool_switch(), "replace an existing output directory");
+  return options;
+}
 
-int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
-  SceneSetup setup;
-  LocusSettings settings;
-  OptionSources sources;  // names the scene file line in a message about its value
-  try {
-    po::options_description options;
-    AddSceneOptions(&options);
-    AddOptionTable(LocusOptionTable(), &options);
-    options.add_options()("vary", po::value<std::string>(), "parameter to vary: r (rotation: R/a), c (b/a) or nu")(
-        "from", po::value<double>(), "start of its range")("to", po::value<double>(), "end of its range (> from)")(
-        "out", po::value<std::string>(), "output directory; must not exist unless --force")(
-        "force", po::bool_switch(), "replace an existing output directory");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, LocusCommandSpec(), options, io.out);
-    if (parsed.help_printed) return 0;
-    sources = parsed.sources;
-    setup = SceneSetupFromOptions(parsed.values);
-    settings = ReadSettings(parsed.values, setup.scene);
-  } catch (const UsageError& error) {
-    io.err << "platebif locus: " << sources.Describe(error) << "\n";
-    return kExitBadInput;
+// No ritz sizes: the discretization that certifies the followed critical
+// load at the scene's own parameters to the default tolerance
+// (studies/estimated_modes.h); the locus itself carries no estimate.
+// Returns an exit code, or -1 to go on with setup->ritz chosen.
+int ChooseLocusDiscretization(const LocusSettings& settings, const CommandIo& io, SceneSetup* setup) {
+  if (setup->ritz_sizes_given || setup->ritz.basis == RitzBasisKind::kPaper) return -1;
+  SceneSetup estimated_setup = *setup;
+  estimated_setup.mode_count = settings.locus.mode;
+  const EstimatedModes estimate =
+      EstimateModesToTolerance(estimated_setup, kDefaultTolerance, InterruptSignal::PendingPoll());
+  if (InterruptSignal::Pending()) {
+    io.err << "platebif locus: interrupted by " << InterruptSignal::PendingName()
+           << " while the discretization was chosen; nothing written\n";
+    return kExitInterrupted;
   }
+  if (estimate.status != EstimatedModes::Status::kFailed) setup->ritz = estimate.ritz;
+  if (estimate.status == EstimatedModes::Status::kNotReached) {
+    io.err << "platebif locus: warning: " << estimate.Describe() << " (at the scene's " << ToString(settings.vary)
+           << "; not estimated along the locus)\n";
+  }
+  return -1;
+}
 
-  if (!setup.ritz_sizes_given && setup.ritz.basis != RitzBasisKind::kPaper) {
-    // No ritz sizes: the discretization that certifies the followed
-    // critical load at the scene's own parameters to the default tolerance
-    // (studies/estimated_modes.h); the locus itself carries no estimate.
-    SceneSetup estimated_setup = setup;
-    estimated_setup.mode_count = settings.locus.mode;
-    const EstimatedModes estimate =
-        EstimateModesToTolerance(estimated_setup, kDefaultTolerance, InterruptSignal::PendingPoll());
-    if (InterruptSignal::Pending()) {
-      io.err << "platebif locus: interrupted by " << InterruptSignal::PendingName()
-             << " while the discretization was chosen; nothing written\n";
-      return kExitInterrupted;
-    }
-    if (estimate.status != EstimatedModes::Status::kFailed) setup.ritz = estimate.ritz;
-    if (estimate.status == EstimatedModes::Status::kNotReached) {
-      io.err << "platebif locus: warning: " << estimate.Describe() << " (at the scene's " << ToString(settings.vary)
-             << "; not estimated along the locus)\n";
-    }
-  }
-  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
-  if (settings.locus.mode > model.Size()) {
-    io.err << "platebif locus: "
-           << sources.Describe(UsageError("locus.mode", "locus.mode = " + std::to_string(settings.locus.mode) +
-                                                            ": must be <= n = " + std::to_string(model.Size()) +
-                                                            ", the size of the basis " + setup.ritz.Describe()))
-           << "\n";
-    return kExitBadInput;
-  }
-  const PlatePencilFamily family(model, settings.vary);
-  // Start where the mode exists: the scene's value, else the ends, else the middle.
-  double start = settings.start;
+// Start where the mode exists: the scene's value, else the ends, else the middle.
+double LocusStart(const PlatePencilFamily& family, const LocusSettings& settings) {
   for (const double candidate : {settings.start, settings.from, settings.to, 0.5 * (settings.from + settings.to)}) {
-    if (CountPositiveLoads(family, candidate) >= settings.locus.mode) {
-      start = candidate;
-      break;
-    }
+    if (CountPositiveLoads(family, candidate) >= settings.locus.mode) return candidate;
   }
-  StagingDirectory staging(settings.out);
-  std::string error;
-  if (!staging.Open(settings.force, &error)) {
-    io.err << "platebif locus: " << error << "\n";
-    return staging.refused() ? kExitBadInput : kExitFailure;
-  }
-  const InterruptSignal interrupt;
+  return settings.start;
+}
+
+// The locus from `start`; a signal in a part of the trace that does not poll
+// (event location) keeps what was traced and ends the run as asked.
+EigenvalueLocus::Result TraceLocus(const PlatePencilFamily& family, const LocusSettings& settings, double start,
+                                   const InterruptSignal& interrupt) {
   EigenvalueLocus::Options options = settings.locus;
   options.continuation.interrupt_requested = interrupt.Poll();
   options.kappa = [&family](const Eigen::VectorXd& v, double lambda, double mu) { return family.Kappa(v, lambda, mu); };
@@ -215,41 +193,94 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
   EigenvalueLocus::Result result = locus.Trace(start);
   if (result.summary.IsUsable() && interrupt.Requested() &&
       result.summary.status != EigenvalueLocus::Summary::Status::kInterrupted) {
-    // A signal in a part of the trace that does not poll (event location):
-    // what was traced is kept, and the run ends as asked.
     result.summary.status = EigenvalueLocus::Summary::Status::kInterrupted;
     result.summary.message = std::string("interrupted by ") + interrupt.SignalName();
   }
-  if (!result.summary.IsUsable()) {
-    io.err << "platebif locus: numerical failure, nothing written: " << result.summary.message << "\n";
-    return kExitNumerical;
-  }
+  return result;
+}
 
-  const Scene& scene = setup.scene;
-  const std::string name = ToString(settings.vary);
+// The physical load, the mode's parity and the one-mode reference along the locus.
+LocusPresentation MakeLocusPresentation(const Scene& scene, const LocusSettings& settings, const PlateModel& model) {
   LocusPresentation presentation;
-  presentation.parameter_name = name;
+  presentation.parameter_name = ToString(settings.vary);
   if (scene.has_physical_plate) {
-    presentation.physical = [&scene, &settings](double lambda, double mu) {
+    presentation.physical = [scene, vary = settings.vary](double lambda, double mu) {
       Scene at = scene;
-      if (settings.vary == LocusParameter::kNu) at.model.poisson_ratio = mu;
+      if (vary == LocusParameter::kNu) at.model.poisson_ratio = mu;
       return at.PhysicalLoad(lambda);
     };
   }
   presentation.parity = [&model](const Eigen::VectorXd& v) { return ToString(ClassifyEtaSymmetry(model.basis(), v)); };
-  presentation.reference = [&scene, &settings](double mu) {
+  presentation.reference = [scene, vary = settings.vary](double mu) {
     Scene at = scene;
-    if (settings.vary == LocusParameter::kR) at.model.hub_radius_ratio = mu;
+    if (vary == LocusParameter::kR) at.model.hub_radius_ratio = mu;
     const std::optional<double> estimate = at.OneModeCriticalLoad();
     return estimate ? *estimate : std::nan("");
   };
+  return presentation;
+}
 
+// summary.json "threshold" of a rotation locus in r (docs/model.md 6): the
+// one-mode threshold, the Ritz one and its convergence in nx, and the power
+// law near it; returns the report's line about it.
+std::string WriteThresholdJson(const PlatePencilFamily& family, const LocusSettings& settings, const PlateModel& model,
+                               JsonWriter* json_writer) {
+  JsonWriter& json = *json_writer;
+  json.Key("threshold");
+  json.BeginObject();
+  json.Field("one_mode", -1.0 / 9.0);
+  const double ritz = RitzSofteningThreshold(model);
+  json.Field("ritz", ritz);
+  json.Key("study");
+  json.BeginArray();
+  for (const int nx : {4, 8, 12, 16, 24, 32, 48}) {
+    json.BeginObject();
+    json.Field("nx", nx);
+    json.Field("r_star", ClampedStripSofteningThreshold(nx));
+    json.EndObject();
+  }
+  json.EndArray();
+  const double converged = ConvergedSofteningThreshold(40);
+  json.Field("converged", converged);
+  json.Field("converged_uncertainty", std::abs(converged - ConvergedSofteningThreshold(30)));
+  json.Field("converged_note",
+             "H^1 limit (pinned Legendre, 40 functions; uncertainty = difference to 30): the clamped Ritz "
+             "thresholds increase towards it through a root boundary layer");
+  // The window 3e-7 .. 1e-3 of the range: close enough for the simple zero of sigma to show.
+  const PowerLawFit fit =
+      FitCriticalLoadPowerLaw(family, ritz, -1.0, 1e-2 * (settings.to - settings.from), settings.locus.mode);
+  json.Key("asymptotic_law");
+  json.BeginObject();
+  json.Field("form", "lambda_c = prefactor * (r* - r)^(-exponent)");
+  json.Field("success", fit.success);
+  json.Field("exponent", fit.exponent);
+  json.Field("exponent_standard_error", fit.exponent_standard_error);
+  json.Field("prefactor", fit.prefactor);
+  json.Field("prefactor_relative_error", fit.prefactor_relative_error);
+  json.Field("r_squared", fit.r_squared);
+  json.Field("points", fit.points);
+  json.Field("distance_min", fit.distance_min);
+  json.Field("distance_max", fit.distance_max);
+  json.EndObject();
+  json.EndObject();
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "softening threshold r* = %.12g in this basis (one-mode -1/9 = %.6g, converged H^1 limit %.10g); "
+                "near it lambda_c = %.6g (r* - r)^-%.6f (+- %.1e, %d points)",
+                ritz, -1.0 / 9.0, converged, fit.prefactor, fit.exponent, fit.exponent_standard_error, fit.points);
+  return line;
+}
+
+std::string LocusSummaryJson(const SceneSetup& setup, const LocusSettings& settings, const PlateModel& model,
+                             const PlatePencilFamily& family, double start, const EigenvalueLocus::Result& result,
+                             const LocusPresentation& presentation, std::vector<std::string>* report) {
+  const Scene& scene = setup.scene;
   std::ostringstream summary;
   JsonWriter json(&summary);
   json.BeginObject();
   json.Field("schema", kJsonSchema);
   json.Field("command", "locus");
-  json.Field("vary", name);
+  json.Field("vary", presentation.parameter_name);
   json.Field("from", settings.from);
   json.Field("to", settings.to);
   json.Field("start", start);
@@ -261,71 +292,27 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
   WriteDiscretizationJson(setup.plate_model, setup.ritz, model.Size(), &json);
   WriteLocusEventsJson(result, presentation, &json);
   json.Field("file", "locus.csv");
-  std::vector<std::string> report;
   if (scene.kind == SceneKind::kRotation && settings.vary == LocusParameter::kR) {
-    // docs/model.md 6: the one-mode threshold, the Ritz one and its convergence in nx.
-    json.Key("threshold");
-    json.BeginObject();
-    json.Field("one_mode", -1.0 / 9.0);
-    const double ritz = RitzSofteningThreshold(model);
-    json.Field("ritz", ritz);
-    json.Key("study");
-    json.BeginArray();
-    for (const int nx : {4, 8, 12, 16, 24, 32, 48}) {
-      json.BeginObject();
-      json.Field("nx", nx);
-      json.Field("r_star", ClampedStripSofteningThreshold(nx));
-      json.EndObject();
-    }
-    json.EndArray();
-    const double converged = ConvergedSofteningThreshold(40);
-    json.Field("converged", converged);
-    json.Field("converged_uncertainty", std::abs(converged - ConvergedSofteningThreshold(30)));
-    json.Field("converged_note",
-               "H^1 limit (pinned Legendre, 40 functions; uncertainty = difference to 30): the clamped Ritz "
-               "thresholds increase towards it through a root boundary layer");
-    // The window 3e-7 .. 1e-3 of the range: close enough for the simple zero of sigma to show.
-    const PowerLawFit fit =
-        FitCriticalLoadPowerLaw(family, ritz, -1.0, 1e-2 * (settings.to - settings.from), settings.locus.mode);
-    json.Key("asymptotic_law");
-    json.BeginObject();
-    json.Field("form", "lambda_c = prefactor * (r* - r)^(-exponent)");
-    json.Field("success", fit.success);
-    json.Field("exponent", fit.exponent);
-    json.Field("exponent_standard_error", fit.exponent_standard_error);
-    json.Field("prefactor", fit.prefactor);
-    json.Field("prefactor_relative_error", fit.prefactor_relative_error);
-    json.Field("r_squared", fit.r_squared);
-    json.Field("points", fit.points);
-    json.Field("distance_min", fit.distance_min);
-    json.Field("distance_max", fit.distance_max);
-    json.EndObject();
-    json.EndObject();
-    char line[256];
-    std::snprintf(line, sizeof(line),
-                  "softening threshold r* = %.12g in this basis (one-mode -1/9 = %.6g, converged H^1 limit %.10g); "
-                  "near it lambda_c = %.6g (r* - r)^-%.6f (+- %.1e, %d points)",
-                  ritz, -1.0 / 9.0, converged, fit.prefactor, fit.exponent, fit.exponent_standard_error, fit.points);
-    report.push_back(line);
+    report->push_back(WriteThresholdJson(family, settings, model, &json));
   }
   json.EndObject();
   summary << "\n";
+  return summary.str();
+}
 
-  if (!WriteFileAtomically(staging.path() + "/locus.csv", LocusCsv(result, presentation), &error) ||
-      !WriteFileAtomically(staging.path() + "/summary.json", summary.str(), &error) || !staging.Commit(&error)) {
-    io.err << "platebif locus: cannot write: " << error << "\n";
-    return kExitFailure;
-  }
+// The report on stdout and the exit code: interrupted, incomplete (said loudly) or complete.
+int FinishLocus(const EigenvalueLocus::Result& result, const std::string& name, const std::vector<std::string>& report,
+                const InterruptSignal& interrupt, const std::string& target, const CommandIo& io) {
   io.out << Printf("%s\n", result.summary.BriefReport().c_str());
   for (const LocusEvent& event : result.events) {
     io.out << Printf("  %-17s at %s = %.15g (precision %.1e)%s\n", ToString(event.type).c_str(), name.c_str(), event.mu,
                      event.precision, event.converged ? "" : " NOT CONVERGED");
   }
   for (const std::string& line : report) io.out << Printf("  %s\n", line.c_str());
-  io.out << Printf("locus written to %s\n", staging.target().c_str());
+  io.out << Printf("locus written to %s\n", target.c_str());
   if (result.summary.status == EigenvalueLocus::Summary::Status::kInterrupted) {
     io.err << "platebif locus: interrupted by " << interrupt.SignalName() << ": the locus traced until then is in "
-           << staging.target() << " (summary.json status \"interrupted\")\n";
+           << target << " (summary.json status \"interrupted\")\n";
     return kExitInterrupted;
   }
   if (result.summary.status == EigenvalueLocus::Summary::Status::kIncomplete) {
@@ -333,6 +320,57 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
            << result.summary.message << "\n";
   }
   return kExitSuccess;
+}
+
+}  // namespace
+
+int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
+  SceneSetup setup;
+  LocusSettings settings;
+  OptionSources sources;  // names the scene file line in a message about its value
+  try {
+    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, LocusCommandSpec(), LocusCommandOptions(), io.out);
+    if (parsed.help_printed) return 0;
+    sources = parsed.sources;
+    setup = SceneSetupFromOptions(parsed.values);
+    settings = ReadSettings(parsed.values, setup.scene);
+  } catch (const UsageError& error) {
+    io.err << "platebif locus: " << sources.Describe(error) << "\n";
+    return kExitBadInput;
+  }
+  if (const int exit_code = ChooseLocusDiscretization(settings, io, &setup); exit_code >= 0) return exit_code;
+  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
+  if (settings.locus.mode > model.Size()) {
+    io.err << "platebif locus: "
+           << sources.Describe(UsageError("locus.mode", "locus.mode = " + std::to_string(settings.locus.mode) +
+                                                            ": must be <= n = " + std::to_string(model.Size()) +
+                                                            ", the size of the basis " + setup.ritz.Describe()))
+           << "\n";
+    return kExitBadInput;
+  }
+  const PlatePencilFamily family(model, settings.vary);
+  const double start = LocusStart(family, settings);
+  StagingDirectory staging(settings.out);
+  std::string error;
+  if (!staging.Open(settings.force, &error)) {
+    io.err << "platebif locus: " << error << "\n";
+    return staging.refused() ? kExitBadInput : kExitFailure;
+  }
+  const InterruptSignal interrupt;
+  const EigenvalueLocus::Result result = TraceLocus(family, settings, start, interrupt);
+  if (!result.summary.IsUsable()) {
+    io.err << "platebif locus: numerical failure, nothing written: " << result.summary.message << "\n";
+    return kExitNumerical;
+  }
+  const LocusPresentation presentation = MakeLocusPresentation(setup.scene, settings, model);
+  std::vector<std::string> report;
+  const std::string summary = LocusSummaryJson(setup, settings, model, family, start, result, presentation, &report);
+  if (!WriteFileAtomically(staging.path() + "/locus.csv", LocusCsv(result, presentation), &error) ||
+      !WriteFileAtomically(staging.path() + "/summary.json", summary, &error) || !staging.Commit(&error)) {
+    io.err << "platebif locus: cannot write: " << error << "\n";
+    return kExitFailure;
+  }
+  return FinishLocus(result, presentation.parameter_name, report, interrupt, staging.target(), io);
 }
 
 }  // namespace platebif

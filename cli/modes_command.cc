@@ -13,6 +13,7 @@
 #include "output/shape_sets.h"
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
+#include "settings/option_table.h"
 #include "settings/option_values.h"
 #include "settings/scene_file.h"
 #include "settings/scene_options.h"
@@ -44,41 +45,68 @@ int ModesInterrupted(std::ostream& err) {
   return kExitInterrupted;
 }
 
-}  // namespace
-
-int RunModesCommand(int argc, char** argv, const CommandIo& io) {
+// What the command line asks of modes.
+struct ModesRequest {
   ModesReport report;
   bool json = false;
   std::optional<double> tolerance;
   std::string shapes_directory;
   ShapeGrid grid;
+};
+
+// Fills *request; false when --help was printed. Throws UsageError
+// (*sources names the scene file line).
+bool ParseModesRequest(int argc, char** argv, const CommandIo& io, ModesRequest* request, OptionSources* sources) {
+  boost::program_options::options_description options;
+  AddSceneOptions(&options);
+  AddToleranceOption(&options);
+  options.add_options()("shapes", boost::program_options::value<std::string>(),
+                        "write W(xi, eta) of every vibration and critical mode into DIR as CSV, VTK and coefficients "
+                        "(docs/shapes.md)")(
+      "output.grid", boost::program_options::value<std::string>(),
+      (FindOption(TraceOptionTable(), "output.grid").help + "; command line only for modes").c_str());
+  const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ModesCommandSpec(), options, io.out);
+  if (parsed.help_printed) return false;
+  *sources = parsed.sources;
+  request->json = parsed.json;
+  request->report.setup = SceneSetupFromOptions(parsed.values);
+  request->shapes_directory = OptionOr<std::string>(parsed.values, "shapes", "");
+  request->grid = DefaultShapeGrid(request->report.setup.scene.model.aspect_ratio);
+  if (const auto text = GivenOption<std::string>(parsed.values, "output.grid")) {
+    std::string error;
+    if (!ParseShapeGrid(*text, &request->grid, &error)) throw UsageError("output.grid", error);
+  }
+  request->tolerance = ToleranceFromOptions(parsed.values, request->report.setup);
+  return true;
+}
+
+// The mode shapes of a full solve at the estimate's discretization, with
+// their characters, beside the estimate's values.
+void AttachShapes(const PlateModel& model, const TrivialStateModes& shapes, ModesReport* report) {
+  if (!shapes.success) return;
+  for (size_t k = 0; k < shapes.frequencies.size() && k < report->modes.frequencies.size(); ++k) {
+    report->modes.frequencies[k].shape = shapes.frequencies[k].shape;
+    report->frequency_characters.push_back(CharacterizeMode(model.basis(), shapes.frequencies[k].shape));
+  }
+  for (size_t k = 0; k < shapes.critical_loads.size() && k < report->modes.critical_loads.size(); ++k) {
+    report->modes.critical_loads[k].shape = shapes.critical_loads[k].shape;
+    report->critical_characters.push_back(CharacterizeMode(model.basis(), shapes.critical_loads[k].shape));
+  }
+}
+
+}  // namespace
+
+int RunModesCommand(int argc, char** argv, const CommandIo& io) {
+  ModesRequest request;
   OptionSources sources;  // names the scene file line in a message about its value
   try {
-    boost::program_options::options_description options;
-    AddSceneOptions(&options);
-    AddToleranceOption(&options);
-    options.add_options()("shapes", boost::program_options::value<std::string>(),
-                          "write W(xi, eta) of every vibration and critical mode into DIR as CSV, VTK and coefficients "
-                          "(docs/shapes.md)")(
-        "output.grid", boost::program_options::value<std::string>(),
-        "shape files' grid 'NX, NY' (points along xi and eta, 2..1001); default 41 along xi and "
-        "1 + 40 c (5..161) along eta; command line only for modes");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, ModesCommandSpec(), options, io.out);
-    if (parsed.help_printed) return 0;
-    sources = parsed.sources;
-    json = parsed.json;
-    report.setup = SceneSetupFromOptions(parsed.values);
-    shapes_directory = OptionOr<std::string>(parsed.values, "shapes", "");
-    grid = DefaultShapeGrid(report.setup.scene.model.aspect_ratio);
-    if (const auto text = GivenOption<std::string>(parsed.values, "output.grid")) {
-      std::string error;
-      if (!ParseShapeGrid(*text, &grid, &error)) throw UsageError("output.grid", error);
-    }
-    tolerance = ToleranceFromOptions(parsed.values, report.setup);
+    if (!ParseModesRequest(argc, argv, io, &request, &sources)) return 0;
   } catch (const UsageError& error) {
     io.err << "platebif modes: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
+  ModesReport& report = request.report;
+  const std::string& shapes_directory = request.shapes_directory;
   // --shapes DIR is an output directory (io/atomic_file.h), refused before the
   // work when it is a file or a directory platebif did not write; written
   // whole into a hidden sibling and renamed into place.
@@ -94,7 +122,7 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
   // --tol, the default tolerance, or the scene's own ritz sizes.
   // The runs, their assembly and their eigensolves poll the signal (main holds the handler).
   const InterruptPoll interrupted = InterruptSignal::PendingPoll();
-  report.estimate = EstimateModes(report.setup, tolerance, interrupted);
+  report.estimate = EstimateModes(report.setup, request.tolerance, interrupted);
   InterruptSignal::SignalHereIfTesting("direct");
   if (InterruptSignal::Pending()) return ModesInterrupted(io.err);
   if (report.estimate.status == EstimatedModes::Status::kFailed) {
@@ -115,18 +143,9 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
       ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count, interrupted);
   InterruptSignal::SignalHereIfTesting("shapes");
   if (InterruptSignal::Pending()) return ModesInterrupted(io.err);
-  if (shapes.success) {
-    for (size_t k = 0; k < shapes.frequencies.size() && k < report.modes.frequencies.size(); ++k) {
-      report.modes.frequencies[k].shape = shapes.frequencies[k].shape;
-      report.frequency_characters.push_back(CharacterizeMode(model.basis(), shapes.frequencies[k].shape));
-    }
-    for (size_t k = 0; k < shapes.critical_loads.size() && k < report.modes.critical_loads.size(); ++k) {
-      report.modes.critical_loads[k].shape = shapes.critical_loads[k].shape;
-      report.critical_characters.push_back(CharacterizeMode(model.basis(), shapes.critical_loads[k].shape));
-    }
-  }
+  AttachShapes(model, shapes, &report);
   if (!shapes_directory.empty()) {
-    const ShapeWriter writer(report.setup.scene, report.setup.ritz, model.basis(), grid);
+    const ShapeWriter writer(report.setup.scene, report.setup.ritz, model.basis(), request.grid);
     std::string error;
     if (!writer.WriteAll(shapes_staging->path(), StraightPlateShapes(report.modes, report.setup.scene.load), &error) ||
         !shapes_staging->Commit(&error)) {
@@ -134,7 +153,7 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
       return kExitFailure;
     }
   }
-  if (json) {
+  if (request.json) {
     WriteModesJson(report, io.out);
   } else {
     WriteModesText(report, io.out);

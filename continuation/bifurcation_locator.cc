@@ -54,7 +54,7 @@ bool BifurcationLocator::Options::IsValid(std::string* error, std::string* field
     if (field) *field = name;
     return false;
   };
-  if (!(tolerance >= 1e-14 && tolerance <= 1e-2)) return fail("tolerance", tolerance, "1e-14 <= tolerance <= 1e-2");
+  if (!IsLocationTolerance(tolerance)) return fail("tolerance", tolerance, LocationToleranceRange("tolerance"));
   if (max_iterations < 4) return fail("max_iterations", max_iterations, "max_iterations >= 4");
   if (!(derivative_step > 0.0 && std::isfinite(derivative_step))) {
     return fail("derivative_step", derivative_step, "derivative_step > 0");

@@ -93,10 +93,11 @@ bool EigenvalueLocus::Options::IsValid(std::string* error, std::string* field) c
     if (field) *field = "mode";
     return false;
   }
-  // Below 1e-14 a relative bracket in mu is within a few rounding units.
-  if (!(tolerance >= 1e-14 && tolerance <= 1e-2)) {
-    if (error)
-      *error = "EigenvalueLocus::Options::tolerance = " + Report(tolerance) + ". Violated: 1e-14 <= tolerance <= 1e-2";
+  if (!IsLocationTolerance(tolerance)) {
+    if (error) {
+      *error = "EigenvalueLocus::Options::tolerance = " + Report(tolerance) +
+               ". Violated: " + LocationToleranceRange("tolerance");
+    }
     if (field) *field = "tolerance";
     return false;
   }

@@ -1,6 +1,16 @@
 #include "continuation/location_status.h"
 
+#include "io/report_format.h"
+
 namespace platebif {
+
+std::string LocationToleranceRange(const std::string& name) {
+  return FormatShortest(kMinLocationTolerance) + " <= " + name + " <= " + FormatShortest(kMaxLocationTolerance);
+}
+
+bool IsLocationTolerance(double tolerance) {
+  return tolerance >= kMinLocationTolerance && tolerance <= kMaxLocationTolerance;
+}
 
 std::string ToString(LocationStatus status) {
   switch (status) {

@@ -5,6 +5,15 @@
 
 namespace platebif {
 
+// The range of a location tolerance, relative in the located parameter
+// (BifurcationLocator::Options, EigenvalueLocus::Options): below 1e-14 a
+// relative bracket is within a few rounding units.
+inline constexpr double kMinLocationTolerance = 1e-14;
+inline constexpr double kMaxLocationTolerance = 1e-2;
+// "1e-14 <= name <= 0.01": the rule in words, for messages and --help.
+std::string LocationToleranceRange(const std::string& name);
+bool IsLocationTolerance(double tolerance);
+
 // How locating a point of a branch ended: a special point (the sign change
 // of an eigenvalue between two points), a user point at a named load, or an
 // event along a locus. Beside it, a message says in words why a point is not

@@ -38,14 +38,16 @@ bool RitzSettings::IsValid(std::string* error) const {
   };
   if (nx < 1) return fail("ritz.nx = " + std::to_string(nx) + ": must be an integer >= 1");
   if (ny < 1) return fail("ritz.ny = " + std::to_string(ny) + ": must be an integer >= 1");
-  if (nx > 200) return fail("ritz.nx = " + std::to_string(nx) + ": must be <= 200");
-  if (ny > 200) return fail("ritz.ny = " + std::to_string(ny) + ": must be <= 200");
+  const std::string most = std::to_string(kMaxRitzFunctions);
+  if (nx > kMaxRitzFunctions) return fail("ritz.nx = " + std::to_string(nx) + ": must be <= " + most);
+  if (ny > kMaxRitzFunctions) return fail("ritz.ny = " + std::to_string(ny) + ": must be <= " + most);
   if (basis == RitzBasisKind::kPaper && nx != 1) {
     return fail("ritz.nx = " + std::to_string(nx) +
                 ": the paper basis is the single assumed mode, so ritz.nx must be 1");
   }
-  if (degree != 0 && (degree < 2 || degree > 20)) {
-    return fail("ritz.degree = " + std::to_string(degree) + ": must be 0 (default) or 2..20");
+  if (degree != 0 && (degree < kGradedMinDegree || degree > kGradedMaxDegree)) {
+    return fail("ritz.degree = " + std::to_string(degree) + ": must be 0 (default) or " +
+                std::to_string(kGradedMinDegree) + ".." + std::to_string(kGradedMaxDegree));
   }
   if (!(grading == 0.0 || (grading > 0.0 && grading < 1.0))) {
     return fail("ritz.grading = " + FormatForReport(grading, 17) + ": must be 0 (default) or 0 < grading < 1");

@@ -30,6 +30,11 @@ bool FromString(const std::string& name, RitzBasisKind* kind);
 
 // Defaults of the graded basis, chosen by measurement (docs/graded_basis.md).
 inline constexpr int kGradedDefaultDegree = 8;
+// ritz.degree's range when given (0 means kGradedDefaultDegree).
+inline constexpr int kGradedMinDegree = 2;
+inline constexpr int kGradedMaxDegree = 20;
+// The largest ritz.nx and ritz.ny (RitzSettings::IsValid).
+inline constexpr int kMaxRitzFunctions = 200;
 inline constexpr double kGradedDefaultGrading = 0.6;
 // The enriched basis allows nx, ny up to this. Its corner functions come
 // within ~1e-6 (relative, L2) of the polynomials at 16 x 16; with the

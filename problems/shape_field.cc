@@ -8,7 +8,6 @@
 namespace platebif {
 namespace {
 
-constexpr int kMaxGridPoints = 1001;
 constexpr int kEdgeSamples = 801;
 // Below this fraction of the edge's max |W| a sample has no sign: rounding
 // at a nodal line, the root's W ~ xi^2, and the clamped-free corner's own
@@ -50,19 +49,20 @@ std::string Ordinal(int k) {
 }  // namespace
 
 bool ShapeGrid::IsValid(std::string* error) const {
-  if (nx >= 2 && nx <= kMaxGridPoints && ny >= 2 && ny <= kMaxGridPoints) return true;
+  if (nx >= kMinGridPoints && nx <= kMaxGridPoints && ny >= kMinGridPoints && ny <= kMaxGridPoints) return true;
   if (error) {
-    *error = "output.grid = " + std::to_string(nx) + ", " + std::to_string(ny) +
-             ": NX and NY must be integers with 2 <= NX, NY <= " + std::to_string(kMaxGridPoints);
+    *error = "output.grid = " + std::to_string(nx) + ", " + std::to_string(ny) + ": NX and NY must be integers with " +
+             std::to_string(kMinGridPoints) + " <= NX, NY <= " + std::to_string(kMaxGridPoints);
   }
   return false;
 }
 
 ShapeGrid DefaultShapeGrid(double aspect_ratio) {
   ShapeGrid grid;
-  grid.nx = 41;
-  const double along = std::isfinite(aspect_ratio) ? 1.0 + std::round(40.0 * aspect_ratio) : 21.0;
-  grid.ny = static_cast<int>(std::clamp(along, 5.0, 161.0));
+  grid.nx = kDefaultGridAlongXi;
+  const double along =
+      std::isfinite(aspect_ratio) ? 1.0 + std::round(kDefaultGridPerAspect * aspect_ratio) : ShapeGrid().ny;
+  grid.ny = static_cast<int>(std::clamp<double>(along, kMinDefaultGridAlongEta, kMaxDefaultGridAlongEta));
   return grid;
 }
 
@@ -83,8 +83,8 @@ bool ParseShapeGrid(const std::string& text, ShapeGrid* grid, std::string* error
   }
   if (ok && too_long) {
     if (error) {
-      *error = "output.grid = " + text +
-               ": NX and NY must be integers with 2 <= NX, NY <= " + std::to_string(kMaxGridPoints);
+      *error = "output.grid = " + text + ": NX and NY must be integers with " + std::to_string(kMinGridPoints) +
+               " <= NX, NY <= " + std::to_string(kMaxGridPoints);
     }
     return false;
   }

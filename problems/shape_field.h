@@ -10,10 +10,18 @@
 
 namespace platebif {
 
+// output.grid's bounds and default (DefaultShapeGrid).
+inline constexpr int kMinGridPoints = 2;
+inline constexpr int kMaxGridPoints = 1001;
+inline constexpr int kDefaultGridAlongXi = 41;
+inline constexpr double kDefaultGridPerAspect = 40.0;  // 1 + round(40 c) along eta
+inline constexpr int kMinDefaultGridAlongEta = 5;
+inline constexpr int kMaxDefaultGridAlongEta = 161;
+
 // The sampling grid of a written shape (output.grid = NX, NY): xi_i = i / (NX - 1),
 // eta_j = j / (NY - 1), both ends included.
 struct ShapeGrid {
-  int nx = 41;  // points along xi (root to tip), 2..1001
+  int nx = kDefaultGridAlongXi;  // points along xi (root to tip), 2..1001
   int ny = 21;  // points along eta, 2..1001
   // Messages name output.grid, the value and the rule.
   bool IsValid(std::string* error) const;

@@ -4,8 +4,11 @@
 #include <string>
 
 #include "continuation/eigenvalue_locus.h"
+#include "continuation/location_status.h"
 #include "io/report_format.h"
+#include "problems/plate_basis.h"
 #include "problems/plate_model.h"
+#include "problems/shape_field.h"
 #include "settings/scene_file.h"
 #include "settings/trace_settings.h"
 
@@ -19,84 +22,117 @@ std::string Text(bool value) { return value ? "true" : "false"; }
 constexpr const char* kPlateCaption = "Plate (physical: all of a, b, h, E, rho; or dimensionless: c; nu in both)";
 constexpr const char* kMotionCaption =
     "Motion (translation: A or p; rotation: R or r, and Omega or gamma2; rest: none)";
+constexpr const char* kRitzCaption = "Ritz discretization";
 constexpr const char* kPositiveRule = "must be finite and > 0";
 
 OptionSpec Positive(const char* name, const char* help) {
-  return {name, OptionType::kReal, "", help, kPositiveRule, OptionCheck::kPositive, 0.0, 0.0, "", kPlateCaption};
+  return {name, OptionType::kReal, "", help, "", OptionCheck::kPositive, 0.0, 0.0, "", kPlateCaption};
 }
 
 OptionSpec FiniteMotion(const char* name, const char* help) {
-  return {name, OptionType::kReal, "", help, "must be finite", OptionCheck::kFinite, 0.0, 0.0, "", kMotionCaption};
+  return {name, OptionType::kReal, "", help, "", OptionCheck::kFinite, 0.0, 0.0, "", kMotionCaption};
+}
+
+OptionSpec With(OptionSpec spec, const std::string& range, const std::string& default_note) {
+  spec.range = range;
+  spec.default_note = default_note;
+  return spec;
+}
+
+// help; allowed values; derived default: the one place --help text gets its
+// numbers, and the rule of a table-owned check made from the same data.
+OptionTable Finished(OptionTable table) {
+  for (OptionSpec& spec : table) {
+    if (spec.check != OptionCheck::kNone) {
+      spec.range = CheckRange(spec);
+      spec.rule = CheckRule(spec);
+    }
+    if (!spec.range.empty()) spec.help += "; " + spec.range;
+    if (!spec.default_note.empty()) spec.help += "; " + spec.default_note;
+  }
+  return table;
 }
 
 OptionTable MakeSceneOptionTable() {
   const SceneSetup defaults;
   const RitzSettings& ritz = defaults.ritz;
-  const double nu = defaults.scene.model.poisson_ratio;
-  OptionTable table = {
+  const std::string most = Text(kMaxRitzFunctions);
+  OptionSpec nu = {"plate.nu",
+                   OptionType::kReal,
+                   Text(defaults.scene.model.poisson_ratio),
+                   "Poisson's ratio nu [-]",
+                   "",
+                   OptionCheck::kOpenRange,
+                   kMinPoissonRatio,
+                   kMaxPoissonRatio,
+                   "",
+                   kPlateCaption};
+  nu.symbol = "nu";
+  return Finished({
       {"scene.kind", OptionType::kWord, ToString(defaults.scene.kind),
        "steady overall motion of the hub (docs/model.md 1): rest | translation | rotation", "", OptionCheck::kNone, 0.0,
        0.0, "", "Scene"},
-      Positive("plate.a", "length a [m], clamped root to free tip; finite, > 0"),
-      Positive("plate.b", "width b [m]; finite, > 0; not with plate.c"),
-      Positive("plate.h", "thickness h [m]; finite, > 0"),
-      Positive("plate.E", "Young's modulus E [Pa]; finite, > 0"),
-      Positive("plate.rho", "density rho [kg/m^3]; finite, > 0"),
-      {"plate.nu", OptionType::kReal, Text(nu), "Poisson's ratio nu [-]; -1 < nu < 0.5", "must satisfy -1 < nu < 0.5",
-       OptionCheck::kOpenRange, kMinPoissonRatio, kMaxPoissonRatio, "", kPlateCaption},
+      Positive("plate.a", "length a [m], clamped root to free tip"),
+      Positive("plate.b", "width b [m], not with plate.c"),
+      Positive("plate.h", "thickness h [m]"),
+      Positive("plate.E", "Young's modulus E [Pa]"),
+      Positive("plate.rho", "density rho [kg/m^3]"),
+      nu,
       {"plate.model", OptionType::kWord, ToString(defaults.plate_model),
        "what the deflection depends on (docs/model.md 3): plate (W(xi, eta), the plate of aspect ratio c) | "
        "strip (W(xi) alone: cylindrical bending, the wide-plate limit; c and nu drop out); ritz.basis = paper "
        "implies strip",
        "", OptionCheck::kNone, 0.0, 0.0, "", kPlateCaption},
-      Positive("plate.c",
-               "aspect ratio c = b / a [-]; finite, > 0; default 1 (plate.b / plate.a for a physical plate)"),
+      With(Positive("plate.c", "aspect ratio c = b / a [-]"), "",
+           "default " + Text(defaults.scene.model.aspect_ratio) + " (plate.b / plate.a for a physical plate)"),
       FiniteMotion("motion.A",
-                   "hub acceleration A [m/s^2] along +x, root to tip (translation; needs a physical plate); finite"),
-      FiniteMotion("motion.p", "dimensionless acceleration p = rho h A a^3 / D [-] (translation); finite; default 0"),
+                   "hub acceleration A [m/s^2] along +x, root to tip (translation; needs a physical plate)"),
+      With(FiniteMotion("motion.p", "dimensionless acceleration p = rho h A a^3 / D [-] (translation)"), "",
+           "default " + Text(defaults.scene.load)),
       FiniteMotion("motion.R",
                    "signed hub radius R [m] (rotation; needs a physical plate): > 0 external, < 0 internal "
-                   "cantilever; finite"),
-      FiniteMotion("motion.r", "hub radius ratio r = R / a [-] (rotation); finite; default 0"),
-      FiniteMotion("motion.Omega", "spin rate Omega [rad/s] (rotation; needs a physical plate); finite"),
-      {"motion.gamma2", OptionType::kReal, "",
-       "dimensionless spin gamma^2 = rho h Omega^2 a^4 / D [-] (rotation); finite, >= 0; default 0",
-       "must be finite and >= 0 (gamma^2 = rho h Omega^2 a^4 / D)", OptionCheck::kNonNegative, 0.0, 0.0, "",
-       kMotionCaption},
+                   "cantilever"),
+      With(FiniteMotion("motion.r", "hub radius ratio r = R / a [-] (rotation)"), "",
+           "default " + Text(defaults.scene.model.hub_radius_ratio)),
+      FiniteMotion("motion.Omega", "spin rate Omega [rad/s] (rotation; needs a physical plate)"),
+      With({"motion.gamma2", OptionType::kReal, "", "dimensionless spin gamma^2 = rho h Omega^2 a^4 / D [-] (rotation)",
+            "", OptionCheck::kNonNegative, 0.0, 0.0, "", kMotionCaption},
+           "", "default " + Text(defaults.scene.load)),
       {"ritz.basis", OptionType::kWord, ToString(ritz.basis),
        "xi family: legendre (clamped-free integrated Legendre polynomials) | paper (the single "
        "assumed mode xi^4 - 4 xi^3 + 6 xi^2 of docs/model.md 4) | graded (splines graded towards the "
        "clamped-free corners, docs/graded_basis.md) | enriched (legendre plus the Williams corner "
        "functions of the clamped-free corners, nx, ny <= 14; the fast route to p_c, docs/graded_basis.md)",
-       "", OptionCheck::kNone, 0.0, 0.0, "", "Ritz discretization"},
+       "", OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
       // ritz.nx, ritz.ny, ritz.degree, ritz.grading: RitzSettings::IsValid
-      // states their rules in option names (problems/plate_basis.h).
-      {"ritz.nx", OptionType::kInteger, "",
-       "functions along xi (root to tip), 1 to 200 (must be 1 for paper); default: chosen from --tol", "",
-       OptionCheck::kNone, 0.0, 0.0, "", "Ritz discretization"},
-      {"ritz.ny", OptionType::kInteger, "",
-       "functions along eta before the symmetry selection, 2 to 200 for a plate (1 for the strip); "
-       "default: chosen from --tol (ritz.nx when only ritz.nx is given)",
-       "", OptionCheck::kNone, 0.0, 0.0, "", "Ritz discretization"},
+      // states their rules in option names (problems/plate_basis.h); the
+      // ranges here are made from its constants.
+      With({"ritz.nx", OptionType::kInteger, "", "functions along xi (root to tip)", "", OptionCheck::kNone, 0.0, 0.0,
+            "", kRitzCaption},
+           "1 to " + most + " (must be 1 for paper)", "default: chosen from --tol"),
+      With({"ritz.ny", OptionType::kInteger, "", "functions along eta before the symmetry selection", "",
+            OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
+           "2 to " + most + " for a plate (1 for the strip)",
+           "default: chosen from --tol (ritz.nx when only ritz.nx is given)"),
       {"ritz.symmetry", OptionType::kWord, ToString(ritz.symmetry),
        "eta-parity subspace: all | symmetric | antisymmetric (needs ritz.ny >= 2)", "", OptionCheck::kNone, 0.0, 0.0,
-       "", "Ritz discretization"},
-      {"ritz.degree", OptionType::kInteger, Text(ritz.degree),
-       "graded basis: spline degree, 2 to 20; 0 is the default (8)", "", OptionCheck::kNone, 0.0, 0.0, "",
-       "Ritz discretization"},
-      {"ritz.grading", OptionType::kReal, Text(ritz.grading),
-       "graded basis: length ratio of neighbouring spans towards the corners, 0 < ratio < 1; 0 is the "
-       "default (0.6)",
-       "", OptionCheck::kNone, 0.0, 0.0, "", "Ritz discretization"},
+       "", kRitzCaption},
+      With({"ritz.degree", OptionType::kInteger, Text(ritz.degree), "graded basis: spline degree", "",
+            OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
+           Text(kGradedMinDegree) + " to " + Text(kGradedMaxDegree),
+           Text(ritz.degree) + " is the default (" + Text(kGradedDefaultDegree) + ")"),
+      With({"ritz.grading", OptionType::kReal, Text(ritz.grading),
+            "graded basis: length ratio of neighbouring spans towards the corners", "", OptionCheck::kNone, 0.0, 0.0,
+            "", kRitzCaption},
+           "0 < ratio < 1", Text(ritz.grading) + " is the default (" + Text(kGradedDefaultGrading) + ")"),
       {"modes.count", OptionType::kInteger, Text(defaults.mode_count),
-       "how many natural frequencies and critical loads to report; >= 1 (at most the basis size)",
-       "must be an integer >= 1", OptionCheck::kAtLeast, 1.0, 0.0, "", "Modes"},
-  };
-  return table;
+       "how many natural frequencies and critical loads to report (at most the basis size)", "", OptionCheck::kAtLeast,
+       1.0, 0.0, "", "Modes"},
+  });
 }
 
 OptionSpec Continuation(const char* name, OptionType type, const std::string& default_text, const char* help,
-                        const char* rule, const char* field) {
+                        const std::string& rule, const char* field) {
   return {name, type, default_text, help, rule, OptionCheck::kNone, 0.0, 0.0, field, ""};
 }
 
@@ -107,38 +143,47 @@ OptionTable MakeTraceOptionTable() {
   const KinsolNewton::Options& newton = steps.newton;
   constexpr OptionType kReal = OptionType::kReal, kInteger = OptionType::kInteger, kFlag = OptionType::kFlag,
                        kWord = OptionType::kWord;
-  return {
-      Continuation("continuation.parameter", kWord, "",
-                   "load to continue in: p | A [m/s^2] (translation), gamma2 | Omega [rad/s] (rotation); "
-                   "default p or gamma2",
-                   "", ""),
+  const std::string tolerance = LocationToleranceRange("tol");
+  const std::string grid_points = Text(kMinGridPoints) + ".." + Text(kMaxGridPoints);
+  return Finished({
+      With(Continuation("continuation.parameter", kWord, "",
+                        "load to continue in: p | A [m/s^2] (translation), gamma2 | Omega [rad/s] (rotation)", "", ""),
+           "", "default p or gamma2"),
       Continuation("continuation.from", kReal, Text(defaults.from),
                    "start of the load range, in continuation.parameter's units", "", ""),
-      Continuation("continuation.to", kReal, "",
-                   "end of the load range, in continuation.parameter's units; default: twice the first critical "
-                   "load of the trivial branch (direct eigen solve), or lambda = 100 if it has none",
-                   "", ""),
-      Continuation("continuation.tol", kReal, Text(builder.location.tolerance),
-                   "relative location tolerance of special points in lambda, 1e-14 <= tol <= 1e-2",
-                   "must satisfy 1e-14 <= tol <= 1e-2", "location.tolerance"),
-      Continuation("continuation.ds", kReal, "",
-                   "first arclength step in (W/h, lambda); default (lambda_to - lambda_from) / 50",
-                   "must be >= continuation.ds_min", "continuation.ds_initial"),
+      With(Continuation("continuation.to", kReal, "", "end of the load range, in continuation.parameter's units", "",
+                        ""),
+           "",
+           "default: " + Text(kRangeOverFirstCriticalLoad) +
+               " x the first critical load of the trivial branch (direct eigen solve), or lambda = " +
+               Text(kLambdaToWithoutCriticalLoad) + " if it has none"),
+      With(Continuation("continuation.tol", kReal, Text(builder.location.tolerance),
+                        "relative location tolerance of special points in lambda", "must satisfy " + tolerance,
+                        "location.tolerance"),
+           tolerance, ""),
+      With(Continuation("continuation.ds", kReal, "", "first arclength step in (W/h, lambda)",
+                        "must be >= continuation.ds_min", "continuation.ds_initial"),
+           "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeInitial)),
       Continuation("continuation.ds_min", kReal, Text(steps.ds_min),
                    "smallest step; a corrector failing at it ends the branch", kPositiveRule, "continuation.ds_min"),
-      Continuation("continuation.ds_max", kReal, "", "largest step; default (lambda_to - lambda_from) / 20",
-                   "must be finite and >= continuation.ds_min", "continuation.ds_max"),
-      Continuation("continuation.max_points", kInteger, Text(steps.max_points),
-                   "accepted points per branch and direction, >= 2", "must be >= 2", "continuation.max_points"),
-      Continuation("continuation.max_steps", kInteger, "",
-                   "steps tried (accepted and rejected) per branch and direction, >= continuation.max_points: "
-                   "a hard bound on the work of one branch; default 20 x continuation.max_points",
-                   "must be >= continuation.max_points", "continuation.max_steps"),
-      Continuation("continuation.residual_tol", kReal, Text(newton.residual_tolerance),
-                   "corrector convergence: max-norm of the residual dPiBar/dq, > 0", kPositiveRule,
-                   "continuation.newton.residual_tolerance"),
-      Continuation("continuation.max_iterations", kInteger, Text(newton.max_iterations),
-                   "corrector Newton iterations per step, >= 1", "must be >= 1", "continuation.newton.max_iterations"),
+      With(Continuation("continuation.ds_max", kReal, "", "largest step", "must be finite and >= continuation.ds_min",
+                        "continuation.ds_max"),
+           "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeMax)),
+      With(Continuation("continuation.max_points", kInteger, Text(steps.max_points),
+                        "accepted points per branch and direction", "must be >= 2", "continuation.max_points"),
+           ">= 2", ""),
+      With(Continuation("continuation.max_steps", kInteger, "",
+                        "steps tried (accepted and rejected) per branch and direction: a hard bound on the work of "
+                        "one branch",
+                        "must be >= continuation.max_points", "continuation.max_steps"),
+           ">= continuation.max_points", "default " + Text(kStepsPerPoint) + " x continuation.max_points"),
+      With(Continuation("continuation.residual_tol", kReal, Text(newton.residual_tolerance),
+                        "corrector convergence: max-norm of the residual dPiBar/dq", kPositiveRule,
+                        "continuation.newton.residual_tolerance"),
+           "> 0", ""),
+      With(Continuation("continuation.max_iterations", kInteger, Text(newton.max_iterations),
+                        "corrector Newton iterations per step", "must be >= 1", "continuation.newton.max_iterations"),
+           ">= 1", ""),
       Continuation("continuation.line_search", kFlag, Text(newton.line_search),
                    "globalize the corrector with KINSOL's line search (true | false)", "", ""),
       Continuation("continuation.depth", kInteger, Text(builder.max_depth),
@@ -150,37 +195,42 @@ OptionTable MakeTraceOptionTable() {
       Continuation("continuation.mirror", kFlag, Text(builder.mirror_symmetric_halves),
                    "produce the second half of a symmetric pitchfork as the verified mirror image (true | false)", "",
                    ""),
-      Continuation("continuation.switch_amplitude", kReal, Text(builder.switch_amplitude),
-                   "size of the first step onto a bifurcating branch (unit null vector), > 0", kPositiveRule,
-                   "switch_amplitude"),
-      Continuation("continuation.at", kWord, "",
-                   "loads at which the state of every branch that crosses them is solved exactly (AUTO's UZ "
-                   "points), in continuation.parameter's units, comma separated: 'v1, v2, ...'; default none",
-                   "", ""),
+      With(Continuation("continuation.switch_amplitude", kReal, Text(builder.switch_amplitude),
+                        "size of the first step onto a bifurcating branch (unit null vector)", kPositiveRule,
+                        "switch_amplitude"),
+           "> 0", ""),
+      With(Continuation("continuation.at", kWord, "",
+                        "loads at which the state of every branch that crosses them is solved exactly (AUTO's UZ "
+                        "points), in continuation.parameter's units, comma separated: 'v1, v2, ...'",
+                        "", ""),
+           "", "default none"),
       Continuation("output.dir", kWord, "", "directory for the diagram files (also --out)", "", ""),
-      Continuation("output.grid", kWord, "",
-                   "shape files' grid 'NX, NY' (points along xi and eta, 2..1001); default 41 along xi and "
-                   "1 + 40 c (5..161) along eta",
-                   "", ""),
+      With(Continuation("output.grid", kWord, "", "shape files' grid 'NX, NY' (points along xi and eta)", "", ""),
+           grid_points + " each",
+           "default " + Text(kDefaultGridAlongXi) + " along xi and 1 + " + Text(kDefaultGridPerAspect) + " c (" +
+               Text(kMinDefaultGridAlongEta) + ".." + Text(kMaxDefaultGridAlongEta) + ") along eta"),
       Continuation("output.observable", kWord, defaults.observable,
                    "the diagram's ordinate (every branch CSV has them all): tip (W at the middle of the free edge), "
                    "corner (W at the free corner: every branch, either parity), max_abs_w, l2_norm, mode_amplitude "
                    "(of the first critical mode)",
                    "", ""),
-  };
+  });
 }
 
 OptionTable MakeLocusOptionTable() {
   const EigenvalueLocus::Options defaults;
-  return {
-      {"locus.mode", OptionType::kInteger, Text(defaults.mode), "which positive critical load k to follow, >= 1",
-       "must be >= 1", OptionCheck::kNone, 0.0, 0.0, "mode", ""},
-      {"locus.tol", OptionType::kReal, Text(defaults.tolerance),
-       "relative location tolerance of locus events in the varied parameter", "must satisfy 1e-14 <= tol <= 1e-2",
-       OptionCheck::kNone, 0.0, 0.0, "tolerance", ""},
-      {"locus.ds_max", OptionType::kReal, "", "largest arclength step; default (to - from) / 100", "",
-       OptionCheck::kNone, 0.0, 0.0, "", ""},
-  };
+  const std::string tolerance = LocationToleranceRange("tol");
+  return Finished({
+      With({"locus.mode", OptionType::kInteger, Text(defaults.mode), "which positive critical load k to follow",
+            "must be >= 1", OptionCheck::kNone, 0.0, 0.0, "mode", ""},
+           ">= 1", ""),
+      With({"locus.tol", OptionType::kReal, Text(defaults.tolerance),
+            "relative location tolerance of locus events in the varied parameter", "must satisfy " + tolerance,
+            OptionCheck::kNone, 0.0, 0.0, "tolerance", ""},
+           tolerance, ""),
+      With({"locus.ds_max", OptionType::kReal, "", "largest arclength step", "", OptionCheck::kNone, 0.0, 0.0, "", ""},
+           "", "default (to - from) / " + Text(kLocusStepsPerRange)),
+  });
 }
 
 }  // namespace
@@ -212,6 +262,30 @@ const OptionSpec* FindOptionOfField(const OptionTable& table, const std::string&
     if (!spec.field.empty() && spec.field == field) return &spec;
   }
   return nullptr;
+}
+
+std::string CheckRange(const OptionSpec& spec) {
+  switch (spec.check) {
+    case OptionCheck::kNone: return "";
+    case OptionCheck::kFinite: return "finite";
+    case OptionCheck::kPositive: return "finite, > 0";
+    case OptionCheck::kNonNegative: return "finite, >= 0";
+    case OptionCheck::kOpenRange: return Text(spec.lower) + " < " + spec.symbol + " < " + Text(spec.upper);
+    case OptionCheck::kAtLeast: return ">= " + Text(spec.lower);
+  }
+  return "";
+}
+
+std::string CheckRule(const OptionSpec& spec) {
+  switch (spec.check) {
+    case OptionCheck::kNone: return spec.rule;
+    case OptionCheck::kFinite: return "must be finite";
+    case OptionCheck::kPositive: return "must be finite and > 0";
+    case OptionCheck::kNonNegative: return "must be finite and >= 0";
+    case OptionCheck::kOpenRange: return "must satisfy " + CheckRange(spec);
+    case OptionCheck::kAtLeast: return "must be an integer " + CheckRange(spec);
+  }
+  return spec.rule;
 }
 
 std::string RuleMessage(const OptionSpec& spec, const std::string& value_text) {

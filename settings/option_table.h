@@ -36,8 +36,13 @@ struct OptionSpec {
   // struct's value; empty when none is registered (an absent option then has
   // a meaning of its own, e.g. a default derived from other options).
   std::string default_text;
-  std::string help;  // what it sets, its unit and allowed values
-  std::string rule;  // "must satisfy -1 < nu < 0.5": the message's rule for a bad value
+  // What it sets and its unit; the table appends the allowed values (from
+  // `check`, or the rule of the struct's IsValid as `range`) and a derived
+  // default (`default_note`), so that neither is written twice.
+  std::string help;
+  // "must satisfy -1 < nu < 0.5": the message's rule for a bad value; made
+  // from `check` when the table owns the rule.
+  std::string rule;
   OptionCheck check = OptionCheck::kNone;
   double lower = 0.0;  // kOpenRange, kAtLeast
   double upper = 0.0;  // kOpenRange
@@ -45,7 +50,20 @@ struct OptionSpec {
   // ("continuation.ds_min" of BifurcationDiagramBuilder::Options); empty if none.
   std::string field;
   std::string caption;  // the --help group it is listed in; empty: the command's own options
+  std::string symbol;   // kOpenRange: the value's name in the rule ("nu")
+  // The allowed values in words when a struct's IsValid owns the rule
+  // (">= 2"), made from that struct's constants.
+  std::string range;
+  // A default derived from other options or the struct ("default 0",
+  // "default: chosen from --tol"), made from the constants that compute it.
+  std::string default_note;
 };
+
+// The allowed values of a table-owned check in words ("finite, > 0",
+// "-1 < nu < 0.5", ">= 1"); empty for kNone.
+std::string CheckRange(const OptionSpec& spec);
+// The message rule of a table-owned check ("must be finite and > 0").
+std::string CheckRule(const OptionSpec& spec);
 
 using OptionTable = std::vector<OptionSpec>;
 
@@ -55,6 +73,8 @@ const OptionTable& SceneOptionTable();
 const OptionTable& TraceOptionTable();
 // locus.* (studies/locus_study.h).
 const OptionTable& LocusOptionTable();
+// locus.ds_max's default: (to - from) / 100.
+inline constexpr double kLocusStepsPerRange = 100.0;
 
 // The entry of `name`; throws std::logic_error if the table lacks it.
 const OptionSpec& FindOption(const OptionTable& table, const std::string& name);

@@ -69,14 +69,14 @@ std::string ValueText(const po::variables_map& values, const std::string& name, 
 void ReadBuilderOptions(const po::variables_map& values, double range, int mode_count,
                         BifurcationDiagramBuilder::Options* builder) {
   PseudoArclength::Options& c = builder->continuation;
-  c.ds_max = OptionOr<double>(values, "continuation.ds_max", range / 20.0);
-  c.ds_initial = std::min(OptionOr<double>(values, "continuation.ds", range / 50.0), c.ds_max);
+  c.ds_max = OptionOr<double>(values, "continuation.ds_max", range / kStepsPerRangeMax);
+  c.ds_initial = std::min(OptionOr<double>(values, "continuation.ds", range / kStepsPerRangeInitial), c.ds_max);
   c.ds_min = values["continuation.ds_min"].as<double>();
   c.max_points = values["continuation.max_points"].as<int>();
-  // 20 tries per point: far more than the ~log2(ds_max / ds_min) halvings a hard point needs.
   c.max_steps =
       OptionOr<int>(values, "continuation.max_steps",
-                    static_cast<int>(std::min<long long>(20LL * c.max_points, std::numeric_limits<int>::max())));
+                    static_cast<int>(std::min<long long>(static_cast<long long>(kStepsPerPoint) * c.max_points,
+                                                         std::numeric_limits<int>::max())));
   c.eigenvalue_count = mode_count;
   c.newton.residual_tolerance = values["continuation.residual_tol"].as<double>();
   c.newton.max_iterations = values["continuation.max_iterations"].as<int>();
@@ -110,7 +110,8 @@ void CheckBuilderOptions(const po::variables_map& values, const BifurcationDiagr
     throw UsageError("continuation.ds_min",
                      "continuation.ds_min = " + OptionValueText(values, "continuation.ds_min") +
                          ": must be <= " + spec->name + " = " + FormatOptionValue(initial ? c.ds_initial : c.ds_max) +
-                         (initial ? " (its default, (to - from) / 50)" : " (its default, (to - from) / 20)"));
+                         " (its default, (to - from) / " +
+                         FormatOptionValue(initial ? kStepsPerRangeInitial : kStepsPerRangeMax) + ")");
   }
   std::string effective;
   if (field == "continuation.ds_initial") effective = FormatOptionValue(c.ds_initial);
@@ -176,7 +177,8 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
     settings.lambda_to = to_lambda(settings.to);
   } else {
     settings.to_defaulted = true;
-    settings.lambda_to = std::isfinite(first_critical_load) ? 2.0 * first_critical_load : 100.0;
+    settings.lambda_to = std::isfinite(first_critical_load) ? kRangeOverFirstCriticalLoad * first_critical_load
+                                                            : kLambdaToWithoutCriticalLoad;
     settings.to = physical ? scene.PhysicalLoad(settings.lambda_to) : settings.lambda_to;
   }
   if (!(settings.lambda_to > settings.lambda_from)) {

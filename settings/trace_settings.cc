@@ -34,7 +34,7 @@ std::string TraceSettings::Describe() const {
 
 BifurcationDiagramBuilder::Options TraceBuilderDefaults() {
   BifurcationDiagramBuilder::Options options;
-  options.continuation.max_points = 2000;
+  options.continuation.max_points = kTraceMaxPoints;
   return options;
 }
 

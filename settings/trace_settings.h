@@ -23,6 +23,17 @@ bool FromString(const std::string& name, LoadParameter* parameter);
 // load range needs far fewer at ds_max = range / 20; the bound ends one that
 // winds on, before its files grow past what a diagram plots.
 BifurcationDiagramBuilder::Options TraceBuilderDefaults();
+inline constexpr int kTraceMaxPoints = 2000;
+
+// The defaults a trace derives from its load range and the trivial branch
+// (settings/trace_options.cc), stated once for the reader and for --help.
+inline constexpr double kStepsPerRangeInitial = 50.0;  // continuation.ds = (lambda_to - lambda_from) / 50
+inline constexpr double kStepsPerRangeMax = 20.0;      // continuation.ds_max = (lambda_to - lambda_from) / 20
+// continuation.max_steps = 20 x max_points: far more than the ~log2(ds_max /
+// ds_min) halvings a hard point needs.
+inline constexpr int kStepsPerPoint = 20;
+inline constexpr double kRangeOverFirstCriticalLoad = 2.0;  // continuation.to = 2 x the first critical load
+inline constexpr double kLambdaToWithoutCriticalLoad = 100.0;
 
 // The continuation and output sections of a scene (continuation.*, output.*),
 // resolved against the scene: lambda bounds are dimensionless. A default-

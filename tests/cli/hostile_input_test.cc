@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "settings/option_table.h"
 #include "tests/cli/cli_test_support.h"
 
 namespace platebif {
@@ -310,8 +311,8 @@ class HostileText : public CliTest {
   }
 };
 
-constexpr const char* kAspectRule =
-    ": not a number (aspect ratio c = b / a [-]; finite, > 0; default 1 (plate.b / plate.a for a physical plate))\n";
+// plate.c's help as the option table makes it (settings/option_table.h).
+const std::string kAspectRule = ": not a number (" + FindOption(SceneOptionTable(), "plate.c").help + ")\n";
 
 TEST_F(HostileText, ANoBreakSpaceAfterASceneValueIsNamedWithItsLineAndColumn) {
   const std::string scene = WriteFile("nbsp.ini", "[scene]\nkind = rest\n[plate]\nc = 0.5\xC2\xA0\n");

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "settings/option_table.h"
 #include "tests/cli/cli_test_support.h"
 
 namespace platebif {
@@ -255,20 +256,22 @@ TEST_F(ModesCli, MissingOrUnknownCommandIsAUsageError) {
 
 TEST_F(ModesCli, OutOfRangeValuesAreUsageErrors) {
   const std::string panel = "modes --scene '" + Scene("paper_translation.ini") + "'";
-  ExpectUsageError("modes --plate.nu 0.7", "platebif modes: plate.nu = 0.7: must satisfy -1 < nu < 0.5");
-  ExpectUsageError("modes --plate.nu -1", "platebif modes: plate.nu = -1: must satisfy -1 < nu < 0.5");
+  // The rules and help texts as the option table makes them (settings/option_table.h).
+  const auto rule = [](const char* name) { return FindOption(SceneOptionTable(), name).rule; };
+  const auto help = [](const char* name) { return FindOption(SceneOptionTable(), name).help; };
+  ExpectUsageError("modes --plate.nu 0.7", "platebif modes: plate.nu = 0.7: " + rule("plate.nu"));
+  ExpectUsageError("modes --plate.nu -1", "platebif modes: plate.nu = -1: " + rule("plate.nu"));
   ExpectUsageError(panel + " --plate.a -1", "platebif modes: plate.a = -1: must be finite and > 0");
   ExpectUsageError(panel + " --plate.E 0", "platebif modes: plate.E = 0: must be finite and > 0");
   // NaN and infinities are refused as they are read (tests/cli/scene_file_errors_test.cc).
   ExpectUsageError(panel + " --plate.rho nan",
-                   "platebif modes: plate.rho = nan: not a finite number (density rho [kg/m^3]; finite, > 0)");
+                   "platebif modes: plate.rho = nan: not a finite number (" + help("plate.rho") + ")");
   ExpectUsageError("modes --ritz.nx 0", "platebif modes: ritz.nx = 0: must be an integer >= 1");
   ExpectUsageError("modes --ritz.ny 0", "platebif modes: ritz.ny = 0: must be an integer >= 1");
   ExpectUsageError("modes --scene '" + Scene("internal_rotation.ini") + "' --motion.R inf",
-                   "platebif modes: motion.R = inf: not a finite number (signed hub radius R [m] (rotation; needs a "
-                   "physical plate): > 0 external, < 0 internal cantilever; finite)");
+                   "platebif modes: motion.R = inf: not a finite number (" + help("motion.R") + ")");
   ExpectUsageError("modes --scene.kind rotation --motion.gamma2 -1",
-                   "platebif modes: motion.gamma2 = -1: must be finite and >= 0 (gamma^2 = rho h Omega^2 a^4 / D)");
+                   "platebif modes: motion.gamma2 = -1: " + rule("motion.gamma2"));
 }
 
 TEST_F(ModesCli, UnknownOptionsAreUsageErrors) {
@@ -287,15 +290,13 @@ TEST_F(ModesCli, UnknownOptionsAreUsageErrors) {
 }
 
 TEST_F(ModesCli, MalformedValuesAreUsageErrors) {
-  ExpectUsageError("modes --plate.nu abc",
-                   "platebif modes: plate.nu = abc: not a number (Poisson's ratio nu [-]; -1 < nu < 0.5)");
-  ExpectUsageError("modes --ritz.nx 1.5",
-                   "platebif modes: ritz.nx = 1.5: not an integer (functions along xi (root to tip), 1 to 200 "
-                   "(must be 1 for paper); default: chosen from --tol)");
+  const std::string nu_help = FindOption(SceneOptionTable(), "plate.nu").help;
+  ExpectUsageError("modes --plate.nu abc", "platebif modes: plate.nu = abc: not a number (" + nu_help + ")");
+  ExpectUsageError("modes --ritz.nx 1.5", "platebif modes: ritz.nx = 1.5: not an integer (" +
+                                              FindOption(SceneOptionTable(), "ritz.nx").help + ")");
   const std::string scene = WriteScene("malformed.ini", "[plate]\nnu = 0.3x\n");
   ExpectUsageError("modes --scene '" + scene + "'",
-                   "platebif modes: scene file " + scene +
-                       ", line 2: plate.nu = 0.3x: not a number (Poisson's ratio nu [-]; -1 < nu < 0.5)");
+                   "platebif modes: scene file " + scene + ", line 2: plate.nu = 0.3x: not a number (" + nu_help + ")");
 }
 
 TEST_F(ModesCli, MissingSceneFileIsAUsageError) {

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "settings/option_table.h"
 #include "tests/cli/cli_test_support.h"
 
 namespace platebif {
@@ -64,8 +65,11 @@ class SceneFileErrors : public CliTest {
   }
 };
 
-const char kNuHelp[] = "Poisson's ratio nu [-]; -1 < nu < 0.5";
-const char kNxHelp[] = "functions along xi (root to tip), 1 to 200 (must be 1 for paper); default: chosen from --tol";
+// The option table's own help texts and rules (settings/option_table.h):
+// what --help prints and the messages quote, generated from the same data.
+const std::string kNuHelp = FindOption(SceneOptionTable(), "plate.nu").help;
+const std::string kNxHelp = FindOption(SceneOptionTable(), "ritz.nx").help;
+const std::string kNuRule = FindOption(SceneOptionTable(), "plate.nu").rule;
 
 TEST_F(SceneFileErrors, DuplicateKeyNamesTheKeyAndBothLines) {
   const std::string path = Scene("duplicate.ini", "[plate]\nnu = 0.3\nc = 1\nnu = 0.2\n");
@@ -143,11 +147,11 @@ TEST_F(SceneFileErrors, OutOfRangeValuesNameFileLineAndRule) {
       {"modes", "[plate]\nh = 0\n", "line 2: plate.h = 0: must be finite and > 0"},
       {"modes", "[plate]\nE = -7e10\n", "line 2: plate.E = -7e+10: must be finite and > 0"},
       {"modes", "[plate]\nrho = 0\n", "line 2: plate.rho = 0: must be finite and > 0"},
-      {"modes", "[plate]\nnu = 0.5\n", "line 2: plate.nu = 0.5: must satisfy -1 < nu < 0.5"},
-      {"modes", "[plate]\nnu = -1\n", "line 2: plate.nu = -1: must satisfy -1 < nu < 0.5"},
+      {"modes", "[plate]\nnu = 0.5\n", "line 2: plate.nu = 0.5: " + kNuRule},
+      {"modes", "[plate]\nnu = -1\n", "line 2: plate.nu = -1: " + kNuRule},
       {"modes", "[plate]\nc = 0\n", "line 2: plate.c = 0: must be finite and > 0"},
       {"modes", rotation + "[motion]\ngamma2 = -1\n",
-       "line 4: motion.gamma2 = -1: must be finite and >= 0 (gamma^2 = rho h Omega^2 a^4 / D)"},
+       "line 4: motion.gamma2 = -1: " + FindOption(SceneOptionTable(), "motion.gamma2").rule},
       {"modes", "[ritz]\nnx = 0\n", "line 2: ritz.nx = 0: must be an integer >= 1"},
       {"modes", "[ritz]\nnx = 201\n", "line 2: ritz.nx = 201: must be <= 200"},
       {"modes", "[ritz]\nny = 0\n", "line 2: ritz.ny = 0: must be an integer >= 1"},
@@ -156,7 +160,7 @@ TEST_F(SceneFileErrors, OutOfRangeValuesNameFileLineAndRule) {
       {"modes", "[ritz]\ngrading = 1\n", "line 2: ritz.grading = 1: must be 0 (default) or 0 < grading < 1"},
       {"modes", "[modes]\ncount = 0\n", "line 2: modes.count = 0: must be an integer >= 1"},
       {"trace", translation + "[continuation]\ntol = 0.1\n",
-       "line 4: continuation.tol = 0.1: must satisfy 1e-14 <= tol <= 1e-2"},
+       "line 4: continuation.tol = 0.1: " + FindOption(TraceOptionTable(), "continuation.tol").rule},
       {"trace", translation + "[continuation]\nds_min = 0\n",
        "line 4: continuation.ds_min = 0: must be finite and > 0"},
       {"trace", translation + "[continuation]\nds_min = 0.01\nds_max = 0.001\n",
@@ -185,7 +189,7 @@ TEST_F(SceneFileErrors, OutOfRangeValuesNameFileLineAndRule) {
   }
   // The command line wins over the file, and its own value is not the file's.
   const std::string path = Scene("override.ini", "[plate]\nnu = 0.2\n");
-  ExpectError("modes", path, "plate.nu = 0.7: must satisfy -1 < nu < 0.5", " --plate.nu 0.7");
+  ExpectError("modes", path, "plate.nu = 0.7: " + kNuRule, " --plate.nu 0.7");
 }
 
 // An empty scene file is an error, not silently the defaults: a demanding user
@@ -383,7 +387,7 @@ TEST_F(SceneFileErrors, UnknownNameOfAValueSuggestsTheNearestOne) {
 // scene; trace refuses it before creating its output directory.
 TEST_F(SceneFileErrors, EveryCommandReportsTheFileAndExitsWith2) {
   const std::string path = Scene("bad.ini", "[scene]\nkind = translation\n[plate]\nnu = 0.7\n");
-  const std::string message = "scene file " + path + ", line 4: plate.nu = 0.7: must satisfy -1 < nu < 0.5";
+  const std::string message = "scene file " + path + ", line 4: plate.nu = 0.7: " + kNuRule;
   ExpectError("modes", path, message);
   ExpectTraceErrorCreatesNothing(path, message);
   ExpectError("converge", path, message);

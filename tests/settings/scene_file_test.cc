@@ -9,6 +9,7 @@
 #include <boost/program_options.hpp>
 
 #include "io/usage_error.h"
+#include "settings/option_table.h"
 
 namespace platebif {
 namespace {
@@ -120,10 +121,14 @@ TEST(SceneFile, PaperBasisDefaultsToOneFunction) {
 }
 
 TEST(SceneFile, OutOfRangeValuesNameTheOptionValueAndRule) {
-  EXPECT_EQ(ErrorOf("[plate]\nnu = 0.7\n"), "plate.nu = 0.7: must satisfy -1 < nu < 0.5");
-  EXPECT_EQ(ErrorOf("[plate]\nnu = -1\n"), "plate.nu = -1: must satisfy -1 < nu < 0.5");
-  EXPECT_EQ(ErrorOf("[plate]\nnu = 0.5\n"), "plate.nu = 0.5: must satisfy -1 < nu < 0.5");
-  EXPECT_EQ(ErrorOf("[plate]\nnu = nan\n"), "plate.nu = nan: must satisfy -1 < nu < 0.5");
+  // The option table's rule (settings/option_table.h), against the isotropic
+  // range of Poisson's ratio, -1 < nu < 1/2 (positive definite elastic energy).
+  const std::string nu_rule = FindOption(SceneOptionTable(), "plate.nu").rule;
+  EXPECT_EQ(nu_rule, "must satisfy -1 < nu < 0.5");
+  EXPECT_EQ(ErrorOf("[plate]\nnu = 0.7\n"), "plate.nu = 0.7: " + nu_rule);
+  EXPECT_EQ(ErrorOf("[plate]\nnu = -1\n"), "plate.nu = -1: " + nu_rule);
+  EXPECT_EQ(ErrorOf("[plate]\nnu = 0.5\n"), "plate.nu = 0.5: " + nu_rule);
+  EXPECT_EQ(ErrorOf("[plate]\nnu = nan\n"), "plate.nu = nan: " + nu_rule);
   EXPECT_EQ(ErrorOf("[plate]\na = -1\n"), "plate.a = -1: must be finite and > 0");
   EXPECT_EQ(ErrorOf("[plate]\nE = 0\n"), "plate.E = 0: must be finite and > 0");
   EXPECT_EQ(ErrorOf("[plate]\nrho = nan\n"), "plate.rho = nan: must be finite and > 0");
@@ -138,7 +143,7 @@ TEST(SceneFile, OutOfRangeValuesNameTheOptionValueAndRule) {
             "motion.Omega = nan: must be finite");
   EXPECT_EQ(ErrorOf("[scene]\nkind = translation\n[motion]\np = nan\n"), "motion.p = nan: must be finite");
   EXPECT_EQ(ErrorOf("[scene]\nkind = rotation\n[motion]\ngamma2 = -1\n"),
-            "motion.gamma2 = -1: must be finite and >= 0 (gamma^2 = rho h Omega^2 a^4 / D)");
+            "motion.gamma2 = -1: must be finite and >= 0");
   EXPECT_EQ(ErrorOf("[ritz]\nnx = 0\n"), "ritz.nx = 0: must be an integer >= 1");
   EXPECT_EQ(ErrorOf("[ritz]\nny = 0\n"), "ritz.ny = 0: must be an integer >= 1");
   EXPECT_EQ(ErrorOf("[modes]\ncount = 0\n"), "modes.count = 0: must be an integer >= 1");

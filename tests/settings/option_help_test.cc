@@ -1,0 +1,101 @@
+// --help is generated from the option table (settings/option_table.h): the
+// defaults and ranges it states are the ones the reader applies and the
+// validation enforces. Each test reads a text from the table and checks it
+// against what the code does with the option left out or set out of range.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <boost/program_options.hpp>
+
+#include "io/usage_error.h"
+#include "settings/option_table.h"
+#include "settings/scene_file.h"
+#include "settings/scene_options.h"
+#include "settings/trace_options.h"
+#include "settings/trace_settings.h"
+
+namespace platebif {
+namespace {
+
+namespace po = boost::program_options;
+
+po::variables_map Parse(const std::vector<std::string>& arguments) {
+  po::options_description description;
+  AddSceneOptions(&description);
+  AddTraceOptions(&description);
+  po::variables_map values;
+  po::store(po::command_line_parser(arguments).options(description).run(), values);
+  po::notify(values);
+  return values;
+}
+
+// The translation strip at rest load: its first critical load is Greenhill's
+// p_c = 7.8373474389 (docs/model.md 7); any positive value serves here.
+constexpr double kFirstCriticalLoad = 7.8373474389434839;
+
+TraceSettings Trace(const std::vector<std::string>& arguments) {
+  const po::variables_map values = Parse(arguments);
+  const SceneSetup setup = SceneSetupFromOptions(values);
+  return TraceSettingsFromOptions(values, setup.scene, 1, kFirstCriticalLoad);
+}
+
+bool Contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// Left out, continuation.to is 2 p_c, and ds, ds_max and max_steps are the
+// fractions of the range and the multiple of max_points the help states.
+TEST(OptionHelp, TheDerivedDefaultsAreTheOnesTheReaderApplies) {
+  const TraceSettings settings = Trace({"--scene.kind", "translation"});
+  const double range = settings.lambda_to - settings.lambda_from;
+  EXPECT_DOUBLE_EQ(settings.lambda_to, 2.0 * kFirstCriticalLoad);
+  const PseudoArclength::Options& steps = settings.builder.continuation;
+  const auto ratio_in_help = [](const char* name, const char* before) {
+    const std::string& help = FindOption(TraceOptionTable(), name).help;
+    const std::size_t at = help.find(before);
+    EXPECT_NE(at, std::string::npos) << help;
+    return at == std::string::npos ? std::nan("") : std::stod(help.substr(at + std::string(before).size()));
+  };
+  EXPECT_DOUBLE_EQ(range / steps.ds_initial, ratio_in_help("continuation.ds", "(lambda_to - lambda_from) / "));
+  EXPECT_DOUBLE_EQ(range / steps.ds_max, ratio_in_help("continuation.ds_max", "(lambda_to - lambda_from) / "));
+  EXPECT_DOUBLE_EQ(static_cast<double>(steps.max_steps) / steps.max_points,
+                   ratio_in_help("continuation.max_steps", "default "));
+  EXPECT_DOUBLE_EQ(settings.lambda_to / kFirstCriticalLoad, ratio_in_help("continuation.to", "default: "));
+}
+
+// A value just outside the range the help states is refused with the rule
+// the table holds, and one just inside is taken.
+TEST(OptionHelp, TheStatedRangeIsTheEnforcedOne) {
+  const OptionSpec& nu = FindOption(SceneOptionTable(), "plate.nu");
+  EXPECT_TRUE(Contains(nu.help, CheckRange(nu))) << nu.help;
+  EXPECT_THROW(SceneSetupFromOptions(Parse({"--plate.nu", "0.5"})), UsageError);
+  EXPECT_NO_THROW(SceneSetupFromOptions(Parse({"--plate.nu", "0.4999"})));
+  const OptionSpec& tolerance = FindOption(TraceOptionTable(), "continuation.tol");
+  EXPECT_TRUE(Contains(tolerance.help, "1e-14 <= tol <= 0.01")) << tolerance.help;
+  EXPECT_NO_THROW(Trace({"--scene.kind", "translation", "--continuation.tol", "0.01"}));
+  try {
+    Trace({"--scene.kind", "translation", "--continuation.tol", "0.011"});
+    ADD_FAILURE() << "continuation.tol = 0.011 accepted";
+  } catch (const UsageError& error) {
+    EXPECT_EQ(std::string(error.what()), "continuation.tol = 0.011: " + tolerance.rule);
+  }
+}
+
+// Every checked option states its range in its help, and every registered
+// default is the struct's (the table reads it from a default-constructed one).
+TEST(OptionHelp, EveryCheckedOptionStatesItsRange) {
+  for (const OptionTable* table : {&SceneOptionTable(), &TraceOptionTable(), &LocusOptionTable()}) {
+    for (const OptionSpec& spec : *table) {
+      if (spec.check != OptionCheck::kNone) {
+        EXPECT_TRUE(Contains(spec.help, "; " + CheckRange(spec))) << spec.name << ": " << spec.help;
+        EXPECT_EQ(spec.rule, CheckRule(spec)) << spec.name;
+      }
+      if (!spec.range.empty()) EXPECT_TRUE(Contains(spec.help, spec.range)) << spec.name;
+    }
+  }
+  EXPECT_EQ(FindOption(SceneOptionTable(), "plate.nu").default_text, "0.3");
+}
+
+}  // namespace
+}  // namespace platebif
