@@ -27,7 +27,7 @@ std::string FindGnuplot() {
   std::string directory;
   while (std::getline(directories, directory, ':')) {
     if (directory.empty()) continue;  // an empty entry would mean ".", which a user rarely intends
-    const std::string candidate = directory + "/gnuplot";
+    std::string candidate = directory + "/gnuplot";
     struct stat status;
     if (stat(candidate.c_str(), &status) == 0 && S_ISREG(status.st_mode) && access(candidate.c_str(), X_OK) == 0) {
       return candidate;

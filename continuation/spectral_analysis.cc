@@ -44,7 +44,7 @@ SpectralAnalysis AnalyzeSpectrum(const ParameterizedSystem& system, const Eigen:
     if (!analysis.success) return analysis;
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
-    const Eigen::VectorXcd values = solver.eigenvalues();
+    const Eigen::VectorXcd& values = solver.eigenvalues();
     std::sort(order.begin(), order.end(), [&](int a, int b) { return values(a).real() < values(b).real(); });
     analysis.eigenvalues.resize(n);
     if (compute_vectors) analysis.eigenvectors.resize(n, n);

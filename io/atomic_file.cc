@@ -234,7 +234,10 @@ bool StagingDirectory::SwapIntoPlace(std::string* error) {
       fs::remove_all(staging_, ignored);  // now the old result
       return true;
     }
-    if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP && errno != EOPNOTSUPP) {
+    // ENOTSUP and EOPNOTSUPP are one value on Linux, two on other systems.
+    // NOLINTNEXTLINE(misc-redundant-expression)
+    const bool unsupported = errno == ENOTSUP || errno == EOPNOTSUPP;
+    if (errno != EINVAL && errno != ENOSYS && !unsupported) {
       if (error) *error = "cannot exchange " + staging_ + " with " + target_ + ": " + std::strerror(errno);
       return false;
     }

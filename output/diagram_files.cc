@@ -261,7 +261,7 @@ void ReadSceneFields(const SummaryReader& read, const JsonValue& summary, Diagra
     // (unknown), never a conversion of NaN to int (found by the plot-file fuzzer).
     const auto size = [&](const char* key) {
       const double value = SummaryReader::NumberOrNaN(*discretization, key);
-      return std::isfinite(value) && value >= 0.0 && value <= 1e6 ? static_cast<int>(value + 0.5) : 0;
+      return std::isfinite(value) && value >= 0.0 && value <= 1e6 ? static_cast<int>(std::lround(value)) : 0;
     };
     files.nx = size("nx");
     files.ny = size("ny");

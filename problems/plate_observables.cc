@@ -52,7 +52,7 @@ std::vector<ExtraColumn> PlateObservableColumns(const PlateModel& model, const E
           basis.PointFunctional(static_cast<double>(i) / (grid.nx - 1), static_cast<double>(j) / (grid.ny - 1), 0, 0);
     }
   }
-  const Eigen::MatrixXd mass = model.MassMatrix();
+  const Eigen::MatrixXd& mass = model.MassMatrix();
   Eigen::VectorXd projector;  // M v / (v^T M v), v scaled to max |v| = 1, positive there
   if (critical_mode.size() == model.Size()) {
     const Eigen::VectorXd values = *sampling * critical_mode;

@@ -22,7 +22,7 @@ inline constexpr int kMaxDefaultGridAlongEta = 161;
 // eta_j = j / (NY - 1), both ends included.
 struct ShapeGrid {
   int nx = kDefaultGridAlongXi;  // points along xi (root to tip), 2..1001
-  int ny = 21;  // points along eta, 2..1001
+  int ny = 21;                   // points along eta, 2..1001
   // Messages name output.grid, the value and the rule.
   bool IsValid(std::string* error) const;
 };

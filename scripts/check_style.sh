@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Every C and C++ file of the project as clang-format (.clang-format) writes it;
 # exit 1 naming the files that are not. With --tidy, also clang-tidy's checks
-# (.clang-tidy) over every translation unit of build/ (compile_commands.json);
-# that takes several minutes on 2 cores, so CI runs the format check only.
+# (.clang-tidy) over every translation unit of build/: scripts/run_tidy.sh.
 #   scripts/check_style.sh [--fix] [--tidy]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,7 +21,5 @@ if [ ${#unformatted[@]} -gt 0 ]; then
 fi
 echo "check_style.sh: ${#files[@]} files formatted"
 if [ "${1:-}" = "--tidy" ]; then
-  [ -f build/compile_commands.json ] || { echo "check_style.sh: build/ first (scripts/build.sh)" >&2; exit 2; }
-  mapfile -t units < <(git ls-files '*.cc' | grep -E '^(io|core|continuation|problems|settings|studies|output|cli)/')
-  printf '%s\n' "${units[@]}" | xargs -P "$(nproc)" -n 4 clang-tidy -p build --quiet
+  bash scripts/run_tidy.sh build
 fi
