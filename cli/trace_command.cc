@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -419,79 +420,96 @@ int TraceInterruptedBeforeTheContinuation(std::ostream& err) {
   return kExitInterrupted;
 }
 
-}  // namespace
-
-int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
+// What the command line asks of a trace, parsed and checked.
+struct TraceRequest {
   SceneSetup setup;
   std::string out_directory;
   bool force = false, plot = false, quiet = false, verbose = false, shapes = false;
   po::variables_map values;
   OptionSources sources;  // names the scene file line in a message about its value
   std::optional<double> tolerance;
-  try {
-    po::options_description options;
-    AddSceneOptions(&options);
-    AddTraceOptions(&options);
-    AddToleranceOption(&options);
-    options.add_options()("out", po::value<std::string>(),
-                          "output directory (same as output.dir); must not exist unless --force")(
-        "force", po::bool_switch(), "replace an existing output directory")(
-        "plot", po::bool_switch(), "then draw the pictures into DIR with gnuplot (as platebif plot DIR)")(
-        "shapes", po::bool_switch(),
-        "also write DIR/shapes/: W(xi, eta) of every special point's critical mode, user point and branch end "
-        "(state and lowest vibration modes) as CSV, VTK and coefficients (docs/shapes.md)")("quiet", po::bool_switch(),
-                                                                                            "no progress on stderr")(
-        "verbose", po::bool_switch(),
-        "progress of every continuation step on stderr (corrector iterations, residual, why a step was "
-        "rejected), also when stderr is not a terminal");
-    const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), options, io.out);
-    if (parsed.help_printed) return 0;
-    values = parsed.values;
-    sources = parsed.sources;
-    RefuseTwoSpellings(values, sources, "out", "output.dir");
-    RefuseTwoSpellings(values, sources, "depth", "continuation.depth");
-    setup = SceneSetupFromOptions(values);
-    tolerance = ToleranceFromOptions(values, setup);
-    out_directory = OptionOr<std::string>(values, "out", OptionOr<std::string>(values, "output.dir", ""));
-    force = OptionOr<bool>(values, "force", false);
-    plot = OptionOr<bool>(values, "plot", false);
-    shapes = OptionOr<bool>(values, "shapes", false);
-    quiet = OptionOr<bool>(values, "quiet", false);
-    verbose = OptionOr<bool>(values, "verbose", false);
-    if (out_directory.empty()) throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
-    if (quiet && verbose) throw UsageError("--quiet and --verbose: give at most one");
-  } catch (const UsageError& error) {
-    io.err << "platebif trace: " << sources.Describe(error) << "\n";
-    return kExitBadInput;
-  }
-  // Before the work, not after it: a run must not end without its pictures.
-  if (plot && FindGnuplot().empty()) {
-    io.err << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
-    return kExitFailure;
-  }
+};
 
-  // The discretization from --tol, the default tolerance or the scene's own
-  // sizes (studies/estimated_modes.h), chosen on the trivial branch's
-  // critical loads and frequencies at the scene's load (ChosenOnModes: on a
-  // plate the first of each; all five frequencies to 1e-8 need enriched
-  // 24 x 24 on the shipped panel, minutes of continuation); every written value is estimated after the trace
-  // and checked against the same tolerance (studies/diagram_state_errors.h).
+po::options_description TraceCommandOptions() {
+  po::options_description options;
+  AddSceneOptions(&options);
+  AddTraceOptions(&options);
+  AddToleranceOption(&options);
+  options.add_options()("out", po::value<std::string>(),
+                        "output directory (same as output.dir); must not exist unless --force")(
+      "force", po::bool_switch(), "replace an existing output directory")(
+      "plot", po::bool_switch(), "then draw the pictures into DIR with gnuplot (as platebif plot DIR)")(
+      "shapes", po::bool_switch(),
+      "also write DIR/shapes/: W(xi, eta) of every special point's critical mode, user point and branch end "
+      "(state and lowest vibration modes) as CSV, VTK and coefficients (docs/shapes.md)")("quiet", po::bool_switch(),
+                                                                                          "no progress on stderr")(
+      "verbose", po::bool_switch(),
+      "progress of every continuation step on stderr (corrector iterations, residual, why a step was "
+      "rejected), also when stderr is not a terminal");
+  return options;
+}
+
+// Fills *request from the command line; false when --help was printed.
+// Throws UsageError (request->sources names the scene file line).
+bool ParseTraceRequest(int argc, char** argv, const CommandIo& io, TraceRequest* request) {
+  const ParsedCommandLine parsed = ParseCommandLine(argc, argv, TraceCommandSpec(), TraceCommandOptions(), io.out);
+  if (parsed.help_printed) return false;
+  request->values = parsed.values;
+  request->sources = parsed.sources;
+  const po::variables_map& values = request->values;
+  RefuseTwoSpellings(values, request->sources, "out", "output.dir");
+  RefuseTwoSpellings(values, request->sources, "depth", "continuation.depth");
+  request->setup = SceneSetupFromOptions(values);
+  request->tolerance = ToleranceFromOptions(values, request->setup);
+  request->out_directory = OptionOr<std::string>(values, "out", OptionOr<std::string>(values, "output.dir", ""));
+  request->force = OptionOr<bool>(values, "force", false);
+  request->plot = OptionOr<bool>(values, "plot", false);
+  request->shapes = OptionOr<bool>(values, "shapes", false);
+  request->quiet = OptionOr<bool>(values, "quiet", false);
+  request->verbose = OptionOr<bool>(values, "verbose", false);
+  if (request->out_directory.empty()) {
+    throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
+  }
+  if (request->quiet && request->verbose) throw UsageError("--quiet and --verbose: give at most one");
+  return true;
+}
+
+// The discretization and the trivial branch's direct modes the trace starts from.
+struct TraceStart {
+  EstimatedModes estimate;
+  std::optional<PlateModel> model;
+  TrivialStateModes direct;
+  double direct_seconds = 0.0;
+  TraceSettings settings;
+};
+
+// The discretization from --tol, the default tolerance or the scene's own
+// sizes (studies/estimated_modes.h), chosen on the trivial branch's
+// critical loads and frequencies at the scene's load (ChosenOnModes: on a
+// plate the first of each; all five frequencies to 1e-8 need enriched
+// 24 x 24 on the shipped panel, minutes of continuation); every written
+// value is estimated after the trace and checked against the same
+// tolerance (studies/diagram_state_errors.h).
+// Returns an exit code, or -1 to go on with *start filled.
+int PrepareTrace(TraceRequest* request, const CommandIo& io, TraceStart* start) {
+  SceneSetup& setup = request->setup;
   SceneSetup estimated_setup = setup;
   estimated_setup.mode_count = ChosenOnModes(setup);
   const InterruptPoll interrupted = InterruptSignal::PendingPoll();
-  const EstimatedModes estimate = RaisedForBuckledStates(setup, EstimateModes(estimated_setup, tolerance, interrupted));
+  start->estimate = RaisedForBuckledStates(setup, EstimateModes(estimated_setup, request->tolerance, interrupted));
   if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err);
-  if (estimate.status == EstimatedModes::Status::kFailed) {
-    io.err << "platebif trace: numerical failure: " << estimate.message << "\n";
+  if (start->estimate.status == EstimatedModes::Status::kFailed) {
+    io.err << "platebif trace: numerical failure: " << start->estimate.message << "\n";
     return kExitNumerical;
   }
-  setup.ritz = estimate.ritz;
-  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
+  setup.ritz = start->estimate.ritz;
+  const PlateModel& model = start->model.emplace(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
   const auto direct_start = std::chrono::steady_clock::now();
-  const TrivialStateModes direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupted);
-  const double direct_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
+  start->direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupted);
+  start->direct_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
   InterruptSignal::SignalHereIfTesting("direct");
   if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err);
+  const TrivialStateModes& direct = start->direct;
   if (!direct.success) {
     // A discretization that contradicts itself (docs/model.md 3) gives no trustworthy branch either.
     io.err << "platebif trace: numerical failure, no diagram written: " << direct.message << "\n";
@@ -499,22 +517,167 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   }
   const double first_critical =
       direct.success && !direct.critical_loads.empty() ? direct.critical_loads.front().load : std::nan("");
-  TraceSettings settings;
   try {
     // A basis of n functions has n frequencies: modes.count above n means all of them.
-    settings = TraceSettingsFromOptions(values, setup.scene, std::min(setup.mode_count, model.Size()), first_critical);
-    CheckBranchMemory(settings, model.Size());
+    start->settings = TraceSettingsFromOptions(request->values, setup.scene, std::min(setup.mode_count, model.Size()),
+                                               first_critical);
+    CheckBranchMemory(start->settings, model.Size());
   } catch (const UsageError& error) {
-    io.err << "platebif trace: " << sources.Describe(error) << "\n";
+    io.err << "platebif trace: " << request->sources.Describe(error) << "\n";
     return kExitBadInput;
   }
+  return -1;
+}
 
-  if (estimate.status == EstimatedModes::Status::kNotReached) {
-    io.err << "platebif trace: warning: " << estimate.Describe() << "\n";
-  }
-  StagingDirectory staging(out_directory);
+// The branch CSVs' columns: the plate's observables, mode characters and
+// the states' error estimates.
+DiagramPresentation TracePresentation(const SceneSetup& setup, const TraceStart& start,
+                                      const DiagramStateErrors& state_errors) {
+  const PlateModel& model = *start.model;
+  const TraceSettings& settings = start.settings;
+  DiagramPresentation presentation = MakePlatePresentation(setup.scene, settings.frequency_count);
+  presentation.extra_columns = PlateObservableColumns(
+      model, start.direct.success && !start.direct.critical_loads.empty() ? start.direct.critical_loads.front().shape
+                                                                          : Eigen::VectorXd());
+  const std::vector<ExtraColumn> characters = PlateModeCharacterColumns(model, settings.frequency_count);
+  presentation.extra_columns.insert(presentation.extra_columns.end(), characters.begin(), characters.end());
+  const std::vector<ExtraColumn> error_columns = StateErrorColumns(model, state_errors);
+  presentation.extra_columns.insert(presentation.extra_columns.end(), error_columns.begin(), error_columns.end());
+  presentation.diagram_observable = settings.observable;
+  return presentation;
+}
+
+// What a published trace still has to tell.
+struct TracePublished {
+  bool whole = true;                         // no branch cut short by a signal
+  bool interrupted_before_pictures = false;  // a signal came before the pictures
+  int plotted = kExitSuccess;                // the exit code of --plot's pictures
+  std::string pictures_report;               // their lines for stdout
+};
+
+// Writes the diagram (with --shapes its shapes, with --plot its pictures)
+// into the staging directory and commits it. A signal before the write (in
+// the continuation or the analysis after it) is told in summary.json; one
+// during the write stops it at the next row and nothing is published: the
+// output is complete or absent, and an old result stays (a row's mode
+// characters cost a subspace iteration: a long branch at n = 784 writes for
+// seconds). The pictures are drawn into the staging directory, before the
+// one rename that publishes the result: the directory appears with its
+// pictures, and a signal while gnuplot runs is told in its summary.json
+// (docs/outputs.md). Returns an exit code, or -1 when published.
+int WriteTrace(const TraceRequest& request, const TraceStart& start, const PlateSystem& system,
+               const InterruptSignal& interrupt, const DiagramStateErrors& state_errors, StagingDirectory* staging,
+               BifurcationDiagram* diagram, BifurcationDiagramBuilder::Summary* summary, const CommandIo& io,
+               TracePublished* published) {
+  const PlateModel& model = *start.model;
+  const TraceSettings& settings = start.settings;
   std::string error;
-  if (!staging.Open(force, &error)) {
+  const DiagramWriter writer(system, TracePresentation(request.setup, start, state_errors));
+  const auto header = [&](JsonWriter* json) {
+    WriteSceneHeader(request.setup, settings, model, start.direct, start.direct_seconds, json);
+    WriteAccuracyJson(start.estimate, state_errors, json);
+  };
+  if (!settings.at_lambda.empty()) {
+    UserPointLocator::Options at_options;
+    at_options.residual_tolerance = settings.builder.continuation.newton.residual_tolerance;
+    at_options.eigenvalue_count = settings.frequency_count;
+    diagram->user_points = UserPointLocator(system, at_options).Locate(*diagram, settings.at_lambda);
+  }
+  if (request.shapes) {
+    const ShapeWriter shape_writer(request.setup.scene, request.setup.ritz, model.basis(), settings.shape_grid);
+    if (!shape_writer.WriteAll(staging->path() + "/shapes", DiagramShapes(model, *diagram, settings.frequency_count),
+                               &error)) {
+      io.err << "platebif trace: cannot write the shapes: " << error << "\n";
+      return kExitFailure;
+    }
+  }
+  const bool interrupted_before_write = interrupt.Requested();
+  InterruptSignal::SignalHereIfTesting("write");
+  const InterruptPoll write_interrupted =
+      interrupted_before_write ? InterruptPoll() : InterruptPoll([] { return InterruptSignal::Pending(); });
+  bool written = writer.Write(staging->path(), *diagram, *summary, header, &error, write_interrupted);
+  if (!written && StopRequested(write_interrupted)) {
+    io.err << "platebif trace: interrupted by " << interrupt.SignalName()
+           << " while the diagram was written; nothing written (" << staging->target() << " is as it was)\n";
+    return kExitInterrupted;
+  }
+  published->interrupted_before_pictures = interrupt.Requested();
+  if (written && request.plot && !published->interrupted_before_pictures) {
+    std::ostringstream pictures_report;
+    const CommandIo plot_io{pictures_report, io.err, io.err_is_terminal, io.err_columns};
+    published->plotted =
+        RenderPictures(staging->path(), PlotOptions(), "platebif trace --plot", plot_io, staging->target());
+    published->pictures_report = pictures_report.str();
+  }
+  published->whole = summary->status != BifurcationDiagramBuilder::Summary::Status::kInterrupted;
+  if (written && interrupt.Requested() && published->whole) {
+    // A signal after the last step (in the final analysis, or while gnuplot
+    // ran: it is stopped): the diagram is whole, but the run ends as asked,
+    // and says so.
+    summary->status = BifurcationDiagramBuilder::Summary::Status::kInterrupted;
+    summary->message = std::string("interrupted by ") + interrupt.SignalName() +
+                       (published->interrupted_before_pictures
+                            ? " after the continuation, before the diagram was written"
+                            : " while the pictures were drawn: the diagram is whole, its pictures are not all drawn "
+                              "(platebif plot DIR draws them)");
+    written = WriteFileAtomically(staging->path() + "/" + DiagramFileNames().summary,
+                                  writer.SummaryJson(*diagram, *summary, header), &error);
+  }
+  if (!written || !staging->Commit(&error)) {
+    io.err << "platebif trace: cannot write the diagram: " << error << "\n";
+    return kExitFailure;
+  }
+  return -1;
+}
+
+// The exit code of a published diagram: interrupted, incomplete (said
+// loudly) or complete, else that of its pictures.
+int FinishTrace(const BifurcationDiagram& diagram, const BifurcationDiagramBuilder::Summary& summary,
+                const InterruptSignal& interrupt, const std::string& target, const TracePublished& published,
+                const CommandIo& io) {
+  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
+    const std::string what =
+        !published.whole
+            ? "the " + std::to_string(diagram.branches.size()) + " branch(es) traced until then are written to "
+        : published.interrupted_before_pictures ? "the whole diagram is written to "
+                                                : "the whole diagram is written, without its pictures, to ";
+    io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": " << what << target
+           << " (summary.json status \"interrupted\")\n";
+    return kExitInterrupted;
+  }
+  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kIncomplete) {
+    // Valid data with a numerical reason for an early end: a result (exit 0), said loudly.
+    io.err << "platebif trace: warning: some branches ended early (summary.json status \"incomplete\"): "
+           << summary.message << "\n";
+  }
+  return published.plotted;
+}
+
+}  // namespace
+
+int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
+  TraceRequest request;
+  try {
+    if (!ParseTraceRequest(argc, argv, io, &request)) return 0;
+  } catch (const UsageError& error) {
+    io.err << "platebif trace: " << request.sources.Describe(error) << "\n";
+    return kExitBadInput;
+  }
+  // Before the work, not after it: a run must not end without its pictures.
+  if (request.plot && FindGnuplot().empty()) {
+    io.err << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
+    return kExitFailure;
+  }
+  TraceStart start;
+  if (const int exit_code = PrepareTrace(&request, io, &start); exit_code >= 0) return exit_code;
+  TraceSettings& settings = start.settings;
+  const PlateModel& model = *start.model;
+  if (start.estimate.status == EstimatedModes::Status::kNotReached) {
+    io.err << "platebif trace: warning: " << start.estimate.Describe() << "\n";
+  }
+  StagingDirectory staging(request.out_directory);
+  std::string error;
+  if (!staging.Open(request.force, &error)) {
     io.err << "platebif trace: " << error << "\n";
     return staging.refused() ? kExitBadInput : kExitFailure;
   }
@@ -525,7 +688,7 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   // Inside a corrector's iterations too: one Newton step of a large basis takes seconds.
   settings.builder.continuation.newton.interrupt_requested = InterruptSignal::PendingPollIn("newton");
   const PlateSystem system(model);
-  ProgressReporter progress(io.err, ProgressOptions(setup.scene, quiet, verbose, io));
+  ProgressReporter progress(io.err, ProgressOptions(request.setup.scene, request.quiet, request.verbose, io));
   if (progress.Active()) {
     settings.builder.continuation.on_step = [&progress](const StepReport& step) { progress.OnStep(step); };
   }
@@ -548,97 +711,19 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   // branch walked by the family of its discretization
   // (studies/diagram_state_errors.h). They poll the signal: after one, the
   // states not reached are not certified ("interrupted") and the run ends soon.
-  const DiagramStateErrors state_errors = EstimateDiagramStates(setup, model, diagram, interrupt.Poll());
-  if (!interrupt.Requested() && StatesStatus(estimate, state_errors) == "not_reached") {
-    io.err << "platebif trace: warning: " << StatesShortfall(estimate, state_errors) << "\n";
+  const DiagramStateErrors state_errors = EstimateDiagramStates(request.setup, model, diagram, interrupt.Poll());
+  if (!interrupt.Requested() && StatesStatus(start.estimate, state_errors) == "not_reached") {
+    io.err << "platebif trace: warning: " << StatesShortfall(start.estimate, state_errors) << "\n";
   }
-  DiagramPresentation presentation = MakePlatePresentation(setup.scene, settings.frequency_count);
-  presentation.extra_columns = PlateObservableColumns(model, direct.success && !direct.critical_loads.empty()
-                                                                 ? direct.critical_loads.front().shape
-                                                                 : Eigen::VectorXd());
-  const std::vector<ExtraColumn> characters = PlateModeCharacterColumns(model, settings.frequency_count);
-  presentation.extra_columns.insert(presentation.extra_columns.end(), characters.begin(), characters.end());
-  const std::vector<ExtraColumn> error_columns = StateErrorColumns(model, state_errors);
-  presentation.extra_columns.insert(presentation.extra_columns.end(), error_columns.begin(), error_columns.end());
-  presentation.diagram_observable = settings.observable;
-  const DiagramWriter writer(system, presentation);
-  const auto header = [&](JsonWriter* json) {
-    WriteSceneHeader(setup, settings, model, direct, direct_seconds, json);
-    WriteAccuracyJson(estimate, state_errors, json);
-  };
-  if (!settings.at_lambda.empty()) {
-    UserPointLocator::Options at_options;
-    at_options.residual_tolerance = settings.builder.continuation.newton.residual_tolerance;
-    at_options.eigenvalue_count = settings.frequency_count;
-    diagram.user_points = UserPointLocator(system, at_options).Locate(diagram, settings.at_lambda);
+  TracePublished published;
+  if (const int exit_code =
+          WriteTrace(request, start, system, interrupt, state_errors, &staging, &diagram, &summary, io, &published);
+      exit_code >= 0) {
+    return exit_code;
   }
-  if (shapes) {
-    const ShapeWriter shape_writer(setup.scene, setup.ritz, model.basis(), settings.shape_grid);
-    if (!shape_writer.WriteAll(staging.path() + "/shapes", DiagramShapes(model, diagram, settings.frequency_count),
-                               &error)) {
-      io.err << "platebif trace: cannot write the shapes: " << error << "\n";
-      return kExitFailure;
-    }
-  }
-  // A signal before the write (in the continuation or the analysis after it)
-  // is told in summary.json; one during the write stops it at the next row and
-  // nothing is published: the output is complete or absent, and an old result
-  // stays (a row's mode characters cost a subspace iteration: a long branch at
-  // n = 784 writes for seconds).
-  const bool interrupted_before_write = interrupt.Requested();
-  InterruptSignal::SignalHereIfTesting("write");
-  const InterruptPoll write_interrupted =
-      interrupted_before_write ? InterruptPoll() : InterruptPoll([] { return InterruptSignal::Pending(); });
-  bool written = writer.Write(staging.path(), diagram, summary, header, &error, write_interrupted);
-  if (!written && StopRequested(write_interrupted)) {
-    io.err << "platebif trace: interrupted by " << interrupt.SignalName()
-           << " while the diagram was written; nothing written (" << staging.target() << " is as it was)\n";
-    return kExitInterrupted;
-  }
-  const bool interrupted_before_pictures = interrupt.Requested();
-  // The pictures are drawn into the staging directory, before the one rename
-  // that publishes the result: the directory appears with its pictures, and a
-  // signal while gnuplot runs is told in its summary.json (docs/outputs.md).
-  std::ostringstream pictures_report;
-  int plotted = kExitSuccess;
-  if (written && plot && !interrupted_before_pictures) {
-    const CommandIo plot_io{pictures_report, io.err, io.err_is_terminal, io.err_columns};
-    plotted = RenderPictures(staging.path(), PlotOptions(), "platebif trace --plot", plot_io, staging.target());
-  }
-  const bool whole = summary.status != BifurcationDiagramBuilder::Summary::Status::kInterrupted;
-  if (written && interrupt.Requested() && whole) {
-    // A signal after the last step (in the final analysis, or while gnuplot
-    // ran: it is stopped): the diagram is whole, but the run ends as asked,
-    // and says so.
-    summary.status = BifurcationDiagramBuilder::Summary::Status::kInterrupted;
-    summary.message = std::string("interrupted by ") + interrupt.SignalName() +
-                      (interrupted_before_pictures ? " after the continuation, before the diagram was written"
-                                                   : " while the pictures were drawn: the diagram is whole, its "
-                                                     "pictures are not all drawn (platebif plot DIR draws them)");
-    written = WriteFileAtomically(staging.path() + "/" + DiagramFileNames().summary,
-                                  writer.SummaryJson(diagram, summary, header), &error);
-  }
-  if (!written || !staging.Commit(&error)) {
-    io.err << "platebif trace: cannot write the diagram: " << error << "\n";
-    return kExitFailure;
-  }
-  PrintSummary(diagram, summary, setup.scene, model, estimate, state_errors, staging.target(), io.out);
-  io.out << pictures_report.str();
-  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
-    const std::string what =
-        !whole ? "the " + std::to_string(diagram.branches.size()) + " branch(es) traced until then are written to "
-        : interrupted_before_pictures ? "the whole diagram is written to "
-                                      : "the whole diagram is written, without its pictures, to ";
-    io.err << "platebif trace: interrupted by " << interrupt.SignalName() << ": " << what << staging.target()
-           << " (summary.json status \"interrupted\")\n";
-    return kExitInterrupted;
-  }
-  if (summary.status == BifurcationDiagramBuilder::Summary::Status::kIncomplete) {
-    // Valid data with a numerical reason for an early end: a result (exit 0), said loudly.
-    io.err << "platebif trace: warning: some branches ended early (summary.json status \"incomplete\"): "
-           << summary.message << "\n";
-  }
-  return plotted;
+  PrintSummary(diagram, summary, request.setup.scene, model, start.estimate, state_errors, staging.target(), io.out);
+  io.out << published.pictures_report;
+  return FinishTrace(diagram, summary, interrupt, staging.target(), published, io);
 }
 
 }  // namespace platebif

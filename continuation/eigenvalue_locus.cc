@@ -93,10 +93,11 @@ bool EigenvalueLocus::Options::IsValid(std::string* error, std::string* field) c
     if (field) *field = "mode";
     return false;
   }
-  // Below 1e-14 a relative bracket in mu is within a few rounding units.
-  if (!(tolerance >= 1e-14 && tolerance <= 1e-2)) {
-    if (error)
-      *error = "EigenvalueLocus::Options::tolerance = " + Report(tolerance) + ". Violated: 1e-14 <= tolerance <= 1e-2";
+  if (!IsLocationTolerance(tolerance)) {
+    if (error) {
+      *error = "EigenvalueLocus::Options::tolerance = " + Report(tolerance) +
+               ". Violated: " + LocationToleranceRange("tolerance");
+    }
     if (field) *field = "tolerance";
     return false;
   }
@@ -128,16 +129,17 @@ EigenvalueLocus::Result EigenvalueLocus::Trace(double mu0) {
     result.summary.message = message;
     return result;
   }
-  const PseudoArclength::Result forward = continuation.Trace(start);
+  std::vector<BranchPoint> forward_points, backward_points;
+  const PseudoArclength::Summary forward = continuation.Trace(start, &forward_points);
   BranchPoint backward_start = start;
   backward_start.tangent = -start.tangent;
   // After an interrupt this returns at once (kInterrupted, the start only).
-  const PseudoArclength::Result backward = continuation.Trace(backward_start);
-  const std::vector<BranchPoint> branch = JoinDirections(backward, forward);
+  const PseudoArclength::Summary backward = continuation.Trace(backward_start, &backward_points);
+  const std::vector<BranchPoint> branch = JoinDirections(backward_points, forward_points);
   result.summary.seconds_trace = SecondsSince(phase);
   result.summary.corrector_iterations = forward.corrector_iterations + backward.corrector_iterations;
   std::vector<std::string> problems;
-  for (const PseudoArclength::Result* direction : {&forward, &backward}) {
+  for (const PseudoArclength::Summary* direction : {&forward, &backward}) {
     if (direction->end != BranchEnd::kParameterBound && direction->end != BranchEnd::kInterrupted) {
       problems.push_back(direction->message);
     }

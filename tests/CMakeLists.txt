@@ -26,6 +26,7 @@ platebif_add_tests(platebif_core_tests LAYER platebif_core
 platebif_add_tests(platebif_continuation_tests LAYER platebif_continuation
   continuation/arclength_tangent_test.cc
   continuation/bifurcation_diagram_test.cc
+  continuation/branch_file_name_test.cc
   continuation/continuation_step_test.cc
   continuation/diagram_writer_test.cc
 )
@@ -47,6 +48,7 @@ platebif_add_tests(platebif_problems_tests LAYER platebif_problems
 )
 platebif_add_tests(platebif_settings_tests LAYER platebif_settings
   settings/extremes_test.cc
+  settings/option_help_test.cc
   settings/scene_file_test.cc
   settings/sweep_grid_test.cc
 )
