@@ -28,3 +28,6 @@ platebif_add_layer(platebif_settings
   PRIVATE_DEPS
     platebif_io
 )
+# The table's aggregate initializers leave OptionSpec's trailing members
+# (symbol, range, default_note) at their defaults on purpose.
+set_source_files_properties(option_table.cc PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)

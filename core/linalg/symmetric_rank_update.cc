@@ -11,7 +11,8 @@ namespace platebif {
 struct SymmetricRankUpdate::Buffers {
   using Blocking = Eigen::internal::gemm_blocking_space<Eigen::ColMajor, double, double, Eigen::Dynamic, Eigen::Dynamic,
                                                         Eigen::Dynamic>;
-  Buffers(Eigen::Index size, Eigen::Index depth) : size(size), depth(depth), blocking(size, size, depth, 1, false) {
+  Buffers(Eigen::Index new_size, Eigen::Index new_depth)
+      : size(new_size), depth(new_depth), blocking(new_size, new_size, new_depth, 1, false) {
     blocking.allocateAll();
   }
   Eigen::Index size;
