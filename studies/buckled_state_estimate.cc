@@ -33,12 +33,6 @@ RefinementError Floored(RefinementError error, const RefinementFamily& family) {
   return error;
 }
 
-RefinementError NotCertified(const std::string& reason) {
-  RefinementError error;
-  error.reason = reason;
-  return error;
-}
-
 // One run of the family at the target: its tip, ||q|| and lowest varpi^2.
 struct BuckledRun {
   bool usable = false;
@@ -154,17 +148,14 @@ StateErrorEstimate EstimateTarget(const RefinementFamily& family, const std::vec
     return estimate;
   };
   for (const BuckledRun* run : runs) {
-    if (!run->usable) return all(NotCertified(run->message));
+    if (!run->usable) return all(NotCertified(RefinementError::kNaN, run->message));
   }
   const BuckledRun& finest = *runs.back();
   const std::string problem = SameStateProblem(finest, target);
-  if (!problem.empty()) return all(NotCertified(problem));
+  if (!problem.empty()) return all(NotCertified(RefinementError::kNaN, problem));
   std::vector<double> values;
   if (std::abs(finest.tip) <= kZeroTipFraction * finest.state_max) {
-    estimate.tip.status = RefinementError::Status::kCertified;
-    estimate.tip.value = 0.0;
-    estimate.tip.relative_error = 0.0;
-    estimate.tip.method = "zero by the eta-antisymmetry of the state (W(1, 1/2) = 0 on the centre line)";
+    estimate.tip = Certified(0.0, 0.0, "zero by the eta-antisymmetry of the state (W(1, 1/2) = 0 on the centre line)");
   } else {
     for (const BuckledRun* run : runs) values.push_back(std::abs(run->tip));
     estimate.tip = Floored(EstimateRefinementError(sizes, values, false, family.max_rate, Noise(family)), family);
@@ -189,7 +180,7 @@ std::vector<StateErrorEstimate> EstimateBuckledBranch(const SceneSetup& setup,
     for (const BuckledStateTarget& target : targets) {
       StateErrorEstimate estimate;
       estimate.load = target.load;
-      estimate.tip = NotCertified(reason);
+      estimate.tip = NotCertified(RefinementError::kNaN, reason);
       estimate.varpi2.assign(target.varpi2.size(), estimate.tip);
       estimates.push_back(estimate);
     }

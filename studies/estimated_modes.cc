@@ -207,10 +207,10 @@ EstimatedModes Assemble(const SceneSetup& setup, FamilyRuns* runs, const Refinem
   result.frequencies = Merge(frequencies, setup.mode_count);
   result.critical_loads = Merge(critical_loads, setup.mode_count);
   for (const EstimatedValue& value : result.frequencies) {
-    result.modes.frequencies.push_back({value.value, value.symmetry});
+    result.modes.frequencies.push_back({value.value, value.symmetry, Eigen::VectorXd()});
   }
   for (const EstimatedValue& value : result.critical_loads) {
-    result.modes.critical_loads.push_back({value.value, value.symmetry});
+    result.modes.critical_loads.push_back({value.value, value.symmetry, Eigen::VectorXd()});
   }
   result.modes.success = true;
   result.modes.status = RunStatus::kCompleted;

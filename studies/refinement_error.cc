@@ -29,22 +29,6 @@ std::string SizeList(const std::vector<double>& sizes) {
 // no regime: its tail estimate would exceed nine times the last change.
 constexpr double kMaxEnvelopeRatio = 0.9;
 
-RefinementError NotCertified(double value, const std::string& reason) {
-  RefinementError error;
-  error.value = value;
-  error.reason = reason;
-  return error;
-}
-
-RefinementError Certified(double value, double relative_error, const std::string& method) {
-  RefinementError error;
-  error.status = RefinementError::Status::kCertified;
-  error.value = value;
-  error.relative_error = relative_error;
-  error.method = method;
-  return error;
-}
-
 }  // namespace
 
 double AlgebraicRate(double a, double b, double c, double ratio) {
@@ -176,6 +160,22 @@ RefinementError EstimateRefinementError(const std::vector<double>& sizes, const 
     return NotCertified(q3, "no asymptotic regime: non-monotone refinements (" + runs + ")");
   }
   return AsymptoticError({n0, n1, n2, n3}, {d1, d2, d3}, q3, noise, max_rate, runs);
+}
+
+RefinementError NotCertified(double value, const std::string& reason) {
+  RefinementError error;
+  error.value = value;
+  error.reason = reason;
+  return error;
+}
+
+RefinementError Certified(double value, double relative_error, const std::string& method) {
+  RefinementError error;
+  error.status = RefinementError::Status::kCertified;
+  error.value = value;
+  error.relative_error = relative_error;
+  error.method = method;
+  return error;
 }
 
 }  // namespace platebif

@@ -49,6 +49,10 @@ struct RefinementError {
   std::string Describe() const;
 };
 
+// A value without an estimate, and why; a value with one, and how it was made.
+RefinementError NotCertified(double value, const std::string& reason);
+RefinementError Certified(double value, double relative_error, const std::string& method);
+
 // Relative change below which two runs count as equal to rounding: about 45
 // machine epsilons (the strip's converged p_c scatters by 2e-15 from nx = 10
 // to 60; the plate bases with cond(M) ~ 1e8 by ~5e-15).

@@ -17,21 +17,6 @@ namespace {
 // different pencil, not rounding.
 constexpr double kSamePencilTolerance = 1e-6;
 
-RefinementError NotCertified(const std::string& reason) {
-  RefinementError error;
-  error.reason = reason;
-  return error;
-}
-
-RefinementError ExactZeroTip() {
-  RefinementError error;
-  error.status = RefinementError::Status::kCertified;
-  error.value = 0.0;
-  error.relative_error = 0.0;
-  error.method = "the trivial state (W = 0)";
-  return error;
-}
-
 }  // namespace
 
 std::vector<StateErrorEstimate> EstimateTrivialStates(const SceneSetup& setup, const std::vector<double>& loads,
@@ -40,10 +25,11 @@ std::vector<StateErrorEstimate> EstimateTrivialStates(const SceneSetup& setup, c
   std::vector<StateErrorEstimate> estimates(loads.size());
   for (size_t i = 0; i < loads.size(); ++i) {
     estimates[i].load = loads[i];
-    estimates[i].tip = ExactZeroTip();
+    estimates[i].tip = Certified(0.0, 0.0, "the trivial state (W = 0)");
   }
   const auto all = [&](const std::string& reason) {
-    for (size_t i = 0; i < loads.size(); ++i) estimates[i].varpi2.assign(varpi2[i].size(), NotCertified(reason));
+    for (size_t i = 0; i < loads.size(); ++i)
+      estimates[i].varpi2.assign(varpi2[i].size(), NotCertified(RefinementError::kNaN, reason));
     return estimates;
   };
   if (StopRequested(interrupt_requested)) return all(kInterruptedMessage);
@@ -86,7 +72,7 @@ std::vector<StateErrorEstimate> EstimateTrivialStates(const SceneSetup& setup, c
     }
     for (Eigen::Index k = 0; k < varpi2[i].size(); ++k) {
       if (!problem.empty()) {
-        estimates[i].varpi2.push_back(NotCertified(problem));
+        estimates[i].varpi2.push_back(NotCertified(RefinementError::kNaN, problem));
         continue;
       }
       std::vector<double> series;

@@ -9,23 +9,12 @@
 #include "core/linalg/generalized_eigen.h"
 #include "problems/plate_model.h"
 #include "problems/post_buckled_state.h"
+#include "tests/studies/translation_setup.h"
 
 namespace platebif {
 namespace {
 
 double RelativeError(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
-
-SceneSetup Translation(PlateModelKind kind, double c, double nu, RitzBasisKind basis, int nx, int ny) {
-  SceneSetup setup;
-  setup.scene.kind = SceneKind::kTranslation;
-  setup.scene.model.kind = SceneKind::kTranslation;
-  setup.scene.model.aspect_ratio = c;
-  setup.scene.model.poisson_ratio = nu;
-  setup.plate_model = kind;
-  setup.ritz = MakeRitzSettings(basis, nx, ny, ParitySubspace::kAll);
-  setup.ritz_sizes_given = true;
-  return setup;
-}
 
 // The buckled states of the first pitchfork of `setup`'s own discretization
 // at `loads`, as a trace on it would report them: tip, ||q|| and the lowest
@@ -88,9 +77,9 @@ int CheckAgainstReference(const std::vector<BuckledStateTarget>& coarse,
 TEST(BuckledStateEstimate, StripEstimatesBoundTheTrueErrorAlongTheBranch) {
   const std::vector<double> loads = {7.9, 8.5, 10.0, 12.0, 15.6};
   const std::vector<BuckledStateTarget> reference =
-      StatesAt(Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 40, 1), loads, 5);
+      StatesAt(TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 40, 1), loads, 5);
   for (const int nx : {14, 18}) {
-    const SceneSetup setup = Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, nx, 1);
+    const SceneSetup setup = TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, nx, 1);
     const std::vector<BuckledStateTarget> coarse = StatesAt(setup, loads, 5);
     const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, coarse);
     ASSERT_EQ(estimates.size(), loads.size());
@@ -101,7 +90,7 @@ TEST(BuckledStateEstimate, StripEstimatesBoundTheTrueErrorAlongTheBranch) {
   }
   // Runs below nx = 8 are not used: nx = 12 (runs 6 .. 12) is not certified.
   {
-    const SceneSetup setup = Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 1);
+    const SceneSetup setup = TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 1);
     const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, StatesAt(setup, {12.0}, 1));
     EXPECT_FALSE(estimates[0].tip.Certified());
     EXPECT_NE(estimates[0].tip.reason.find("too coarse"), std::string::npos) << estimates[0].tip.reason;
@@ -115,8 +104,8 @@ TEST(BuckledStateEstimate, StripEstimatesBoundTheTrueErrorAlongTheBranch) {
 TEST(BuckledStateEstimate, PoissonFreePlateTipEstimatesBoundTheirErrorAgainstTheStrip) {
   const std::vector<double> loads = {8.0, 10.0, 12.0, 15.6};
   const std::vector<BuckledStateTarget> reference =
-      StatesAt(Translation(PlateModelKind::kStrip, 1.0, 0.0, RitzBasisKind::kLegendre, 40, 1), loads, 0);
-  const SceneSetup plate = Translation(PlateModelKind::kPlate, 1.0, 0.0, RitzBasisKind::kLegendre, 14, 14);
+      StatesAt(TranslationSetup(PlateModelKind::kStrip, 1.0, 0.0, RitzBasisKind::kLegendre, 40, 1), loads, 0);
+  const SceneSetup plate = TranslationSetup(PlateModelKind::kPlate, 1.0, 0.0, RitzBasisKind::kLegendre, 14, 14);
   const std::vector<BuckledStateTarget> coarse = StatesAt(plate, loads, 0);
   const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(plate, coarse);
   EXPECT_GE(CheckAgainstReference(coarse, estimates, reference, false), 3);
@@ -126,7 +115,7 @@ TEST(BuckledStateEstimate, PoissonFreePlateTipEstimatesBoundTheirErrorAgainstThe
 // branch the load-stepped solves do not follow) is not certified, and the
 // reason says so.
 TEST(BuckledStateEstimate, AStateOfAnotherEquilibriumIsNotCertified) {
-  const SceneSetup setup = Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 16, 1);
+  const SceneSetup setup = TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 16, 1);
   std::vector<BuckledStateTarget> targets = StatesAt(setup, {10.0}, 2);
   targets[0].tip *= 1.01;
   targets[0].state_norm *= 1.01;
@@ -142,7 +131,7 @@ TEST(BuckledStateEstimate, AStateOfAnotherEquilibriumIsNotCertified) {
 // buckled state is the one the estimate follows: the finest run reproduces
 // the state solved directly for that pitchfork.
 TEST(BuckledStateEstimate, TheSecondPitchforkIsFollowedByItsCriticalLoad) {
-  const SceneSetup setup = Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 16, 1);
+  const SceneSetup setup = TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 16, 1);
   const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
   const SymmetricEigenResult buckling = SolveBucklingEigenproblem(model.BendingMatrix(), model.LoadMatrix(), false);
   double second = 0.0;

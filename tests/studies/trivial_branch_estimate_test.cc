@@ -7,21 +7,10 @@
 
 #include "core/linalg/generalized_eigen.h"
 #include "problems/plate_model.h"
+#include "tests/studies/translation_setup.h"
 
 namespace platebif {
 namespace {
-
-SceneSetup Translation(PlateModelKind kind, double c, double nu, RitzBasisKind basis, int nx, int ny) {
-  SceneSetup setup;
-  setup.scene.kind = SceneKind::kTranslation;
-  setup.scene.model.kind = SceneKind::kTranslation;
-  setup.scene.model.aspect_ratio = c;
-  setup.scene.model.poisson_ratio = nu;
-  setup.plate_model = kind;
-  setup.ritz = MakeRitzSettings(basis, nx, ny, ParitySubspace::kAll);
-  setup.ritz_sizes_given = true;
-  return setup;
-}
 
 // The lowest `count` varpi^2 of the trivial state of `setup` at each load,
 // as the trace reports them along its trivial branch.
@@ -61,10 +50,10 @@ int Check(const std::vector<double>& loads, const std::vector<Eigen::VectorXd>& 
 // (geometric convergence, docs/accuracy.md).
 TEST(TrivialBranchEstimate, StripFrequencyEstimatesBoundTheirErrorAlongTheBranch) {
   const std::vector<double> loads = {0.0, 3.0, 7.0, 9.0, 15.0};
-  const SceneSetup coarse = Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 1);
+  const SceneSetup coarse = TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 1);
   const std::vector<Eigen::VectorXd> values = Frequencies(coarse, loads, 5);
   const std::vector<Eigen::VectorXd> reference =
-      Frequencies(Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 40, 1), loads, 5);
+      Frequencies(TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 40, 1), loads, 5);
   const std::vector<StateErrorEstimate> estimates = EstimateTrivialStates(coarse, loads, values);
   EXPECT_GE(Check(loads, values, estimates, reference), 22);
 }
@@ -74,10 +63,10 @@ TEST(TrivialBranchEstimate, StripFrequencyEstimatesBoundTheirErrorAlongTheBranch
 // values at c = 1 (docs/accuracy.md): a different family, far more accurate.
 TEST(TrivialBranchEstimate, LegendrePlateEstimatesBoundTheirErrorAgainstTheEnrichedBasis) {
   const std::vector<double> loads = {0.0, 4.0, 10.0};
-  const SceneSetup coarse = Translation(PlateModelKind::kPlate, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 12);
+  const SceneSetup coarse = TranslationSetup(PlateModelKind::kPlate, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 12);
   const std::vector<Eigen::VectorXd> values = Frequencies(coarse, loads, 4);
   const std::vector<Eigen::VectorXd> reference =
-      Frequencies(Translation(PlateModelKind::kPlate, 1.0, 0.3, RitzBasisKind::kEnriched, 14, 14), loads, 4);
+      Frequencies(TranslationSetup(PlateModelKind::kPlate, 1.0, 0.3, RitzBasisKind::kEnriched, 14, 14), loads, 4);
   const std::vector<StateErrorEstimate> estimates = EstimateTrivialStates(coarse, loads, values);
   EXPECT_GE(Check(loads, values, estimates, reference), 8);
 }
@@ -85,7 +74,7 @@ TEST(TrivialBranchEstimate, LegendrePlateEstimatesBoundTheirErrorAgainstTheEnric
 // Values that the finest run does not reproduce (another pencil) are not
 // certified, with the reason.
 TEST(TrivialBranchEstimate, FrequenciesOfAnotherPencilAreNotCertified) {
-  const SceneSetup coarse = Translation(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 1);
+  const SceneSetup coarse = TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 12, 1);
   std::vector<Eigen::VectorXd> values = Frequencies(coarse, {2.0}, 2);
   values[0] *= 1.001;
   const std::vector<StateErrorEstimate> estimates = EstimateTrivialStates(coarse, {2.0}, values);
