@@ -170,7 +170,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
   }
   summary.state = accepted;
   summary.tip = model.TipDeflection(accepted);
-  summary.morse_index = ComputeInertia(model.Hessian(accepted, load)).negative;
+  if (options_.compute_morse_index) summary.morse_index = ComputeInertia(model.Hessian(accepted, load)).negative;
   return finish(Summary::Status::kConverged, "buckled state of the pitchfork at lambda_c = " + Report(critical));
 }
 
@@ -211,7 +211,8 @@ PostBuckledSolver::Summary PostBuckledSolver::Continue(const PlateModel& model, 
   summary.tip = model.TipDeflection(state);
   summary.predicted_tip = previous.predicted_tip * std::sqrt((load - critical) / (previous.load - critical));
   summary.residual_norm = solve.residual_norm;
-  summary.morse_index = ComputeInertia(model.Hessian(state, load)).negative;
+  summary.morse_index =
+      options_.compute_morse_index ? ComputeInertia(model.Hessian(state, load)).negative : -1;
   summary.load_steps = 1;
   summary.rejected_steps = 0;
   summary.newton_iterations = solve.iterations;

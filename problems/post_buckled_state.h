@@ -39,7 +39,8 @@ namespace platebif {
 //      large loads, where the residual grows like lambda^(3/2).
 //   4. A converged state must point the predictor's way (q . q_pred > 0)
 //      and keep at least a quarter of its norm (not the trivial state); its Morse
-//      index (negative eigenvalues of K_T, Bunch-Kaufman inertia) is reported.
+//      index (negative eigenvalues of K_T, Bunch-Kaufman inertia) is reported
+//      unless Options::compute_morse_index is false.
 class PostBuckledSolver {
  public:
   struct Options {
@@ -53,6 +54,10 @@ class PostBuckledSolver {
     // load nearest this value (the pitchfork a traced branch leaves, located
     // on a finer discretization).
     double near_critical_load = std::numeric_limits<double>::quiet_NaN();
+    // false: Summary::morse_index stays -1, saving one Hessian and one
+    // Bunch-Kaufman factorization per state (a caller that solves the
+    // frequencies of the state anyway reads the inertia from them).
+    bool compute_morse_index = true;
     bool IsValid(std::string* error) const;
   };
 
@@ -75,7 +80,7 @@ class PostBuckledSolver {
     double tip = kNaN;            // W(1, 1/2) / h = tip functional . q, >= 0
     double predicted_tip = kNaN;  // the Koiter predictor's tip at `load`
     double residual_norm = kNaN;  // ||dPiBar/dq||_inf at the returned state
-    int morse_index = -1;         // negative eigenvalues of K_T there (0: stable)
+    int morse_index = -1;         // negative eigenvalues of K_T there (0: stable; -1: not computed)
     int load_steps = 0;           // solves that converged
     int rejected_steps = 0;       // solves retried with a smaller step
     int newton_iterations = 0;    // over all solves

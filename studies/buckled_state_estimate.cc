@@ -50,6 +50,7 @@ std::vector<BuckledRun> WalkRun(const SceneSetup& setup, const RitzSettings& rit
   std::vector<BuckledRun> runs(targets.size());
   PostBuckledSolver::Options options;
   options.near_critical_load = targets.front().critical_load;
+  options.compute_morse_index = false;  // only the tip and the frequencies are estimated
   const PostBuckledSolver solver(options);
   const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
   PostBuckledSolver::Summary previous;

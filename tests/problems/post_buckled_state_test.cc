@@ -38,6 +38,24 @@ TEST(PostBuckledSolver, ReproducesTheOneModeClosedFormAtAnyLoad) {
   }
 }
 
+// Without the Morse index the states are the same (docs/model.md 4's closed
+// form, as above), Solve and Continue alike, and the index reads -1.
+TEST(PostBuckledSolver, SkippingTheMorseIndexLeavesTheStatesAndMarksTheIndexUnknown) {
+  const PlateModel model = TranslationStrip(RitzBasisKind::kPaper, 1);
+  PostBuckledSolver::Options options;
+  options.compute_morse_index = false;
+  const PostBuckledSolver solver(options);
+  const PostBuckledSolver::Summary first = solver.Solve(model, 12.0);
+  ASSERT_TRUE(first.IsUsable()) << first.BriefReport();
+  const PostBuckledSolver::Summary next = solver.Continue(model, first, 80.0);
+  ASSERT_TRUE(next.IsUsable()) << next.BriefReport();
+  for (const PostBuckledSolver::Summary* summary : {&first, &next}) {
+    const double expected_tip = 3.0 * std::sqrt(91.0 / 2592.0 * (summary->load / 8.0 - 1.0));
+    EXPECT_NEAR(summary->tip, expected_tip, 1e-12 * expected_tip) << "p = " << summary->load;
+    EXPECT_EQ(summary->morse_index, -1) << "p = " << summary->load << ": the index was not asked for";
+  }
+}
+
 // The same state as the continuation engine's buckled branch, traced from the
 // pitchfork to the end of the load range.
 TEST(PostBuckledSolver, AgreesWithTheTracedBuckledBranch) {
