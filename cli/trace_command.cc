@@ -45,6 +45,7 @@
 #include "studies/diagram_state_errors.h"
 #include "studies/discretization_choice.h"
 #include "studies/estimated_modes.h"
+#include "studies/trace_discretization.h"
 
 namespace platebif {
 namespace {
@@ -139,40 +140,6 @@ const RefinementError* CriticalLoadError(const EstimatedModes& estimate, const S
   }
   const double scale = std::max(std::abs(point.parameter), 1.0);
   return distance <= std::max(1e3 * point.precision, 1e-8) * scale ? nearest : nullptr;
-}
-
-// The critical loads and frequencies the tolerance chooses the
-// discretization on: every reported one for the strip (its series converges
-// geometrically: nx = 24 for five to 1e-10, microseconds per step); the
-// first of each for a plate.
-int ChosenOnModes(const SceneSetup& setup) {
-  return setup.plate_model == PlateModelKind::kStrip ? setup.mode_count : std::min(setup.mode_count, 1);
-}
-
-// docs/accuracy.md "Along the branches": buckled-state estimates need a family whose
-// smallest run has nx >= kBuckledStateMinimumRun. A strip chosen by the
-// tolerance below that (its critical loads converge geometrically, so the
-// choice is often nx = 10 or 12) is raised to the smallest size that has
-// one, a few functions more at microseconds per step, and estimated there.
-// Plates keep the choice (a larger plate basis costs seconds): their
-// buckled states may then be reported as not certified.
-EstimatedModes RaisedForBuckledStates(const SceneSetup& setup, const EstimatedModes& chosen) {
-  constexpr int kRaisedSize = kBuckledStateMinimumRun + 6;
-  if (setup.ritz_sizes_given || setup.plate_model != PlateModelKind::kStrip || chosen.ritz.nx >= kRaisedSize ||
-      (chosen.status != EstimatedModes::Status::kReached && chosen.status != EstimatedModes::Status::kNotReached)) {
-    return chosen;
-  }
-  SceneSetup raised = setup;
-  raised.ritz = chosen.ritz;
-  raised.ritz.nx = kRaisedSize;
-  raised.ritz_sizes_given = true;
-  raised.mode_count = ChosenOnModes(setup);
-  EstimatedModes estimate = EstimateModesAt(raised);
-  if (estimate.status != EstimatedModes::Status::kExplicit) return chosen;
-  estimate.tolerance = chosen.tolerance;
-  estimate.status = estimate.WorstError() <= chosen.tolerance ? EstimatedModes::Status::kReached
-                                                              : EstimatedModes::Status::kNotReached;
-  return estimate;
 }
 
 std::string BranchErrorText(const Branch& branch, const DiagramStateErrors& state_errors) {
@@ -484,19 +451,14 @@ struct TraceStart {
 };
 
 // The discretization from --tol, the default tolerance or the scene's own
-// sizes (studies/estimated_modes.h), chosen on the trivial branch's
-// critical loads and frequencies at the scene's load (ChosenOnModes: on a
-// plate the first of each; all five frequencies to 1e-8 need enriched
-// 24 x 24 on the shipped panel, minutes of continuation); every written
-// value is estimated after the trace and checked against the same
-// tolerance (studies/diagram_state_errors.h).
+// sizes (studies/trace_discretization.h); every written value is estimated
+// after the trace and checked against the same tolerance
+// (studies/diagram_state_errors.h).
 // Returns an exit code, or -1 to go on with *start filled.
 int PrepareTrace(TraceRequest* request, const CommandIo& io, TraceStart* start) {
   SceneSetup& setup = request->setup;
-  SceneSetup estimated_setup = setup;
-  estimated_setup.mode_count = ChosenOnModes(setup);
   const InterruptPoll interrupted = InterruptSignal::PendingPoll();
-  start->estimate = RaisedForBuckledStates(setup, EstimateModes(estimated_setup, request->tolerance, interrupted));
+  start->estimate = ChooseTraceDiscretization(setup, request->tolerance, interrupted);
   if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err);
   if (start->estimate.status == EstimatedModes::Status::kFailed) {
     io.err << "platebif trace: numerical failure: " << start->estimate.message << "\n";

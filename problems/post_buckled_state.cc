@@ -211,8 +211,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Continue(const PlateModel& model, 
   summary.tip = model.TipDeflection(state);
   summary.predicted_tip = previous.predicted_tip * std::sqrt((load - critical) / (previous.load - critical));
   summary.residual_norm = solve.residual_norm;
-  summary.morse_index =
-      options_.compute_morse_index ? ComputeInertia(model.Hessian(state, load)).negative : -1;
+  summary.morse_index = options_.compute_morse_index ? ComputeInertia(model.Hessian(state, load)).negative : -1;
   summary.load_steps = 1;
   summary.rejected_steps = 0;
   summary.newton_iterations = solve.iterations;

@@ -13,6 +13,7 @@ platebif_add_layer(platebif_studies
     root_layer_series.cc
     softening_threshold.cc
     campbell_crossing.cc
+    trace_discretization.cc
     buckled_state_estimate.h
     diagram_state_errors.h
     trivial_branch_estimate.h
@@ -24,6 +25,7 @@ platebif_add_layer(platebif_studies
     root_layer_series.h
     softening_threshold.h
     campbell_crossing.h
+    trace_discretization.h
   PUBLIC_DEPS
     platebif_settings
     platebif_problems

@@ -62,6 +62,7 @@ platebif_add_tests(platebif_studies_tests LAYER platebif_studies
   studies/pitchfork_locus_test.cc
   studies/refinement_error_test.cc
   studies/rotating_strip_small_hub_test.cc
+  studies/trace_discretization_test.cc
   studies/strip_ode_agreement_test.cc
   studies/trivial_branch_estimate_test.cc
   studies/campbell_crossing_test.cc

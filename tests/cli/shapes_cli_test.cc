@@ -190,12 +190,12 @@ TEST_F(CliTest, TraceUserPointAtOneAndAHalfCriticalLoads) {
     std::string line;
     std::getline(csv, line);
     const std::vector<std::string> header = SplitCsvLine(line);
-    const std::size_t at = std::find(header.begin(), header.end(), "at") - header.begin();
-    ASSERT_LT(at, header.size());
+    const std::size_t at_column = std::find(header.begin(), header.end(), "at") - header.begin();
+    ASSERT_LT(at_column, header.size());
     int user_rows = 0;
     while (std::getline(csv, line)) {
       const std::vector<std::string> cells = SplitCsvLine(line);
-      if (cells[at] != "1") continue;
+      if (cells[at_column] != "1") continue;
       ++user_rows;
       EXPECT_NEAR(std::stod(cells[2]), p, 1e-14 * p);
     }
