@@ -105,14 +105,8 @@ std::string SameStateProblem(const BuckledRun& finest, const BuckledStateTarget&
     return "the family's buckled state is another equilibrium than the branch's (||q|| " +
            FormatForReport(finest.state_norm, 10) + " against " + FormatForReport(target.state_norm, 10) + ")";
   }
-  const double scale = target.varpi2.size() > 0 ? target.varpi2.cwiseAbs().maxCoeff() : 0.0;
-  for (Eigen::Index k = 0; k < target.varpi2.size(); ++k) {
-    if (std::abs(finest.varpi2(k) - target.varpi2(k)) > kSameStateTolerance * scale) {
-      return "the family's frequencies at its buckled state differ from the branch's (varpi_" + std::to_string(k + 1) +
-             "^2 " + FormatForReport(finest.varpi2(k), 10) + " against " + FormatForReport(target.varpi2(k), 10) + ")";
-    }
-  }
-  return "";
+  return FrequencyMismatch(finest.varpi2.head(target.varpi2.size()), target.varpi2, kSameStateTolerance,
+                           " at its buckled state");
 }
 
 }  // namespace

@@ -178,4 +178,17 @@ RefinementError Certified(double value, double relative_error, const std::string
   return error;
 }
 
+std::string FrequencyMismatch(const Eigen::Ref<const Eigen::VectorXd>& finest,
+                              const Eigen::Ref<const Eigen::VectorXd>& reported, double tolerance,
+                              const std::string& where) {
+  const double scale = reported.size() > 0 ? reported.cwiseAbs().maxCoeff() : 0.0;
+  for (Eigen::Index k = 0; k < reported.size(); ++k) {
+    if (std::abs(finest(k) - reported(k)) > tolerance * scale) {
+      return "the family's frequencies" + where + " differ from the branch's (varpi_" + std::to_string(k + 1) + "^2 " +
+             FormatForReport(finest(k), 10) + " against " + FormatForReport(reported(k), 10) + ")";
+    }
+  }
+  return "";
+}
+
 }  // namespace platebif

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace platebif {
 
 // The estimated discretization error of the finest run of a refinement
@@ -52,6 +54,15 @@ struct RefinementError {
 // A value without an estimate, and why; a value with one, and how it was made.
 RefinementError NotCertified(double value, const std::string& reason);
 RefinementError Certified(double value, double relative_error, const std::string& method);
+
+// A family's finest run is the reported discretization itself, so it must
+// reproduce the reported squared frequencies: "" if every |finest_k -
+// reported_k| <= tolerance max_k |reported_k|, else "the family's
+// frequencies<where> differ from the branch's (varpi_k^2 A against B)" for
+// the first k that does not. `where` reads e.g. " at its buckled state".
+std::string FrequencyMismatch(const Eigen::Ref<const Eigen::VectorXd>& finest,
+                              const Eigen::Ref<const Eigen::VectorXd>& reported, double tolerance,
+                              const std::string& where = "");
 
 // Relative change below which two runs count as equal to rounding: about 45
 // machine epsilons (the strip's converged p_c scatters by 2e-15 from nx = 10

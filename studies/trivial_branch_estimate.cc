@@ -62,14 +62,7 @@ std::vector<StateErrorEstimate> EstimateTrivialStates(const SceneSetup& setup, c
   }
   for (size_t i = 0; i < loads.size(); ++i) {
     const Eigen::VectorXd& finest = values[i].back();
-    const double scale = varpi2[i].size() > 0 ? varpi2[i].cwiseAbs().maxCoeff() : 0.0;
-    std::string problem;
-    for (Eigen::Index k = 0; k < varpi2[i].size() && problem.empty(); ++k) {
-      if (std::abs(finest(k) - varpi2[i](k)) > kSamePencilTolerance * scale) {
-        problem = "the family's frequencies differ from the branch's (varpi_" + std::to_string(k + 1) + "^2 " +
-                  FormatForReport(finest(k), 10) + " against " + FormatForReport(varpi2[i](k), 10) + ")";
-      }
-    }
+    const std::string problem = FrequencyMismatch(finest, varpi2[i], kSamePencilTolerance);
     for (Eigen::Index k = 0; k < varpi2[i].size(); ++k) {
       if (!problem.empty()) {
         estimates[i].varpi2.push_back(NotCertified(RefinementError::kNaN, problem));

@@ -101,3 +101,23 @@ TEST(RefinementError, FewerThanFourRunsIsAProgrammerError) {
 
 }  // namespace
 }  // namespace platebif
+
+namespace platebif {
+namespace {
+
+// The finest run's check against the reported values: the tolerance is
+// relative to the largest reported value, and the first value outside it is
+// named with both numbers.
+TEST(FrequencyMismatch, NamesTheFirstValueOutsideTheToleranceOfTheLargest) {
+  Eigen::VectorXd reported(3);
+  reported << 1.0, 100.0, 1000.0;
+  Eigen::VectorXd finest = reported;
+  finest(0) += 0.9e-6 * 1000.0;  // inside 1e-6 of the largest, though 9e-4 of itself
+  EXPECT_EQ(FrequencyMismatch(finest, reported, 1e-6), "");
+  finest(1) += 1.1e-6 * 1000.0;
+  EXPECT_EQ(FrequencyMismatch(finest, reported, 1e-6, " at its buckled state"),
+            "the family's frequencies at its buckled state differ from the branch's (varpi_2^2 100.0011 against 100)");
+}
+
+}  // namespace
+}  // namespace platebif
