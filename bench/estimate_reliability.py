@@ -16,9 +16,10 @@ family and quantity, and the count of values the program declined to certify.
     python3 bench/estimate_reliability.py [build/platebif] > bench/ESTIMATE_RELIABILITY.md
 """
 import json
-import statistics
 import subprocess
 import sys
+
+import reliability_table
 
 PLATEBIF = sys.argv[1] if len(sys.argv) > 1 else "build/platebif"
 
@@ -46,7 +47,7 @@ def compare(coarse, fine, key, value_name, rows, label):
         if target is None:
             continue
         truth = abs(item[value_name] - target[value_name]) / abs(target[value_name])
-        entry = rows.setdefault(label, {"ratios": [], "uncertified": 0, "skipped": 0})
+        entry = rows.setdefault(label, reliability_table.new_row())
         if item["error_estimate"] is None:
             entry["uncertified"] += 1
             continue
@@ -78,13 +79,7 @@ def main():
             coarse = modes(kind_args + ["--plate.model", "strip", "--ritz.nx", str(n)])
             compare(coarse, fine, "critical_loads", "lambda", rows, f"legendre strip, {kind}, critical loads")
             compare(coarse, fine, "frequencies", "varpi2", rows, f"legendre strip, {kind}, varpi^2")
-    print("| family, scene, quantity | compared | worst true/estimate | median | not certified | reference too coarse |")
-    print("|---|---|---|---|---|---|")
-    for label, entry in rows.items():
-        ratios = entry["ratios"]
-        worst = f"{max(ratios):.2f}" if ratios else "-"
-        median = f"{statistics.median(ratios):.2g}" if ratios else "-"
-        print(f"| {label} | {len(ratios)} | {worst} | {median} | {entry['uncertified']} | {entry['skipped']} |")
+    reliability_table.print_table("family, scene, quantity", rows)
 
 
 if __name__ == "__main__":

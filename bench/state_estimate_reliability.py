@@ -25,10 +25,11 @@ reference's own estimate is below a tenth of the true error.
 import csv
 import math
 import os
-import statistics
 import subprocess
 import sys
 import tempfile
+
+import reliability_table
 
 PLATEBIF = sys.argv[1] if len(sys.argv) > 1 else "build/platebif"
 
@@ -88,7 +89,7 @@ def compare(coarse, fine, label, table, tips=True, frequencies=True):
                                number(target["varpi2_error"])))
             for quantity, truth, estimate, reference_estimate in checks:
                 entry = table.setdefault(f"{label}, {kind} branch, {quantity}",
-                                         {"ratios": [], "uncertified": 0, "skipped": 0})
+                                         reliability_table.new_row())
                 if estimate is None:
                     entry["uncertified"] += 1
                 elif reference_estimate is None or reference_estimate > truth / 10:
@@ -124,14 +125,7 @@ def main():
                              f"leg{c}_{n}")
                 compare({"primary": coarse["primary"]}, fine, "legendre plate nu = 0.3 against enriched 14 x 14",
                         table, tips=False)
-    print("| family, scene, branch, quantity | compared | worst true/estimate | median | not certified "
-          "| reference too coarse |")
-    print("|---|---|---|---|---|---|")
-    for label, entry in table.items():
-        ratios = entry["ratios"]
-        worst = f"{max(ratios):.2f}" if ratios else "-"
-        median = f"{statistics.median(ratios):.2g}" if ratios else "-"
-        print(f"| {label} | {len(ratios)} | {worst} | {median} | {entry['uncertified']} | {entry['skipped']} |")
+    reliability_table.print_table("family, scene, branch, quantity", table)
 
 
 if __name__ == "__main__":
