@@ -322,8 +322,10 @@ int FinishLocus(const EigenvalueLocus::Result& result, const std::string& name, 
                 const InterruptSignal& interrupt, const std::string& target, const CommandIo& io) {
   io.out << Printf("%s\n", result.summary.BriefReport().c_str());
   for (const LocusEvent& event : result.events) {
+    const bool rounding_limited = event.status == LocationStatus::kRoundingLimited;
     io.out << Printf("  %-17s at %s = %.15g (precision %.1e)%s\n", ToString(event.type).c_str(), name.c_str(), event.mu,
-                     event.precision, event.converged ? "" : " NOT CONVERGED");
+                     event.precision,
+                     event.converged ? "" : (rounding_limited ? " at the rounding limit" : " NOT CONVERGED"));
   }
   for (const std::string& line : report) io.out << Printf("  %s\n", line.c_str());
   io.out << Printf("locus written to %s\n", target.c_str());
@@ -331,6 +333,12 @@ int FinishLocus(const EigenvalueLocus::Result& result, const std::string& name, 
     io.err << "platebif locus: interrupted by " << interrupt.SignalName() << ": the locus traced until then is in "
            << target << " (summary.json status \"interrupted\")\n";
     return kExitInterrupted;
+  }
+  for (const LocusEvent& event : result.events) {
+    if (event.status != LocationStatus::kRoundingLimited) continue;
+    io.err << "platebif locus: warning: the " << ToString(event.type) << " at " << name << " = "
+           << Printf("%.15g", event.mu) << " is " << event.message
+           << " (summary.json events[].status \"rounding_limited\")\n";
   }
   if (result.summary.status == EigenvalueLocus::Summary::Status::kIncomplete) {
     io.err << "platebif locus: warning: the locus ended early (summary.json status \"incomplete\"): "

@@ -225,7 +225,9 @@ void EigenvalueLocus::LocateEvents(const ParameterizedSystem& system, const std:
       event.status = root.status;
       event.message = root.message;
       event.point_before = static_cast<int>(i - 1);
-      if (!root.converged)
+      // A rounding-limited event is located, to its bracket (its precision says
+      // how well); the locus itself is complete.
+      if (!root.converged && root.status != LocationStatus::kRoundingLimited)
         problems.push_back(platebif::ToString(type) + " near mu = " + Report(event.mu) + ": " + root.message);
       result.events.push_back(event);
     };

@@ -18,6 +18,7 @@ std::string ToString(LocationStatus status) {
     case LocationStatus::kConverged: return "converged";
     case LocationStatus::kNoSignChange: return "no_sign_change";
     case LocationStatus::kBracketExhausted: return "bracket_exhausted";
+    case LocationStatus::kRoundingLimited: return "rounding_limited";
     case LocationStatus::kNoPoint: return "no_point";
     case LocationStatus::kMaxIterations: return "max_iterations";
     case LocationStatus::kNewtonFailed: return "newton_failed";

@@ -23,14 +23,19 @@ enum class LocationStatus {
   kConverged,         // to the tolerance asked for
   kNoSignChange,      // the test function does not change sign over the bracket
   kBracketExhausted,  // the arclength bracket shrank to its resolution before the load did
-  kNoPoint,           // the corrector found no point of the branch inside the bracket
-  kMaxIterations,     // the root finder's iteration limit
-  kNewtonFailed,      // Newton at the fixed load did not reach the residual tolerance
-  kLeftBranch,        // Newton converged, but to a point farther away than the branch's neighbours
-  kInterrupted,       // an interrupt request stopped it midway (the point is dropped)
+  // The arclength bracket reached the resolution of double precision (a few
+  // ulps of s) with the parameter bracketed wider than the tolerance: the
+  // point is located to its bracket's width, the best this arithmetic gives
+  // there (a near-degenerate root, or hyperplanes nearly tangent to the branch).
+  kRoundingLimited,
+  kNoPoint,        // the corrector found no point of the branch inside the bracket
+  kMaxIterations,  // the root finder's iteration limit
+  kNewtonFailed,   // Newton at the fixed load did not reach the residual tolerance
+  kLeftBranch,     // Newton converged, but to a point farther away than the branch's neighbours
+  kInterrupted,    // an interrupt request stopped it midway (the point is dropped)
 };
 
-// "not_run", "converged", "no_sign_change", "bracket_exhausted", "no_point",
+// "not_run", "converged", "no_sign_change", "bracket_exhausted", "rounding_limited", "no_point",
 // "max_iterations", "newton_failed", "left_branch", "interrupted" (the JSON
 // values, docs/outputs.md).
 std::string ToString(LocationStatus status);

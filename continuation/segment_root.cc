@@ -108,13 +108,18 @@ void BrentStep(const Sample& a, const Sample& b, const Sample& c, double half, d
   }
 }
 
+// The smallest s step double precision resolves near b.
+double RoundingStep(const Sample& b, double s_b) {
+  return 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(b.s), std::abs(s_b));
+}
+
 // The s resolution that keeps the parameter's error below a quarter of its
 // tolerance (slope dlambda/ds of the bracket), but never below rounding.
 double StepTolerance(const Sample& b, const Sample& c, int n, double s_b, double tolerance, double parameter_scale) {
   const double slope = std::abs((b.y(n) - c.y(n)) / (b.s - c.s));
   return std::max(std::min(0.25 * tolerance * parameter_scale / std::max(slope, 1e-300),
                            0.25 * std::sqrt(tolerance) * std::abs(s_b)),
-                  4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(b.s), std::abs(s_b)));
+                  RoundingStep(b, s_b));
 }
 
 }  // namespace
@@ -156,7 +161,13 @@ SegmentRoot FindRootOnSegment(ArclengthCorrector* corrector, const BranchPoint& 
     const double half = 0.5 * (c.s - b.s);
     if (std::abs(half) <= s_tolerance) {
       converged = std::abs(b.y(n) - c.y(n)) <= tolerance * parameter_scale;
-      if (!converged) {
+      if (!converged && s_tolerance <= RoundingStep(b, s_b)) {
+        failure = "located to the rounding limit: the s bracket is at double precision's resolution (width " +
+                  Report(std::abs(c.s - b.s)) + ") with the parameter bracketed to a relative " +
+                  FormatForReport(std::abs(b.y(n) - c.y(n)) / parameter_scale, 2) + ", above the tolerance " +
+                  FormatForReport(tolerance, 2);
+        failure_status = LocationStatus::kRoundingLimited;
+      } else if (!converged) {
         failure = "s bracket exhausted at width " + Report(std::abs(c.s - b.s));
         failure_status = LocationStatus::kBracketExhausted;
       }

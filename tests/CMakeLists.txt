@@ -27,6 +27,7 @@ platebif_add_tests(platebif_continuation_tests LAYER platebif_continuation
   continuation/arclength_tangent_test.cc
   continuation/bifurcation_diagram_test.cc
   continuation/branch_file_name_test.cc
+  continuation/segment_root_test.cc
   continuation/continuation_step_test.cc
   continuation/diagram_writer_test.cc
 )

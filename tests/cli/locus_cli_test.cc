@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/json_reader.h"
 #include "tests/cli/cli_test_support.h"
 #include "tests/cli/svg_geometry.h"
 
@@ -53,6 +54,35 @@ TEST_F(LocusCli, OneModeRotationLocusWritesCsvAndThreshold) {
   EXPECT_NE(summary.find("\"one_mode\": -0.1111111111111111"), std::string::npos);
   EXPECT_NE(summary.find("\"asymptotic_law\""), std::string::npos);
   EXPECT_NE(result.out.find("threshold         at r = -0.11111111111"), std::string::npos) << result.out;
+}
+
+// The documented example: an 8-function basis's threshold, where 1/lambda_c
+// vanishes a little faster than linearly (docs/commands/locus.md), so the
+// event's arclength bracket reaches double precision's resolution before r is
+// bracketed to the default 1e-12. The locus is complete (exit 0, status
+// completed), the event says it is rounding-limited with its true width, and
+// its bracket holds r* from the independent direct problem G0 v = mu G1 v
+// (summary.json threshold.ritz).
+TEST_F(LocusCli, ARoundingLimitedThresholdIsLocatedToItsBracketAndTheLocusIsComplete) {
+  const auto result = Run("locus --scene.kind rotation --motion.r -2 --ritz.nx 8 --vary r --from -5 --to 0 --out '" +
+                          Path("out") + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  JsonValue summary;
+  std::string error;
+  ASSERT_TRUE(ParseJson(ReadFile(std::filesystem::path(Path("out")) / "summary.json"), &summary, &error)) << error;
+  EXPECT_EQ(summary.Find("summary")->Find("status")->AsString(), "completed");
+  const JsonValue& event = summary.Find("events")->Elements().at(0);
+  EXPECT_EQ(event.Find("type")->AsString(), "threshold");
+  EXPECT_EQ(event.Find("status")->AsString(), "rounding_limited") << event.Find("message")->AsString();
+  const double low = event.Find("bracket")->Elements().at(0).AsNumber(HUGE_VAL);
+  const double high = event.Find("bracket")->Elements().at(1).AsNumber(-HUGE_VAL);
+  const double direct = summary.Find("threshold")->Find("ritz")->AsNumber(HUGE_VAL);
+  EXPECT_LE(low, direct);
+  EXPECT_GE(high, direct);
+  EXPECT_GT(event.Find("precision")->AsNumber(0.0), 1e-12) << "above the default tolerance, as the status says";
+  EXPECT_NE(result.out.find(") at the rounding limit"), std::string::npos) << result.out;
+  EXPECT_EQ(result.err.find("ended early"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("is located to the rounding limit"), std::string::npos) << result.err;
 }
 
 TEST_F(LocusCli, PlotDrawsTheLocusFromItsCsvOnly) {
