@@ -34,11 +34,14 @@ struct ModeTrack {
 
 // Assigns varpi_1..varpi_count of every row to tracks by the columns
 // parity_k (first) and the order within the parity (then); across_k, along_k
-// give the character at the track's first row. A track that is among
-// varpi_1..count at fewer than two rows draws no line and is dropped (a mode
-// classified mixed at one point, where two modes of opposite parity are
-// closer than the classification's tolerance). Sorted by first row, then by
-// frequency there. count <= the branch's varpi columns.
+// give the character at the track's first row. A mixed cell in a row whose
+// neighbouring rows have a parity at every cell (a classification that failed
+// at one point of a symmetric state: two modes of opposite parity closer than
+// its tolerance, or K_T singular at a special point) takes the parity whose
+// mode of the same order there is nearest in varpi at those neighbours, so
+// the mode's curve does not break at that row. A track that is among
+// varpi_1..count at fewer than two rows draws no line and is dropped. Sorted
+// by first row, then by frequency there. count <= the branch's varpi columns.
 std::vector<ModeTrack> TrackModes(const DiagramFiles::BranchFile& branch, int count);
 
 }  // namespace platebif

@@ -82,18 +82,48 @@ TEST(TrackModes, WithoutParityModesAreTrackedByOrder) {
   EXPECT_EQ(tracks[1].Label(), "mode 2");
 }
 
-// A mode classified mixed at one row only (two modes of opposite parity
-// within the classification's tolerance there) draws no line: no track.
-TEST(TrackModes, AOnePointMixedModeIsNoTrack) {
+// A mode classified mixed at one row only, between rows where every mode has
+// a parity, takes the parity that continues it: varpi_1 = 1 at row 0 is the
+// lowest mode of both neighbours' symmetric family (the antisymmetric family
+// has no mode there), so the track starts at row 0.
+TEST(TrackModes, AOnePointMixedModeJoinsTheTrackItContinues) {
   DiagramFiles::BranchFile branch;
   branch.columns = {"lambda", "varpi_1", "parity_1", "across_1", "along_1"};
   branch.rows = {{0, 1, 0, 0, 0}, {1, 1.5, 1, 0, 0}, {2, 2, 1, 0, 0}};
   const std::vector<ModeTrack> tracks = TrackModes(branch, 1);
   ASSERT_EQ(tracks.size(), 1u);
   EXPECT_EQ(tracks[0].parity, 1);
-  EXPECT_EQ(tracks[0].first_row, 1);
-  EXPECT_EQ(tracks[0].index, (std::vector<int>{0, 1, 1}));
+  EXPECT_EQ(tracks[0].first_row, 0);
+  EXPECT_EQ(tracks[0].index, (std::vector<int>{1, 1, 1}));
   EXPECT_EQ(tracks[0].Label(), "1st bending (sym)");
+}
+
+// Two modes of opposite parity, with varpi_2 mixed at the middle row only:
+// its neighbours say varpi_2 there continues the antisymmetric mode (5 -> 5.2
+// -> 5.4), not a second symmetric one (the symmetric family has one mode at
+// those rows), so each mode stays one track over all three rows.
+TEST(TrackModes, AMixedCellBetweenDefiniteRowsKeepsBothCurvesWhole) {
+  DiagramFiles::BranchFile branch;
+  branch.columns = {"lambda",  "varpi_1",  "varpi_2",  "parity_1", "across_1",
+                    "along_1", "parity_2", "across_2", "along_2"};
+  branch.rows = {{0, 1.0, 5.0, 1, 0, 0, -1, 0, 1}, {1, 0.8, 5.2, 1, 0, 0, 0, 0, 1}, {2, 0.6, 5.4, 1, 0, 0, -1, 0, 1}};
+  const std::vector<ModeTrack> tracks = TrackModes(branch, 2);
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_EQ(tracks[0].index, (std::vector<int>{1, 1, 1}));
+  EXPECT_EQ(tracks[1].index, (std::vector<int>{2, 2, 2}));
+  EXPECT_EQ(tracks[1].Label(), "1st torsion (anti)");
+}
+
+// A symmetry-broken stretch (mixed at two neighbouring rows) keeps its mixed
+// cells: the rule above needs neighbours of definite parity.
+TEST(TrackModes, AMixedStretchStaysMixed) {
+  DiagramFiles::BranchFile branch;
+  branch.columns = {"lambda", "varpi_1", "parity_1", "across_1", "along_1"};
+  branch.rows = {{0, 1, 1, 0, 0}, {1, 1.5, 0, 0, 0}, {2, 2, 0, 0, 0}};
+  const std::vector<ModeTrack> tracks = TrackModes(branch, 1);
+  ASSERT_EQ(tracks.size(), 1u) << "the one symmetric row draws no line";
+  EXPECT_EQ(tracks[0].parity, 0);
+  EXPECT_EQ(tracks[0].index, (std::vector<int>{0, 1, 1}));
 }
 
 // Counts that are not whole numbers 0..1000 give no name (the label is built
