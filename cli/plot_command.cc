@@ -252,7 +252,7 @@ std::shared_ptr<const PlateModel> RebuildRotationModel(const DiagramFiles& files
 }
 
 // Re-solves a Campbell crossing (studies/campbell_crossing.h) of the trivial
-// state or of the first pitchfork's buckled state once the rebuilt model
+// state or of the buckled state of a pitchfork of it once the rebuilt model
 // reproduces the file's varpi_k at the bracket's low end: to 1e-9 relative on
 // the trivial state (the file holds 17 digits, the eigensolver's rounding is
 // ~1e-13), to 1e-7 on a buckled one (both states are Newton solutions to a
@@ -265,6 +265,8 @@ CampbellLocator MakeCampbellLocator(std::shared_ptr<const PlateModel> model) {
     bracket.gamma_low = crossing.gamma_low;
     bracket.gamma_high = crossing.gamma_high;
     bracket.buckled = !crossing.trivial_state;
+    // bif1+- from the first pitchfork, as the solver finds it; bifN+- from the one nearest its first row.
+    if (bracket.buckled && !crossing.first_buckled) bracket.near_critical_load = crossing.pitchfork_load;
     bracket.mode = crossing.mode_low;
     double varpi = 0.0;
     const double agreement = bracket.buckled ? 1e-7 : 1e-9;

@@ -287,6 +287,89 @@ double Lowest(const DiagramFiles::BranchFile& branch, const ModeTrack& track, co
   return lowest;
 }
 
+// A segment of a mode's curve that ends at a branch point (type 1) of its
+// branch where the mode's mu = varpi |varpi| vanishes (|mu| there <= 1e-6 of
+// |mu| at the neighbouring row): K_T is singular there and mu is linear in the
+// load beside it (a simple eigenvalue, smooth in lambda; exactly linear for
+// the one-mode basis, docs/model.md 4), so varpi = ±sqrt|mu| has a square-root
+// end with a vertical tangent that a chord between the rows misses. The
+// frequency chart draws such a segment from that law instead: mu linear from
+// the computed row to zero at the located load.
+struct RootEnd {
+  std::size_t branch = 0, track = 0;
+  int row = 0;          // the computed row
+  int root_row = 0;     // the branch point's row, its neighbour
+  bool stable = false;  // the segment's style: that of its first row (the runs' rule)
+  std::string block;    // the datablock of its samples
+};
+using RootEnds = std::vector<RootEnd>;
+
+RootEnds RootEndsOf(const RootEnds& all, std::size_t branch, std::size_t track) {
+  RootEnds ends;
+  for (const RootEnd& end : all) {
+    if (end.branch == branch && end.track == track) ends.push_back(end);
+  }
+  return ends;
+}
+
+// Every root end of the drawn tracks, numbered in order for their datablocks.
+RootEnds FindRootEnds(const DiagramFiles& files, const std::vector<std::vector<ModeTrack>>& tracks,
+                      const std::string& column_prefix) {
+  RootEnds ends;
+  for (std::size_t b = 0; b < files.branches.size(); ++b) {
+    const DiagramFiles::BranchFile& branch = files.branches[b];
+    if (branch.mirrored) continue;
+    const int rows = static_cast<int>(branch.rows.size());
+    for (std::size_t t = 0; t < tracks[b].size(); ++t) {
+      const std::vector<int>& index = tracks[b][t].index;
+      const auto mu = [&](int row) {
+        const double v = branch.Value(row, column_prefix + std::to_string(index[row]));
+        return v * std::abs(v);
+      };
+      for (int root = 0; root < rows; ++root) {
+        if (branch.Value(root, "type") != 1.0 || index[root] <= 0 || !std::isfinite(mu(root))) continue;
+        for (const int row : {root - 1, root + 1}) {
+          if (row < 0 || row >= rows || index[row] <= 0 || !std::isfinite(mu(row))) continue;
+          if (!(std::abs(mu(root)) <= 1e-6 * std::abs(mu(row)))) continue;
+          RootEnd end;
+          end.branch = b;
+          end.track = t;
+          end.row = row;
+          end.root_row = root;
+          end.stable = branch.Value(std::min(row, root), "stable") == 1.0;
+          end.block = "$root_end_" + std::to_string(ends.size() + 1);
+          ends.push_back(end);
+        }
+      }
+    }
+  }
+  return ends;
+}
+
+// The samples of a root end as a datablock: tau from 0 (the computed row) to 1
+// (the branch point), graded 1 - (1 - i/n)^2 toward the vertical tangent;
+// mu = (1 - tau) mu_row, y = sign(mu) sqrt|mu| (varpi or Hz: both scale with
+// sqrt(mu)); x linear in tau on a load axis linear in lambda, and x^2 linear on
+// the spin rate Omega (Omega^2 is linear in gamma^2, docs/model.md 3).
+std::string RootEndBlock(const DiagramFiles& files, const std::vector<std::vector<ModeTrack>>& tracks,
+                         const RootEnd& end, const std::string& x_column, const std::string& column_prefix,
+                         bool squared_x) {
+  constexpr int kSamples = 40;
+  const DiagramFiles::BranchFile& branch = files.branches[end.branch];
+  const std::vector<int>& index = tracks[end.branch][end.track].index;
+  const double v = branch.Value(end.row, column_prefix + std::to_string(index[end.row]));
+  const double mu = v * std::abs(v);
+  const double x0 = branch.Value(end.row, x_column), x1 = branch.Value(end.root_row, x_column);
+  std::string text = end.block + " << EOD\nx,y\n";
+  for (int i = 0; i <= kSamples; ++i) {
+    const double tau = 1.0 - std::pow(1.0 - static_cast<double>(i) / kSamples, 2);
+    const double x = squared_x ? std::sqrt(x0 * x0 + tau * (x1 * x1 - x0 * x0)) : x0 + tau * (x1 - x0);
+    const double m = (1.0 - tau) * mu;
+    text += Exact(x) + "," + Exact(std::copysign(std::sqrt(std::abs(m)), m)) + "\n";
+  }
+  return text + "EOD\n";
+}
+
 // One curve per mode track of every branch drawn (a verified mirror image is
 // not: its frequencies are its source's). The colour and the key entry belong
 // to the mode's character where its track starts ("1st bending (sym)"): the
@@ -295,7 +378,7 @@ double Lowest(const DiagramFiles::BranchFile& branch, const ModeTrack& track, co
 // each character once.
 void AppendTracks(const DiagramFiles& files, const std::vector<std::vector<ModeTrack>>& tracks, const std::string& x,
                   const std::string& column_prefix, std::vector<std::string>* elements,
-                  const std::string& function = "", double top = HUGE_VAL) {
+                  const std::string& function = "", double top = HUGE_VAL, const RootEnds* root_ends = nullptr) {
   std::vector<std::string> characters;  // in the order of their first curve
   for (std::size_t b = 0; b < files.branches.size(); ++b) {
     const DiagramFiles::BranchFile& branch = files.branches[b];
@@ -306,9 +389,17 @@ void AppendTracks(const DiagramFiles& files, const std::vector<std::vector<ModeT
       const std::size_t colour = std::find(characters.begin(), characters.end(), character) - characters.begin();
       const bool first = colour == characters.size();
       if (first) characters.push_back(character);
-      const std::string value = TrackValue(static_cast<int>(b), static_cast<int>(t), column_prefix);
-      AppendRunsOf(branch, Quote(kBranchColors[colour % kBranchColorCount]), x,
-                   function.empty() ? value : function + "(" + value + ")", first ? character : "", elements);
+      std::string value = TrackValue(static_cast<int>(b), static_cast<int>(t), column_prefix);
+      const std::string rgb = Quote(kBranchColors[colour % kBranchColorCount]);
+      const std::vector<RootEnd> ends = root_ends ? RootEndsOf(*root_ends, b, t) : std::vector<RootEnd>();
+      for (const RootEnd& end : ends)
+        value = "(int(column(0)) == " + std::to_string(end.root_row) + " ? NaN : " + value + ")";
+      AppendRunsOf(branch, rgb, x, function.empty() ? value : function + "(" + value + ")", first ? character : "",
+                   elements);
+      for (const RootEnd& end : ends) {
+        elements->push_back(end.block + " using 1:2 with lines lw line_width lc rgb " + rgb + " dt " +
+                            (end.stable ? "stable_dash" : "unstable_dash") + " notitle");
+      }
     }
   }
 }
@@ -552,10 +643,18 @@ std::string FrequencyChart(const DiagramFiles& files, const PlotOptions& options
     text += "  set yrange [" + Exact(first.first - 0.05 * span) + ":" + Exact(top) + "]\n";
     top = std::copysign(std::sqrt(std::abs(top)), top);  // in varpi: v |v| is increasing
   }
+  // The frequency chart draws square-root ends from their law; the squared
+  // chart needs none (mu is linear there: the chord is the law).
+  const RootEnds ends = squared ? RootEnds() : FindRootEnds(files, tracks, frequency.column_prefix);
+  std::string data;
+  for (const RootEnd& end : ends) {
+    data += RootEndBlock(files, tracks, end, axis.column, frequency.column_prefix, physical && IsRotation(files));
+  }
+  if (!data.empty()) data = "# Square-root ends of the frequency curves at branch points, as numbers.\n" + data;
   AppendTracks(files, tracks, "(column(" + Quote(axis.column) + "))", frequency.column_prefix, &elements,
-               squared ? "signed_square" : "", top);
+               squared ? "signed_square" : "", top, &ends);
   text += PlotCommand(elements);
-  return text + EndChart();
+  return data + text + EndChart();
 }
 
 // The Campbell chart's axes: x is Omega in rpm (physical plate) or gamma =
@@ -591,10 +690,18 @@ double ChartXPerGamma(const DiagramFiles::BranchFile& branch, const CampbellAxes
   return kNaN;
 }
 
+// Whether a branch label is a half of a pitchfork of the primary: "bif" N
+// and a sign (continuation/branch_file_name.h; deeper ones hold a '.').
+bool LeavesThePrimary(const std::string& label) {
+  if (label.size() < 5 || label.compare(0, 3, "bif") != 0 || (label.back() != '+' && label.back() != '-')) return false;
+  return std::all_of(label.begin() + 3, label.end() - 1, [](char c) { return c >= '0' && c <= '9'; });
+}
+
 // Where a mode track meets an excitation line n x Omega: bracketed by each
 // sign change of y - n slope x between two computed points; located by
-// `locate` (the trivial state) or else by linear interpolation of that
-// difference (error second order in the step).
+// `locate` on the primary and on the halves of its pitchforks, or else
+// not located (the chart marks the linear interpolation of that difference,
+// error second order in the step; the CSV prints no number for it).
 std::vector<CampbellCrossing> FindCrossings(const DiagramFiles& files,
                                             const std::vector<std::vector<ModeTrack>>& tracks, const CampbellAxes& axes,
                                             const CampbellLocator& locate) {
@@ -626,14 +733,22 @@ std::vector<CampbellCrossing> FindCrossings(const DiagramFiles& files,
           crossing.varpi_low = branch.Value(row, "varpi_" + std::to_string(track.index[row]));
           crossing.trivial_state = branch.label == "primary";
           crossing.first_buckled = branch.label == "bif1+" || branch.label == "bif1-";
+          if (LeavesThePrimary(branch.label)) crossing.pitchfork_load = branch.Value(0, "lambda");
           crossing.x = x0 + (x1 - x0) * g0 / (g0 - g1);
           crossing.gamma = crossing.x / per_gamma;
           double gamma = 0.0;
-          if ((crossing.trivial_state || crossing.first_buckled) && locate && std::isfinite(per_gamma) &&
-              locate(crossing, &gamma)) {
+          if ((crossing.trivial_state || std::isfinite(crossing.pitchfork_load)) && locate &&
+              std::isfinite(per_gamma) && locate(crossing, &gamma)) {
             crossing.located = true;
             crossing.gamma = gamma;
             crossing.x = gamma * per_gamma;
+          } else {
+            crossing.why_not_located =
+                !(crossing.trivial_state || std::isfinite(crossing.pitchfork_load))
+                    ? "a branch from a pitchfork of a buckled branch is not re-solved"
+                : !locate || !std::isfinite(per_gamma)
+                    ? "no model rebuilt from summary.json to re-solve it"
+                    : "the re-solve failed or the rebuilt model does not reproduce the branch file";
           }
           crossing.y = n * axes.slope * crossing.x;
           crossings.push_back(crossing);
@@ -722,21 +837,21 @@ std::string CampbellChart(const DiagramFiles& files, int k, const std::vector<st
 
 // The crossings as CSV: the branch and mode, n, the crossing's speed and
 // frequency in the chart's units, and how it was found: "solved" (the
-// eigenproblem re-solved at trial speeds to 1e-10 relative in gamma) or
-// "interpolated" (between the two computed points, error second order in the step).
+// eigenproblem re-solved at trial speeds to 1e-10 relative in gamma, 10
+// digits), or "not located (why)" with empty number cells: a linear
+// interpolation between the computed points has no digit to stand behind
+// (its error, second order in the step, is not estimated).
 std::string CrossingsCsv(const std::vector<CampbellCrossing>& crossings, bool physical) {
   std::string text = physical ? "branch,mode,n,omega_rpm,omega_rad_s,f_hz,gamma2,located\n"
                               : "branch,mode,n,gamma,gamma2,varpi,located\n";
   for (const CampbellCrossing& crossing : crossings) {
     const double second = physical ? crossing.x * kPi / 30.0 : crossing.x * crossing.x;
-    // Digits: 10 for a solved crossing (its tolerance), 4 for an interpolated one.
-    const int digits = crossing.located ? 10 : 4;
+    const auto number = [&](double value) { return crossing.located ? FormatForReport(value, 10) : std::string(); };
     // A mode label may hold a comma ("symmetric (0, 2) (sym)"): quoted; it has no quote.
     text += crossing.branch + ",\"" + crossing.mode + "\"," + std::to_string(crossing.order) + "," +
-            FormatForReport(crossing.x, digits) + "," + FormatForReport(second, digits) + "," +
-            FormatForReport(crossing.y, digits);
-    if (physical) text += "," + FormatForReport(crossing.gamma * crossing.gamma, digits);
-    text += std::string(",") + (crossing.located ? "solved" : "interpolated") + "\n";
+            number(crossing.x) + "," + number(second) + "," + number(crossing.y);
+    if (physical) text += "," + number(crossing.gamma * crossing.gamma);
+    text += "," + (crossing.located ? std::string("solved") : "not located (" + crossing.why_not_located + ")") + "\n";
   }
   return text;
 }

@@ -100,17 +100,24 @@ struct CampbellCrossing {
   double varpi_low = 0.0;      // varpi_k of the file at the low end (a rebuilt model must reproduce it)
   bool trivial_state = false;  // on the unbuckled branch W = 0 (the primary)
   bool first_buckled = false;  // on a buckled half of the first pitchfork (bif1+, bif1-)
-  // Re-solved by a CampbellLocator to its tolerance; otherwise the linear
-  // interpolation between the bracket's points (error second order in the step).
+  // On a buckled half of any pitchfork of the primary (bifN+, bifN-): its
+  // critical load, the branch's first row; NaN on the primary and on deeper
+  // branches (bif3+.5+, from a pitchfork of a buckled branch).
+  double pitchfork_load = std::numeric_limits<double>::quiet_NaN();
+  // Re-solved by a CampbellLocator to its tolerance. Otherwise x and y are
+  // the linear interpolation between the bracket's points (error second
+  // order in the step), good for the chart's marker only: the CSV prints no
+  // number for it, and says why (why_not_located).
   bool located = false;
-  double gamma = 0.0;  // the crossing
-  double x = 0.0;      // Omega [rpm] (physical plate) or gamma
-  double y = 0.0;      // f [Hz] or varpi: n Omega / (2 pi), n gamma
+  std::string why_not_located;  // fixed text: "a branch from a pitchfork of a buckled branch is not re-solved", ...
+  double gamma = 0.0;           // the crossing
+  double x = 0.0;               // Omega [rpm] (physical plate) or gamma
+  double y = 0.0;               // f [Hz] or varpi: n Omega / (2 pi), n gamma
 };
 
-// Re-solves a crossing of the trivial state or of the first buckled branch inside its bracket (the model
+// Re-solves a crossing of the trivial state or of a buckled half of one of its pitchforks inside its bracket (the model
 // lives above this layer: studies/campbell_crossing.h); true and *gamma on
-// success, false to keep the interpolated value.
+// success; false: the crossing is not located (the CSV prints no number for it).
 using CampbellLocator = std::function<bool(const CampbellCrossing& bracket, double* gamma)>;
 
 // `text` as a gnuplot single-quoted string literal, safe in any script

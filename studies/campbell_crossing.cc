@@ -13,9 +13,10 @@ namespace {
 
 // g(gamma) = varpi_k - n gamma; false when the eigensolver fails.
 // mu_k of the buckled state at lambda: K_T(q, lambda) phi = mu M phi (dense).
-bool BuckledEigenvalue(const PlateModel& model, double lambda, int k, double* mu) {
+bool BuckledEigenvalue(const PlateModel& model, double lambda, int k, double near_critical_load, double* mu) {
   PostBuckledSolver::Options options;
   options.newton.residual_tolerance = 1e-12;
+  options.near_critical_load = near_critical_load;
   const PostBuckledSolver::Summary state = PostBuckledSolver(options).Solve(model, lambda);
   if (!state.IsUsable() || k > model.Size()) return false;
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(model.Hessian(state.state, lambda),
@@ -38,7 +39,7 @@ bool Gap(const PlateModel& model, const CampbellBracket& bracket, double gamma, 
 bool CampbellFrequency(const PlateModel& model, const CampbellBracket& bracket, double gamma, double* varpi) {
   double mu = 0.0;
   if (bracket.buckled) {
-    if (!BuckledEigenvalue(model, gamma * gamma, bracket.mode, &mu)) return false;
+    if (!BuckledEigenvalue(model, gamma * gamma, bracket.mode, bracket.near_critical_load, &mu)) return false;
   } else {
     const TrivialStateModes modes = ComputeTrivialStateModes(model, gamma * gamma, bracket.mode);
     if (!modes.success || static_cast<int>(modes.frequencies.size()) < bracket.mode) return false;

@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_STUDIES_CAMPBELL_CROSSING_H_
 #define PLATEBIF_STUDIES_CAMPBELL_CROSSING_H_
 
+#include <limits>
 #include <string>
 
 #include "problems/plate_model.h"
@@ -17,10 +18,15 @@ struct CampbellBracket {
   int order = 1;            // n >= 1
   double gamma_low = 0.0;   // 0 <= gamma_low < gamma_high; varpi_k - n gamma
   double gamma_high = 0.0;  // changes sign between them
-  // false: the trivial state W = 0; true: the buckled state of the first
-  // pitchfork of the trivial branch (problems/post_buckled_state.h, solved to
-  // a residual of 1e-12 at each trial speed), mu_k then of K_T(q, gamma^2).
+  // false: the trivial state W = 0; true: the buckled state of a pitchfork
+  // of the trivial branch (problems/post_buckled_state.h, solved to a
+  // residual of 1e-12 at each trial speed), mu_k then of K_T(q, gamma^2).
   bool buckled = false;
+  // The buckled state's pitchfork: the first one (NaN) or the one whose
+  // critical gamma^2 is nearest this value (PostBuckledSolver::Options).
+  // Its two halves q and -q have one spectrum (the energy is even in q,
+  // docs/model.md 3), so either half's frequencies are these.
+  double near_critical_load = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct LocatedCampbellCrossing {

@@ -791,6 +791,221 @@ TEST_F(PlotCli, FrequencyCurvesKeepTheirModeThroughACrossingOfOppositeParities) 
   }
 }
 
+// The data polylines drawn in one colour (stroke "rgb(  0,   0,   0)" for
+// "#000000"), each subpath of its paths (split at M) inside the plot area:
+// the key's samples lie outside it.
+struct SvgPolyline {
+  bool dashed = false;
+  std::vector<std::pair<double, double>> vertices;
+};
+
+std::vector<SvgPolyline> PolylinesOf(const std::string& svg, int red, int green, int blue) {
+  const SvgBox area = PlotArea(svg);
+  std::vector<SvgPolyline> lines;
+  const std::regex path("<path stroke='rgb\\(\\s*(\\d+),\\s*(\\d+),\\s*(\\d+)\\)'([^>]*?)d='([^']*)'");
+  const std::regex command("([ML])([-0-9.]+),([-0-9.]+)");
+  for (std::sregex_iterator it(svg.begin(), svg.end(), path), end; it != end; ++it) {
+    if (std::stoi((*it)[1]) != red || std::stoi((*it)[2]) != green || std::stoi((*it)[3]) != blue) continue;
+    const bool dashed = std::string((*it)[4]).find("stroke-dasharray") != std::string::npos;
+    const std::string d = (*it)[5];
+    for (std::sregex_iterator c(d.begin(), d.end(), command), stop; c != stop; ++c) {
+      const double x = std::stod((*c)[2]), y = std::stod((*c)[3]);
+      if ((*c)[1] == "M") lines.push_back({dashed, {}});
+      lines.back().vertices.emplace_back(x, y);
+    }
+  }
+  lines.erase(std::remove_if(lines.begin(), lines.end(),
+                             [&](const SvgPolyline& line) {
+                               return !area.Contains(line.vertices.front().first, line.vertices.front().second, 0.5);
+                             }),
+              lines.end());
+  return lines;
+}
+
+// varpi_1 of the trivial branch has a square-root end at the pitchfork:
+// with the one-mode basis varpi_1^2 = 162/13 - (81/52) p exactly (docs/model.md
+// 4, p_c = 8), and the frequency chart draws the last segment on each side
+// from that law (mu linear to zero at the located load) instead of a chord.
+// SVG x, y map linearly on p, varpi, fitted from the solid CSV polyline's
+// first and last vertices (rows 0 and c - 1). Every vertex is rounded to
+// 0.01 px and the fit's two ends too, extrapolated by at most 1.5 times
+// their span (to p = 8, varpi = 0): 0.04 px in each coordinate, so a vertex
+// (p, v) must have |v |v| - mu(p)| <= 2 |v| dv + (81/52) dp with dv, dp that
+// many px. The chord would miss the law by ~0.2 in varpi (checked).
+TEST_F(PlotCli, FrequencyCurveEndsOnTheSquareRootLawAtThePitchfork) {
+  const std::string dir = Trace("paper_translation.ini", "root_end", "--ritz.basis paper");
+  ASSERT_EQ(Run("plot '" + dir + "' --format svg").exit_code, 0);
+  auto csv = CsvColumns(fs::path(dir) / "branch_0_primary.csv");
+  const std::vector<double>&p = csv["lambda"], &varpi = csv["varpi_1"];
+  int c = -1;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (csv["type"][i] == 1.0) c = static_cast<int>(i);
+  }
+  ASSERT_GT(c, 1);
+  ASSERT_NEAR(p[c], 8.0, 1e-9) << "p_c = 8 (docs/model.md 4)";
+  const auto mu = [](double load) { return 162.0 / 13.0 - (81.0 / 52.0) * load; };
+  const std::string svg = ReadFile(fs::path(dir) / "frequencies.svg");
+  const std::vector<SvgPolyline> lines = PolylinesOf(svg, 0, 0, 0);  // 1st bending: the first colour
+  // The primary's solid CSV polyline: rows 0..c-1 (row c, the pitchfork, is drawn by the root ends).
+  const SvgPolyline* csv_line = nullptr;
+  for (const SvgPolyline& line : lines) {
+    if (!line.dashed && static_cast<int>(line.vertices.size()) == c &&
+        (!csv_line || line.vertices.front().first < csv_line->vertices.front().first)) {
+      csv_line = &line;  // the leftmost: the primary starts at p = 0, bif1+ at p_c
+    }
+  }
+  ASSERT_NE(csv_line, nullptr) << "a solid polyline of rows 0..c-1";
+  const auto first = csv_line->vertices.front(), last = csv_line->vertices.back();
+  const double bx = (last.first - first.first) / (p[c - 1] - p[0]),
+               by = (last.second - first.second) / (varpi[c - 1] - varpi[0]);
+  const auto load_of = [&](double x) { return p[0] + (x - first.first) / bx; };
+  const auto varpi_of = [&](double y) { return varpi[0] + (y - first.second) / by; };
+  const double dp = 0.04 / std::abs(bx), dv = 0.04 / std::abs(by);
+  int ends = 0;
+  for (const SvgPolyline& line : lines) {
+    const auto start = line.vertices.front(), stop = line.vertices.back();
+    const bool from_row = std::abs(start.first - last.first) < 0.02 && std::abs(start.second - last.second) < 0.02;
+    const auto at_root = [&](const std::pair<double, double>& vertex) {
+      return std::abs(load_of(vertex.first) - 8.0) < dp && std::abs(varpi_of(vertex.second)) < dv;
+    };
+    const bool from_root = at_root(start) || at_root(stop);  // the unstable side is sampled toward the root
+    if (!from_row && !from_root) continue;
+    if (from_row && line.dashed) continue;
+    if (!from_row && !line.dashed) continue;  // the stable buckled branch bif1+ starts at the root too
+    ++ends;
+    EXPECT_EQ(line.dashed, !from_row) << "solid before the pitchfork, dashed after it";
+    EXPECT_GE(line.vertices.size(), 20u) << "the law sampled, not a chord";
+    const auto root = from_row || at_root(stop) ? stop : start;
+    EXPECT_NEAR(load_of(root.first), 8.0, dp);
+    EXPECT_NEAR(varpi_of(root.second), 0.0, dv);
+    double chord_miss = 0.0;
+    for (const auto& vertex : line.vertices) {
+      const double load = load_of(vertex.first), v = varpi_of(vertex.second);
+      EXPECT_NEAR(v * std::abs(v), mu(load), 2.0 * std::abs(v) * dv + (81.0 / 52.0) * dp + 1e-12)
+          << "p = " << load << ", varpi = " << v;
+      if (from_row) {
+        const double chord = varpi[c - 1] * (8.0 - load) / (8.0 - p[c - 1]);
+        chord_miss = std::max(chord_miss, std::abs(chord - std::sqrt(std::max(mu(load), 0.0))));
+      }
+    }
+    if (from_row) {
+      EXPECT_GT(chord_miss, 100.0 * dv) << "the test tells the law from the chord";
+    }
+  }
+  EXPECT_EQ(ends, 2) << "one root end on each side of the pitchfork";
+  // No solid (stable) line of any mode is drawn below varpi = 0.
+  const double zero = first.second - by * varpi[0];
+  for (const auto& rgb : std::vector<std::tuple<int, int, int>>{{0, 0, 0}, {0, 114, 178}, {213, 94, 0}}) {
+    for (const SvgPolyline& line : PolylinesOf(svg, std::get<0>(rgb), std::get<1>(rgb), std::get<2>(rgb))) {
+      if (line.dashed) continue;
+      for (const auto& vertex : line.vertices) EXPECT_LE(vertex.second, zero + 0.04) << "a solid point below zero";
+    }
+  }
+}
+
+// The 8 x 4 square plate (c = 1) has one row where the engine's per-point
+// classification calls a mode mixed (at the pitchfork row, K_T singular
+// there): each of the five modes is still one solid polyline from the first
+// row to the pitchfork, every vertex at its mode's varpi_k of that row (the
+// y fit and its 0.02 px resolution as in the crossing test above). The 1st
+// bending's rows end one before the pitchfork and its root end goes on from
+// that vertex.
+TEST_F(PlotCli, EveryModeIsOneCurveUpToThePitchforkOnTheSquarePlate) {
+  const std::string dir = Trace("paper_translation.ini", "square", "--plate.b 1.0 --ritz.nx 8 --ritz.ny 4");
+  ASSERT_EQ(Run("plot '" + dir + "' --frequencies 5 --format svg").exit_code, 0);
+  auto csv = CsvColumns(fs::path(dir) / "branch_0_primary.csv");
+  int c = -1;
+  for (std::size_t i = 0; i < csv["type"].size(); ++i) {
+    if (csv["type"][i] == 1.0) c = static_cast<int>(i);
+  }
+  ASSERT_GT(c, 1);
+  bool mixed = false;
+  for (int row = 0; row <= c; ++row) {
+    for (int k = 1; k <= 5; ++k) mixed = mixed || csv["parity_" + std::to_string(k)][row] == 0.0;
+  }
+  ASSERT_TRUE(mixed) << "the case holds a mixed row up to the pitchfork";
+  const std::string svg = ReadFile(fs::path(dir) / "frequencies.svg");
+  // Colours of the first five characters (output/plot_script.cc's table).
+  const std::vector<std::tuple<int, int, int>> colours = {
+      {0, 0, 0}, {0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {170, 68, 153}};
+  std::vector<std::vector<std::pair<double, double>>> curves;
+  for (const auto& rgb : colours) {
+    std::vector<std::pair<double, double>> from_rest;
+    int solid_from_rest = 0;
+    for (const SvgPolyline& line : PolylinesOf(svg, std::get<0>(rgb), std::get<1>(rgb), std::get<2>(rgb))) {
+      if (line.dashed) continue;
+      if (!curves.empty() && std::abs(line.vertices.front().first - curves.front().front().first) > 0.02) continue;
+      if (curves.empty() && !from_rest.empty() && line.vertices.front().first > from_rest.front().first) continue;
+      ++solid_from_rest;
+      from_rest = line.vertices;
+    }
+    EXPECT_EQ(solid_from_rest, 1) << "one solid polyline from the first row, colour " << std::get<1>(rgb);
+    curves.push_back(from_rest);
+  }
+  ASSERT_EQ(curves.size(), 5u);
+  EXPECT_EQ(static_cast<int>(curves[0].size()), c) << "1st bending: rows 0..c-1, then its root end";
+  const double b = (curves[4].front().second - curves[0].front().second) / (csv["varpi_5"][0] - csv["varpi_1"][0]);
+  const double a = curves[0].front().second - b * csv["varpi_1"][0];
+  const double resolution = 0.02 / std::abs(b);
+  for (int t = 1; t < 5; ++t) {
+    ASSERT_EQ(static_cast<int>(curves[t].size()), c + 1) << "mode " << t + 1 << ": rows 0..c, unbroken";
+    EXPECT_NEAR(curves[t].back().first, curves[1].back().first, 0.02) << "every curve reaches the pitchfork";
+    for (int row = 0; row <= c; ++row) {
+      const double v = (curves[t][row].second - a) / b;
+      double nearest = HUGE_VAL;
+      for (int k = 1; k <= 5; ++k) nearest = std::min(nearest, std::abs(csv["varpi_" + std::to_string(k)][row] - v));
+      EXPECT_LT(nearest, resolution) << "mode " << t + 1 << ", row " << row;
+    }
+  }
+}
+
+// A crossing on the second pitchfork's buckled branch (bif2+) is re-solved
+// like bif1+'s, from the pitchfork nearest its first row. Independent value:
+// the linear interpolation of varpi_k - n gamma on two dense traces (steps
+// 0.1 and 0.05 in arclength; the continuation's own corrector, not the
+// re-solve's): its error is second order in the step, so the finer one is off
+// by about a third of their difference, and the re-solved gamma^2 must lie
+// within that difference of it (on the 6 x 3 basis, which keeps the dense
+// traces under a second; the default step's interpolation misses by 3e-3).
+TEST_F(PlotCli, CampbellCrossingsOfTheSecondPitchforkBranchAreResolved) {
+  const std::string base = "--depth 2 --continuation.to 60 --ritz.nx 6 --ritz.ny 3";
+  const std::string dir = Trace("internal_rotation.ini", "second", base);
+  ASSERT_EQ(Run("plot '" + dir + "' --campbell --format svg").exit_code, 0);
+  std::map<std::string, std::map<std::string, std::vector<double>>> traces;
+  for (const std::string step : {"0.1", "0.05"}) {
+    traces[step] =
+        CsvColumns(fs::path(Trace("internal_rotation.ini", "dense" + step, base + " --continuation.ds_max " + step)) /
+                   "branch_3_bif2+.csv");
+  }
+  const auto dense = [&](const std::string& step, int n, double near) {
+    auto& rows = traces[step];
+    double best = HUGE_VAL;
+    for (int k = 1; k <= 5; ++k) {
+      const std::vector<double>& v = rows["varpi_" + std::to_string(k)];
+      for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+        const double g0 = std::sqrt(rows["lambda"][i]), g1 = std::sqrt(rows["lambda"][i + 1]);
+        const double f0 = v[i] - n * g0, f1 = v[i + 1] - n * g1;
+        if (!(f0 * f1 < 0.0)) continue;
+        const double gamma = g0 + (g1 - g0) * f0 / (f0 - f1);
+        if (std::abs(gamma * gamma - near) < std::abs(best - near)) best = gamma * gamma;
+      }
+    }
+    return best;
+  };
+  int checked = 0;
+  for (const auto& crossing : CsvRecords(fs::path(dir) / "campbell_crossings.csv")) {
+    if (crossing.at("branch") != "bif2+") continue;
+    ASSERT_EQ(crossing.at("located"), "solved") << crossing.at("mode");
+    const double solved = std::stod(crossing.at("gamma2"));
+    const int n = std::stoi(crossing.at("n"));
+    const double coarse = dense("0.1", n, solved), fine = dense("0.05", n, solved);
+    EXPECT_NEAR(solved, fine, std::abs(coarse - fine) + 1e-9) << crossing.at("mode") << ", n = " << n;
+    EXPECT_LT(std::abs(coarse - fine), 1e-3) << "the dense traces converge";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3) << "bif2+ meets the excitation lines three times up to gamma^2 = 60";
+}
+
 TEST_F(PlotCli, DirectoryWithoutSummarySaysWhatIsMissing) {
   fs::create_directories(directory_ / "empty");
   const RunResult result = Run("plot '" + Path("empty") + "'");
