@@ -274,17 +274,13 @@ CampbellLocator MakeCampbellLocator(std::shared_ptr<const PlateModel> model) {
         !(std::abs(varpi - crossing.varpi_low) <= agreement * std::max(1.0, std::abs(crossing.varpi_low)))) {
       return false;
     }
-    // Two modes crossing inside the bracket swap their order: the ordered
-    // eigenvalue that changes sign against n gamma is the one to follow.
-    for (const int mode : {crossing.mode_low, crossing.mode_high}) {
-      bracket.mode = mode;
-      const LocatedCampbellCrossing located = LocateCampbellCrossing(*model, bracket);
-      if (located.status == LocatedCampbellCrossing::Status::kLocated) {
-        *gamma = located.gamma;
-        return true;
-      }
-    }
-    return false;
+    // The track is the same ordered eigenvalue at both ends (plot_script
+    // asks for no bracket in which two modes swap their order).
+    if (crossing.mode_high != crossing.mode_low) return false;
+    const LocatedCampbellCrossing located = LocateCampbellCrossing(*model, bracket);
+    if (located.status != LocatedCampbellCrossing::Status::kLocated) return false;
+    *gamma = located.gamma;
+    return true;
   };
 }
 

@@ -737,7 +737,11 @@ std::vector<CampbellCrossing> FindCrossings(const DiagramFiles& files,
           crossing.x = x0 + (x1 - x0) * g0 / (g0 - g1);
           crossing.gamma = crossing.x / per_gamma;
           double gamma = 0.0;
-          if ((crossing.trivial_state || std::isfinite(crossing.pitchfork_load)) && locate &&
+          // Where two modes swap their order inside the bracket, the ordered
+          // eigenvalue the re-solve follows is one mode at one end and the other
+          // at the other: its root may be the other mode's crossing.
+          const bool swapped = crossing.mode_low != crossing.mode_high;
+          if ((crossing.trivial_state || std::isfinite(crossing.pitchfork_load)) && !swapped && locate &&
               std::isfinite(per_gamma) && locate(crossing, &gamma)) {
             crossing.located = true;
             crossing.gamma = gamma;
@@ -746,6 +750,7 @@ std::vector<CampbellCrossing> FindCrossings(const DiagramFiles& files,
             crossing.why_not_located =
                 !(crossing.trivial_state || std::isfinite(crossing.pitchfork_load))
                     ? "a branch from a pitchfork of a buckled branch is not re-solved"
+                : swapped ? "two modes swap their order inside its bracket: the re-solve would not follow this one"
                 : !locate || !std::isfinite(per_gamma)
                     ? "no model rebuilt from summary.json to re-solve it"
                     : "the re-solve failed or the rebuilt model does not reproduce the branch file";

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -193,6 +194,88 @@ TEST(PlotScript, DimensionlessCampbellChartUsesGammaAndVarpi) {
                           "(on_stable_run(track_value(track_0_0[int(column(0)) + 1], 'varpi_')))"),
             std::string::npos);
   EXPECT_NE(campbell.find("1 * x with lines"), std::string::npos) << "varpi = n gamma";
+}
+
+// Campbell crossings: the locator is asked for the primary and for the
+// halves of the primary's pitchforks (bif2-: from the pitchfork at its first
+// row, gamma^2 = 4), never for a branch from a pitchfork of a buckled branch
+// (bif2-.3+), whose row has no number, only why. Each branch below has
+// varpi_1 = 1.5 at gamma = 1 and 2, so varpi_1 - gamma changes sign between
+// them (a crossing with n = 1 at gamma = 1.5; n = 2 meets none).
+TEST(PlotScript, CampbellCrossingsNotReSolvedPrintNoNumber) {
+  DiagramFiles files = Translation();
+  files.scene_kind = "rotation";
+  files.physical_plate = false;
+  files.parameter = "gamma2";
+  files.frequency_count = 1;
+  files.special_points.clear();
+  files.branches.clear();
+  for (const std::string label : {"primary", "bif2-", "bif2-.3+"}) {
+    const int id = static_cast<int>(files.branches.size());
+    files.branches.push_back(Branch(id, label, "branch_" + std::to_string(id) + "_" + label + ".csv",
+                                    {{0, 4, 0, 0, 1, 1.5, 9, 0, 0}, {1, 1, 0, 0, 1, 1.5, 9, 0, 0}}));
+  }
+  std::swap(files.branches[0].rows[0], files.branches[0].rows[1]);  // the primary from gamma^2 = 1
+  std::vector<std::pair<std::string, double>> asked;                // branch, pitchfork load
+  const CampbellLocator locate = [&](const CampbellCrossing& crossing, double* gamma) {
+    asked.emplace_back(crossing.branch, crossing.pitchfork_load);
+    *gamma = 1.5;  // the exact crossing of the lines above
+    return true;
+  };
+  PlotOptions options;
+  options.campbell = true;
+  options.frequency_count = 1;
+  const PlotScript script = MakePlotScript(files, options, locate);
+  ASSERT_EQ(asked.size(), 2u);
+  EXPECT_EQ(asked[0].first, "primary");
+  EXPECT_TRUE(std::isnan(asked[0].second));
+  EXPECT_EQ(asked[1].first, "bif2-");
+  EXPECT_EQ(asked[1].second, 4.0) << "bif2-'s first row";
+  std::string csv;
+  for (const auto& table : script.tables) {
+    if (table.first == "campbell_crossings.csv") csv = table.second;
+  }
+  EXPECT_EQ(csv,
+            "branch,mode,n,gamma,gamma2,varpi,located\n"
+            "primary,\"mode 1\",1,1.5,2.25,1.5,solved\n"
+            "bif2-,\"mode 1\",1,1.5,2.25,1.5,solved\n"
+            "bif2-.3+,\"mode 1\",1,,,,not located (a branch from a pitchfork of a buckled branch is not re-solved)\n");
+}
+
+// Two modes of opposite parity swap their order between two rows (the
+// symmetric one falls from varpi_2 = 2.4 to varpi_1 = 1.6 while the
+// antisymmetric one goes from 2.1 to 1.9) and both meet varpi = gamma and
+// varpi = 2 gamma (gamma = 1 -> 2) in that bracket. The re-solve follows an ordered eigenvalue, which here is
+// one mode at one end and the other at the other: neither crossing is handed
+// to the locator, and neither row has a number.
+TEST(PlotScript, CampbellCrossingsWhereModesSwapOrderAreNotLocated) {
+  DiagramFiles files = Translation();
+  files.scene_kind = "rotation";
+  files.physical_plate = false;
+  files.parameter = "gamma2";
+  files.special_points.clear();
+  files.branches.clear();
+  DiagramFiles::BranchFile branch = Branch(0, "primary", "branch_0_primary.csv", {});
+  branch.columns = {"point", "lambda", "physical", "tip", "stable", "varpi_1", "varpi_2", "parity_1", "parity_2"};
+  branch.rows = {{0, 1, 0, 0, 1, 2.1, 2.4, -1, 1}, {1, 4, 0, 0, 1, 1.6, 1.9, 1, -1}};
+  files.branches.push_back(branch);
+  int asked = 0;
+  const CampbellLocator locate = [&](const CampbellCrossing&, double*) { return ++asked, true; };
+  PlotOptions options;
+  options.campbell = true;
+  const PlotScript script = MakePlotScript(files, options, locate);
+  EXPECT_EQ(asked, 0);
+  std::string csv;
+  for (const auto& table : script.tables) {
+    if (table.first == "campbell_crossings.csv") csv = table.second;
+  }
+  const std::string why =
+      "not located (two modes swap their order inside its bracket: the re-solve would not follow this one)";
+  std::string want = "branch,mode,n,gamma,gamma2,varpi,located\n";
+  for (const char* row : {"\"mode 1 (anti)\",1", "\"mode 1 (anti)\",2", "\"mode 1 (sym)\",1", "\"mode 1 (sym)\",2"}) {
+    want += std::string("primary,") + row + ",,,," + why + "\n";
+  }
+  EXPECT_EQ(csv, want);
 }
 
 TEST(PlotScript, OptionsThatDoNotFitTheDiagramAreUsageErrors) {
