@@ -252,7 +252,7 @@ std::shared_ptr<const PlateModel> RebuildRotationModel(const DiagramFiles& files
 }
 
 // Re-solves a Campbell crossing (studies/campbell_crossing.h) of the trivial
-// state or of the first pitchfork's buckled state once the rebuilt model
+// state or of the buckled state of a pitchfork of it once the rebuilt model
 // reproduces the file's varpi_k at the bracket's low end: to 1e-9 relative on
 // the trivial state (the file holds 17 digits, the eigensolver's rounding is
 // ~1e-13), to 1e-7 on a buckled one (both states are Newton solutions to a
@@ -265,6 +265,8 @@ CampbellLocator MakeCampbellLocator(std::shared_ptr<const PlateModel> model) {
     bracket.gamma_low = crossing.gamma_low;
     bracket.gamma_high = crossing.gamma_high;
     bracket.buckled = !crossing.trivial_state;
+    // bif1+- from the first pitchfork, as the solver finds it; bifN+- from the one nearest its first row.
+    if (bracket.buckled && !crossing.first_buckled) bracket.near_critical_load = crossing.pitchfork_load;
     bracket.mode = crossing.mode_low;
     double varpi = 0.0;
     const double agreement = bracket.buckled ? 1e-7 : 1e-9;
@@ -272,17 +274,13 @@ CampbellLocator MakeCampbellLocator(std::shared_ptr<const PlateModel> model) {
         !(std::abs(varpi - crossing.varpi_low) <= agreement * std::max(1.0, std::abs(crossing.varpi_low)))) {
       return false;
     }
-    // Two modes crossing inside the bracket swap their order: the ordered
-    // eigenvalue that changes sign against n gamma is the one to follow.
-    for (const int mode : {crossing.mode_low, crossing.mode_high}) {
-      bracket.mode = mode;
-      const LocatedCampbellCrossing located = LocateCampbellCrossing(*model, bracket);
-      if (located.status == LocatedCampbellCrossing::Status::kLocated) {
-        *gamma = located.gamma;
-        return true;
-      }
-    }
-    return false;
+    // The track is the same ordered eigenvalue at both ends (plot_script
+    // asks for no bracket in which two modes swap their order).
+    if (crossing.mode_high != crossing.mode_low) return false;
+    const LocatedCampbellCrossing located = LocateCampbellCrossing(*model, bracket);
+    if (located.status != LocatedCampbellCrossing::Status::kLocated) return false;
+    *gamma = located.gamma;
+    return true;
   };
 }
 
