@@ -4,7 +4,9 @@
 # AddressSanitizer (+ LeakSanitizer) and UndefinedBehaviorSanitizer on every
 # target, libFuzzer coverage on the project's code and the fuzzers of fuzz/,
 # into build-sanitize/ (SANITIZE_BUILD_DIR). -O1 keeps the instrumented suite
-# within CI's time (-O0 is ~3x slower); the benchmarks are not built. The
+# within CI's time (-O0 is ~3x slower), and line tables (not full debug
+# information) are all a sanitizer's stack trace reads (file:line per frame)
+# with less to write and link; the benchmarks are not built. The
 # portable build (PLATEBIF_NATIVE=OFF): the release pass of
 # scripts/run_tests.sh runs the suite on the native (AVX-512) code paths, so
 # this pass covers Eigen's SSE2 ones.
@@ -15,7 +17,7 @@ BUILD_DIR=${SANITIZE_BUILD_DIR:-build-sanitize}
 launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$BUILD_DIR" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DPLATEBIF_SANITIZE=address,undefined -DPLATEBIF_FUZZ=ON \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DPLATEBIF_SANITIZE=address,undefined -DPLATEBIF_FUZZ=ON \
       -DPLATEBIF_BUILD_BENCH=OFF -DPLATEBIF_NATIVE=OFF "${launcher[@]}" >/dev/null
 if [ "$#" -gt 0 ]; then
   cmake --build "$BUILD_DIR" -j"$(nproc)" --target "$@"
