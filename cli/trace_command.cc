@@ -178,6 +178,21 @@ void WriteErrorFields(const char* key, const RefinementError& error, JsonWriter*
   json->Field(error.Certified() ? "error_method" : "error_reason", error.Certified() ? error.method : error.reason);
 }
 
+// One state's estimates: its load, its tip's and each varpi^2's.
+void WriteStateErrorFields(const StateErrorEstimate& state, JsonWriter* json) {
+  json->Field("load", state.load);
+  WriteErrorFields("tip_error_estimate", state.tip, json);
+  json->Key("varpi2");
+  json->BeginArray();
+  for (const RefinementError& error : state.varpi2) {
+    json->BeginObject();
+    json->Field("value", error.value);
+    WriteErrorFields("error_estimate", error, json);
+    json->EndObject();
+  }
+  json->EndArray();
+}
+
 void WriteBranchErrorsJson(const BranchStateErrors& errors, JsonWriter* json) {
   json->BeginObject();
   json->Field("branch", errors.branch);
@@ -188,20 +203,9 @@ void WriteBranchErrorsJson(const BranchStateErrors& errors, JsonWriter* json) {
   const auto finite = [](double value) { return std::isfinite(value) ? std::optional<double>(value) : std::nullopt; };
   json->Field("worst_tip_error_estimate", finite(errors.WorstTipError()));
   json->Field("worst_varpi2_error_estimate", finite(errors.WorstVarpi2Error()));
-  const StateErrorEstimate& end = errors.points.back();
   json->Key("end");
   json->BeginObject();
-  json->Field("load", end.load);
-  WriteErrorFields("tip_error_estimate", end.tip, json);
-  json->Key("varpi2");
-  json->BeginArray();
-  for (const RefinementError& error : end.varpi2) {
-    json->BeginObject();
-    json->Field("value", error.value);
-    WriteErrorFields("error_estimate", error, json);
-    json->EndObject();
-  }
-  json->EndArray();
+  WriteStateErrorFields(errors.points.back(), json);
   json->EndObject();
   json->EndObject();
 }
@@ -241,7 +245,8 @@ std::string StatesShortfall(const EstimatedModes& estimate, const DiagramStateEr
 // summary.json "accuracy": the discretization's error estimates of the
 // trivial branch's critical loads and frequencies at the scene's load
 // (docs/accuracy.md); the buckled branches' states carry none.
-void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors& state_errors, JsonWriter* json) {
+void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors& state_errors,
+                       const std::vector<UserPoint>& user_points, JsonWriter* json) {
   json->Key("accuracy");
   json->BeginObject();
   json->Field("status", ToString(estimate.status));
@@ -280,10 +285,20 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors&
     if (!errors.trivial) WriteBranchErrorsJson(errors, json);
   }
   json->EndArray();
+  json->Key("user_points");
+  json->BeginArray();
+  for (const auto& [index, user] : state_errors.user_points) {
+    json->BeginObject();
+    json->Field("branch", user_points[index].branch);
+    json->Field("at", user_points[index].target_index);
+    WriteStateErrorFields(user, json);
+    json->EndObject();
+  }
+  json->EndArray();
   json->Field("states_status", StatesStatus(estimate, state_errors));
   json->Field("other_states",
-              "discretization error not estimated: branches of depth 2 and more, the special and user points "
-              "(a special point's critical load carries its own estimate)");
+              "discretization error not estimated: branches of depth 2 and more with their user points, the special "
+              "points (a special point's critical load carries its own estimate)");
   json->EndObject();
 }
 
@@ -327,10 +342,16 @@ void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBui
                     scene.PhysicalLoadUnit().c_str());
     }
     if (point.converged) {
-      out << Printf(", tip W/h = %.10g, %s\n", model.TipDeflection(point.state),
-                    point.morse_index < 0 ? "stability unknown"
-                    : point.IsStable()    ? "stable"
-                                          : "unstable");
+      // docs/accuracy.md "Along the branches": the tip to the digits its estimate supports.
+      const StateErrorEstimate* user_error =
+          state_errors.ForUserPoint(static_cast<int>(&point - &diagram.user_points[0]));
+      out << Printf(
+          ", tip W/h %s, %s, %s\n",
+          EstimatedText(model.TipDeflection(point.state), user_error ? &user_error->tip : nullptr, 0.0).c_str(),
+          point.morse_index < 0 ? "stability unknown"
+          : point.IsStable()    ? "stable"
+                                : "unstable",
+          user_error ? ("error estimates " + user_error->Describe()).c_str() : "discretization error not estimated");
     } else {
       out << Printf(": NOT CONVERGED (%s)\n", point.message.c_str());
     }
@@ -537,14 +558,8 @@ int WriteTrace(const TraceRequest& request, const TraceStart& start, const Plate
   const DiagramWriter writer(system, TracePresentation(request.setup, start, state_errors));
   const auto header = [&](JsonWriter* json) {
     WriteSceneHeader(request.setup, settings, model, start.direct, start.direct_seconds, json);
-    WriteAccuracyJson(start.estimate, state_errors, json);
+    WriteAccuracyJson(start.estimate, state_errors, diagram->user_points, json);
   };
-  if (!settings.at_lambda.empty()) {
-    UserPointLocator::Options at_options;
-    at_options.residual_tolerance = settings.builder.continuation.newton.residual_tolerance;
-    at_options.eigenvalue_count = settings.frequency_count;
-    diagram->user_points = UserPointLocator(system, at_options).Locate(*diagram, settings.at_lambda);
-  }
   if (request.shapes) {
     const ShapeWriter shape_writer(request.setup.scene, request.setup.ritz, model.basis(), settings.shape_grid);
     if (!shape_writer.WriteAll(staging->path() + "/shapes", DiagramShapes(model, *diagram, settings.frequency_count),
@@ -673,6 +688,13 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   // branch walked by the family of its discretization
   // (studies/diagram_state_errors.h). They poll the signal: after one, the
   // states not reached are not certified ("interrupted") and the run ends soon.
+  // The user points first: they are written states, estimated with their branches.
+  if (!start.settings.at_lambda.empty()) {
+    UserPointLocator::Options at_options;
+    at_options.residual_tolerance = start.settings.builder.continuation.newton.residual_tolerance;
+    at_options.eigenvalue_count = start.settings.frequency_count;
+    diagram.user_points = UserPointLocator(system, at_options).Locate(diagram, start.settings.at_lambda);
+  }
   const DiagramStateErrors state_errors = EstimateDiagramStates(request.setup, model, diagram, interrupt.Poll());
   if (!interrupt.Requested() && StatesStatus(start.estimate, state_errors) == "not_reached") {
     io.err << "platebif trace: warning: " << StatesShortfall(start.estimate, state_errors) << "\n";

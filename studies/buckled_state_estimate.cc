@@ -120,7 +120,9 @@ double StateErrorEstimate::WorstError() const {
 }
 
 std::string StateErrorEstimate::Describe() const {
-  std::string text = "tip " + tip.Describe();
+  // The trivial state's tip is zero exactly (W = 0), with error 0.
+  const bool exact_zero = tip.Certified() && tip.value == 0.0 && tip.relative_error == 0.0;
+  std::string text = exact_zero ? "tip 0 exactly" : "tip " + tip.Describe();
   if (varpi2.empty()) return text;
   double worst = 0.0;
   for (const RefinementError& error : varpi2) {

@@ -56,6 +56,7 @@ platebif_add_tests(platebif_settings_tests LAYER platebif_settings
 platebif_add_tests(platebif_studies_tests LAYER platebif_studies
   studies/buckled_state_estimate_test.cc
   studies/convergence_study_test.cc
+  studies/diagram_state_errors_test.cc
   studies/discretization_choice_test.cc
   studies/estimated_modes_test.cc
   studies/interrupt_polling_test.cc
