@@ -84,17 +84,17 @@ bool BifurcationDiagramBuilder::Options::IsValid(std::string* error, std::string
     if (field) *field = "location." + *field;
     return false;
   }
-  if (!(switch_amplitude > 0.0 && switch_amplitude <= kMaxSwitchAmplitude)) {
+  if (!kSwitchAmplitudeRule.Holds(switch_amplitude)) {
     if (error)
       *error = "BifurcationDiagramBuilder::Options::switch_amplitude = " + Report(switch_amplitude) +
-               ". Violated: 0 < switch_amplitude <= " + Report(kMaxSwitchAmplitude);
+               ". Violated: " + kSwitchAmplitudeRule.Statement("switch_amplitude");
     if (field) *field = "switch_amplitude";
     return false;
   }
-  if (max_depth < 0) {
+  if (!kMaxDepthRule.Holds(max_depth)) {
     if (error)
-      *error =
-          "BifurcationDiagramBuilder::Options::max_depth = " + std::to_string(max_depth) + ". Violated: max_depth >= 0";
+      *error = "BifurcationDiagramBuilder::Options::max_depth = " + std::to_string(max_depth) +
+               ". Violated: " + kMaxDepthRule.Statement("max_depth");
     if (field) *field = "max_depth";
     return false;
   }

@@ -56,6 +56,9 @@ class BifurcationDiagramBuilder {
     // *field (if not null) names the failing field as a path from here
     // ("continuation.ds_min", "location.tolerance", "max_depth").
     bool IsValid(std::string* error, std::string* field = nullptr) const;
+    // The rules IsValid applies that the option layer states (io/value_rule.h).
+    static constexpr ValueRule kSwitchAmplitudeRule = AboveUpTo(0.0, kMaxSwitchAmplitude);
+    static constexpr ValueRule kMaxDepthRule = AtLeast(0);
   };
 
   struct Summary {

@@ -88,8 +88,11 @@ std::string EigenvalueLocus::Summary::BriefReport() const {
 }
 
 bool EigenvalueLocus::Options::IsValid(std::string* error, std::string* field) const {
-  if (mode < 1) {
-    if (error) *error = "EigenvalueLocus::Options::mode = " + std::to_string(mode) + ". Violated: mode >= 1";
+  if (!kModeRule.Holds(mode)) {
+    if (error) {
+      *error =
+          "EigenvalueLocus::Options::mode = " + std::to_string(mode) + ". Violated: " + kModeRule.Statement("mode");
+    }
     if (field) *field = "mode";
     return false;
   }

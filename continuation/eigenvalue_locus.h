@@ -69,6 +69,7 @@ class EigenvalueLocus {
     std::function<double(const Eigen::VectorXd&, double, double)> kappa;
     // *field (if not null) names the failing field ("mode", "continuation.ds_min").
     bool IsValid(std::string* error, std::string* field = nullptr) const;
+    static constexpr ValueRule kModeRule = AtLeast(1);  // the option layer states it (io/value_rule.h)
   };
 
   struct Summary {

@@ -53,9 +53,9 @@ bool PseudoArclength::Options::IsValid(std::string* error, std::string* field) c
     if (field) *field = name;
     return false;
   };
-  if (!(ds_min > 0.0 && std::isfinite(ds_min))) return fail("ds_min", ds_min, "ds_min > 0");
-  if (!(ds_max >= ds_min && std::isfinite(ds_max))) return fail("ds_max", ds_max, "ds_max >= ds_min");
-  if (!(ds_initial >= ds_min && ds_initial <= ds_max)) {
+  if (!kDsMinRule.Holds(ds_min)) return fail("ds_min", ds_min, kDsMinRule.Statement("ds_min"));
+  if (!kDsMaxRule.Holds(ds_max, ds_min)) return fail("ds_max", ds_max, kDsMaxRule.Statement("ds_max"));
+  if (!(kDsInitialRule.Holds(ds_initial, ds_min) && ds_initial <= ds_max)) {
     return fail("ds_initial", ds_initial, "ds_min <= ds_initial <= ds_max");
   }
   if (!(step_growth > 1.0 && std::isfinite(step_growth))) return fail("step_growth", step_growth, "step_growth > 1");
@@ -66,8 +66,10 @@ bool PseudoArclength::Options::IsValid(std::string* error, std::string* field) c
   if (!(max_tangent_angle > 0.0 && max_tangent_angle <= M_PI / 2)) {
     return fail("max_tangent_angle", max_tangent_angle, "0 < max_tangent_angle <= pi/2");
   }
-  if (max_points < 2) return fail("max_points", max_points, "max_points >= 2");
-  if (max_steps < max_points) return fail("max_steps", max_steps, "max_steps >= max_points");
+  if (!kMaxPointsRule.Holds(max_points)) return fail("max_points", max_points, kMaxPointsRule.Statement("max_points"));
+  if (!kMaxStepsRule.Holds(max_steps, max_points)) {
+    return fail("max_steps", max_steps, kMaxStepsRule.Statement("max_steps"));
+  }
   if (!(max_state_norm > 0.0)) return fail("max_state_norm", max_state_norm, "max_state_norm > 0");
   if (!(parameter_min < parameter_max)) {
     return fail("parameter_max", parameter_max, "parameter_min < parameter_max");

@@ -14,6 +14,7 @@
 #include "continuation/stability_monitor.h"
 #include "core/newton/kinsol_newton.h"
 #include "core/run_status.h"
+#include "io/value_rule.h"
 
 namespace platebif {
 
@@ -76,6 +77,12 @@ class PseudoArclength {
     // Messages name the field, the value and the rule; *field (if not null)
     // the field alone ("ds_min", "newton.max_iterations").
     bool IsValid(std::string* error, std::string* field = nullptr) const;
+    // The rules IsValid applies that the option layer states (io/value_rule.h).
+    static constexpr ValueRule kDsMinRule = FiniteAbove(0.0);
+    static constexpr ValueRule kDsMaxRule = AtLeastField("ds_min", true);
+    static constexpr ValueRule kDsInitialRule = AtLeastField("ds_min");  // and <= ds_max
+    static constexpr ValueRule kMaxPointsRule = AtLeast(2);
+    static constexpr ValueRule kMaxStepsRule = AtLeastField("max_points");
   };
 
   // What a stop condition decides after an accepted point: stop (with a

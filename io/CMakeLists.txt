@@ -22,6 +22,7 @@ platebif_add_layer(platebif_io
     report_format.h
     text_file.h
     usage_error.h
+    value_rule.h
   PRIVATE_DEPS
     nlohmann_json::nlohmann_json
 )

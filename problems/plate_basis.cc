@@ -45,12 +45,11 @@ bool RitzSettings::IsValid(std::string* error) const {
     return fail("ritz.nx = " + std::to_string(nx) +
                 ": the paper basis is the single assumed mode, so ritz.nx must be 1");
   }
-  if (degree != 0 && (degree < kGradedMinDegree || degree > kGradedMaxDegree)) {
-    return fail("ritz.degree = " + std::to_string(degree) + ": must be 0 (default) or " +
-                std::to_string(kGradedMinDegree) + ".." + std::to_string(kGradedMaxDegree));
+  if (!kGradedDegreeRule.Holds(degree)) {
+    return fail("ritz.degree = " + std::to_string(degree) + ": " + kGradedDegreeRule.Rule("degree"));
   }
-  if (!(grading == 0.0 || (grading > 0.0 && grading < 1.0))) {
-    return fail("ritz.grading = " + FormatForReport(grading, 17) + ": must be 0 (default) or 0 < grading < 1");
+  if (!kGradedGradingRule.Holds(grading)) {
+    return fail("ritz.grading = " + FormatForReport(grading, 17) + ": " + kGradedGradingRule.Rule("grading"));
   }
   if (basis == RitzBasisKind::kGraded) {
     const int p = GradedDegree();

@@ -6,6 +6,7 @@
 #include "core/ritz/bspline_family.h"
 #include "core/ritz/projected_enrichment.h"
 #include "core/ritz/tensor_product_basis.h"
+#include "io/value_rule.h"
 #include "problems/corner_enrichment.h"
 #include "problems/plate_model.h"
 
@@ -36,6 +37,10 @@ inline constexpr int kGradedMaxDegree = 20;
 // The largest ritz.nx and ritz.ny (RitzSettings::IsValid).
 inline constexpr int kMaxRitzFunctions = 200;
 inline constexpr double kGradedDefaultGrading = 0.6;
+// RitzSettings::IsValid's rules on ritz.degree and ritz.grading, which the
+// option layer states (io/value_rule.h); 0 means the default.
+inline constexpr ValueRule kGradedDegreeRule = ZeroOrBetween(kGradedMinDegree, kGradedMaxDegree);
+inline constexpr ValueRule kGradedGradingRule = ZeroOrStrictlyBetween(0.0, 1.0);
 // The enriched basis allows nx, ny up to this. Its corner functions come
 // within ~1e-6 (relative, L2) of the polynomials at 16 x 16; with the
 // polynomials projected out of them pointwise (core/ritz/projected_enrichment.h)

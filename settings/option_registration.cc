@@ -37,17 +37,7 @@ po::value_semantic* Semantic(const OptionSpec& spec) {
   return po::value<std::string>();
 }
 
-bool Holds(const OptionSpec& spec, double value) {
-  switch (spec.check) {
-    case OptionCheck::kNone: return true;
-    case OptionCheck::kFinite: return std::isfinite(value);
-    case OptionCheck::kPositive: return std::isfinite(value) && value > 0.0;
-    case OptionCheck::kNonNegative: return std::isfinite(value) && value >= 0.0;
-    case OptionCheck::kOpenRange: return value > spec.lower && value < spec.upper;
-    case OptionCheck::kAtLeast: return value >= spec.lower;
-  }
-  return true;
-}
+bool Holds(const OptionSpec& spec, double value) { return CheckValueRule(spec).Holds(value); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include "continuation/eigenvalue_locus.h"
 #include "continuation/location_status.h"
 #include "io/report_format.h"
+#include "io/value_rule.h"
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
 #include "problems/shape_field.h"
@@ -23,7 +24,6 @@ constexpr const char* kPlateCaption = "Plate (physical: all of a, b, h, E, rho; 
 constexpr const char* kMotionCaption =
     "Motion (translation: A or p; rotation: R or r, and Omega or gamma2; rest: none)";
 constexpr const char* kRitzCaption = "Ritz discretization";
-constexpr const char* kPositiveRule = "must be finite and > 0";
 
 OptionSpec Positive(const char* name, const char* help) {
   return {name, OptionType::kReal, "", help, "", OptionCheck::kPositive, 0.0, 0.0, "", kPlateCaption};
@@ -34,8 +34,18 @@ OptionSpec FiniteMotion(const char* name, const char* help) {
 }
 
 OptionSpec With(OptionSpec spec, const std::string& range, const std::string& default_note) {
-  spec.range = range;
+  if (!range.empty()) spec.range = range;  // a Ruled spec keeps its rule's range
   spec.default_note = default_note;
+  return spec;
+}
+
+// An option whose rule a struct's IsValid owns: its message rule and its
+// allowed values in --help are that rule's own words (io/value_rule.h);
+// `lower_option` names the option of a rule's lower field, `note` says why.
+OptionSpec Ruled(OptionSpec spec, const ValueRule& rule, const std::string& lower_option = "",
+                 const std::string& note = "") {
+  spec.rule = rule.Rule("value", lower_option) + note;
+  spec.range = rule.Range("value", lower_option);
   return spec;
 }
 
@@ -119,12 +129,11 @@ OptionTable MakeSceneOptionTable() {
        "", kRitzCaption},
       With({"ritz.degree", OptionType::kInteger, Text(ritz.degree), "graded basis: spline degree", "",
             OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
-           Text(kGradedMinDegree) + " to " + Text(kGradedMaxDegree),
-           Text(ritz.degree) + " is the default (" + Text(kGradedDefaultDegree) + ")"),
+           kGradedDegreeRule.Range("degree"), "0 means " + Text(kGradedDefaultDegree)),
       With({"ritz.grading", OptionType::kReal, Text(ritz.grading),
             "graded basis: length ratio of neighbouring spans towards the corners", "", OptionCheck::kNone, 0.0, 0.0,
             "", kRitzCaption},
-           "0 < ratio < 1", Text(ritz.grading) + " is the default (" + Text(kGradedDefaultGrading) + ")"),
+           kGradedGradingRule.Range("grading"), "0 means " + Text(kGradedDefaultGrading)),
       {"modes.count", OptionType::kInteger, Text(defaults.mode_count),
        "how many natural frequencies and critical loads to report (at most the basis size)", "", OptionCheck::kAtLeast,
        1.0, 0.0, "", "Modes"},
@@ -141,6 +150,8 @@ OptionTable MakeTraceOptionTable() {
   const BifurcationDiagramBuilder::Options& builder = defaults.builder;
   const PseudoArclength::Options& steps = builder.continuation;
   const KinsolNewton::Options& newton = steps.newton;
+  using Steps = PseudoArclength::Options;
+  using Builder = BifurcationDiagramBuilder::Options;
   constexpr OptionType kReal = OptionType::kReal, kInteger = OptionType::kInteger, kFlag = OptionType::kFlag,
                        kWord = OptionType::kWord;
   const std::string tolerance = LocationToleranceRange("tol");
@@ -161,45 +172,47 @@ OptionTable MakeTraceOptionTable() {
                         "relative location tolerance of special points in lambda", "must satisfy " + tolerance,
                         "location.tolerance"),
            tolerance, ""),
-      With(Continuation("continuation.ds", kReal, "", "first arclength step in (W/h, lambda)",
-                        "must be >= continuation.ds_min", "continuation.ds_initial"),
+      With(Ruled(Continuation("continuation.ds", kReal, "", "first arclength step in (W/h, lambda)", "",
+                              "continuation.ds_initial"),
+                 Steps::kDsInitialRule, "continuation.ds_min"),
            "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeInitial)),
-      Continuation("continuation.ds_min", kReal, Text(steps.ds_min),
-                   "smallest step; a corrector failing at it ends the branch", kPositiveRule, "continuation.ds_min"),
-      With(Continuation("continuation.ds_max", kReal, "", "largest step", "must be finite and >= continuation.ds_min",
-                        "continuation.ds_max"),
+      Ruled(Continuation("continuation.ds_min", kReal, Text(steps.ds_min),
+                         "smallest step; a corrector failing at it ends the branch", "", "continuation.ds_min"),
+            Steps::kDsMinRule),
+      With(Ruled(Continuation("continuation.ds_max", kReal, "", "largest step", "", "continuation.ds_max"),
+                 Steps::kDsMaxRule, "continuation.ds_min"),
            "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeMax)),
-      With(Continuation("continuation.max_points", kInteger, Text(steps.max_points),
-                        "accepted points per branch and direction", "must be >= 2", "continuation.max_points"),
-           ">= 2", ""),
-      With(Continuation("continuation.max_steps", kInteger, "",
-                        "steps tried (accepted and rejected) per branch and direction: a hard bound on the work of "
-                        "one branch",
-                        "must be >= continuation.max_points", "continuation.max_steps"),
-           ">= continuation.max_points", "default " + Text(kStepsPerPoint) + " x continuation.max_points"),
-      With(Continuation("continuation.residual_tol", kReal, Text(newton.residual_tolerance),
-                        "corrector convergence: max-norm of the residual dPiBar/dq", kPositiveRule,
-                        "continuation.newton.residual_tolerance"),
-           "> 0", ""),
-      With(Continuation("continuation.max_iterations", kInteger, Text(newton.max_iterations),
-                        "corrector Newton iterations per step", "must be >= 1", "continuation.newton.max_iterations"),
-           ">= 1", ""),
+      Ruled(Continuation("continuation.max_points", kInteger, Text(steps.max_points),
+                         "accepted points per branch and direction", "", "continuation.max_points"),
+            Steps::kMaxPointsRule),
+      With(Ruled(Continuation("continuation.max_steps", kInteger, "",
+                              "steps tried (accepted and rejected) per branch and direction: a hard bound on the work "
+                              "of one branch",
+                              "", "continuation.max_steps"),
+                 Steps::kMaxStepsRule, "continuation.max_points"),
+           "", "default " + Text(kStepsPerPoint) + " x continuation.max_points"),
+      Ruled(Continuation("continuation.residual_tol", kReal, Text(newton.residual_tolerance),
+                         "corrector convergence: max-norm of the residual dPiBar/dq", "",
+                         "continuation.newton.residual_tolerance"),
+            KinsolNewton::Options::kToleranceRule),
+      Ruled(Continuation("continuation.max_iterations", kInteger, Text(newton.max_iterations),
+                         "corrector Newton iterations per step", "", "continuation.newton.max_iterations"),
+            KinsolNewton::Options::kMaxIterationsRule),
       Continuation("continuation.line_search", kFlag, Text(newton.line_search),
                    "globalize the corrector with KINSOL's line search (true | false)", "", ""),
-      Continuation("continuation.depth", kInteger, Text(builder.max_depth),
-                   "pitchfork generations to switch onto: 0 trivial branch only, 1 its pitchforks, 2 also secondary "
-                   "ones",
-                   "must be >= 0", "max_depth"),
-      Continuation("depth", kInteger, "", "same as continuation.depth (the command line's short form)", "must be >= 0",
-                   ""),
+      Ruled(Continuation("continuation.depth", kInteger, Text(builder.max_depth),
+                         "pitchfork generations to switch onto: 0 trivial branch only, 1 its pitchforks, 2 also "
+                         "secondary ones",
+                         "", "max_depth"),
+            Builder::kMaxDepthRule),
+      Ruled(Continuation("depth", kInteger, "", "same as continuation.depth (the command line's short form)", "", ""),
+            Builder::kMaxDepthRule),
       Continuation("continuation.mirror", kFlag, Text(builder.mirror_symmetric_halves),
                    "produce the second half of a symmetric pitchfork as the verified mirror image (true | false)", "",
                    ""),
-      With(Continuation("continuation.switch_amplitude", kReal, Text(builder.switch_amplitude),
-                        "size of the first step onto a bifurcating branch (unit null vector)",
-                        "must be > 0 and <= 1 (|eps| = 1 deflects the plate by about its thickness)",
-                        "switch_amplitude"),
-           "0 < value <= 1", ""),
+      Ruled(Continuation("continuation.switch_amplitude", kReal, Text(builder.switch_amplitude),
+                         "size of the first step onto a bifurcating branch (unit null vector)", "", "switch_amplitude"),
+            Builder::kSwitchAmplitudeRule, "", " (|eps| = 1 deflects the plate by about its thickness)"),
       With(Continuation("continuation.at", kWord, "",
                         "loads at which the state of every branch that crosses them is solved exactly (AUTO's UZ "
                         "points), in continuation.parameter's units, comma separated: 'v1, v2, ...'",
@@ -222,9 +235,9 @@ OptionTable MakeLocusOptionTable() {
   const EigenvalueLocus::Options defaults;
   const std::string tolerance = LocationToleranceRange("tol");
   return Finished({
-      With({"locus.mode", OptionType::kInteger, Text(defaults.mode), "which positive critical load k to follow",
-            "must be >= 1", OptionCheck::kNone, 0.0, 0.0, "mode", ""},
-           ">= 1", ""),
+      Ruled({"locus.mode", OptionType::kInteger, Text(defaults.mode), "which positive critical load k to follow", "",
+             OptionCheck::kNone, 0.0, 0.0, "mode", ""},
+            EigenvalueLocus::Options::kModeRule),
       With({"locus.tol", OptionType::kReal, Text(defaults.tolerance),
             "relative location tolerance of locus events in the varied parameter", "must satisfy " + tolerance,
             OptionCheck::kNone, 0.0, 0.0, "tolerance", ""},
@@ -265,28 +278,28 @@ const OptionSpec* FindOptionOfField(const OptionTable& table, const std::string&
   return nullptr;
 }
 
-std::string CheckRange(const OptionSpec& spec) {
+ValueRule CheckValueRule(const OptionSpec& spec) {
+  using Bound = ValueRule::Bound;
   switch (spec.check) {
-    case OptionCheck::kNone: return "";
-    case OptionCheck::kFinite: return "finite";
-    case OptionCheck::kPositive: return "finite, > 0";
-    case OptionCheck::kNonNegative: return "finite, >= 0";
-    case OptionCheck::kOpenRange: return Text(spec.lower) + " < " + spec.symbol + " < " + Text(spec.upper);
-    case OptionCheck::kAtLeast: return ">= " + Text(spec.lower);
+    case OptionCheck::kNone: return {};
+    case OptionCheck::kFinite: return {Bound::kNone, 0.0, Bound::kNone, 0.0, true};
+    case OptionCheck::kPositive: return FiniteAbove(0.0);
+    case OptionCheck::kNonNegative: return {Bound::kClosed, 0.0, Bound::kNone, 0.0, true};
+    case OptionCheck::kOpenRange: return {Bound::kOpen, spec.lower, Bound::kOpen, spec.upper};
+    case OptionCheck::kAtLeast: return AtLeast(spec.lower);
   }
-  return "";
+  return {};
+}
+
+std::string CheckRange(const OptionSpec& spec) {
+  return spec.check == OptionCheck::kNone ? "" : CheckValueRule(spec).Range(spec.symbol);
 }
 
 std::string CheckRule(const OptionSpec& spec) {
-  switch (spec.check) {
-    case OptionCheck::kNone: return spec.rule;
-    case OptionCheck::kFinite: return "must be finite";
-    case OptionCheck::kPositive: return "must be finite and > 0";
-    case OptionCheck::kNonNegative: return "must be finite and >= 0";
-    case OptionCheck::kOpenRange: return "must satisfy " + CheckRange(spec);
-    case OptionCheck::kAtLeast: return "must be an integer " + CheckRange(spec);
-  }
-  return spec.rule;
+  if (spec.check == OptionCheck::kNone) return spec.rule;
+  // An integer's rule says so: a fraction is refused by the parser first.
+  if (spec.check == OptionCheck::kAtLeast) return "must be an integer " + CheckRange(spec);
+  return CheckValueRule(spec).Rule(spec.symbol);
 }
 
 std::string RuleMessage(const OptionSpec& spec, const std::string& value_text) {

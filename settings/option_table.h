@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "io/value_rule.h"
+
 namespace platebif {
 
 // The one declaration of every section.key option a command takes: its name,
@@ -59,6 +61,9 @@ struct OptionSpec {
   std::string default_note;
 };
 
+// A table-owned check as a rule (io/value_rule.h): what the reader tests and
+// what CheckRange and CheckRule state; a rule that always holds for kNone.
+ValueRule CheckValueRule(const OptionSpec& spec);
 // The allowed values of a table-owned check in words ("finite, > 0",
 // "-1 < nu < 0.5", ">= 1"); empty for kNone.
 std::string CheckRange(const OptionSpec& spec);

@@ -11,6 +11,7 @@ platebif_add_tests(platebif_io_tests LAYER platebif_io
   io/number_text_test.cc
   io/report_format_test.cc
   io/strip_ode_reference_test.cc
+  io/value_rule_test.cc
 )
 platebif_add_tests(platebif_core_tests LAYER platebif_core
   core/linalg/generalized_eigen_test.cc

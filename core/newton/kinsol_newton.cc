@@ -292,20 +292,20 @@ bool KinsolNewton::Options::IsValid(std::string* error, std::string* field) cons
     if (!problem.empty()) return;
     const std::string prefix = std::string("KinsolNewton::Options::") + name + " = " + FormatShortest(value) + ". ";
     failed = name;
-    if (!(value > 0.0)) {
-      problem = prefix + "Violated: " + name + " > 0";
-    } else if (!std::isfinite(value)) {
+    if (value > 0.0 && !std::isfinite(value)) {
       problem = prefix + "Violated: " + name + " finite";
+    } else if (!kToleranceRule.Holds(value)) {
+      problem = prefix + "Violated: " + kToleranceRule.Statement(name);
     } else {
       failed.clear();
     }
   };
   positive_finite("residual_tolerance", residual_tolerance);
   positive_finite("step_tolerance", step_tolerance);
-  if (problem.empty() && max_iterations < 1) {
+  if (problem.empty() && !kMaxIterationsRule.Holds(max_iterations)) {
     failed = "max_iterations";
-    problem =
-        "KinsolNewton::Options::max_iterations = " + std::to_string(max_iterations) + ". Violated: max_iterations >= 1";
+    problem = "KinsolNewton::Options::max_iterations = " + std::to_string(max_iterations) +
+              ". Violated: " + kMaxIterationsRule.Statement("max_iterations");
   }
   if (problem.empty()) {
     const std::string prefix = "KinsolNewton::Options::max_newton_step = " + FormatShortest(max_newton_step) + ". ";

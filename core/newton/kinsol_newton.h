@@ -9,6 +9,7 @@
 
 #include "core/newton/nonlinear_system.h"
 #include "core/run_status.h"
+#include "io/value_rule.h"
 
 namespace platebif {
 
@@ -64,6 +65,9 @@ class KinsolNewton {
     // residual_tolerance > 0". If `field` is not null, *field is that field's
     // name ("residual_tolerance"), so a caller's message can name its own option.
     bool IsValid(std::string* error, std::string* field = nullptr) const;
+    // The rules IsValid applies that the option layer states (io/value_rule.h).
+    static constexpr ValueRule kToleranceRule = FiniteAbove(0.0);  // residual_tolerance, step_tolerance
+    static constexpr ValueRule kMaxIterationsRule = AtLeast(1);
   };
 
   struct Summary {

@@ -482,7 +482,7 @@ TEST_F(HostileSizes, ASwitchAmplitudeBeyondTheThicknessIsRefused) {
             "--continuation.switch_amplitude " +
             amplitude + " --out '" + Path("out") + "'");
     EXPECT_EQ(result.exit_code, 2) << amplitude << "\n" << result.err;
-    EXPECT_NE(result.err.find(": must be > 0 and <= 1 (|eps| = 1 deflects the plate by about its thickness)\n"),
+    EXPECT_NE(result.err.find(": " + FindOption(TraceOptionTable(), "continuation.switch_amplitude").rule + "\n"),
               std::string::npos)
         << result.err;
     EXPECT_EQ(result.err.rfind("platebif trace: continuation.switch_amplitude = ", 0), 0u) << result.err;

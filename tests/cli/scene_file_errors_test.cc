@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "problems/plate_basis.h"
 #include "settings/option_table.h"
 #include "tests/cli/cli_test_support.h"
 
@@ -70,6 +71,9 @@ class SceneFileErrors : public CliTest {
 const std::string kNuHelp = FindOption(SceneOptionTable(), "plate.nu").help;
 const std::string kNxHelp = FindOption(SceneOptionTable(), "ritz.nx").help;
 const std::string kNuRule = FindOption(SceneOptionTable(), "plate.nu").rule;
+// The rule of a continuation option as the table states it (its struct's
+// IsValid owns it, io/value_rule.h).
+std::string TraceRule(const char* name) { return FindOption(TraceOptionTable(), name).rule; }
 
 TEST_F(SceneFileErrors, DuplicateKeyNamesTheKeyAndBothLines) {
   const std::string path = Scene("duplicate.ini", "[plate]\nnu = 0.3\nc = 1\nnu = 0.2\n");
@@ -156,24 +160,25 @@ TEST_F(SceneFileErrors, OutOfRangeValuesNameFileLineAndRule) {
       {"modes", "[ritz]\nnx = 201\n", "line 2: ritz.nx = 201: must be <= 200"},
       {"modes", "[ritz]\nny = 0\n", "line 2: ritz.ny = 0: must be an integer >= 1"},
       {"modes", "[ritz]\nny = 201\n", "line 2: ritz.ny = 201: must be <= 200"},
-      {"modes", "[ritz]\nbasis = graded\ndegree = 1\n", "line 3: ritz.degree = 1: must be 0 (default) or 2..20"},
-      {"modes", "[ritz]\ngrading = 1\n", "line 2: ritz.grading = 1: must be 0 (default) or 0 < grading < 1"},
+      {"modes", "[ritz]\nbasis = graded\ndegree = 1\n", "line 3: ritz.degree = 1: " + kGradedDegreeRule.Rule("degree")},
+      {"modes", "[ritz]\ngrading = 1\n", "line 2: ritz.grading = 1: " + kGradedGradingRule.Rule("grading")},
       {"modes", "[modes]\ncount = 0\n", "line 2: modes.count = 0: must be an integer >= 1"},
       {"trace", translation + "[continuation]\ntol = 0.1\n",
        "line 4: continuation.tol = 0.1: " + FindOption(TraceOptionTable(), "continuation.tol").rule},
       {"trace", translation + "[continuation]\nds_min = 0\n",
-       "line 4: continuation.ds_min = 0: must be finite and > 0"},
+       "line 4: continuation.ds_min = 0: " + TraceRule("continuation.ds_min")},
       {"trace", translation + "[continuation]\nds_min = 0.01\nds_max = 0.001\n",
-       "line 5: continuation.ds_max = 0.001: must be finite and >= continuation.ds_min"},
-      {"trace", translation + "[continuation]\nmax_points = 1\n", "line 4: continuation.max_points = 1: must be >= 2"},
+       "line 5: continuation.ds_max = 0.001: " + TraceRule("continuation.ds_max")},
+      {"trace", translation + "[continuation]\nmax_points = 1\n",
+       "line 4: continuation.max_points = 1: " + TraceRule("continuation.max_points")},
       {"trace", translation + "[continuation]\nresidual_tol = 0\n",
-       "line 4: continuation.residual_tol = 0: must be finite and > 0"},
+       "line 4: continuation.residual_tol = 0: " + TraceRule("continuation.residual_tol")},
       {"trace", translation + "[continuation]\nmax_iterations = 0\n",
-       "line 4: continuation.max_iterations = 0: must be >= 1"},
-      {"trace", translation + "[continuation]\ndepth = -1\n", "line 4: continuation.depth = -1: must be >= 0"},
+       "line 4: continuation.max_iterations = 0: " + TraceRule("continuation.max_iterations")},
+      {"trace", translation + "[continuation]\ndepth = -1\n",
+       "line 4: continuation.depth = -1: " + TraceRule("continuation.depth")},
       {"trace", translation + "[continuation]\nswitch_amplitude = 0\n",
-       "line 4: continuation.switch_amplitude = 0: must be > 0 and <= 1 (|eps| = 1 deflects the plate by about "
-       "its thickness)"},
+       "line 4: continuation.switch_amplitude = 0: " + TraceRule("continuation.switch_amplitude")},
       {"trace", rotation + "[continuation]\nfrom = -1\n",
        "line 4: continuation.from = -1: gamma2 = Omega^2 a^4 rho h / D must be >= 0"},
       {"trace", translation + "[continuation]\nfrom = 5\nto = 5\n",

@@ -10,7 +10,11 @@
 #include <gtest/gtest.h>
 #include <boost/program_options.hpp>
 
+#include "continuation/eigenvalue_locus.h"
+#include "io/report_format.h"
 #include "io/usage_error.h"
+#include "io/value_rule.h"
+#include "problems/plate_basis.h"
 #include "settings/option_table.h"
 #include "settings/scene_file.h"
 #include "settings/scene_options.h"
@@ -82,6 +86,57 @@ TEST(OptionHelp, TheStatedRangeIsTheEnforcedOne) {
   }
 }
 
+// The rules a struct's IsValid owns: the table's message rule and the range
+// in --help are that rule object's words, and the rule's own boundary value
+// is taken while the nearest value past it is refused with that message.
+TEST(OptionHelp, TheRulesOfTheStructsAreTheRuleObjects) {
+  using Steps = PseudoArclength::Options;
+  using Builder = BifurcationDiagramBuilder::Options;
+  struct Row {
+    const char* name;
+    ValueRule rule;
+    const char* lower_option;
+    double inside, outside;  // the boundary (or a value inside) and the nearest value past it
+  };
+  const double most_amplitude = Builder::kSwitchAmplitudeRule.upper;
+  const std::vector<Row> rows = {
+      {"continuation.max_points", Steps::kMaxPointsRule, "", Steps::kMaxPointsRule.lower,
+       Steps::kMaxPointsRule.lower - 1},
+      {"continuation.max_iterations", KinsolNewton::Options::kMaxIterationsRule, "",
+       KinsolNewton::Options::kMaxIterationsRule.lower, KinsolNewton::Options::kMaxIterationsRule.lower - 1},
+      {"continuation.depth", Builder::kMaxDepthRule, "", Builder::kMaxDepthRule.lower,
+       Builder::kMaxDepthRule.lower - 1},
+      {"continuation.residual_tol", KinsolNewton::Options::kToleranceRule, "", 1e-300,
+       KinsolNewton::Options::kToleranceRule.lower},
+      {"continuation.ds_min", Steps::kDsMinRule, "", 1e-300, Steps::kDsMinRule.lower},
+      {"continuation.switch_amplitude", Builder::kSwitchAmplitudeRule, "", most_amplitude,
+       std::nextafter(most_amplitude, 2.0 * most_amplitude)},
+  };
+  for (const Row& row : rows) {
+    const OptionSpec& spec = FindOption(TraceOptionTable(), row.name);
+    EXPECT_EQ(spec.rule.rfind(row.rule.Rule("value", row.lower_option), 0), 0u) << row.name << ": " << spec.rule;
+    EXPECT_TRUE(Contains(spec.help, "; " + row.rule.Range("value", row.lower_option))) << row.name << ": " << spec.help;
+    const std::string inside = FormatShortest(row.inside), outside = FormatShortest(row.outside);
+    EXPECT_NO_THROW(Trace({"--scene.kind", "translation", std::string("--") + row.name, inside})) << row.name;
+    try {
+      Trace({"--scene.kind", "translation", std::string("--") + row.name, outside});
+      ADD_FAILURE() << row.name << " = " << outside << " accepted";
+    } catch (const UsageError& error) {
+      EXPECT_EQ(std::string(error.what()), std::string(row.name) + " = " + outside + ": " + spec.rule);
+    }
+  }
+  // Rules between two options name the other option.
+  EXPECT_EQ(FindOption(TraceOptionTable(), "continuation.max_steps").rule,
+            Steps::kMaxStepsRule.Rule("value", "continuation.max_points"));
+  EXPECT_EQ(FindOption(TraceOptionTable(), "continuation.ds_max").rule,
+            Steps::kDsMaxRule.Rule("value", "continuation.ds_min"));
+  EXPECT_EQ(FindOption(LocusOptionTable(), "locus.mode").rule, EigenvalueLocus::Options::kModeRule.Rule("value"));
+  const OptionSpec& degree = FindOption(SceneOptionTable(), "ritz.degree");
+  EXPECT_TRUE(Contains(degree.help, kGradedDegreeRule.Range("degree"))) << degree.help;
+  const OptionSpec& grading = FindOption(SceneOptionTable(), "ritz.grading");
+  EXPECT_TRUE(Contains(grading.help, kGradedGradingRule.Range("grading"))) << grading.help;
+}
+
 // Every checked option states its range in its help, and every registered
 // default is the struct's (the table reads it from a default-constructed one).
 TEST(OptionHelp, EveryCheckedOptionStatesItsRange) {
@@ -91,7 +146,9 @@ TEST(OptionHelp, EveryCheckedOptionStatesItsRange) {
         EXPECT_TRUE(Contains(spec.help, "; " + CheckRange(spec))) << spec.name << ": " << spec.help;
         EXPECT_EQ(spec.rule, CheckRule(spec)) << spec.name;
       }
-      if (!spec.range.empty()) EXPECT_TRUE(Contains(spec.help, spec.range)) << spec.name;
+      if (!spec.range.empty()) {
+        EXPECT_TRUE(Contains(spec.help, spec.range)) << spec.name;
+      }
     }
   }
   EXPECT_EQ(FindOption(SceneOptionTable(), "plate.nu").default_text, "0.3");
