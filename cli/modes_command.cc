@@ -13,6 +13,7 @@
 #include "output/shape_sets.h"
 #include "problems/plate_basis.h"
 #include "problems/plate_model.h"
+#include "problems/shape_field.h"
 #include "settings/option_table.h"
 #include "settings/option_values.h"
 #include "settings/scene_file.h"
@@ -84,13 +85,14 @@ bool ParseModesRequest(int argc, char** argv, const CommandIo& io, ModesRequest*
 // their characters, beside the estimate's values.
 void AttachShapes(const PlateModel& model, const TrivialStateModes& shapes, ModesReport* report) {
   if (!shapes.success) return;
+  const ModeCharacterizer characterizer(model.basis());  // its edge samples made once for every mode
   for (size_t k = 0; k < shapes.frequencies.size() && k < report->modes.frequencies.size(); ++k) {
     report->modes.frequencies[k].shape = shapes.frequencies[k].shape;
-    report->frequency_characters.push_back(CharacterizeMode(model.basis(), shapes.frequencies[k].shape));
+    report->frequency_characters.push_back(characterizer.Characterize(shapes.frequencies[k].shape));
   }
   for (size_t k = 0; k < shapes.critical_loads.size() && k < report->modes.critical_loads.size(); ++k) {
     report->modes.critical_loads[k].shape = shapes.critical_loads[k].shape;
-    report->critical_characters.push_back(CharacterizeMode(model.basis(), shapes.critical_loads[k].shape));
+    report->critical_characters.push_back(characterizer.Characterize(shapes.critical_loads[k].shape));
   }
 }
 

@@ -37,18 +37,31 @@ bool PlateModelParameters::IsValid(std::string* error) const {
 
 namespace {
 
-Eigen::MatrixXd Symmetrized(const Eigen::MatrixXd& matrix) { return 0.5 * (matrix + matrix.transpose()); }
+// 0.5 (A + A^T) in place: each pair of entries once, the same sums as the
+// out-of-place form, without a second n x n matrix.
+void Symmetrize(Eigen::MatrixXd* matrix) {
+  Eigen::MatrixXd& a = *matrix;
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    for (Eigen::Index i = j + 1; i < a.rows(); ++i) a(i, j) = a(j, i) = 0.5 * (a(i, j) + a(j, i));
+    a(j, j) = 0.5 * (a(j, j) + a(j, j));
+  }
+}
 
 // The full Gram matrix from its tensor block (Kronecker products of exact 1D
 // Gram matrices) and its enrichment columns (all functions x enrichment).
-Eigen::MatrixXd Assembled(const Eigen::MatrixXd& tensor_block, const Eigen::MatrixXd& enrichment_columns) {
+Eigen::MatrixXd Assembled(Eigen::MatrixXd tensor_block, const Eigen::MatrixXd& enrichment_columns) {
   const Eigen::Index nt = tensor_block.rows(), ne = enrichment_columns.cols(), n = nt + ne;
-  if (ne == 0) return Symmetrized(tensor_block);
+  if (ne == 0) {
+    Symmetrize(&tensor_block);
+    return tensor_block;
+  }
   Eigen::MatrixXd full(n, n);
   full.topLeftCorner(nt, nt) = tensor_block;
+  tensor_block.resize(0, 0);  // freed before the next term's block is made
   full.rightCols(ne) = enrichment_columns;
   full.bottomLeftCorner(ne, nt) = enrichment_columns.topRows(nt).transpose();
-  return Symmetrized(full);
+  Symmetrize(&full);
+  return full;
 }
 
 PlateLinearTerms ComputeLinearTerms(const TensorProductBasis& basis) {
@@ -75,8 +88,9 @@ PlateLinearTerms ComputeLinearTerms(const TensorProductBasis& basis) {
                                                                      {D::kX, D::kX, hub_weight}});
   PlateLinearTerms terms;
   terms.xx = Assembled(basis.Kronecker(x22, y00), columns[0]);
-  terms.mixed =
-      Assembled(basis.Kronecker(x20, y20.transpose()) + basis.Kronecker(x20.transpose(), y20), columns[1] + columns[2]);
+  Eigen::MatrixXd mixed = basis.Kronecker(x20, y20.transpose());
+  mixed += basis.Kronecker(x20.transpose(), y20);
+  terms.mixed = Assembled(std::move(mixed), columns[1] + columns[2]);
   terms.yy = Assembled(basis.Kronecker(x00, y22), columns[3]);
   terms.twist = Assembled(basis.Kronecker(x11, y11), columns[4]);
   terms.mass = Assembled(basis.Kronecker(x00, y00), columns[5]);

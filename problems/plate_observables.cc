@@ -90,6 +90,12 @@ struct CharacterCache {
   // The previous row's Ritz vectors: the rows follow a branch, so they start
   // the next row's subspace iteration a few iterations from convergence.
   Eigen::MatrixXd warm_basis;
+  // Every row's Hessian and its factorization, kept between rows: fresh ones
+  // of a few MB per row cost page faults under the C library's default heap
+  // settings (bench/RESULTS.md, "Heap settings"); the same numbers either way.
+  PlateModel::Workspace workspace;
+  Eigen::MatrixXd hessian;
+  BunchKaufman factorization;
 };
 
 // True when every wanted Ritz pair (theta_k, v_k) has a relative residual
@@ -117,10 +123,13 @@ bool RitzVectorsConverged(const Eigen::MatrixXd& hessian, const Eigen::MatrixXd&
 // (measured with perf); the dense solve where it cannot certify its result.
 void CharacterizeLowestModes(const PlateModel& plate, const ModeCharacterizer& characterizer, int count,
                              CharacterCache* cache) {
-  const Eigen::MatrixXd hessian = plate.Hessian(cache->state, cache->parameter);
+  cache->hessian.resize(plate.Size(), plate.Size());
+  plate.Hessian(cache->state, cache->parameter, cache->hessian, &cache->workspace);
+  const Eigen::MatrixXd& hessian = cache->hessian;
   const Eigen::MatrixXd& mass = plate.MassMatrix();
   if (hessian.rows() >= LowestEigenpairsOptions().min_size) {
-    const BunchKaufman factorization(hessian);
+    cache->factorization.Compute(hessian);
+    const BunchKaufman& factorization = cache->factorization;
     constexpr int kMaxRefinements = 6;  // each at least two more iterations of the subspace iteration
     for (int refinement = 0; refinement < kMaxRefinements; ++refinement) {
       const LowestEigenpairs lowest =
