@@ -88,6 +88,10 @@ constexpr ValueRule FiniteAbove(double lower) {
 constexpr ValueRule AtLeastField(const char* field, bool finite = false) {
   return {ValueRule::Bound::kClosed, 0.0, ValueRule::Bound::kNone, 0.0, finite, false, field};
 }
+// lower <= value <= upper.
+constexpr ValueRule Between(double lower, double upper) {
+  return {ValueRule::Bound::kClosed, lower, ValueRule::Bound::kClosed, upper};
+}
 // lower < value <= upper.
 constexpr ValueRule AboveUpTo(double lower, double upper) {
   return {ValueRule::Bound::kOpen, lower, ValueRule::Bound::kClosed, upper};

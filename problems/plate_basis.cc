@@ -36,11 +36,8 @@ bool RitzSettings::IsValid(std::string* error) const {
     if (error) *error = message;
     return false;
   };
-  if (nx < 1) return fail("ritz.nx = " + std::to_string(nx) + ": must be an integer >= 1");
-  if (ny < 1) return fail("ritz.ny = " + std::to_string(ny) + ": must be an integer >= 1");
-  const std::string most = std::to_string(kMaxRitzFunctions);
-  if (nx > kMaxRitzFunctions) return fail("ritz.nx = " + std::to_string(nx) + ": must be <= " + most);
-  if (ny > kMaxRitzFunctions) return fail("ritz.ny = " + std::to_string(ny) + ": must be <= " + most);
+  if (!kRitzSizeRule.Holds(nx)) return fail("ritz.nx = " + std::to_string(nx) + ": " + kRitzSizeRule.Rule("nx"));
+  if (!kRitzSizeRule.Holds(ny)) return fail("ritz.ny = " + std::to_string(ny) + ": " + kRitzSizeRule.Rule("ny"));
   if (basis == RitzBasisKind::kPaper && nx != 1) {
     return fail("ritz.nx = " + std::to_string(nx) +
                 ": the paper basis is the single assumed mode, so ritz.nx must be 1");

@@ -34,8 +34,10 @@ inline constexpr int kGradedDefaultDegree = 8;
 // ritz.degree's range when given (0 means kGradedDefaultDegree).
 inline constexpr int kGradedMinDegree = 2;
 inline constexpr int kGradedMaxDegree = 20;
-// The largest ritz.nx and ritz.ny (RitzSettings::IsValid).
+// The largest ritz.nx and ritz.ny, and RitzSettings::IsValid's rule on both
+// (each an integer), which the option layer states.
 inline constexpr int kMaxRitzFunctions = 200;
+inline constexpr ValueRule kRitzSizeRule = Between(1, kMaxRitzFunctions);
 inline constexpr double kGradedDefaultGrading = 0.6;
 // RitzSettings::IsValid's rules on ritz.degree and ritz.grading, which the
 // option layer states (io/value_rule.h); 0 means the default.

@@ -66,7 +66,6 @@ OptionTable Finished(OptionTable table) {
 OptionTable MakeSceneOptionTable() {
   const SceneSetup defaults;
   const RitzSettings& ritz = defaults.ritz;
-  const std::string most = Text(kMaxRitzFunctions);
   OptionSpec nu = {"plate.nu",
                    OptionType::kReal,
                    Text(defaults.scene.model.poisson_ratio),
@@ -119,10 +118,10 @@ OptionTable MakeSceneOptionTable() {
       // ranges here are made from its constants.
       With({"ritz.nx", OptionType::kInteger, "", "functions along xi (root to tip)", "", OptionCheck::kNone, 0.0, 0.0,
             "", kRitzCaption},
-           "1 to " + most + " (must be 1 for paper)", "default: chosen from --tol"),
+           kRitzSizeRule.Range("ritz.nx") + " (must be 1 for paper)", "default: chosen from --tol"),
       With({"ritz.ny", OptionType::kInteger, "", "functions along eta before the symmetry selection", "",
             OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
-           "2 to " + most + " for a plate (1 for the strip)",
+           kRitzSizeRule.Range("ritz.ny") + " (at least 2 for a plate, 1 for the strip)",
            "default: chosen from --tol (ritz.nx when only ritz.nx is given)"),
       {"ritz.symmetry", OptionType::kWord, ToString(ritz.symmetry),
        "eta-parity subspace: all | symmetric | antisymmetric (needs ritz.ny >= 2)", "", OptionCheck::kNone, 0.0, 0.0,

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "problems/plate_basis.h"
 #include "settings/option_table.h"
 #include "tests/cli/cli_test_support.h"
 
@@ -266,8 +267,8 @@ TEST_F(ModesCli, OutOfRangeValuesAreUsageErrors) {
   // NaN and infinities are refused as they are read (tests/cli/scene_file_errors_test.cc).
   ExpectUsageError(panel + " --plate.rho nan",
                    "platebif modes: plate.rho = nan: not a finite number (" + help("plate.rho") + ")");
-  ExpectUsageError("modes --ritz.nx 0", "platebif modes: ritz.nx = 0: must be an integer >= 1");
-  ExpectUsageError("modes --ritz.ny 0", "platebif modes: ritz.ny = 0: must be an integer >= 1");
+  ExpectUsageError("modes --ritz.nx 0", "platebif modes: ritz.nx = 0: " + kRitzSizeRule.Rule("nx"));
+  ExpectUsageError("modes --ritz.ny 0", "platebif modes: ritz.ny = 0: " + kRitzSizeRule.Rule("ny"));
   ExpectUsageError("modes --scene '" + Scene("internal_rotation.ini") + "' --motion.R inf",
                    "platebif modes: motion.R = inf: not a finite number (" + help("motion.R") + ")");
   ExpectUsageError("modes --scene.kind rotation --motion.gamma2 -1",

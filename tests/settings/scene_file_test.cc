@@ -9,6 +9,7 @@
 #include <boost/program_options.hpp>
 
 #include "io/usage_error.h"
+#include "problems/plate_basis.h"
 #include "settings/option_table.h"
 
 namespace platebif {
@@ -144,8 +145,8 @@ TEST(SceneFile, OutOfRangeValuesNameTheOptionValueAndRule) {
   EXPECT_EQ(ErrorOf("[scene]\nkind = translation\n[motion]\np = nan\n"), "motion.p = nan: must be finite");
   EXPECT_EQ(ErrorOf("[scene]\nkind = rotation\n[motion]\ngamma2 = -1\n"),
             "motion.gamma2 = -1: must be finite and >= 0");
-  EXPECT_EQ(ErrorOf("[ritz]\nnx = 0\n"), "ritz.nx = 0: must be an integer >= 1");
-  EXPECT_EQ(ErrorOf("[ritz]\nny = 0\n"), "ritz.ny = 0: must be an integer >= 1");
+  EXPECT_EQ(ErrorOf("[ritz]\nnx = 0\n"), "ritz.nx = 0: " + kRitzSizeRule.Rule("nx"));
+  EXPECT_EQ(ErrorOf("[ritz]\nny = 0\n"), "ritz.ny = 0: " + kRitzSizeRule.Rule("ny"));
   EXPECT_EQ(ErrorOf("[modes]\ncount = 0\n"), "modes.count = 0: must be an integer >= 1");
 }
 
