@@ -28,6 +28,16 @@ SceneSetup Translation(PlateModelKind model, double nu) {
 
 double RelativeError(double value, double reference) { return std::abs(value - reference) / std::abs(reference); }
 
+// A first critical load certified, within `tolerance` of Greenhill's value and
+// within twice its own estimate of it.
+void ExpectGreenhillWithin(const EstimatedValue& first, double tolerance) {
+  ASSERT_TRUE(first.error.Certified()) << first.error.Describe();
+  const double truth = RelativeError(first.value, kGreenhill);
+  EXPECT_LE(truth, tolerance) << first.value << " against Greenhill " << kGreenhill;
+  EXPECT_LE(truth, 2.0 * first.error.relative_error + 1e-15)
+      << "true error " << truth << " against the estimate " << first.error.relative_error;
+}
+
 // A loose tolerance lets the strip's critical loads alone stop at a small nx;
 // the trace's choice raises it so that the buckled states' family has runs of
 // at least kBuckledStateMinimumRun, and its first critical load stays within
@@ -44,12 +54,7 @@ TEST(TraceDiscretization, StripChoiceIsRaisedUntilItsBuckledStatesCanBeEstimated
   EXPECT_EQ(trace_choice.ritz.nx, kBuckledStateMinimumRun + 6);
   EXPECT_EQ(trace_choice.tolerance, kTolerance);
   ASSERT_EQ(trace_choice.critical_loads.size(), 3u);
-  const EstimatedValue& first = trace_choice.critical_loads.front();
-  ASSERT_TRUE(first.error.Certified()) << first.error.Describe();
-  const double truth = RelativeError(first.value, kGreenhill);
-  EXPECT_LE(truth, kTolerance) << first.value << " against Greenhill " << kGreenhill;
-  EXPECT_LE(truth, 2.0 * first.error.relative_error + 1e-15)
-      << "true error " << truth << " against the estimate " << first.error.relative_error;
+  ExpectGreenhillWithin(trace_choice.critical_loads.front(), kTolerance);
 }
 
 // A plate is chosen on its first critical load and lowest frequency only (the
@@ -63,12 +68,7 @@ TEST(TraceDiscretization, PlateChoiceIsMadeOnTheFirstCriticalLoadAndFrequency) {
   ASSERT_EQ(choice.status, EstimatedModes::Status::kReached) << choice.message;
   ASSERT_EQ(choice.critical_loads.size(), 1u);
   ASSERT_EQ(choice.frequencies.size(), 1u);
-  const EstimatedValue& first = choice.critical_loads.front();
-  ASSERT_TRUE(first.error.Certified()) << first.error.Describe();
-  const double truth = RelativeError(first.value, kGreenhill);
-  EXPECT_LE(truth, kTolerance) << first.value << " against Greenhill " << kGreenhill;
-  EXPECT_LE(truth, 2.0 * first.error.relative_error + 1e-15)
-      << "true error " << truth << " against the estimate " << first.error.relative_error;
+  ExpectGreenhillWithin(choice.critical_loads.front(), kTolerance);
   const EstimatedModes modes_choice = EstimateModes(
       [&] {
         SceneSetup first_only = setup;
