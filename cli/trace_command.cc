@@ -529,17 +529,29 @@ int PrepareTrace(TraceRequest* request, const CommandIo& io, TraceStart* start) 
   return -1;
 }
 
-// The branch CSVs' columns: the plate's observables, mode characters and
-// the states' error estimates.
+// The mode characters of a diagram written after a signal: NaN, not
+// computed. Each row's costs a Hessian, a factorization and a subspace
+// iteration (14-20 s for the rows of a branch at n = 784), and a character
+// certifies nothing: the run stops soon, as asked, and summary.json says so.
+std::vector<ExtraColumn> NotComputed(std::vector<ExtraColumn> columns) {
+  for (ExtraColumn& column : columns) {
+    column.value = [](const Eigen::VectorXd&, double) { return std::numeric_limits<double>::quiet_NaN(); };
+  }
+  return columns;
+}
+
+// The branch CSVs' columns: the plate's observables, mode characters (NaN
+// with skip_characters) and the states' error estimates.
 DiagramPresentation TracePresentation(const SceneSetup& setup, const TraceStart& start,
-                                      const DiagramStateErrors& state_errors) {
+                                      const DiagramStateErrors& state_errors, bool skip_characters) {
   const PlateModel& model = *start.model;
   const TraceSettings& settings = start.settings;
   DiagramPresentation presentation = MakePlatePresentation(setup.scene, settings.frequency_count);
   presentation.extra_columns = PlateObservableColumns(
       model, start.direct.success && !start.direct.critical_loads.empty() ? start.direct.critical_loads.front().shape
                                                                           : Eigen::VectorXd());
-  const std::vector<ExtraColumn> characters = PlateModeCharacterColumns(model, settings.frequency_count);
+  std::vector<ExtraColumn> characters = PlateModeCharacterColumns(model, settings.frequency_count);
+  if (skip_characters) characters = NotComputed(std::move(characters));
   presentation.extra_columns.insert(presentation.extra_columns.end(), characters.begin(), characters.end());
   const std::vector<ExtraColumn> error_columns = StateErrorColumns(model, state_errors);
   presentation.extra_columns.insert(presentation.extra_columns.end(), error_columns.begin(), error_columns.end());
@@ -572,7 +584,7 @@ int WriteTrace(const TraceRequest& request, const TraceStart& start, const Plate
   const PlateModel& model = *start.model;
   const TraceSettings& settings = start.settings;
   std::string error;
-  const DiagramWriter writer(system, TracePresentation(request.setup, start, state_errors));
+  const DiagramWriter writer(system, TracePresentation(request.setup, start, state_errors, interrupt.Requested()));
   const auto header = [&](JsonWriter* json) {
     WriteSceneHeader(request.setup, settings, model, start.direct, start.direct_seconds, json);
     WriteAccuracyJson(start.estimate, state_errors, json);
@@ -592,6 +604,11 @@ int WriteTrace(const TraceRequest& request, const TraceStart& start, const Plate
     }
   }
   const bool interrupted_before_write = interrupt.Requested();
+  // After a signal the rows' mode characters are NaN (TracePresentation).
+  const std::string characters_skipped = "; the mode characters (parity_k, across_k, along_k) are not computed (NaN)";
+  if (interrupted_before_write && summary->status == BifurcationDiagramBuilder::Summary::Status::kInterrupted) {
+    summary->message += characters_skipped;
+  }
   InterruptSignal::SignalHereIfTesting("write");
   const InterruptPoll write_interrupted =
       interrupted_before_write ? InterruptPoll() : InterruptPoll([] { return InterruptSignal::Pending(); });
@@ -617,7 +634,7 @@ int WriteTrace(const TraceRequest& request, const TraceStart& start, const Plate
     summary->status = BifurcationDiagramBuilder::Summary::Status::kInterrupted;
     summary->message = std::string("interrupted by ") + interrupt.SignalName() +
                        (published->interrupted_before_pictures
-                            ? " after the continuation, before the diagram was written"
+                            ? " after the continuation, before the diagram was written" + characters_skipped
                             : " while the pictures were drawn: the diagram is whole, its pictures are not all drawn "
                               "(platebif plot DIR draws them)");
     written = WriteFileAtomically(staging->path() + "/" + DiagramFileNames().summary,
