@@ -40,7 +40,9 @@ class InterruptSignal {
   // with the test seam "poll": the first poll signals.
   static std::function<bool()> PendingPoll();
   // The same with the test seam `phase` instead ("newton": the first poll
-  // inside a Newton iteration of the continuation, KinsolNewton's callbacks).
+  // inside a Newton iteration of the continuation, KinsolNewton's callbacks;
+  // "stability": the first inside the eigensolves of a point's stability
+  // analysis, StabilityMonitor).
   static std::function<bool()> PendingPollIn(const char* phase);
   static const char* PendingName();
 

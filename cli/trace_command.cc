@@ -704,6 +704,8 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   settings.builder.continuation.interrupt_requested = interrupt.Poll();
   // Inside a corrector's iterations too: one Newton step of a large basis takes seconds.
   settings.builder.continuation.newton.interrupt_requested = InterruptSignal::PendingPollIn("newton");
+  // And inside each point's eigensolves.
+  settings.builder.continuation.stability_interrupt_requested = InterruptSignal::PendingPollIn("stability");
   const PlateSystem system(model);
   ProgressReporter progress(io.err, ProgressOptions(request.setup.scene, request.quiet, request.verbose, io));
   if (progress.Active()) {

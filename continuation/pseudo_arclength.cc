@@ -94,7 +94,9 @@ PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Option
     : system_(system),
       options_(options),
       corrector_(system, CorrectorOptions(options)),
-      monitor_(system, options.eigenvalue_count, options.monitor_eigenvalues) {
+      monitor_(
+          system, options.eigenvalue_count, options.monitor_eigenvalues,
+          options.stability_interrupt_requested ? options.stability_interrupt_requested : options.interrupt_requested) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
 }
@@ -130,16 +132,17 @@ void PseudoArclength::Analyze(const Eigen::VectorXd& y, BranchPoint* point) {
     system_.Jacobian(y.head(n), y(n), at_y.jacobian);
   }
   point->residual_norm = corrector_.ResidualNorm(y);
-  monitor_.Observe(at_y, point);
+  // Points the diagram needs (a branch's start, end, origin): unpolled.
+  monitor_.Observe(at_y, point, /*may_stop=*/false);
 }
 
-void PseudoArclength::Monitor(const Eigen::VectorXd& y, BranchPoint* point) {
+void PseudoArclength::Monitor(const Eigen::VectorXd& y, BranchPoint* point, bool may_stop) {
   const int n = system_.Dimension();
   const PointLinearization& at_y = workspace_.linearization;
   // The bordered residual's first n entries are F at y (the corrector's last evaluation).
   point->residual_norm =
       at_y.residual.size() >= n ? at_y.residual.head(n).cwiseAbs().maxCoeff() : corrector_.ResidualNorm(y);
-  monitor_.Observe(at_y, point);
+  monitor_.Observe(at_y, point, may_stop);
 }
 
 bool PseudoArclength::MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, double direction, BranchPoint* start,
@@ -174,7 +177,7 @@ bool PseudoArclength::MakeStartPoint(const Eigen::VectorXd& x0, double lambda0, 
     at_start.jacobian.resize(n, n);
     system_.Jacobian(y.head(n), y(n), at_start.jacobian);
   }
-  Monitor(y, start);
+  Monitor(y, start, /*may_stop=*/false);
   return true;
 }
 
@@ -246,6 +249,12 @@ PseudoArclength::StepOutcome PseudoArclength::Step(const StopCondition& stop, Tr
   }
   BranchPoint point = MakePoint(current, correction);
   Monitor(work.y, &point);
+  if (monitor_.Interrupted()) {
+    // Stopped in the point's eigensolve: it is not kept.
+    state->result.end = BranchEnd::kInterrupted;
+    state->result.message = "interrupted in the stability analysis after lambda = " + Report(current.parameter);
+    return StepOutcome::kEnded;
+  }
   // Never step over two crossings at once: refine until one, or ds_min.
   if (std::abs(point.morse_index - current.morse_index) > 1 && chord > 2.0 * options_.ds_min) {
     return Refine(chord, work.y(n), point.morse_index, correction, "eigenvalue count jumped by more than one", state);

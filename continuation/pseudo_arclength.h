@@ -73,6 +73,10 @@ class PseudoArclength {
     // be cheap and must not throw.
     std::function<bool()> interrupt_requested;
     bool InterruptRequested() const { return interrupt_requested && interrupt_requested(); }
+    // Polled inside each point's eigensolves (the subspace iteration, the
+    // dense fallback's Lanczos; StabilityMonitor): its own if given, else
+    // interrupt_requested. When it says stop the point is not kept.
+    std::function<bool()> stability_interrupt_requested;
     // Messages name the field, the value and the rule; *field (if not null)
     // the field alone ("ds_min", "newton.max_iterations").
     bool IsValid(std::string* error, std::string* field = nullptr) const;
@@ -162,7 +166,8 @@ class PseudoArclength {
   // The candidate point from the workspace: y, its tangent, its linearization.
   BranchPoint MakePoint(const BranchPoint& current, const Correction& correction);
   // Residual norm (the corrector's last F when known) and stability.
-  void Monitor(const Eigen::VectorXd& y, BranchPoint* point);
+  // may_stop as for StabilityMonitor::Observe.
+  void Monitor(const Eigen::VectorXd& y, BranchPoint* point, bool may_stop = true);
   // Appends the point, records an event, applies the end conditions, then AdaptStep.
   StepOutcome Accept(BranchPoint point, const Correction& correction, const StopCondition& stop,
                      TraceState* state) const;

@@ -8,10 +8,16 @@
 
 namespace platebif {
 
-StabilityMonitor::StabilityMonitor(const ParameterizedSystem& system, int eigenvalue_count, bool enabled)
-    : system_(system), eigenvalue_count_(eigenvalue_count), enabled_(enabled) {}
+StabilityMonitor::StabilityMonitor(const ParameterizedSystem& system, int eigenvalue_count, bool enabled,
+                                   InterruptPoll interrupt_requested)
+    : system_(system),
+      eigenvalue_count_(eigenvalue_count),
+      enabled_(enabled),
+      interrupt_requested_(std::move(interrupt_requested)) {}
 
-void StabilityMonitor::Observe(const PointLinearization& at_point, BranchPoint* point) {
+void StabilityMonitor::Observe(const PointLinearization& at_point, BranchPoint* point, bool may_stop) {
+  stopped_ = false;
+  current_poll_ = may_stop ? interrupt_requested_ : InterruptPoll();
   if (!enabled_) {
     point->morse_index = 0;
     point->eigenvalues.resize(0);
@@ -41,8 +47,11 @@ bool StabilityMonitor::ObserveSymmetricPencil(const PointLinearization& at_point
   const int n = static_cast<int>(jacobian.rows());
   // Certified or not used: the dense solve below is the fallback (small n,
   // J singular in floating point, a count the Ritz values do not explain).
-  const LowestEigenpairs lowest = ComputeLowestEigenpairs(jacobian, mass, eigenvalue_count_, warm_basis_, {},
+  LowestEigenpairsOptions options;
+  options.interrupt_requested = current_poll_;
+  const LowestEigenpairs lowest = ComputeLowestEigenpairs(jacobian, mass, eigenvalue_count_, warm_basis_, options,
                                                           factored ? &at_point.factorization : nullptr);
+  if (lowest.status == RunStatus::kInterrupted) return stopped_ = true;  // Interrupted(): the point is dropped
   if (lowest.success) {
     warm_basis_ = lowest.basis;
     point->morse_index = lowest.negative_count;
@@ -54,7 +63,9 @@ bool StabilityMonitor::ObserveSymmetricPencil(const PointLinearization& at_point
   // (no second eigensolve for an indefinite J; core/linalg/generalized_eigen.h).
   point->morse_index = MorseIndex(at_point, factored);
   const int kept = std::min<int>(n, std::max(eigenvalue_count_, point->morse_index + 2));
-  const SymmetricEigenResult dense = SolveGeneralizedSymmetric(jacobian, mass, false, previous_lowest_, kept);
+  const SymmetricEigenResult dense =
+      SolveGeneralizedSymmetric(jacobian, mass, false, previous_lowest_, kept, current_poll_);
+  if (dense.status == RunStatus::kInterrupted) return stopped_ = true;
   if (dense.success && dense.eigenvalues.size() >= kept) {
     point->eigenvalues = dense.eigenvalues.head(kept);
     previous_lowest_ = dense.eigenvalues(0);

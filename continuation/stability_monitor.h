@@ -8,6 +8,7 @@
 #include "continuation/arclength_corrector.h"
 #include "continuation/branch.h"
 #include "continuation/parameterized_system.h"
+#include "core/run_status.h"
 
 namespace platebif {
 
@@ -21,16 +22,22 @@ class StabilityMonitor {
   // eigenvalue_count: eigenvalues kept per point (at least morse + 2 when any;
   // 0: only the count, by Bunch-Kaufman inertia). enabled = false: morse_index
   // 0 and no eigenvalues (extended systems whose spectrum means nothing).
-  StabilityMonitor(const ParameterizedSystem& system, int eigenvalue_count, bool enabled);
+  // interrupt_requested is polled inside the eigensolves: when it said stop,
+  // the point's eigenvalues are not computed (Interrupted()).
+  StabilityMonitor(const ParameterizedSystem& system, int eigenvalue_count, bool enabled,
+                   InterruptPoll interrupt_requested = {});
 
-  // Fills point->morse_index and point->eigenvalues. at_point.jacobian is J at
+  // Fills point->morse_index and point->eigenvalues; may_stop = false: the
+  // eigensolves run unpolled (a point that must exist, a branch's start). at_point.jacobian is J at
   // the point; its factorization is used if has_factorization. The lowest
   // eigenvalues come from ComputeLowestEigenpairs (core/linalg/lowest_eigenpairs.h),
   // warm-started from the previous observed point's Ritz basis, where it
   // certifies its result, and from the dense solve otherwise.
-  void Observe(const PointLinearization& at_point, BranchPoint* point);
+  void Observe(const PointLinearization& at_point, BranchPoint* point, bool may_stop = true);
 
   bool enabled() const { return enabled_; }
+  // The last Observe was stopped by the poll: its point is not to be kept.
+  bool Interrupted() const { return stopped_; }
 
  private:
   // The count alone: from the factorization if there is one, else by inertia.
@@ -44,6 +51,10 @@ class StabilityMonitor {
   const ParameterizedSystem& system_;
   int eigenvalue_count_;
   bool enabled_;
+  InterruptPoll interrupt_requested_;
+  // Polled by the current Observe (empty with may_stop = false).
+  InterruptPoll current_poll_;
+  bool stopped_ = false;
   // Ritz basis of the last point observed by the iterative eigensolver (empty
   // after a dense solve).
   Eigen::MatrixXd warm_basis_;

@@ -92,7 +92,13 @@ bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eig
   // 2 count + 2; measured against tridiagonalization + QL, count = 5: 11 vs
   // 20 us at n = 32, 9.3 vs 12 us at n = 24, 8 vs 6 us at n = 16).
   if (largest_count > 0 && 4 * largest_count + 4 <= reduced.rows()) {
-    const LargestEigenvalues largest = ComputeLargestEigenvalues(reduced, largest_count);
+    const LargestEigenvalues largest = ComputeLargestEigenvalues(
+        reduced, largest_count, 4.0 * std::numeric_limits<double>::epsilon(), Eigen::VectorXd(), interrupt_requested);
+    if (largest.status == RunStatus::kInterrupted) {
+      result->status = RunStatus::kInterrupted;
+      *failure = kInterruptedMessage;
+      return false;
+    }
     if (largest.success) {
       result->eigenvalues = largest.eigenvalues * scale;
       return true;

@@ -147,10 +147,17 @@ std::string CertificationFailure(Eigen::MatrixXd* a, const Eigen::VectorXd& ritz
   return "";
 }
 
+LargestEigenvalues Interrupted(LargestEigenvalues result) {
+  result.status = RunStatus::kInterrupted;
+  result.message = kInterruptedMessage;
+  return result;
+}
+
 }  // namespace
 
 LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, int count,
-                                             double tolerance, const Eigen::VectorXd& start) {
+                                             double tolerance, const Eigen::VectorXd& start,
+                                             const InterruptPoll& interrupt_requested) {
   LargestEigenvalues result;
   const int n = static_cast<int>(symmetric.rows());
   if (symmetric.cols() != n || count < 1 || count >= n) {
@@ -182,6 +189,7 @@ LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::Matri
   int next_check = std::min(n, 2 * count + 2);
   bool converged = false;
   for (int j = 0; j < n && !converged; ++j) {
+    if (StopRequested(interrupt_requested)) return Interrupted(std::move(result));
     w.noalias() = a * q.col(j);
     alpha(j) = q.col(j).dot(w);
     // Full reorthogonalization, twice ("twice is enough", Parlett ch. 6.9):
@@ -213,11 +221,13 @@ LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::Matri
     }
     if (!converged) q.col(j + 1) = w / beta(j);
   }
+  if (StopRequested(interrupt_requested)) return Interrupted(std::move(result));
   // The Lanczos vectors are done with A: the certification shifts it.
   result.message = CertificationFailure(&a, ritz, result.steps, count);
   if (!result.message.empty()) return result;
   result.eigenvalues = ritz.segment(result.steps - count, count);
   result.success = true;
+  result.status = RunStatus::kCompleted;
   result.message = "ok";
   return result;
 }

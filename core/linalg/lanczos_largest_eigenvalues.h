@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/run_status.h"
+
 namespace platebif {
 
 // The `count` largest eigenvalues of a small dense symmetric matrix A by the
@@ -51,6 +53,8 @@ namespace platebif {
 // serves only as its fallback: not worth a dependency of core/ on Spectra.
 struct LargestEigenvalues {
   bool success = false;
+  // kCompleted with success, kInterrupted when interrupt_requested stopped it, kFailed otherwise.
+  RunStatus status = RunStatus::kFailed;
   std::string message = "not run";
   Eigen::VectorXd eigenvalues;  // the count largest, ascending
   int steps = 0;                // Lanczos steps taken
@@ -58,10 +62,13 @@ struct LargestEigenvalues {
 
 // `start`: the Lanczos start vector; empty (the default) selects a fixed
 // generic one (Weyl's sequence), which is what callers want; tests pass
-// deficient ones to exercise the certification.
+// deficient ones to exercise the certification. interrupt_requested is
+// polled before every Lanczos step and the certifying factorization: when it
+// says stop, success = false with status RunStatus::kInterrupted.
 LargestEigenvalues ComputeLargestEigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, int count,
                                              double tolerance = 4.0 * std::numeric_limits<double>::epsilon(),
-                                             const Eigen::VectorXd& start = Eigen::VectorXd());
+                                             const Eigen::VectorXd& start = Eigen::VectorXd(),
+                                             const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
 

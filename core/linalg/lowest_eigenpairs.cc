@@ -79,6 +79,12 @@ std::string CertifyRitzValues(const Eigen::Ref<const Eigen::MatrixXd>& stiffness
   return "";
 }
 
+LowestEigenpairs Interrupted(LowestEigenpairs result) {
+  result.status = RunStatus::kInterrupted;
+  result.message = kInterruptedMessage;
+  return result;
+}
+
 }  // namespace
 
 LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
@@ -119,6 +125,7 @@ LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>
   Eigen::VectorXd theta, previous;
   bool converged = false;
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    if (StopRequested(options.interrupt_requested)) return Interrupted(std::move(result));
     result.iterations = iteration;
     result.message = SubspaceIterationStep(factorization, mass, &x, &mx, &w, &mw, &theta);
     if (!result.message.empty()) return result;
@@ -136,11 +143,13 @@ LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>
     result.message = "no convergence in " + std::to_string(options.max_iterations) + " iterations";
     return result;
   }
+  if (StopRequested(options.interrupt_requested)) return Interrupted(std::move(result));
   result.message = CertifyRitzValues(stiffness, mass, theta, wanted, result.negative_count);
   if (!result.message.empty()) return result;
   result.eigenvalues = theta.head(wanted);
   result.basis = std::move(x);
   result.success = true;
+  result.status = RunStatus::kCompleted;
   result.message = "ok";
   return result;
 }

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "core/linalg/bunch_kaufman.h"
+#include "core/run_status.h"
 
 namespace platebif {
 
@@ -45,10 +46,16 @@ struct LowestEigenpairsOptions {
   // Below this n the dense solve is as fast or faster (measured: 3x faster at
   // n = 16, equal at n = 32, 1.5-3x slower at n = 72), so success = false.
   int min_size = 48;
+  // Polled before every iteration (~0.01 s each at n = 784) and the
+  // certifying factorization: when it says stop, success = false with status
+  // RunStatus::kInterrupted. Empty: never.
+  InterruptPoll interrupt_requested;
 };
 
 struct LowestEigenpairs {
   bool success = false;
+  // kCompleted with success, kInterrupted when the options' poll stopped it, kFailed otherwise.
+  RunStatus status = RunStatus::kFailed;
   std::string message = "not run";
   int negative_count = 0;       // exact: negative pivots of K's factorization
   Eigen::VectorXd eigenvalues;  // the lowest max(count, negative_count + 2) (at most n), ascending

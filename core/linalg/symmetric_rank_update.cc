@@ -1,5 +1,6 @@
 #include "core/linalg/symmetric_rank_update.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -25,7 +26,8 @@ SymmetricRankUpdate::~SymmetricRankUpdate() = default;
 SymmetricRankUpdate::SymmetricRankUpdate(SymmetricRankUpdate&&) noexcept = default;
 SymmetricRankUpdate& SymmetricRankUpdate::operator=(SymmetricRankUpdate&&) noexcept = default;
 
-void SymmetricRankUpdate::Apply(const Eigen::Ref<const Eigen::MatrixXd>& factor, Eigen::Ref<Eigen::MatrixXd> lower) {
+bool SymmetricRankUpdate::Apply(const Eigen::Ref<const Eigen::MatrixXd>& factor, Eigen::Ref<Eigen::MatrixXd> lower,
+                                const InterruptPoll& interrupt_requested) {
   const Eigen::Index size = factor.cols();
   const Eigen::Index depth = factor.rows();
   if (lower.rows() != size || lower.cols() != size) {
@@ -33,15 +35,22 @@ void SymmetricRankUpdate::Apply(const Eigen::Ref<const Eigen::MatrixXd>& factor,
                                 " columns, lower is " + std::to_string(lower.rows()) + " x " +
                                 std::to_string(lower.cols()) + ". Violated: lower is square of factor.cols()");
   }
-  if (size == 0 || depth == 0) return;
+  if (size == 0 || depth == 0) return true;
   if (!buffers_ || buffers_->size != size || buffers_->depth != depth) {
     buffers_ = std::make_unique<Buffers>(size, depth);
   }
   // X^T is row-major over X's storage: the template arguments rankUpdate picks for it.
-  Eigen::internal::general_matrix_matrix_triangular_product<
-      Eigen::Index, double, Eigen::RowMajor, false, double, Eigen::ColMajor, false, Eigen::ColMajor, 1,
-      Eigen::Lower>::run(size, depth, factor.data(), factor.outerStride(), factor.data(), factor.outerStride(),
-                         lower.data(), 1, lower.outerStride(), 1.0, buffers_->blocking);
+  using Kernel = Eigen::internal::general_matrix_matrix_triangular_product<
+      Eigen::Index, double, Eigen::RowMajor, false, double, Eigen::ColMajor, false, Eigen::ColMajor, 1, Eigen::Lower>;
+  // The kernel's outer loop runs over depth blocks of kc rows of X, adding
+  // each to lower in turn; one call per block does the same additions.
+  const Eigen::Index block = interrupt_requested ? buffers_->blocking.kc() : depth;
+  for (Eigen::Index k = 0; k < depth; k += block) {
+    if (StopRequested(interrupt_requested)) return false;
+    Kernel::run(size, std::min(block, depth - k), factor.data() + k, factor.outerStride(), factor.data() + k,
+                factor.outerStride(), lower.data(), 1, lower.outerStride(), 1.0, buffers_->blocking);
+  }
+  return true;
 }
 
 }  // namespace platebif

@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/run_status.h"
+
 namespace platebif {
 
 // lower += X^T X on the lower triangle (diagonal included) of a square
@@ -29,7 +31,11 @@ class SymmetricRankUpdate {
   SymmetricRankUpdate& operator=(SymmetricRankUpdate&&) noexcept;
 
   // Throws std::invalid_argument unless lower is size x size with size = factor.cols().
-  void Apply(const Eigen::Ref<const Eigen::MatrixXd>& factor, Eigen::Ref<Eigen::MatrixXd> lower);
+  // interrupt_requested, if given, is polled before each of the kernel's
+  // depth blocks (its own loop, so the sum is the same bit for bit; ~0.03 s
+  // each at n = 784): false when it said stop, lower then partial.
+  bool Apply(const Eigen::Ref<const Eigen::MatrixXd>& factor, Eigen::Ref<Eigen::MatrixXd> lower,
+             const InterruptPoll& interrupt_requested = {});
 
  private:
   struct Buffers;

@@ -12,8 +12,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -181,6 +183,92 @@ TEST_F(SignalPhases, ConvergeStopsBeforeTheEndOfItsRunsAndPrintsNothing) {
   EXPECT_EQ(result.exit_code, 130) << result.err;
   EXPECT_EQ(result.err, "platebif converge: interrupted by SIGTERM (interrupted after 0 runs); nothing written\n");
   EXPECT_EQ(result.out, "");
+}
+
+// The values of one column of a CSV text (empty if there is no such column).
+std::vector<std::string> CsvColumn(const std::string& csv, const std::string& name) {
+  std::istringstream lines(csv);
+  std::string line, field;
+  std::getline(lines, line);
+  std::istringstream header(line);
+  int index = -1;
+  for (int column = 0; std::getline(header, field, ','); ++column) {
+    if (field == name) index = column;
+  }
+  std::vector<std::string> values;
+  while (index >= 0 && std::getline(lines, line)) {
+    std::istringstream row(line);
+    for (int column = 0; column <= index && std::getline(row, field, ','); ++column) {
+    }
+    values.push_back(field);
+  }
+  return values;
+}
+
+// The seam "stability" signals at the first poll inside a point's
+// eigensolves: at n = 64 the subspace iteration (core/linalg/lowest_eigenpairs.h,
+// polled per iteration), at n = 36 the dense solve's Lanczos process
+// (core/linalg/lanczos_largest_eigenvalues.h, polled per step; its pencil's
+// first poll comes before the factorizations). The point is not kept and the run
+// ends interrupted; without the polls the seam never fires.
+TEST_F(SignalPhases, TraceStopsInsideAPointsEigensolve) {
+  for (const int nx : {8, 6}) {
+    const std::string out = Path("out-" + std::to_string(nx));
+    const RunResult result = RunSignalledIn(
+        "stability", "trace --scene '" + Strip() + "' --ritz.nx " + std::to_string(nx) + " --out '" + out + "'");
+    EXPECT_EQ(result.exit_code, 130) << "nx = " << nx << ": " << result.err;
+    const std::string summary = ReadFile(fs::path(out) / "summary.json");
+    EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+    EXPECT_EQ(summary.find("failed"), std::string::npos) << summary;
+  }
+}
+
+// SIGTERM during the continuation at n = 784 (ritz 28 x 28, the size where a
+// Hessian takes 0.3 s and a row's mode characters 0.23 s): the partial
+// diagram is written without the characters (NaN, said in summary.json) and
+// the process exits soon. Measured on 2 loaded cores: 0.3-1.4 s after the
+// signal; 4-23 s when every row's characters were computed. 5 s is generous
+// for a loaded machine and below the old delay once a few dozen points are
+// traced (the signal comes after 30 of them).
+TEST_F(SignalPhases, TraceAtN784EndsWithinSecondsOfASignalInTheContinuation) {
+  const std::string out = Path("out"), err = Path("stderr");
+  const pid_t child = fork();
+  if (child == 0) {
+    freopen("/dev/null", "w", stdout);
+    freopen(err.c_str(), "w", stderr);
+    execl(PLATEBIF_EXECUTABLE, PLATEBIF_EXECUTABLE, "trace", "--scene.kind", "translation", "--plate.c", "1",
+          "--ritz.nx", "28", "--ritz.ny", "28", "--verbose", "--out", out.c_str(), nullptr);
+    _exit(127);
+  }
+  const auto accepted = [&err] {
+    const std::string text = ReadFile(err);
+    int count = 0;
+    for (std::size_t at = text.find(" accepted:"); at != std::string::npos; at = text.find(" accepted:", at + 1)) {
+      ++count;
+    }
+    return count;
+  };
+  int status = 0;
+  for (int wait = 0; wait < 1200 && accepted() < 30 && waitpid(child, &status, WNOHANG) == 0; ++wait) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_GE(accepted(), 30) << ReadFile(err);
+  const auto signalled = std::chrono::steady_clock::now();
+  kill(child, SIGTERM);
+  waitpid(child, &status, 0);
+  const double delay = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << ReadFile(err);
+  EXPECT_LT(delay, 5.0);
+  const std::string summary = ReadFile(fs::path(out) / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("the mode characters (parity_k, across_k, along_k) are not computed (NaN)"), std::string::npos)
+      << summary;
+  const std::vector<std::string> parity = CsvColumn(ReadFile(fs::path(out) / "branch_0_primary.csv"), "parity_1");
+  ASSERT_FALSE(parity.empty());
+  for (const std::string& value : parity) EXPECT_EQ(value, "nan") << "a character was computed";
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+  }
 }
 
 // Running: exists and is not a zombie waiting for a reaper.

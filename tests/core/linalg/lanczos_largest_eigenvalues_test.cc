@@ -166,5 +166,29 @@ TEST(LanczosLargestEigenvalues, LowestFrequenciesOfAPencilMatchTheFullDenseSolve
   }
 }
 
+// The interrupt poll comes before every Lanczos step: one that never says stop
+// changes nothing (steps and values), one that says stop at its k-th call ends
+// the process after k - 1 steps with status interrupted and no values.
+TEST(LanczosLargestEigenvalues, APollStopsTheProcessBetweenSteps) {
+  const Eigen::MatrixXd a = WithSpectrum(PlateLikeSpectrum(48), 55u);
+  const LargestEigenvalues plain = ComputeLargestEigenvalues(a, 5);
+  ASSERT_TRUE(plain.success) << plain.message;
+  EXPECT_EQ(plain.status, RunStatus::kCompleted);
+  int polls = 0;
+  const LargestEigenvalues polled =
+      ComputeLargestEigenvalues(a, 5, 4.0 * kEpsilon, Eigen::VectorXd(), [&polls] { return ++polls < 0; });
+  ASSERT_TRUE(polled.success);
+  EXPECT_EQ(polled.steps, plain.steps);
+  EXPECT_TRUE((polled.eigenvalues.array() == plain.eigenvalues.array()).all());
+  EXPECT_EQ(polls, plain.steps + 1);  // every step and the certification
+  polls = 0;
+  const LargestEigenvalues stopped =
+      ComputeLargestEigenvalues(a, 5, 4.0 * kEpsilon, Eigen::VectorXd(), [&polls] { return ++polls >= 4; });
+  EXPECT_FALSE(stopped.success);
+  EXPECT_EQ(stopped.status, RunStatus::kInterrupted);
+  EXPECT_EQ(stopped.steps, 3);
+  EXPECT_EQ(stopped.eigenvalues.size(), 0);
+}
+
 }  // namespace
 }  // namespace platebif

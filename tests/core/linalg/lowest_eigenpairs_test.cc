@@ -164,5 +164,34 @@ TEST(LowestEigenpairsTest, RefusesSmallProblemsAndSingularStiffness) {
       << "a zero pivot cannot be inverted";
 }
 
+// The interrupt poll comes before every iteration: a poll that says stop at
+// its k-th call ends the solve after k - 1 iterations, status interrupted,
+// no values; one that never does changes nothing (the same iterations and
+// values as without it).
+TEST(LowestEigenpairsTest, APollStopsTheIterationBetweenIterations) {
+  const Pencil pencil = MakePencil(GrowingSpectrum(60, 0), 1u);
+  const LowestEigenpairs plain = ComputeLowestEigenpairs(pencil.stiffness, pencil.mass, 5, Eigen::MatrixXd());
+  ASSERT_TRUE(plain.success) << plain.message;
+  ASSERT_GE(plain.iterations, 3);
+  EXPECT_EQ(plain.status, RunStatus::kCompleted);
+  int polls = 0;
+  LowestEigenpairsOptions options;
+  options.interrupt_requested = [&polls] { return ++polls < 0; };
+  const LowestEigenpairs polled = ComputeLowestEigenpairs(pencil.stiffness, pencil.mass, 5, Eigen::MatrixXd(), options);
+  ASSERT_TRUE(polled.success);
+  EXPECT_EQ(polled.iterations, plain.iterations);
+  EXPECT_TRUE((polled.eigenvalues.array() == plain.eigenvalues.array()).all());
+  // One per iteration and one before the certification.
+  EXPECT_EQ(polls, plain.iterations + 1);
+  polls = 0;
+  options.interrupt_requested = [&polls] { return ++polls >= 3; };
+  const LowestEigenpairs stopped =
+      ComputeLowestEigenpairs(pencil.stiffness, pencil.mass, 5, Eigen::MatrixXd(), options);
+  EXPECT_FALSE(stopped.success);
+  EXPECT_EQ(stopped.status, RunStatus::kInterrupted);
+  EXPECT_EQ(stopped.iterations, 2);
+  EXPECT_EQ(stopped.eigenvalues.size(), 0);
+}
+
 }  // namespace
 }  // namespace platebif

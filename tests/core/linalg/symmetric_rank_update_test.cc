@@ -74,5 +74,40 @@ TEST(SymmetricRankUpdate, RefusesATargetOfTheWrongShape) {
   EXPECT_THROW(update.Apply(Eigen::MatrixXd::Ones(6, 5), lower), std::invalid_argument);
 }
 
+// With an interrupt poll the kernel runs one depth block per call: the same
+// additions in the same order, so Eigen's rankUpdate bit for bit again, with
+// one poll per block of kc rows (polls never saying stop).
+TEST(SymmetricRankUpdate, APollThatNeverStopsChangesNoBitAndComesOncePerDepthBlock) {
+  SymmetricRankUpdate update;
+  for (const auto& [depth, size] : {std::pair{1506, 72}, std::pair{4000, 48}, std::pair{33, 200}}) {
+    const Eigen::MatrixXd x = Seeded(depth, size, 7u + size);
+    Eigen::MatrixXd ours = Seeded(size, size, 9u);
+    Eigen::MatrixXd eigen = ours;
+    int polls = 0;
+    EXPECT_TRUE(update.Apply(x, ours, [&polls] { return ++polls < 0; }));
+    eigen.selfadjointView<Eigen::Lower>().rankUpdate(x.transpose());
+    EXPECT_TRUE((ours.array() == eigen.array()).all()) << "depth " << depth << ", size " << size;
+    // One poll per depth block: several once the depth exceeds Eigen's block
+    // (a few hundred rows for doubles, from the cache sizes), one below it.
+    EXPECT_EQ(polls > 1, depth > 1000) << "depth " << depth << ": " << polls << " polls";
+  }
+}
+
+// A poll that says stop at its second call: false after one depth block, and
+// the first block's sum is there (block rows of the defining sum, as above).
+TEST(SymmetricRankUpdate, StopsBetweenDepthBlocksWhenThePollSaysSo) {
+  SymmetricRankUpdate update;
+  const int depth = 4000, size = 48;
+  const Eigen::MatrixXd x = Seeded(depth, size, 21u);
+  Eigen::MatrixXd lower = Eigen::MatrixXd::Zero(size, size);
+  int polls = 0;
+  EXPECT_FALSE(update.Apply(x, lower, [&polls] { return ++polls >= 2; }));
+  EXPECT_EQ(polls, 2);
+  const Eigen::MatrixXd whole = x.transpose() * x;
+  // Not the whole sum: a diagonal entry holds only some rows' squares.
+  EXPECT_LT(lower(0, 0), 0.9 * whole(0, 0));
+  EXPECT_GT(lower(0, 0), 0.0);
+}
+
 }  // namespace
 }  // namespace platebif
