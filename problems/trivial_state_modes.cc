@@ -35,13 +35,24 @@ std::string Number(double value) {
 // eigenvalues of K_T alone (Sylvester's law of inertia), and at zero load,
 // where K_T = K_b is positive definite for a clamped root, there are none.
 // "" if consistent, else why not.
+// A narrow plate (c below kNarrowAspectRatio) is named with its c: K_b's width
+// terms grow as c^-4 (docs/model.md 3), so the plate's own c is the likely
+// cause (measured: c = 1e-3 fails in every basis at the default sizes, c = 5e-3
+// with 24 x 24 functions), the option the user set.
+constexpr double kNarrowAspectRatio = 0.01;
+
 std::string InconsistencyOf(const Eigen::MatrixXd& tangent, const Eigen::MatrixXd& mass, double load,
-                            const Eigen::VectorXd& varpi_squared) {
+                            const Eigen::VectorXd& varpi_squared, double aspect_ratio) {
   const double condition = MassConditionLowerBound(mass);
+  const std::string narrow = aspect_ratio < kNarrowAspectRatio
+                                 ? "; plate.c = " + Number(aspect_ratio) +
+                                       " is narrow: K_b's width terms grow as c^-4 (docs/model.md 3), so a larger "
+                                       "plate.c or fewer functions across (ritz.ny) may be needed"
+                                 : "";
   const std::string advice =
       ": the discretization has lost definiteness in floating point (scaled condition numbers: M >= " +
       Number(condition) + ", K_T >= " + Number(MassConditionLowerBound(tangent)) +
-      "); use fewer functions (ritz.nx, ritz.ny, ritz.degree) or ritz.basis legendre";
+      "); use fewer functions (ritz.nx, ritz.ny, ritz.degree) or ritz.basis legendre" + narrow;
   const int negative = static_cast<int>((varpi_squared.array() < 0.0).count());
   if (load == 0.0 && negative > 0) {
     return "internal consistency failure: varpi_1^2 = " + Number(varpi_squared(0)) +
@@ -116,7 +127,8 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
     modes.message = "natural frequencies: " + vibration.message;
     return modes;
   }
-  const std::string inconsistency = InconsistencyOf(tangent, model.MassMatrix(), load, vibration.eigenvalues);
+  const std::string inconsistency =
+      InconsistencyOf(tangent, model.MassMatrix(), load, vibration.eigenvalues, model.parameters().aspect_ratio);
   if (!inconsistency.empty()) {
     modes.message = inconsistency;
     return modes;

@@ -78,6 +78,19 @@ TEST(FalseInstability, NarrowPlatesAtRestAreRefusedOrBounded) {
   }
 }
 
+// A narrow plate refused for lost definiteness is named with the option the
+// user set and its value (K_b's width terms grow as c^-4, docs/model.md 3):
+// c = 1e-4 on legendre 12 x 8 finds varpi_1^2 ~ -6e5 at rest.
+TEST(FalseInstability, ARefusedNarrowPlateIsNamedByPlateCAndItsValue) {
+  const TrivialStateModes modes = AtRest(1e-4, Settings(RitzBasisKind::kLegendre, 12, 8, ParitySubspace::kAll));
+  ASSERT_FALSE(modes.success);
+  EXPECT_EQ(modes.message.rfind("internal consistency failure", 0), 0u) << modes.message;
+  EXPECT_NE(modes.message.find("plate.c = 0.0001 is narrow"), std::string::npos) << modes.message;
+  // A plate of c >= 0.01 is not called narrow.
+  const TrivialStateModes square = AtRest(1.0, Settings(RitzBasisKind::kLegendre, 12, 8, ParitySubspace::kAll));
+  EXPECT_EQ(square.message.find("narrow"), std::string::npos) << square.message;
+}
+
 TEST(FalseInstability, TheGradedBasisAtCEqualsOneTwentiethIsRefusedOrBounded) {
   ExpectRefusedOrBounded(AtRest(0.05, Settings(RitzBasisKind::kGraded, 20, 28, ParitySubspace::kSymmetric)),
                          "graded 20 x 28 symmetric, c = 0.05");
