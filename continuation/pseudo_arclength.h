@@ -74,8 +74,9 @@ class PseudoArclength {
     std::function<bool()> interrupt_requested;
     bool InterruptRequested() const { return interrupt_requested && interrupt_requested(); }
     // Polled inside each point's eigensolves (the subspace iteration, the
-    // dense fallback's Lanczos; StabilityMonitor): its own if given, else
-    // interrupt_requested. When it says stop the point is not kept.
+    // dense fallback's Lanczos; StabilityMonitor); may be empty (then they
+    // run whole). When it says stop the point is not kept and the trace ends
+    // with BranchEnd::kInterrupted.
     std::function<bool()> stability_interrupt_requested;
     // Messages name the field, the value and the rule; *field (if not null)
     // the field alone ("ds_min", "newton.max_iterations").
