@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -313,8 +314,9 @@ RootEnds RootEndsOf(const RootEnds& all, std::size_t branch, std::size_t track) 
 }
 
 // Every root end of the drawn tracks, numbered in order for their datablocks.
+// `block_prefix` names them per chart ("$root_end_", "$campbell_root_end_").
 RootEnds FindRootEnds(const DiagramFiles& files, const std::vector<std::vector<ModeTrack>>& tracks,
-                      const std::string& column_prefix) {
+                      const std::string& column_prefix, const std::string& block_prefix) {
   RootEnds ends;
   for (std::size_t b = 0; b < files.branches.size(); ++b) {
     const DiagramFiles::BranchFile& branch = files.branches[b];
@@ -337,7 +339,7 @@ RootEnds FindRootEnds(const DiagramFiles& files, const std::vector<std::vector<M
           end.row = row;
           end.root_row = root;
           end.stable = branch.Value(std::min(row, root), "stable") == 1.0;
-          end.block = "$root_end_" + std::to_string(ends.size() + 1);
+          end.block = block_prefix + std::to_string(ends.size() + 1);
           ends.push_back(end);
         }
       }
@@ -350,16 +352,17 @@ RootEnds FindRootEnds(const DiagramFiles& files, const std::vector<std::vector<M
 // (the branch point), graded 1 - (1 - i/n)^2 toward the vertical tangent;
 // mu = (1 - tau) mu_row, y = sign(mu) sqrt|mu| (varpi or Hz: both scale with
 // sqrt(mu)); x linear in tau on a load axis linear in lambda, and x^2 linear on
-// the spin rate Omega (Omega^2 is linear in gamma^2, docs/model.md 3).
+// an axis proportional to the spin rate (Omega or gamma: Omega^2 is linear in
+// gamma^2, docs/model.md 3). x_of gives a row's x on the chart.
 std::string RootEndBlock(const DiagramFiles& files, const std::vector<std::vector<ModeTrack>>& tracks,
-                         const RootEnd& end, const std::string& x_column, const std::string& column_prefix,
-                         bool squared_x) {
+                         const RootEnd& end, const std::function<double(const DiagramFiles::BranchFile&, int)>& x_of,
+                         const std::string& column_prefix, bool squared_x) {
   constexpr int kSamples = 40;
   const DiagramFiles::BranchFile& branch = files.branches[end.branch];
   const std::vector<int>& index = tracks[end.branch][end.track].index;
   const double v = branch.Value(end.row, column_prefix + std::to_string(index[end.row]));
   const double mu = v * std::abs(v);
-  const double x0 = branch.Value(end.row, x_column), x1 = branch.Value(end.root_row, x_column);
+  const double x0 = x_of(branch, end.row), x1 = x_of(branch, end.root_row);
   std::string text = end.block + " << EOD\nx,y\n";
   for (int i = 0; i <= kSamples; ++i) {
     const double tau = 1.0 - std::pow(1.0 - static_cast<double>(i) / kSamples, 2);
@@ -645,10 +648,11 @@ std::string FrequencyChart(const DiagramFiles& files, const PlotOptions& options
   }
   // The frequency chart draws square-root ends from their law; the squared
   // chart needs none (mu is linear there: the chord is the law).
-  const RootEnds ends = squared ? RootEnds() : FindRootEnds(files, tracks, frequency.column_prefix);
+  const RootEnds ends = squared ? RootEnds() : FindRootEnds(files, tracks, frequency.column_prefix, "$root_end_");
   std::string data;
+  const auto x_of = [&](const DiagramFiles::BranchFile& branch, int row) { return branch.Value(row, axis.column); };
   for (const RootEnd& end : ends) {
-    data += RootEndBlock(files, tracks, end, axis.column, frequency.column_prefix, physical && IsRotation(files));
+    data += RootEndBlock(files, tracks, end, x_of, frequency.column_prefix, physical && IsRotation(files));
   }
   if (!data.empty()) data = "# Square-root ends of the frequency curves at branch points, as numbers.\n" + data;
   AppendTracks(files, tracks, "(column(" + Quote(axis.column) + "))", frequency.column_prefix, &elements,
@@ -835,9 +839,17 @@ std::string CampbellChart(const DiagramFiles& files, int k, const std::vector<st
     elements.push_back(std::to_string(n) + order_line_slope + " with lines lw 1 lc rgb 'gray50' dt 4 " +
                        (n == 1 ? "title 'excitation n × Ω (n = 1, 2)' noenhanced" : std::string("notitle")));
   }
-  AppendTracks(files, tracks, x, axes.column_prefix, &elements, "", top);
+  // Square-root ends at the pitchforks, as on the frequency chart: the chart's
+  // x (rpm or gamma) is proportional to the spin rate, so x^2 is linear in
+  // the load there.
+  const RootEnds ends = FindRootEnds(files, tracks, axes.column_prefix, "$campbell_root_end_");
+  std::string data;
+  const auto x_of = [&axes](const DiagramFiles::BranchFile& branch, int row) { return axes.X(branch, row); };
+  for (const RootEnd& end : ends) data += RootEndBlock(files, tracks, end, x_of, axes.column_prefix, true);
+  if (!data.empty()) data = "# Square-root ends of the Campbell chart's curves at branch points, as numbers.\n" + data;
+  AppendTracks(files, tracks, x, axes.column_prefix, &elements, "", top, &ends);
   text += PlotCommand(elements);
-  return text + EndChart();
+  return data + text + EndChart();
 }
 
 // The crossings as CSV: the branch and mode, n, the crossing's speed and

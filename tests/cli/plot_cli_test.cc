@@ -903,6 +903,73 @@ TEST_F(PlotCli, FrequencyCurveEndsOnTheSquareRootLawAtThePitchfork) {
   }
 }
 
+// The Campbell chart's curves end on the same law at a pitchfork: with the
+// one-mode basis varpi_1^2 is exactly linear in gamma^2 (docs/model.md 4:
+// (K_b + gamma^2 G) / M, one mode), and f^2 (Hz) with it in Omega^2, so
+// between the first row (Omega_0, f_0) and the pitchfork (Omega_c, 0),
+//   f |f| = f_0 |f_0| (Omega_c^2 - Omega^2) / (Omega_c^2 - Omega_0^2),
+// with Omega_c from gamma_c^2 = -72 / (1 + 9 r) = 72/17 at r = -2. The SVG is
+// mapped on (rpm, Hz) as in the test above (0.04 px per coordinate); every
+// vertex of the sampled ends (>= 20 vertices) must lie on the law, and no solid
+// vertex below f = 0.
+TEST_F(PlotCli, CampbellCurvesEndOnTheSquareRootLawAtThePitchfork) {
+  const std::string dir = Trace("internal_rotation.ini", "campbell_root_end", "--ritz.basis paper");
+  ASSERT_EQ(Run("plot '" + dir + "' --campbell --format svg").exit_code, 0);
+  auto csv = CsvColumns(fs::path(dir) / "branch_0_primary.csv");
+  const std::vector<double>& hz = csv["hz_1"];
+  std::vector<double> rpm;
+  for (const double omega : csv["physical"]) rpm.push_back(omega * 30.0 / M_PI);
+  int c = -1;
+  for (std::size_t i = 0; i < rpm.size(); ++i) {
+    if (csv["type"][i] == 1.0) c = static_cast<int>(i);
+  }
+  ASSERT_GT(c, 1);
+  ASSERT_NEAR(csv["lambda"][c], 72.0 / 17.0, 1e-9 * 72.0 / 17.0) << "gamma_c^2 = 72/17 (docs/model.md 4)";
+  const double rpm_c = rpm[c];
+  const auto mu = [&](double x) {
+    return hz[0] * std::abs(hz[0]) * (rpm_c * rpm_c - x * x) / (rpm_c * rpm_c - rpm[0] * rpm[0]);
+  };
+  const std::string svg = ReadFile(fs::path(dir) / "campbell.svg");
+  const std::vector<SvgPolyline> lines = PolylinesOf(svg, 0, 0, 0);  // 1st bending: the first colour
+  const SvgPolyline* csv_line = nullptr;                             // the primary's rows 0..c-1, leftmost
+  for (const SvgPolyline& line : lines) {
+    if (!line.dashed && static_cast<int>(line.vertices.size()) == c &&
+        (!csv_line || line.vertices.front().first < csv_line->vertices.front().first)) {
+      csv_line = &line;
+    }
+  }
+  ASSERT_NE(csv_line, nullptr) << "a solid polyline of rows 0..c-1";
+  const auto first = csv_line->vertices.front(), last = csv_line->vertices.back();
+  const double bx = (last.first - first.first) / (rpm[c - 1] - rpm[0]),
+               by = (last.second - first.second) / (hz[c - 1] - hz[0]);
+  const auto rpm_of = [&](double x) { return rpm[0] + (x - first.first) / bx; };
+  const auto hz_of = [&](double y) { return hz[0] + (y - first.second) / by; };
+  const double dx = 0.04 / std::abs(bx), dy = 0.04 / std::abs(by);
+  const double slope = 2.0 * std::abs(mu(0.0)) * rpm_c / (rpm_c * rpm_c - rpm[0] * rpm[0]);  // max |dmu/dOmega|
+  int ends = 0;
+  for (const SvgPolyline& line : lines) {
+    if (line.vertices.size() < 20) continue;
+    const bool near_root = std::abs(rpm_of(line.vertices.back().first) - rpm_c) < dx ||
+                           std::abs(rpm_of(line.vertices.front().first) - rpm_c) < dx;
+    // The primary's: solid before the pitchfork, dashed after it (the stable
+    // bif1+ also starts there, solid, on another law).
+    const bool before = rpm_of(line.vertices.front().first) < rpm_c - dx;
+    if (!near_root || before == line.dashed) continue;
+    ++ends;
+    for (const auto& vertex : line.vertices) {
+      const double x = rpm_of(vertex.first), f = hz_of(vertex.second);
+      EXPECT_NEAR(f * std::abs(f), mu(x), 2.0 * std::abs(f) * dy + slope * dx + 1e-12)
+          << "Omega = " << x << " rpm, f = " << f << " Hz";
+    }
+  }
+  EXPECT_EQ(ends, 2) << "one sampled end on each side of the pitchfork";
+  const double zero = first.second - by * hz[0];
+  for (const SvgPolyline& line : lines) {
+    if (line.dashed) continue;
+    for (const auto& vertex : line.vertices) EXPECT_LE(vertex.second, zero + 0.04) << "a solid point below zero";
+  }
+}
+
 // The 8 x 4 square plate (c = 1) has one row where the engine's per-point
 // classification calls a mode mixed (at the pitchfork row, K_T singular
 // there): each of the five modes is still one solid polyline from the first
