@@ -822,6 +822,42 @@ std::vector<SvgPolyline> PolylinesOf(const std::string& svg, int red, int green,
   return lines;
 }
 
+// The chart's linear map from SVG px, fitted on the primary's solid CSV
+// polyline of rows 0..c-1 (the leftmost with c vertices: the primary starts at
+// the range's start, a buckled branch at its pitchfork) whose first and last
+// vertices are the rows (x[0], y[0]) and (x[c-1], y[c-1]); dx() and dy() are
+// 0.04 px in chart units (0.01 px rounding of each vertex and of the fit's two
+// ends, extrapolated by at most 1.5 times their span).
+struct CsvLineFit {
+  const SvgPolyline* line = nullptr;
+  double px0 = 0.0, py0 = 0.0, x0 = 0.0, y0 = 0.0, bx = 1.0, by = 1.0;
+  double X(double px) const { return x0 + (px - px0) / bx; }
+  double Y(double py) const { return y0 + (py - py0) / by; }
+  double dx() const { return 0.04 / std::abs(bx); }
+  double dy() const { return 0.04 / std::abs(by); }
+  double ZeroPy() const { return py0 - by * y0; }  // the px of y = 0
+};
+
+CsvLineFit FitOnCsvLine(const std::vector<SvgPolyline>& lines, int c, const std::vector<double>& x,
+                        const std::vector<double>& y) {
+  CsvLineFit fit;
+  for (const SvgPolyline& line : lines) {
+    if (!line.dashed && static_cast<int>(line.vertices.size()) == c &&
+        (!fit.line || line.vertices.front().first < fit.line->vertices.front().first)) {
+      fit.line = &line;
+    }
+  }
+  if (fit.line == nullptr) return fit;
+  const auto first = fit.line->vertices.front(), last = fit.line->vertices.back();
+  fit.px0 = first.first;
+  fit.py0 = first.second;
+  fit.x0 = x[0];
+  fit.y0 = y[0];
+  fit.bx = (last.first - first.first) / (x[c - 1] - x[0]);
+  fit.by = (last.second - first.second) / (y[c - 1] - y[0]);
+  return fit;
+}
+
 // varpi_1 of the trivial branch has a square-root end at the pitchfork:
 // with the one-mode basis varpi_1^2 = 162/13 - (81/52) p exactly (docs/model.md
 // 4, p_c = 8), and the frequency chart draws the last segment on each side
@@ -847,20 +883,12 @@ TEST_F(PlotCli, FrequencyCurveEndsOnTheSquareRootLawAtThePitchfork) {
   const std::string svg = ReadFile(fs::path(dir) / "frequencies.svg");
   const std::vector<SvgPolyline> lines = PolylinesOf(svg, 0, 0, 0);  // 1st bending: the first colour
   // The primary's solid CSV polyline: rows 0..c-1 (row c, the pitchfork, is drawn by the root ends).
-  const SvgPolyline* csv_line = nullptr;
-  for (const SvgPolyline& line : lines) {
-    if (!line.dashed && static_cast<int>(line.vertices.size()) == c &&
-        (!csv_line || line.vertices.front().first < csv_line->vertices.front().first)) {
-      csv_line = &line;  // the leftmost: the primary starts at p = 0, bif1+ at p_c
-    }
-  }
-  ASSERT_NE(csv_line, nullptr) << "a solid polyline of rows 0..c-1";
-  const auto first = csv_line->vertices.front(), last = csv_line->vertices.back();
-  const double bx = (last.first - first.first) / (p[c - 1] - p[0]),
-               by = (last.second - first.second) / (varpi[c - 1] - varpi[0]);
-  const auto load_of = [&](double x) { return p[0] + (x - first.first) / bx; };
-  const auto varpi_of = [&](double y) { return varpi[0] + (y - first.second) / by; };
-  const double dp = 0.04 / std::abs(bx), dv = 0.04 / std::abs(by);
+  const CsvLineFit fit = FitOnCsvLine(lines, c, p, varpi);
+  ASSERT_NE(fit.line, nullptr) << "a solid polyline of rows 0..c-1";
+  const auto last = fit.line->vertices.back();
+  const auto load_of = [&](double x) { return fit.X(x); };
+  const auto varpi_of = [&](double y) { return fit.Y(y); };
+  const double dp = fit.dx(), dv = fit.dy();
   int ends = 0;
   for (const SvgPolyline& line : lines) {
     const auto start = line.vertices.front(), stop = line.vertices.back();
@@ -894,7 +922,7 @@ TEST_F(PlotCli, FrequencyCurveEndsOnTheSquareRootLawAtThePitchfork) {
   }
   EXPECT_EQ(ends, 2) << "one root end on each side of the pitchfork";
   // No solid (stable) line of any mode is drawn below varpi = 0.
-  const double zero = first.second - by * varpi[0];
+  const double zero = fit.ZeroPy();
   for (const auto& rgb : std::vector<std::tuple<int, int, int>>{{0, 0, 0}, {0, 114, 178}, {213, 94, 0}}) {
     for (const SvgPolyline& line : PolylinesOf(svg, std::get<0>(rgb), std::get<1>(rgb), std::get<2>(rgb))) {
       if (line.dashed) continue;
@@ -931,20 +959,11 @@ TEST_F(PlotCli, CampbellCurvesEndOnTheSquareRootLawAtThePitchfork) {
   };
   const std::string svg = ReadFile(fs::path(dir) / "campbell.svg");
   const std::vector<SvgPolyline> lines = PolylinesOf(svg, 0, 0, 0);  // 1st bending: the first colour
-  const SvgPolyline* csv_line = nullptr;                             // the primary's rows 0..c-1, leftmost
-  for (const SvgPolyline& line : lines) {
-    if (!line.dashed && static_cast<int>(line.vertices.size()) == c &&
-        (!csv_line || line.vertices.front().first < csv_line->vertices.front().first)) {
-      csv_line = &line;
-    }
-  }
-  ASSERT_NE(csv_line, nullptr) << "a solid polyline of rows 0..c-1";
-  const auto first = csv_line->vertices.front(), last = csv_line->vertices.back();
-  const double bx = (last.first - first.first) / (rpm[c - 1] - rpm[0]),
-               by = (last.second - first.second) / (hz[c - 1] - hz[0]);
-  const auto rpm_of = [&](double x) { return rpm[0] + (x - first.first) / bx; };
-  const auto hz_of = [&](double y) { return hz[0] + (y - first.second) / by; };
-  const double dx = 0.04 / std::abs(bx), dy = 0.04 / std::abs(by);
+  const CsvLineFit fit = FitOnCsvLine(lines, c, rpm, hz);
+  ASSERT_NE(fit.line, nullptr) << "a solid polyline of rows 0..c-1";
+  const auto rpm_of = [&](double x) { return fit.X(x); };
+  const auto hz_of = [&](double y) { return fit.Y(y); };
+  const double dx = fit.dx(), dy = fit.dy();
   const double slope = 2.0 * std::abs(mu(0.0)) * rpm_c / (rpm_c * rpm_c - rpm[0] * rpm[0]);  // max |dmu/dOmega|
   int ends = 0;
   for (const SvgPolyline& line : lines) {
@@ -963,7 +982,7 @@ TEST_F(PlotCli, CampbellCurvesEndOnTheSquareRootLawAtThePitchfork) {
     }
   }
   EXPECT_EQ(ends, 2) << "one sampled end on each side of the pitchfork";
-  const double zero = first.second - by * hz[0];
+  const double zero = fit.ZeroPy();
   for (const SvgPolyline& line : lines) {
     if (line.dashed) continue;
     for (const auto& vertex : line.vertices) EXPECT_LE(vertex.second, zero + 0.04) << "a solid point below zero";
