@@ -252,7 +252,12 @@ TEST_F(SignalPhases, TraceAtN784EndsWithinSecondsOfASignalInTheContinuation) {
   for (int wait = 0; wait < 1200 && accepted() < 30 && waitpid(child, &status, WNOHANG) == 0; ++wait) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_GE(accepted(), 30) << ReadFile(err);
+  if (accepted() < 30) {
+    // Never leave the child running past the test (a slow build would keep a core busy for minutes).
+    kill(child, SIGKILL);
+    waitpid(child, &status, 0);
+    FAIL() << "expected 30 accepted steps within 60 s, got " << accepted() << ": " << ReadFile(err);
+  }
   const auto signalled = std::chrono::steady_clock::now();
   kill(child, SIGTERM);
   waitpid(child, &status, 0);
