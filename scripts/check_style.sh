@@ -10,10 +10,15 @@ if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"
   shift
 fi
+# One clang-format process checks every file (one per file cost a minute of
+# process start-ups on a 2-core machine); its diagnostics name the files
+# ("path:line:col: error: code should be clang-formatted").
 unformatted=()
-for f in "${files[@]}"; do
-  clang-format --dry-run -Werror "$f" >/dev/null 2>&1 || unformatted+=("$f")
-done
+if ! report=$(clang-format --dry-run -Werror "${files[@]}" 2>&1); then
+  mapfile -t unformatted < <(printf '%s\n' "$report" | grep -oE '^[^:]+:[0-9]+:[0-9]+: error' | cut -d: -f1 | sort -u)
+  # A failure without a diagnostic line (clang-format itself failed): say what it said.
+  [ ${#unformatted[@]} -gt 0 ] || { printf '%s\n' "$report" >&2; exit 1; }
+fi
 if [ ${#unformatted[@]} -gt 0 ]; then
   echo "check_style.sh: not as clang-format writes them (scripts/check_style.sh --fix):" >&2
   printf '  %s\n' "${unformatted[@]}" >&2
