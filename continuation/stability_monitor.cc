@@ -49,8 +49,9 @@ bool StabilityMonitor::ObserveSymmetricPencil(const PointLinearization& at_point
   // J singular in floating point, a count the Ritz values do not explain).
   LowestEigenpairsOptions options;
   options.interrupt_requested = current_poll_;
-  const LowestEigenpairs lowest = ComputeLowestEigenpairs(jacobian, mass, eigenvalue_count_, warm_basis_, options,
-                                                          factored ? &at_point.factorization : nullptr);
+  const LowestEigenpairs lowest =
+      ComputeLowestEigenpairs(jacobian, mass, eigenvalue_count_, warm_basis_, options,
+                              factored ? &at_point.factorization : nullptr, &lowest_workspace_);
   if (lowest.status == RunStatus::kInterrupted) return stopped_ = true;  // Interrupted(): the point is dropped
   if (lowest.success) {
     warm_basis_ = lowest.basis;
@@ -64,7 +65,7 @@ bool StabilityMonitor::ObserveSymmetricPencil(const PointLinearization& at_point
   point->morse_index = MorseIndex(at_point, factored);
   const int kept = std::min<int>(n, std::max(eigenvalue_count_, point->morse_index + 2));
   const SymmetricEigenResult dense =
-      SolveGeneralizedSymmetric(jacobian, mass, false, previous_lowest_, kept, current_poll_);
+      SolveGeneralizedSymmetric(jacobian, mass, false, previous_lowest_, kept, current_poll_, &dense_workspace_);
   if (dense.status == RunStatus::kInterrupted) return stopped_ = true;
   if (dense.success && dense.eigenvalues.size() >= kept) {
     point->eigenvalues = dense.eigenvalues.head(kept);

@@ -8,6 +8,8 @@
 #include "continuation/arclength_corrector.h"
 #include "continuation/branch.h"
 #include "continuation/parameterized_system.h"
+#include "core/linalg/generalized_eigen.h"
+#include "core/linalg/lowest_eigenpairs.h"
 #include "core/run_status.h"
 
 namespace platebif {
@@ -60,6 +62,10 @@ class StabilityMonitor {
   Eigen::MatrixXd warm_basis_;
   // Lowest eigenvalue of the last dense solve: its shift hint.
   double previous_lowest_ = std::numeric_limits<double>::quiet_NaN();
+  // The eigensolvers' n x n scratch, reused from point to point (the same
+  // numbers; no fresh blocks per point: bench/RESULTS.md, "Heap settings").
+  LowestEigenpairsWorkspace lowest_workspace_;
+  GeneralizedEigenWorkspace dense_workspace_;
 };
 
 }  // namespace platebif

@@ -96,6 +96,8 @@ struct CharacterCache {
   PlateModel::Workspace workspace;
   Eigen::MatrixXd hessian;
   BunchKaufman factorization;
+  LowestEigenpairsWorkspace lowest_workspace;
+  GeneralizedEigenWorkspace dense_workspace;
 };
 
 // True when every wanted Ritz pair (theta_k, v_k) has a relative residual
@@ -132,8 +134,8 @@ void CharacterizeLowestModes(const PlateModel& plate, const ModeCharacterizer& c
     const BunchKaufman& factorization = cache->factorization;
     constexpr int kMaxRefinements = 6;  // each at least two more iterations of the subspace iteration
     for (int refinement = 0; refinement < kMaxRefinements; ++refinement) {
-      const LowestEigenpairs lowest =
-          ComputeLowestEigenpairs(hessian, mass, count, cache->warm_basis, {}, &factorization);
+      const LowestEigenpairs lowest = ComputeLowestEigenpairs(hessian, mass, count, cache->warm_basis, {},
+                                                              &factorization, &cache->lowest_workspace);
       if (!lowest.success || lowest.basis.cols() < count || lowest.eigenvalues.size() < count) break;
       cache->warm_basis = lowest.basis;
       if (!RitzVectorsConverged(hessian, mass, lowest, count)) continue;
@@ -142,7 +144,8 @@ void CharacterizeLowestModes(const PlateModel& plate, const ModeCharacterizer& c
     }
   }
   cache->warm_basis.resize(0, 0);
-  const SymmetricEigenResult eigen = SolveGeneralizedSymmetric(hessian, mass, true);
+  const SymmetricEigenResult eigen = SolveGeneralizedSymmetric(
+      hessian, mass, true, std::numeric_limits<double>::quiet_NaN(), 0, {}, &cache->dense_workspace);
   if (!eigen.success) return;
   for (int k = 0; k < count && k < eigen.eigenvalues.size(); ++k) {
     cache->characters.push_back(characterizer.Characterize(eigen.eigenvectors.col(k)));

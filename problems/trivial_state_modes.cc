@@ -116,8 +116,10 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
   if (!std::isfinite(load)) throw std::invalid_argument("ComputeTrivialStateModes: load not finite");
   TrivialStateModes modes;
   const Eigen::MatrixXd tangent = model.BendingMatrix() + load * model.LoadMatrix();
+  // One scratch for both pencils of this size (bench/RESULTS.md, "Heap settings").
+  GeneralizedEigenWorkspace workspace;
   const SymmetricEigenResult vibration = SolveGeneralizedSymmetric(
-      tangent, model.MassMatrix(), true, std::numeric_limits<double>::quiet_NaN(), 0, interrupt_requested);
+      tangent, model.MassMatrix(), true, std::numeric_limits<double>::quiet_NaN(), 0, interrupt_requested, &workspace);
   if (vibration.status == RunStatus::kInterrupted || StopRequested(interrupt_requested)) {
     modes.status = RunStatus::kInterrupted;
     modes.message = kInterruptedMessage;
@@ -140,7 +142,7 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
                                  vibration.eigenvectors.col(j)});
   }
   const SymmetricEigenResult buckling =
-      SolveBucklingEigenproblem(model.BendingMatrix(), model.LoadMatrix(), true, interrupt_requested);
+      SolveBucklingEigenproblem(model.BendingMatrix(), model.LoadMatrix(), true, interrupt_requested, &workspace);
   if (buckling.status == RunStatus::kInterrupted) {
     modes.frequencies.clear();
     modes.status = RunStatus::kInterrupted;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/linalg/generalized_eigen.h"
@@ -43,6 +44,10 @@ std::vector<StateErrorEstimate> EstimateTrivialStates(const SceneSetup& setup, c
   std::vector<double> sizes;
   // values[i][run](k): varpi_k^2 of run `run` at loads[i].
   std::vector<std::vector<Eigen::VectorXd>> values(loads.size());
+  // Each run's pencils share one size: one stiffness and one eigensolver
+  // scratch per run, not per load (the same numbers; bench/RESULTS.md, "Heap settings").
+  Eigen::MatrixXd stiffness;
+  GeneralizedEigenWorkspace workspace;
   for (size_t step = family.steps.size() - 4; step < family.steps.size(); ++step) {
     if (StopRequested(interrupt_requested)) return all(kInterruptedMessage);
     RitzSettings ritz = family.steps[step];
@@ -54,8 +59,9 @@ std::vector<StateErrorEstimate> EstimateTrivialStates(const SceneSetup& setup, c
         return all(ritz.Describe() + " has " + std::to_string(model.Size()) + " frequencies, fewer than the " +
                    std::to_string(varpi2[i].size()) + " reported");
       }
-      const Eigen::MatrixXd stiffness = model.BendingMatrix() + loads[i] * model.LoadMatrix();
-      const SymmetricEigenResult spectrum = SolveGeneralizedSymmetric(stiffness, model.MassMatrix(), false);
+      stiffness = model.BendingMatrix() + loads[i] * model.LoadMatrix();
+      const SymmetricEigenResult spectrum = SolveGeneralizedSymmetric(
+          stiffness, model.MassMatrix(), false, std::numeric_limits<double>::quiet_NaN(), 0, {}, &workspace);
       if (!spectrum.success) return all("the frequencies of " + ritz.Describe() + ": " + spectrum.message);
       values[i].push_back(spectrum.eigenvalues.head(varpi2[i].size()));
     }

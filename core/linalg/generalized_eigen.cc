@@ -12,7 +12,49 @@
 
 namespace platebif {
 
+// The blocking object Eigen's triangular_solver_selector (Eigen/src/Core/
+// SolveTriangular.h) makes for an n x n triangle and an n x n right-hand
+// side, kept with its buffers while n stays: the same kernel with the same
+// blocking sizes, so the same numbers bit for bit.
+struct GeneralizedEigenWorkspace::SolveBuffers {
+  using Blocking = Eigen::internal::gemm_blocking_space<Eigen::ColMajor, double, double, Eigen::Dynamic, Eigen::Dynamic,
+                                                        Eigen::Dynamic, 4>;
+  explicit SolveBuffers(Eigen::Index new_size) : size(new_size), blocking(new_size, new_size, new_size, 1, false) {
+    blocking.allocateAll();
+  }
+  Eigen::Index size;
+  Blocking blocking;
+};
+
+GeneralizedEigenWorkspace::GeneralizedEigenWorkspace() = default;
+GeneralizedEigenWorkspace::~GeneralizedEigenWorkspace() = default;
+GeneralizedEigenWorkspace::GeneralizedEigenWorkspace(GeneralizedEigenWorkspace&&) noexcept = default;
+GeneralizedEigenWorkspace& GeneralizedEigenWorkspace::operator=(GeneralizedEigenWorkspace&&) noexcept = default;
+
 namespace {
+
+// C = L^{-1} C L^{-T} in place, L = cholesky.matrixL() (n x n, C n x n): what
+// matrixL().solveInPlace(C) and matrixU().solveInPlace<OnTheRight>(C) do, by
+// the kernel they call (Eigen 3.4's triangular_solve_matrix, Eigen/src/Core/
+// products/TriangularSolverMatrix.h) with the workspace's buffers.
+void ReduceInPlace(const Eigen::LLT<Eigen::MatrixXd>& cholesky, Eigen::MatrixXd* reduced,
+                   GeneralizedEigenWorkspace* workspace) {
+  const Eigen::Index n = reduced->rows();
+  if (n == 0) return;
+  auto& buffers = workspace->solve_buffers;
+  if (!buffers || buffers->size != n) buffers = std::make_unique<GeneralizedEigenWorkspace::SolveBuffers>(n);
+  const Eigen::MatrixXd& l = cholesky.matrixLLT();
+  // matrixL(): the lower triangle, column-major, solved from the left.
+  Eigen::internal::triangular_solve_matrix<double, Eigen::Index, Eigen::OnTheLeft, Eigen::Lower, false, Eigen::ColMajor,
+                                           Eigen::ColMajor, 1>::run(n, n, l.data(), l.outerStride(), reduced->data(), 1,
+                                                                    reduced->outerStride(), buffers->blocking);
+  // matrixU() = L^T: the same storage read row-major as an upper triangle, from the right.
+  Eigen::internal::triangular_solve_matrix<double, Eigen::Index, Eigen::OnTheRight, Eigen::Upper, false,
+                                           Eigen::RowMajor, Eigen::ColMajor, 1>::run(n, n, l.data(), l.outerStride(),
+                                                                                     reduced->data(), 1,
+                                                                                     reduced->outerStride(),
+                                                                                     buffers->blocking);
+}
 
 // Relative size below which mu counts as zero, i.e. lambda = -1/mu as infinite:
 // a few hundred ulps of the largest |mu|, well above the rounding noise of the
@@ -62,17 +104,18 @@ void FixSigns(Eigen::MatrixXd* vectors) {
 // with result->status = RunStatus::kInterrupted.
 bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eigen::LLT<Eigen::MatrixXd>& cholesky,
                    bool compute_vectors, SymmetricEigenResult* result, std::string* failure, int largest_count,
-                   const InterruptPoll& interrupt_requested) {
-  Eigen::MatrixXd reduced = symmetric.selfadjointView<Eigen::Lower>();
-  cholesky.matrixL().solveInPlace(reduced);
-  cholesky.matrixU().solveInPlace<Eigen::OnTheRight>(reduced);
+                   const InterruptPoll& interrupt_requested, GeneralizedEigenWorkspace* workspace) {
+  Eigen::MatrixXd& reduced = workspace->reduced;
+  reduced = symmetric.selfadjointView<Eigen::Lower>();
+  ReduceInPlace(cholesky, &reduced, workspace);
   if (StopRequested(interrupt_requested)) {
     result->status = RunStatus::kInterrupted;
     *failure = kInterruptedMessage;
     return false;
   }
   if (compute_vectors) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(reduced, Eigen::ComputeEigenvectors);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& solver =
+        workspace->solver.compute(reduced, Eigen::ComputeEigenvectors);
     if (solver.info() != Eigen::Success) {
       *failure = "the symmetric QR iteration did not converge";
       return false;
@@ -104,7 +147,7 @@ bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eig
       return true;
     }
   }
-  const Eigen::Tridiagonalization<Eigen::MatrixXd> tridiagonal(reduced);
+  const Eigen::Tridiagonalization<Eigen::MatrixXd>& tridiagonal = workspace->tridiagonal.compute(reduced);
   if (!ComputeTridiagonalEigenvalues(tridiagonal.diagonal(), tridiagonal.subDiagonal(), &result->eigenvalues)) {
     *failure = "the rational QL iteration did not converge";
     return false;
@@ -116,11 +159,11 @@ bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eig
 // Shared by both public functions, which differ only in how mu is mapped.
 // `definite_name` names the matrix that must be positive definite in messages.
 // `factored`, if given, is the Cholesky factorization of `definite` (saves
-// factoring it again).
+// factoring it again). `workspace` holds the scratch (not null).
 SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric,
                                          const Eigen::Ref<const Eigen::MatrixXd>& definite, bool compute_vectors,
                                          const std::string& function, const std::string& symmetric_name,
-                                         const std::string& definite_name,
+                                         const std::string& definite_name, GeneralizedEigenWorkspace* workspace,
                                          const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr, int largest_count = 0,
                                          const InterruptPoll& interrupt_requested = {}) {
   SymmetricEigenResult result;
@@ -147,16 +190,16 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
   // The one Cholesky factorization of the definite side: it decides
   // definiteness (a failure is reported, not turned into garbage as
   // GeneralizedSelfAdjointEigenSolver would) and is the reduction's factor.
-  Eigen::LLT<Eigen::MatrixXd> own_cholesky;
-  if (factored == nullptr) own_cholesky.compute(definite);
-  const Eigen::LLT<Eigen::MatrixXd>& cholesky = factored != nullptr ? *factored : own_cholesky;
+  if (factored == nullptr) workspace->cholesky.compute(definite);
+  const Eigen::LLT<Eigen::MatrixXd>& cholesky = factored != nullptr ? *factored : workspace->cholesky;
   if (cholesky.info() != Eigen::Success) {
     result.message =
         function + ": Cholesky factorization of " + definite_name + " failed: it is not symmetric positive definite";
     return result;
   }
   std::string failure;
-  if (!ReducedPencil(symmetric, cholesky, compute_vectors, &result, &failure, largest_count, interrupt_requested)) {
+  if (!ReducedPencil(symmetric, cholesky, compute_vectors, &result, &failure, largest_count, interrupt_requested,
+                     workspace)) {
     result.eigenvalues.resize(0);
     result.eigenvectors.resize(0, 0);
     result.message = result.status == RunStatus::kInterrupted ? failure : function + ": " + failure;
@@ -199,13 +242,16 @@ SymmetricEigenResult FromReversedPencil(const SymmetricEigenResult& reversed, do
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass, bool compute_vectors,
                                                double lowest_estimate, int lowest_count,
-                                               const InterruptPoll& interrupt_requested) {
+                                               const InterruptPoll& interrupt_requested,
+                                               GeneralizedEigenWorkspace* workspace) {
   CheckShapes("SolveGeneralizedSymmetric", "stiffness", stiffness, "mass", mass);
+  GeneralizedEigenWorkspace own_workspace;
+  if (workspace == nullptr) workspace = &own_workspace;
   // The lowest mu are the reversed pencil's largest sigma (eigenvalues only).
   const int largest_count = compute_vectors || lowest_count < 0 || lowest_count >= stiffness.rows() ? 0 : lowest_count;
   const char* kName = "SolveGeneralizedSymmetric";
   if (!LowerTriangleFinite(stiffness) || !LowerTriangleFinite(mass)) {
-    return SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
+    return SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass", workspace);
   }
   // A shift s >= 0 that makes K + s M positive definite: 0 if K already is.
   // Otherwise the smallest one that works is the accurate one: the reversed
@@ -216,15 +262,15 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   // last resort below) cost the n = 128 strip 1e-6 relative in mu_1 just past
   // p_c, where mu_1 ~ -0.02 and max |mu| ~ 1e14.
   double shift = 0.0;
-  const Eigen::LLT<Eigen::MatrixXd> stiffness_cholesky(stiffness);
+  const Eigen::LLT<Eigen::MatrixXd>& stiffness_cholesky = workspace->stiffness_cholesky.compute(stiffness);
   if (stiffness_cholesky.info() != Eigen::Success) {
     const auto try_shifts = [&](double first, int attempts, SymmetricEigenResult* result) {
       double trial = first;
       for (int attempt = 0; attempt < attempts; ++attempt, trial *= 4.0) {
-        const Eigen::MatrixXd shifted = stiffness + trial * mass;
+        workspace->shifted = stiffness + trial * mass;
         SymmetricEigenResult reversed =
-            SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass", nullptr,
-                                largest_count, interrupt_requested);
+            SolveDefinitePencil(mass, workspace->shifted, compute_vectors, kName, "mass", "stiffness + shift * mass",
+                                workspace, nullptr, largest_count, interrupt_requested);
         if (reversed.status == RunStatus::kInterrupted) {
           *result = reversed;
           return true;
@@ -240,8 +286,8 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
         try_shifts(3.0 * std::abs(lowest_estimate), 4, &result)) {
       return result;
     }
-    SymmetricEigenResult estimate =
-        SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass", nullptr, 0, interrupt_requested);
+    SymmetricEigenResult estimate = SolveDefinitePencil(stiffness, mass, false, kName, "stiffness", "mass", workspace,
+                                                        nullptr, 0, interrupt_requested);
     if (!estimate.success || estimate.eigenvalues.size() == 0) return estimate;
     const double scale = estimate.eigenvalues.cwiseAbs().maxCoeff();
     // The estimate's own absolute error is ~ eps max |mu|: a most negative mu
@@ -251,16 +297,19 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
     if (first > 0.0 && try_shifts(first, 8, &result)) return result;
     shift = 2.0 * std::abs(std::min(estimate.eigenvalues(0), 0.0)) + 1e-8 * scale + 1e-300;
   }
-  const Eigen::MatrixXd shifted = stiffness + shift * mass;
   // Reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s). With s = 0
-  // the factorization of K made above serves.
+  // the factorization of K made above serves (and K itself is the definite side).
+  if (shift != 0.0) workspace->shifted = stiffness + shift * mass;
+  const Eigen::Ref<const Eigen::MatrixXd> shifted =
+      shift != 0.0 ? Eigen::Ref<const Eigen::MatrixXd>(workspace->shifted) : stiffness;
   SymmetricEigenResult reversed =
-      SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass",
+      SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass", workspace,
                           shift == 0.0 ? &stiffness_cholesky : nullptr, largest_count, interrupt_requested);
   if (reversed.status == RunStatus::kInterrupted) return reversed;
   if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) {
     // Not definite after all (rounding at the edge): the plain reduction.
-    SymmetricEigenResult result = SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass");
+    SymmetricEigenResult result =
+        SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass", workspace);
     if (result.success && compute_vectors) FixSigns(&result.eigenvectors);
     return result;
   }
@@ -269,13 +318,15 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
 
 SymmetricEigenResult SolveBucklingEigenproblem(const Eigen::Ref<const Eigen::MatrixXd>& positive_definite,
                                                const Eigen::Ref<const Eigen::MatrixXd>& load_matrix,
-                                               bool compute_vectors, const InterruptPoll& interrupt_requested) {
+                                               bool compute_vectors, const InterruptPoll& interrupt_requested,
+                                               GeneralizedEigenWorkspace* workspace) {
   CheckShapes("SolveBucklingEigenproblem", "positive_definite", positive_definite, "load_matrix", load_matrix);
+  GeneralizedEigenWorkspace own_workspace;
   // B v = mu A v keeps the definite matrix on the right, where the Cholesky
   // reduction needs it; (A + lambda B) v = 0 then gives lambda = -1 / mu.
-  SymmetricEigenResult pencil =
-      SolveDefinitePencil(load_matrix, positive_definite, compute_vectors, "SolveBucklingEigenproblem", "load_matrix",
-                          "positive_definite", nullptr, 0, interrupt_requested);
+  SymmetricEigenResult pencil = SolveDefinitePencil(
+      load_matrix, positive_definite, compute_vectors, "SolveBucklingEigenproblem", "load_matrix", "positive_definite",
+      workspace != nullptr ? workspace : &own_workspace, nullptr, 0, interrupt_requested);
   if (!pencil.success) return pencil;
 
   const Eigen::Index n = pencil.eigenvalues.size();

@@ -2,6 +2,7 @@
 #define PLATEBIF_CORE_LINALG_GENERALIZED_EIGEN_H_
 
 #include <limits>
+#include <memory>
 #include <string>
 
 #include <Eigen/Dense>
@@ -26,6 +27,33 @@ struct SymmetricEigenResult {
   RunStatus status = RunStatus::kFailed;
   // Names the problem on failure; "ok" on success.
   std::string message;
+};
+
+// The n x n scratch of one SolveGeneralizedSymmetric or
+// SolveBucklingEigenproblem call: the Cholesky factors, the shifted matrix,
+// the reduced matrix and the dense eigensolvers' own storage. A caller that
+// solves pencils of one size again and again (a branch's points, the loads of
+// a state estimate) keeps one and hands it in: the memory is reused instead of
+// being allocated and, with the C library's default heap settings,
+// page-faulted in anew on every call (bench/RESULTS.md, "Heap settings"). The
+// numbers are the same either way. One call at a time per workspace; not
+// copyable (it owns Eigen's packing buffers of the reduction's triangular solves).
+struct GeneralizedEigenWorkspace {
+  GeneralizedEigenWorkspace();
+  ~GeneralizedEigenWorkspace();
+  GeneralizedEigenWorkspace(GeneralizedEigenWorkspace&&) noexcept;
+  GeneralizedEigenWorkspace& operator=(GeneralizedEigenWorkspace&&) noexcept;
+
+  Eigen::LLT<Eigen::MatrixXd> stiffness_cholesky;  // of K, tried first (shift 0)
+  Eigen::LLT<Eigen::MatrixXd> cholesky;            // of the definite side of a reduction
+  Eigen::MatrixXd shifted;                         // K + s M
+  Eigen::MatrixXd reduced;                         // L^{-1} S L^{-T}
+  Eigen::Tridiagonalization<Eigen::MatrixXd> tridiagonal;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
+  // Eigen allocates the packing buffers of a triangular solve afresh on every
+  // call, above 128 KiB (n >= about 128) from malloc: kept here while n stays.
+  struct SolveBuffers;
+  std::unique_ptr<SolveBuffers> solve_buffers;
 };
 
 // K v = mu M v with K symmetric and M symmetric positive definite.
@@ -59,11 +87,13 @@ struct SymmetricEigenResult {
 // interrupt_requested is polled between the factorizations, the reduction
 // and the QR iteration (each of which runs whole): when it says stop,
 // success = false with status RunStatus::kInterrupted.
+// `workspace`, if not null, holds the call's scratch (see above).
 // Throws std::invalid_argument if the matrices are not square of equal size.
 SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                                const Eigen::Ref<const Eigen::MatrixXd>& mass, bool compute_vectors,
                                                double lowest_estimate = std::numeric_limits<double>::quiet_NaN(),
-                                               int lowest_count = 0, const InterruptPoll& interrupt_requested = {});
+                                               int lowest_count = 0, const InterruptPoll& interrupt_requested = {},
+                                               GeneralizedEigenWorkspace* workspace = nullptr);
 
 // A lower bound of the condition number of the diagonally scaled matrix
 // S = D^-1/2 M D^-1/2, D = diag(M), of a symmetric positive definite M: the
@@ -87,11 +117,12 @@ double MassConditionLowerBound(const Eigen::Ref<const Eigen::MatrixXd>& mass);
 // Returns the finite lambdas ascending (negative ones are buckling under the
 // reversed load) with eigenvectors normalized v^T A v = 1.
 // A not positive definite -> success = false. Only lower triangles are read.
-// interrupt_requested as for SolveGeneralizedSymmetric.
+// interrupt_requested and workspace as for SolveGeneralizedSymmetric.
 // Throws std::invalid_argument if the matrices are not square of equal size.
 SymmetricEigenResult SolveBucklingEigenproblem(const Eigen::Ref<const Eigen::MatrixXd>& positive_definite,
                                                const Eigen::Ref<const Eigen::MatrixXd>& load_matrix,
-                                               bool compute_vectors, const InterruptPoll& interrupt_requested = {});
+                                               bool compute_vectors, const InterruptPoll& interrupt_requested = {},
+                                               GeneralizedEigenWorkspace* workspace = nullptr);
 
 }  // namespace platebif
 

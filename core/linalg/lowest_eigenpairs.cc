@@ -66,12 +66,13 @@ std::string SubspaceIterationStep(const BunchKaufman& factorization, const Eigen
 // wanted ones.
 std::string CertifyRitzValues(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                               const Eigen::Ref<const Eigen::MatrixXd>& mass, const Eigen::VectorXd& theta, int wanted,
-                              int negative_count) {
+                              int negative_count, LowestEigenpairsWorkspace* workspace) {
   const int negative_ritz = static_cast<int>((theta.array() < 0.0).count());
   if (negative_ritz != negative_count) return "Ritz values miss a negative eigenvalue";
   const double tau = theta(wanted - 1) + 0.3 * (theta(wanted) - theta(wanted - 1));
-  const Eigen::MatrixXd shifted = stiffness - tau * mass;
-  const BunchKaufman at_tau(shifted, BunchKaufman::Use::kInertiaOnly);
+  workspace->shifted = stiffness - tau * mass;
+  BunchKaufman& at_tau = workspace->at_shift;
+  at_tau.Compute(workspace->shifted, BunchKaufman::Use::kInertiaOnly);
   if (at_tau.Negative() != wanted) {
     return "inertia at tau = " + std::to_string(tau) + " counts " + std::to_string(at_tau.Negative()) +
            " eigenvalues below it, not " + std::to_string(wanted);
@@ -90,7 +91,9 @@ LowestEigenpairs Interrupted(LowestEigenpairs result) {
 LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                          const Eigen::Ref<const Eigen::MatrixXd>& mass, int count,
                                          const Eigen::MatrixXd& start, const LowestEigenpairsOptions& options,
-                                         const BunchKaufman* factored) {
+                                         const BunchKaufman* factored, LowestEigenpairsWorkspace* workspace) {
+  LowestEigenpairsWorkspace own_workspace;
+  if (workspace == nullptr) workspace = &own_workspace;
   LowestEigenpairs result;
   const int n = static_cast<int>(stiffness.rows());
   if (count < 1 || mass.rows() != n || mass.cols() != n || stiffness.cols() != n) {
@@ -104,9 +107,9 @@ LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>
   }
   // Shift 0: the factorization that counts the negative mu is also the
   // shift-invert operator.
-  BunchKaufman own_factorization;
-  if (factored == nullptr || factored->Size() != n) own_factorization.Compute(stiffness);
-  const BunchKaufman& factorization = factored != nullptr && factored->Size() == n ? *factored : own_factorization;
+  const bool use_factored = factored != nullptr && factored->Size() == n;
+  if (!use_factored) workspace->factorization.Compute(stiffness);
+  const BunchKaufman& factorization = use_factored ? *factored : workspace->factorization;
   result.negative_count = factorization.Negative();
   if (!(factorization.SmallestPivotMagnitude() > 0.0) || !std::isfinite(factorization.SmallestPivotMagnitude())) {
     result.message = "K is singular (or not finite) in floating point";
@@ -144,7 +147,7 @@ LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>
     return result;
   }
   if (StopRequested(options.interrupt_requested)) return Interrupted(std::move(result));
-  result.message = CertifyRitzValues(stiffness, mass, theta, wanted, result.negative_count);
+  result.message = CertifyRitzValues(stiffness, mass, theta, wanted, result.negative_count, workspace);
   if (!result.message.empty()) return result;
   result.eigenvalues = theta.head(wanted);
   result.basis = std::move(x);

@@ -63,16 +63,31 @@ struct LowestEigenpairs {
   int iterations = 0;
 };
 
+// The n x n matrices ComputeLowestEigenpairs makes at each call: the
+// factorization of K (when the caller has none) and the shifted matrix
+// K - tau M with its factorization, which certify the result. A caller that
+// solves one size again and again (a branch's points, a CSV's rows) keeps one
+// and hands it in: the memory is reused instead of being allocated and, with
+// the C library's default heap settings, page-faulted in anew on every call
+// (bench/RESULTS.md, "Heap settings"). The numbers are the same either way.
+struct LowestEigenpairsWorkspace {
+  BunchKaufman factorization;
+  Eigen::MatrixXd shifted;
+  BunchKaufman at_shift;
+};
+
 // `start` may be empty (0 columns) or an n x b basis from the previous call
 // (any other shape is ignored). count >= 1. Needs n >= min_size and
 // 2 b <= n (else success = false: the dense solve is then cheaper anyway).
 // `factored`, if not null, is the Bunch-Kaufman factorization of `stiffness`
 // (Use::kInertiaAndSolves), made by the caller anyway: it replaces the first
-// factorization.
+// factorization. `workspace`, if not null, holds the call's n x n scratch
+// (the result's own vectors and values are returned as before).
 LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                                          const Eigen::Ref<const Eigen::MatrixXd>& mass, int count,
                                          const Eigen::MatrixXd& start, const LowestEigenpairsOptions& options = {},
-                                         const BunchKaufman* factored = nullptr);
+                                         const BunchKaufman* factored = nullptr,
+                                         LowestEigenpairsWorkspace* workspace = nullptr);
 
 }  // namespace platebif
 
