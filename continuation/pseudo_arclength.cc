@@ -55,8 +55,8 @@ bool PseudoArclength::Options::IsValid(std::string* error, std::string* field) c
   };
   if (!kDsMinRule.Holds(ds_min)) return fail("ds_min", ds_min, kDsMinRule.Statement("ds_min"));
   if (!kDsMaxRule.Holds(ds_max, ds_min)) return fail("ds_max", ds_max, kDsMaxRule.Statement("ds_max"));
-  if (!(kDsInitialRule.Holds(ds_initial, ds_min) && ds_initial <= ds_max)) {
-    return fail("ds_initial", ds_initial, "ds_min <= ds_initial <= ds_max");
+  if (!kDsInitialRule.Holds(ds_initial, ds_min, ds_max)) {
+    return fail("ds_initial", ds_initial, kDsInitialRule.Statement("ds_initial"));
   }
   if (!(step_growth > 1.0 && std::isfinite(step_growth))) return fail("step_growth", step_growth, "step_growth > 1");
   if (easy_iterations < 0) return fail("easy_iterations", easy_iterations, "easy_iterations >= 0");

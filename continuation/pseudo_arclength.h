@@ -85,7 +85,7 @@ class PseudoArclength {
     // The rules IsValid applies that the option layer states (io/value_rule.h).
     static constexpr ValueRule kDsMinRule = FiniteAbove(0.0);
     static constexpr ValueRule kDsMaxRule = AtLeastField("ds_min", true);
-    static constexpr ValueRule kDsInitialRule = AtLeastField("ds_min");  // and <= ds_max
+    static constexpr ValueRule kDsInitialRule = BetweenFields("ds_min", "ds_max");
     static constexpr ValueRule kMaxPointsRule = AtLeast(2);
     static constexpr ValueRule kMaxStepsRule = AtLeastField("max_points");
   };

@@ -38,9 +38,9 @@ bool RitzSettings::IsValid(std::string* error) const {
   };
   if (!kRitzSizeRule.Holds(nx)) return fail("ritz.nx = " + std::to_string(nx) + ": " + kRitzSizeRule.Rule("nx"));
   if (!kRitzSizeRule.Holds(ny)) return fail("ritz.ny = " + std::to_string(ny) + ": " + kRitzSizeRule.Rule("ny"));
-  if (basis == RitzBasisKind::kPaper && nx != 1) {
-    return fail("ritz.nx = " + std::to_string(nx) +
-                ": the paper basis is the single assumed mode, so ritz.nx must be 1");
+  if (basis == RitzBasisKind::kPaper && !kPaperSizeRule.Holds(nx)) {
+    return fail("ritz.nx = " + std::to_string(nx) + ": the paper basis is the single assumed mode, so ritz.nx " +
+                kPaperSizeRule.Rule("ritz.nx"));
   }
   if (!kGradedDegreeRule.Holds(degree)) {
     return fail("ritz.degree = " + std::to_string(degree) + ": " + kGradedDegreeRule.Rule("degree"));
@@ -71,9 +71,10 @@ bool RitzSettings::IsValid(std::string* error) const {
     }
   }
   if (basis == RitzBasisKind::kEnriched) {
-    if (ny < 2) {
+    if (!kPlateEtaSizeRule.Holds(ny)) {
       return fail("ritz.ny = " + std::to_string(ny) +
-                  ": the enriched basis is for plates (its corner functions vary along eta); it needs ritz.ny >= 2");
+                  ": the enriched basis is for plates (its corner functions vary along eta); it needs " +
+                  kPlateEtaSizeRule.Statement("ritz.ny"));
     }
     for (const auto& [name, value] : {std::pair<const char*, int>{"nx", nx}, {"ny", ny}}) {
       if (value > kEnrichedMaxSize) {
@@ -82,9 +83,9 @@ bool RitzSettings::IsValid(std::string* error) const {
       }
     }
   }
-  if (symmetry == ParitySubspace::kAntisymmetric && ny < 2) {
-    return fail("ritz.ny = " + std::to_string(ny) +
-                ": the antisymmetric subspace needs ritz.ny >= 2 (g_1 is the first odd eta function)");
+  if (symmetry == ParitySubspace::kAntisymmetric && !kPlateEtaSizeRule.Holds(ny)) {
+    return fail("ritz.ny = " + std::to_string(ny) + ": the antisymmetric subspace needs " +
+                kPlateEtaSizeRule.Statement("ritz.ny") + " (g_1 is the first odd eta function)");
   }
   return true;
 }

@@ -38,6 +38,14 @@ inline constexpr int kGradedMaxDegree = 20;
 // (each an integer), which the option layer states.
 inline constexpr int kMaxRitzFunctions = 200;
 inline constexpr ValueRule kRitzSizeRule = Between(1, kMaxRitzFunctions);
+// The paper basis is the single assumed mode: RitzSettings::IsValid's rule on its ritz.nx.
+inline constexpr ValueRule kPaperSizeRule = Exactly(1);
+// ritz.ny of a plate (W varies along eta: at least the two lowest eta
+// functions; the enriched basis and the antisymmetric subspace need it too)
+// and of the strip (W independent of eta), which RitzSettings::IsValid and
+// the option layer state (docs/model.md 3).
+inline constexpr ValueRule kPlateEtaSizeRule = AtLeast(2);
+inline constexpr ValueRule kStripEtaSizeRule = Exactly(1);
 inline constexpr double kGradedDefaultGrading = 0.6;
 // RitzSettings::IsValid's rules on ritz.degree and ritz.grading, which the
 // option layer states (io/value_rule.h); 0 means the default.

@@ -41,11 +41,12 @@ OptionSpec With(OptionSpec spec, const std::string& range, const std::string& de
 
 // An option whose rule a struct's IsValid owns: its message rule and its
 // allowed values in --help are that rule's own words (io/value_rule.h);
-// `lower_option` names the option of a rule's lower field, `note` says why.
+// `lower_option` (`upper_option`) names the option of a rule's lower (upper)
+// field, `note` says why.
 OptionSpec Ruled(OptionSpec spec, const ValueRule& rule, const std::string& lower_option = "",
-                 const std::string& note = "") {
-  spec.rule = rule.Rule("value", lower_option) + note;
-  spec.range = rule.Range("value", lower_option);
+                 const std::string& upper_option = "", const std::string& note = "") {
+  spec.rule = rule.Rule("value", lower_option, upper_option) + note;
+  spec.range = rule.Range("value", lower_option, upper_option);
   return spec;
 }
 
@@ -111,21 +112,24 @@ OptionTable MakeSceneOptionTable() {
        "xi family: legendre (clamped-free integrated Legendre polynomials) | paper (the single "
        "assumed mode xi^4 - 4 xi^3 + 6 xi^2 of docs/model.md 4) | graded (splines graded towards the "
        "clamped-free corners, docs/graded_basis.md) | enriched (legendre plus the Williams corner "
-       "functions of the clamped-free corners, nx, ny <= 14; the fast route to p_c, docs/graded_basis.md)",
+       "functions of the clamped-free corners, ritz.nx, ritz.ny <= " +
+           Text(kEnrichedMaxSize) + "; the fast route to p_c, docs/graded_basis.md)",
        "", OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
       // ritz.nx, ritz.ny, ritz.degree, ritz.grading: RitzSettings::IsValid
       // states their rules in option names (problems/plate_basis.h); the
       // ranges here are made from its constants.
       With({"ritz.nx", OptionType::kInteger, "", "functions along xi (root to tip)", "", OptionCheck::kNone, 0.0, 0.0,
             "", kRitzCaption},
-           kRitzSizeRule.Range("ritz.nx") + " (must be 1 for paper)", "default: chosen from --tol"),
+           kRitzSizeRule.Range("ritz.nx") + "; ritz.basis = paper: " + kPaperSizeRule.Statement("ritz.nx"),
+           "default: chosen from --tol"),
       With({"ritz.ny", OptionType::kInteger, "", "functions along eta before the symmetry selection", "",
             OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
-           kRitzSizeRule.Range("ritz.ny") + " (at least 2 for a plate, 1 for the strip)",
+           kRitzSizeRule.Range("ritz.ny") + "; plate.model = plate: " + kPlateEtaSizeRule.Statement("ritz.ny") +
+               ", strip: " + kStripEtaSizeRule.Statement("ritz.ny"),
            "default: chosen from --tol (ritz.nx when only ritz.nx is given)"),
       {"ritz.symmetry", OptionType::kWord, ToString(ritz.symmetry),
-       "eta-parity subspace: all | symmetric | antisymmetric (needs ritz.ny >= 2)", "", OptionCheck::kNone, 0.0, 0.0,
-       "", kRitzCaption},
+       "eta-parity subspace: all | symmetric | antisymmetric (needs " + kPlateEtaSizeRule.Statement("ritz.ny") + ")",
+       "", OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
       With({"ritz.degree", OptionType::kInteger, Text(ritz.degree), "graded basis: spline degree", "",
             OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
            kGradedDegreeRule.Range("degree"), "0 means " + Text(kGradedDefaultDegree)),
@@ -173,8 +177,8 @@ OptionTable MakeTraceOptionTable() {
            tolerance, ""),
       With(Ruled(Continuation("continuation.ds", kReal, "", "first arclength step in (W/h, lambda)", "",
                               "continuation.ds_initial"),
-                 Steps::kDsInitialRule, "continuation.ds_min"),
-           "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeInitial)),
+                 Steps::kDsInitialRule, "continuation.ds_min", "continuation.ds_max"),
+           "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeInitial) + ", at most continuation.ds_max"),
       Ruled(Continuation("continuation.ds_min", kReal, Text(steps.ds_min),
                          "smallest step; a corrector failing at it ends the branch", "", "continuation.ds_min"),
             Steps::kDsMinRule),
@@ -211,7 +215,7 @@ OptionTable MakeTraceOptionTable() {
                    ""),
       Ruled(Continuation("continuation.switch_amplitude", kReal, Text(builder.switch_amplitude),
                          "size of the first step onto a bifurcating branch (unit null vector)", "", "switch_amplitude"),
-            Builder::kSwitchAmplitudeRule, "", " (|eps| = 1 deflects the plate by about its thickness)"),
+            Builder::kSwitchAmplitudeRule, "", "", " (|eps| = 1 deflects the plate by about its thickness)"),
       With(Continuation("continuation.at", kWord, "",
                         "loads at which the state of every branch that crosses them is solved exactly (AUTO's UZ "
                         "points), in continuation.parameter's units, comma separated: 'v1, v2, ...'",

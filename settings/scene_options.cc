@@ -230,9 +230,10 @@ PlateModelKind ParsePlateModel(const po::variables_map& values) {
 void CheckRitzMatchesModel(const po::variables_map& values, PlateModelKind model, const RitzSettings& ritz) {
   const std::optional<int> ny = GivenOption<int>(values, "ritz.ny");
   if (model == PlateModelKind::kStrip) {
-    if (ny && *ny != 1) {
+    if (ny && !kStripEtaSizeRule.Holds(*ny)) {
       Fail("ritz.ny", std::to_string(*ny),
-           "plate.model = strip has W independent of eta (ritz.ny = 1); leave ritz.ny out, or set plate.model = plate");
+           "plate.model = strip has W independent of eta (" + kStripEtaSizeRule.Statement("ritz.ny") +
+               "); leave ritz.ny out, or set plate.model = plate");
     }
     if (ritz.symmetry != ParitySubspace::kAll) {
       Fail("ritz.symmetry", ToString(ritz.symmetry), "plate.model = strip has no eta-parity: leave it at all");
@@ -243,10 +244,11 @@ void CheckRitzMatchesModel(const po::variables_map& values, PlateModelKind model
     Fail("ritz.basis", "paper",
          "the paper's single assumed mode is W independent of eta: not with plate.model = plate");
   }
-  if (ny && *ny == 1) {
-    Fail("ritz.ny", "1",
-         "plate.model = plate needs ritz.ny >= 2 (the width's own functions); W independent of eta, the "
-         "wide-plate limit, is plate.model = strip");
+  // A size outside kRitzSizeRule is RitzSettings::IsValid's to refuse.
+  if (ny && kRitzSizeRule.Holds(*ny) && !kPlateEtaSizeRule.Holds(*ny)) {
+    Fail("ritz.ny", std::to_string(*ny),
+         "plate.model = plate needs " + kPlateEtaSizeRule.Statement("ritz.ny") +
+             " (the width's own functions); W independent of eta, the wide-plate limit, is plate.model = strip");
   }
 }
 

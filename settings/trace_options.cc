@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,7 +71,10 @@ void ReadBuilderOptions(const po::variables_map& values, double range, int mode_
                         BifurcationDiagramBuilder::Options* builder) {
   PseudoArclength::Options& c = builder->continuation;
   c.ds_max = OptionOr<double>(values, "continuation.ds_max", range / kStepsPerRangeMax);
-  c.ds_initial = std::min(OptionOr<double>(values, "continuation.ds", range / kStepsPerRangeInitial), c.ds_max);
+  // A given first step is checked against ds_min and ds_max (PseudoArclength::Options::kDsInitialRule);
+  // the derived one is clipped to ds_max.
+  const std::optional<double> ds = GivenOption<double>(values, "continuation.ds");
+  c.ds_initial = ds ? *ds : std::min(range / kStepsPerRangeInitial, c.ds_max);
   c.ds_min = values["continuation.ds_min"].as<double>();
   c.max_points = values["continuation.max_points"].as<int>();
   c.max_steps =

@@ -50,6 +50,7 @@ platebif_add_tests(platebif_problems_tests LAYER platebif_problems
 )
 platebif_add_tests(platebif_settings_tests LAYER platebif_settings
   settings/extremes_test.cc
+  settings/option_docs_test.cc
   settings/option_help_test.cc
   settings/scene_file_test.cc
   settings/sweep_grid_test.cc

@@ -37,6 +37,16 @@ TEST(ValueRule, HoldsExactlyUpToItsBounds) {
   EXPECT_FALSE(other_field.Holds(std::nextafter(0.5, 0.0), 0.5));
   EXPECT_FALSE(other_field.Holds(kInfinity, 0.5));
 
+  // Both bounds other fields' values (ds_min <= ds_initial <= ds_max).
+  const ValueRule between_fields = BetweenFields("ds_min", "ds_max");
+  EXPECT_TRUE(between_fields.Holds(0.5, 0.5, 0.5));
+  EXPECT_FALSE(between_fields.Holds(std::nextafter(0.5, 1.0), 0.1, 0.5));
+  EXPECT_FALSE(between_fields.Holds(std::nextafter(0.1, 0.0), 0.1, 0.5));
+
+  EXPECT_TRUE(Exactly(1.0).Holds(1.0));
+  EXPECT_FALSE(Exactly(1.0).Holds(2.0));
+  EXPECT_FALSE(Exactly(1.0).Holds(0.0));
+
   const ValueRule zero_or = ZeroOrStrictlyBetween(0.0, 1.0);
   EXPECT_TRUE(zero_or.Holds(0.0));
   EXPECT_FALSE(zero_or.Holds(1.0));
@@ -60,6 +70,12 @@ TEST(ValueRule, StatesItsBoundsInWords) {
   EXPECT_EQ(AtLeastField("max_points").Statement("max_steps"), "max_steps >= max_points");
   EXPECT_EQ(ZeroOrBetween(2.0, 20.0).Rule("degree"), "must be 0 (default) or 2 <= degree <= 20");
   EXPECT_EQ(ZeroOrStrictlyBetween(0.0, 1.0).Range("grading"), "0 (default) or 0 < grading < 1");
+  EXPECT_EQ(BetweenFields("ds_min", "ds_max").Statement("ds_initial"), "ds_min <= ds_initial <= ds_max");
+  EXPECT_EQ(BetweenFields("ds_min", "ds_max").Rule("value", "continuation.ds_min", "continuation.ds_max"),
+            "must satisfy continuation.ds_min <= value <= continuation.ds_max");
+  EXPECT_EQ(Exactly(1.0).Statement("ritz.nx"), "ritz.nx = 1");
+  EXPECT_EQ(Exactly(1.0).Rule("ritz.nx"), "must be 1");
+  EXPECT_EQ(Exactly(1.0).Range("ritz.nx"), "ritz.nx = 1");
   const ValueRule finite_only = {ValueRule::Bound::kNone, 0.0, ValueRule::Bound::kNone, 0.0, true};
   EXPECT_EQ(finite_only.Rule("value"), "must be finite");
   EXPECT_EQ(finite_only.Range("value"), "finite");

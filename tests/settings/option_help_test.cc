@@ -130,11 +130,35 @@ TEST(OptionHelp, TheRulesOfTheStructsAreTheRuleObjects) {
             Steps::kMaxStepsRule.Rule("value", "continuation.max_points"));
   EXPECT_EQ(FindOption(TraceOptionTable(), "continuation.ds_max").rule,
             Steps::kDsMaxRule.Rule("value", "continuation.ds_min"));
+  // ds between ds_min and ds_max: ds = ds_max is taken, a ds above it refused with the rule naming both.
+  const OptionSpec& ds = FindOption(TraceOptionTable(), "continuation.ds");
+  EXPECT_EQ(ds.rule, Steps::kDsInitialRule.Rule("value", "continuation.ds_min", "continuation.ds_max"));
+  EXPECT_TRUE(Contains(ds.help, "; continuation.ds_min <= value <= continuation.ds_max")) << ds.help;
+  EXPECT_NO_THROW(Trace({"--scene.kind", "translation", "--continuation.ds_max", "0.5", "--continuation.ds", "0.5"}));
+  try {
+    Trace({"--scene.kind", "translation", "--continuation.ds_max", "0.5", "--continuation.ds", "0.6"});
+    ADD_FAILURE() << "continuation.ds = 0.6 > ds_max = 0.5 accepted";
+  } catch (const UsageError& error) {
+    EXPECT_EQ(std::string(error.what()), "continuation.ds = 0.6: " + ds.rule);
+  }
   EXPECT_EQ(FindOption(LocusOptionTable(), "locus.mode").rule, EigenvalueLocus::Options::kModeRule.Rule("value"));
   const OptionSpec& degree = FindOption(SceneOptionTable(), "ritz.degree");
   EXPECT_TRUE(Contains(degree.help, kGradedDegreeRule.Range("degree"))) << degree.help;
   const OptionSpec& grading = FindOption(SceneOptionTable(), "ritz.grading");
   EXPECT_TRUE(Contains(grading.help, kGradedGradingRule.Range("grading"))) << grading.help;
+  // The eta-size rules of a plate, the strip and the paper basis, as their rule objects state them.
+  const OptionSpec& ny = FindOption(SceneOptionTable(), "ritz.ny");
+  EXPECT_TRUE(Contains(ny.help, kPlateEtaSizeRule.Statement("ritz.ny"))) << ny.help;
+  EXPECT_TRUE(Contains(ny.help, kStripEtaSizeRule.Statement("ritz.ny"))) << ny.help;
+  const OptionSpec& nx = FindOption(SceneOptionTable(), "ritz.nx");
+  EXPECT_TRUE(Contains(nx.help, kPaperSizeRule.Statement("ritz.nx"))) << nx.help;
+  try {
+    SceneSetupFromOptions(Parse({"--plate.model", "plate", "--ritz.ny", "1"}));
+    ADD_FAILURE() << "a plate with ritz.ny = 1 accepted";
+  } catch (const UsageError& error) {
+    EXPECT_TRUE(Contains(error.what(), "needs " + kPlateEtaSizeRule.Statement("ritz.ny"))) << error.what();
+  }
+  EXPECT_NO_THROW(SceneSetupFromOptions(Parse({"--plate.model", "plate", "--ritz.nx", "4", "--ritz.ny", "2"})));
 }
 
 // Every checked option states its range in its help, and every registered

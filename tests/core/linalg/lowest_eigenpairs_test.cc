@@ -1,8 +1,10 @@
 #include "core/linalg/lowest_eigenpairs.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -123,6 +125,39 @@ TEST(LowestEigenpairsTest, DefinitePencilMatchesDenseAndExact) {
 TEST(LowestEigenpairsTest, IndefinitePencilMatchesDenseAndCountsNegatives) {
   // Two negative eigenvalues: wanted = max(5, 2 + 2) lowest.
   ExpectMatchesDense(MakePencil(GrowingSpectrum(60, 2), 2u), 5, 2);
+}
+
+// The workspaces hold scratch only: one of each, reused over pencils of
+// changing size (n = 160 is past the 128 KiB where Eigen's packing buffers of
+// the reduction come from malloc) and definiteness, gives bit for bit what
+// fresh calls give, and both match the exact spectrum as above.
+TEST(LowestEigenpairsTest, ReusedWorkspacesGiveTheFreshCallsNumbers) {
+  LowestEigenpairsWorkspace lowest_workspace;
+  GeneralizedEigenWorkspace dense_workspace;
+  const std::vector<Pencil> pencils = {MakePencil(GrowingSpectrum(160, 0), 4u), MakePencil(GrowingSpectrum(60, 2), 5u),
+                                       MakePencil(GrowingSpectrum(160, 3), 6u)};
+  for (const Pencil& pencil : pencils) {
+    const LowestEigenpairs fresh = ComputeLowestEigenpairs(pencil.stiffness, pencil.mass, 5, Eigen::MatrixXd());
+    const LowestEigenpairs reused =
+        ComputeLowestEigenpairs(pencil.stiffness, pencil.mass, 5, Eigen::MatrixXd(), {}, nullptr, &lowest_workspace);
+    ASSERT_TRUE(fresh.success && reused.success) << fresh.message << "; " << reused.message;
+    EXPECT_EQ(reused.eigenvalues, fresh.eigenvalues);
+    EXPECT_EQ(reused.basis, fresh.basis);
+    for (const bool vectors : {false, true}) {
+      const SymmetricEigenResult dense = SolveGeneralizedSymmetric(pencil.stiffness, pencil.mass, vectors);
+      const SymmetricEigenResult again = SolveGeneralizedSymmetric(
+          pencil.stiffness, pencil.mass, vectors, std::numeric_limits<double>::quiet_NaN(), 0, {}, &dense_workspace);
+      ASSERT_TRUE(dense.success && again.success) << dense.message << "; " << again.message;
+      EXPECT_EQ(again.eigenvalues, dense.eigenvalues);
+      EXPECT_EQ(again.eigenvectors, dense.eigenvectors);
+      for (int j = 0; j < 5; ++j) {
+        EXPECT_NEAR(again.eigenvalues(j), pencil.exact(j), 1e-11 * std::abs(pencil.exact(j))) << "mode " << j;
+      }
+    }
+    for (int j = 0; j < 5; ++j) {
+      EXPECT_NEAR(reused.eigenvalues(j), pencil.exact(j), 1e-11 * std::abs(pencil.exact(j))) << "mode " << j;
+    }
+  }
 }
 
 TEST(LowestEigenpairsTest, ManyNegativesRaiseTheWantedCount) {
