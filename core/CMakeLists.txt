@@ -15,6 +15,7 @@ platebif_add_layer(platebif_core
     ritz/gauss_legendre.cc
     ritz/projected_enrichment.cc
     ritz/ritz_family.cc
+    ritz/sum_factorized_gram.cc
     ritz/tensor_product_basis.cc
     linalg/bunch_kaufman.h
     linalg/generalized_eigen.h
@@ -30,6 +31,7 @@ platebif_add_layer(platebif_core
     ritz/gauss_legendre.h
     ritz/projected_enrichment.h
     ritz/ritz_family.h
+    ritz/sum_factorized_gram.h
     ritz/tensor_product_basis.h
     run_status.h
   PUBLIC_DEPS

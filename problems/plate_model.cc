@@ -145,6 +145,10 @@ const PlateModel::QuarticGrid& PlateModel::Quartic() const {
                            ? basis_.TabulateBlocks(basis_.enrichment()->QuarticRule())
                            : basis_.Tabulate(basis_.x_family().ExactRule(4, 0), basis_.y_family().ExactRule(4, 0));
     quartic_->has_eta_derivatives = quartic_->tables.d_y.cwiseAbs().maxCoeff() > 0.0;
+    if (quartic_->has_eta_derivatives) {
+      SumFactorizedGram factorized(basis_, quartic_->tables);
+      if (factorized.Pays()) quartic_->sum_factorized.emplace(std::move(factorized));
+    }
   });
   return *quartic_;
 }
@@ -209,7 +213,7 @@ Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, 
 }
 
 void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda, Eigen::Ref<Eigen::MatrixXd> hessian,
-                         Workspace* workspace) const {
+                         Workspace* workspace, QuarticAssembly assembly) const {
   hessian = bending_matrix_ + lambda * load_matrix_;
   // The quartic's Hessian vanishes at W = 0: the trivial branch pays only O(n^2).
   if (q.cwiseAbs().maxCoeff() == 0.0) return;
@@ -245,6 +249,12 @@ void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lamb
   const Eigen::ArrayXd s11 = w * (12.0 * w_xi.array().square() + 6.0 * a.array());
   const Eigen::ArrayXd s21 = w * (12.0 * w_xi.array() * u_eta);
   const Eigen::ArrayXd s22 = w * (12.0 * u_eta.square() + 6.0 * inverse_c2 * a.array());
+  const std::optional<SumFactorizedGram>& factorized = Quartic().sum_factorized;
+  if (assembly == QuarticAssembly::kAuto && factorized) {
+    factorized->AddLower(s11.matrix(), s21.matrix(), s22.matrix(), grid, hessian, &workspace->sum_factorized);
+    hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
+    return;
+  }
   // s11 = 0 only where W_xi = W_eta = 0, i.e. S = 0 there.
   const Eigen::ArrayXd r11 = s11.sqrt();
   const Eigen::ArrayXd r21 = (s11 > 0.0).select(s21 / r11, 0.0);

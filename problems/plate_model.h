@@ -3,11 +3,13 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include <Eigen/Dense>
 
 #include "core/linalg/symmetric_rank_update.h"
+#include "core/ritz/sum_factorized_gram.h"
 #include "core/ritz/tensor_product_basis.h"
 #include "problems/scene_kind.h"
 
@@ -84,7 +86,13 @@ class PlateModel {
     Eigen::VectorXd w_xi, w_eta, a, weighted_a;
     Eigen::MatrixXd stacked;
     SymmetricRankUpdate rank_update;
+    SumFactorizedGram::Workspace sum_factorized;
   };
+  // How Hessian integrates the quartic's part: kAuto sum-factorizes it over
+  // the tensor grid (core/ritz/sum_factorized_gram.h) where that does fewer
+  // flops (every plate), kDirect is the rank update over every grid point
+  // (the strip's path, and the reference the sum factorization is tested on).
+  enum class QuarticAssembly { kAuto, kDirect };
 
   // F = dPiBar/dq.
   Eigen::VectorXd Gradient(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const;
@@ -93,7 +101,7 @@ class PlateModel {
   // K_T = d^2 PiBar / dq^2 (symmetric).
   Eigen::MatrixXd Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const;
   void Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda, Eigen::Ref<Eigen::MatrixXd> hessian,
-               Workspace* workspace) const;
+               Workspace* workspace, QuarticAssembly assembly = QuarticAssembly::kAuto) const;
   // dF/dlambda = G q.
   Eigen::VectorXd LoadDerivative(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
@@ -135,6 +143,7 @@ class PlateModel {
     std::once_flag once;
     TensorGridTables tables;
     bool has_eta_derivatives = true;  // false for the strip (ny = 1): N_eta = 0
+    std::optional<SumFactorizedGram> sum_factorized;  // where it pays (SumFactorizedGram::Pays)
   };
   const QuarticGrid& Quartic() const;
   std::shared_ptr<QuarticGrid> quartic_;

@@ -44,6 +44,7 @@ platebif_add_tests(platebif_problems_tests LAYER platebif_problems
   problems/post_buckled_state_test.cc
   problems/scene_test.cc
   problems/shape_field_test.cc
+  problems/sum_factorized_quartic_test.cc
   problems/trivial_state_modes_test.cc
   problems/user_points_test.cc
   problems/williams_corner_test.cc

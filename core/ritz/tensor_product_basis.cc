@@ -202,11 +202,15 @@ TensorGridTables TensorProductBasis::Tabulate(const QuadratureRule& x_rule, cons
   tables.weights.resize(nqx * nqy);
   tables.d_x.resize(nqx * nqy, Size());
   tables.d_y.resize(nqx * nqy, Size());
+  tables.x.resize(nqx * nqy);
+  tables.y.resize(nqx * nqy);
   Eigen::MatrixXd values(6, enrichment_ ? enrichment_->Size() : 0);
   for (int p = 0; p < nqx; ++p) {
     for (int q = 0; q < nqy; ++q) {
       const int row = p * nqy + q;
       tables.weights(row) = x_rule.weights(p) * y_rule.weights(q);
+      tables.x(row) = x_rule.points(p);
+      tables.y(row) = y_rule.points(q);
       for (int i = 0; i < nx; ++i) {
         for (int j = 0; j < ny; ++j) {
           const int jy = y_indices_[j];
@@ -235,6 +239,8 @@ TensorGridTables TensorProductBasis::TabulateBlocks(const BlockQuadrature2D& rul
   tables.weights.resize(nq);
   tables.d_x.resize(nq, Size());
   tables.d_y.resize(nq, Size());
+  tables.x.resize(nq);
+  tables.y.resize(nq);
   Eigen::VectorXd fx(nx), dfx(nx), gy(y_family_->Size()), dgy(y_family_->Size());
   Eigen::MatrixXd values(6, enrichment_ ? enrichment_->Size() : 0);
   int row = 0;
@@ -249,6 +255,8 @@ TensorGridTables TensorProductBasis::TabulateBlocks(const BlockQuadrature2D& rul
           x_family_->Evaluate(x, 0, fx);
           x_family_->Evaluate(x, 1, dfx);
           tables.weights(row) = weight_factor * block.x_weights(p) * block.y_weights(q);
+          tables.x(row) = x;
+          tables.y(row) = y;
           for (int i = 0; i < nx; ++i) {
             for (int j = 0; j < ny; ++j) {
               tables.d_x(row, i * ny + j) = dfx(i) * gy(y_indices_[j]);

@@ -32,6 +32,7 @@ struct TensorGridTables {
   Eigen::VectorXd weights;  // product weights, one per grid point
   Eigen::MatrixXd d_x;      // d/dx of each basis function
   Eigen::MatrixXd d_y;      // d/dy of each basis function
+  Eigen::VectorXd x, y;     // coordinates of each grid point (sum factorization)
 };
 
 // One Gram matrix int w(x) D_a N_i D_b N_j over the unit square (EnrichmentGram).
