@@ -19,6 +19,7 @@
 #include <Eigen/Dense>
 
 #include "bench/plate_bench_support.h"
+#include "problems/plate_basis.h"
 #include "problems/plate_model.h"
 #include "problems/plate_system.h"
 #include "problems/trivial_state_modes.h"
@@ -120,6 +121,37 @@ void BM_TrivialModesSweep(benchmark::State& state) { RunTrivialModes(state); }
 BENCHMARK(BM_ResidualSweep)->Apply(SweepSizes)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
 BENCHMARK(BM_JacobianSweep)->Apply(SweepSizes)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
 BENCHMARK(BM_TrivialModesSweep)->Apply(EigenSweepSizes)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
+
+// The quartic Hessian alone, A/B in one run: the rank update over every grid
+// point (kDirect, the assembly before sum factorization) against the sum
+// factorization over the xi groups (kAuto), on the shipped panel (c = 0.5,
+// nu = 0.3, all parities) at n = 144, 400, 784 tensor functions, legendre
+// (basis 0; Gauss grid) and enriched (basis 1; + 4 corner functions on the
+// corner-graded block rule). Arguments {nx = ny, basis, assembly (0 direct, 1 sum-factorized)}.
+void BM_QuarticHessianAssembly(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  PlateModelParameters parameters;
+  parameters.aspect_ratio = 0.5;
+  parameters.poisson_ratio = 0.3;
+  const RitzBasisKind kind = state.range(1) == 0 ? RitzBasisKind::kLegendre : RitzBasisKind::kEnriched;
+  const PlateModel model(parameters,
+                         MakePlateBasis(MakeRitzSettings(kind, size, size, ParitySubspace::kAll), parameters));
+  const auto assembly = state.range(2) == 0 ? PlateModel::QuarticAssembly::kDirect : PlateModel::QuarticAssembly::kAuto;
+  const Eigen::VectorXd q = bench::SeededState(model.Size());
+  Eigen::MatrixXd hessian(model.Size(), model.Size());
+  PlateModel::Workspace workspace;
+  model.Hessian(q, 4.0, hessian, &workspace, assembly);  // tables and workspace built outside the timing
+  for (auto _ : state) {
+    model.Hessian(q, 4.0, hessian, &workspace, assembly);
+    benchmark::DoNotOptimize(hessian.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["n"] = model.Size();
+}
+BENCHMARK(BM_QuarticHessianAssembly)
+    ->ArgNames({"nx", "basis", "assembly"})
+    ->ArgsProduct({{12, 20, 28}, {0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace platebif

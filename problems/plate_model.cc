@@ -165,8 +165,12 @@ void PlateModel::MembraneFields(const Eigen::Ref<const Eigen::VectorXd>& q, Eige
                                 Eigen::VectorXd* w_eta, Eigen::VectorXd* a) const {
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
   const TensorGridTables& grid = Quartic().tables;
-  w_xi->noalias() = grid.d_x * q;
-  w_eta->noalias() = grid.d_y * q;
+  if (Quartic().sum_factorized) {
+    Quartic().sum_factorized->Fields(q, grid, w_xi, w_eta);
+  } else {
+    w_xi->noalias() = grid.d_x * q;
+    w_eta->noalias() = grid.d_y * q;
+  }
   *a = w_xi->array().square() + inverse_c2 * w_eta->array().square();
 }
 
@@ -199,6 +203,11 @@ void PlateModel::Gradient(const Eigen::Ref<const Eigen::VectorXd>& q, double lam
   // d(3/2 Q)/dq = 6 int a (W_xi dN/dxi + W_eta dN/deta / c^2).
   Eigen::VectorXd& weighted_a = workspace->weighted_a;
   weighted_a = 6.0 * grid.weights.cwiseProduct(a);
+  if (Quartic().sum_factorized) {
+    Quartic().sum_factorized->AddTransposed(weighted_a.cwiseProduct(w_xi), inverse_c2 * weighted_a.cwiseProduct(w_eta),
+                                            grid, gradient);
+    return;
+  }
   gradient.noalias() += grid.d_x.transpose() * weighted_a.cwiseProduct(w_xi);
   if (has_eta_derivatives) {
     gradient.noalias() += grid.d_y.transpose() * (inverse_c2 * weighted_a.cwiseProduct(w_eta));

@@ -161,6 +161,54 @@ void SumFactorizedGram::AddEnrichmentRows(const Eigen::Ref<const Eigen::VectorXd
   }
 }
 
+void SumFactorizedGram::Fields(const Eigen::Ref<const Eigen::VectorXd>& q, const TensorGridTables& grid,
+                               Eigen::VectorXd* w_x, Eigen::VectorXd* w_y) const {
+  const int nq = PointCount(), ne = enrichment_size_;
+  // q's tensor part as the ny x nx matrix Q(j, i) = q_(i ny + j): column g of
+  // Q f'(x_g) holds sum_i q_ij f_i'(x_g) for every j.
+  const Eigen::Map<const Eigen::MatrixXd> coefficients(q.data(), ny_, nx_);
+  const Eigen::MatrixXd x_sums = coefficients * df_, y_sums = coefficients * f_;
+  w_x->resize(nq);
+  w_y->resize(nq);
+  Eigen::VectorXd values(max_group_size_), slopes(max_group_size_);
+  for (int g = 0; g < GroupCount(); ++g) {
+    const int start = group_start_[g], size = group_start_[g + 1] - start;
+    values.head(size).noalias() = g_.middleRows(start, size) * x_sums.col(g);
+    slopes.head(size).noalias() = dg_.middleRows(start, size) * y_sums.col(g);
+    for (int t = 0; t < size; ++t) {
+      (*w_x)(order_[start + t]) = values(t);
+      (*w_y)(order_[start + t]) = slopes(t);
+    }
+  }
+  if (ne == 0) return;
+  w_x->noalias() += grid.d_x.rightCols(ne) * q.tail(ne);
+  w_y->noalias() += grid.d_y.rightCols(ne) * q.tail(ne);
+}
+
+void SumFactorizedGram::AddTransposed(const Eigen::Ref<const Eigen::VectorXd>& v_x,
+                                      const Eigen::Ref<const Eigen::VectorXd>& v_y, const TensorGridTables& grid,
+                                      Eigen::Ref<Eigen::VectorXd> gradient) const {
+  const int ne = enrichment_size_, groups = GroupCount();
+  // Column g: sum_{p in g} g_j(y_p) v_x(p) and sum g_j'(y_p) v_y(p).
+  Eigen::MatrixXd x_sums(ny_, groups), y_sums(ny_, groups);
+  Eigen::VectorXd grouped_x(max_group_size_), grouped_y(max_group_size_);
+  for (int g = 0; g < groups; ++g) {
+    const int start = group_start_[g], size = group_start_[g + 1] - start;
+    for (int t = 0; t < size; ++t) {
+      grouped_x(t) = v_x(order_[start + t]);
+      grouped_y(t) = v_y(order_[start + t]);
+    }
+    x_sums.col(g).noalias() = g_.middleRows(start, size).transpose() * grouped_x.head(size);
+    y_sums.col(g).noalias() = dg_.middleRows(start, size).transpose() * grouped_y.head(size);
+  }
+  Eigen::Map<Eigen::MatrixXd> tensor(gradient.data(), ny_, nx_);
+  tensor.noalias() += x_sums * df_.transpose();
+  tensor.noalias() += y_sums * f_.transpose();
+  if (ne == 0) return;
+  gradient.tail(ne).noalias() += grid.d_x.rightCols(ne).transpose() * v_x;
+  gradient.tail(ne).noalias() += grid.d_y.rightCols(ne).transpose() * v_y;
+}
+
 bool SumFactorizedGram::AddLower(const Eigen::Ref<const Eigen::VectorXd>& s_xx,
                                  const Eigen::Ref<const Eigen::VectorXd>& s_xy,
                                  const Eigen::Ref<const Eigen::VectorXd>& s_yy, const TensorGridTables& grid,

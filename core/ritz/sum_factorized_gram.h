@@ -60,6 +60,15 @@ class SumFactorizedGram {
                 Eigen::Ref<Eigen::MatrixXd> lower, Workspace* workspace,
                 const InterruptPoll& interrupt_requested = {}) const;
 
+  // w_x = N_x q and w_y = N_y q at every grid point (grid order): per group
+  // the x sums first (O(n G + nq ny) instead of O(nq n) for the tensor part).
+  void Fields(const Eigen::Ref<const Eigen::VectorXd>& q, const TensorGridTables& grid, Eigen::VectorXd* w_x,
+              Eigen::VectorXd* w_y) const;
+  // gradient += N_x^T v_x + N_y^T v_y (v one entry per grid point, grid order),
+  // the tensor part per group, y sums first.
+  void AddTransposed(const Eigen::Ref<const Eigen::VectorXd>& v_x, const Eigen::Ref<const Eigen::VectorXd>& v_y,
+                     const TensorGridTables& grid, Eigen::Ref<Eigen::VectorXd> gradient) const;
+
  private:
   // The y sums of the groups [begin, end) into products (ny^2 x 4 (end - begin))
   // and their x factors into pairs (nx (nx + 1) / 2 x 4 (end - begin)).

@@ -107,6 +107,32 @@ TEST(SumFactorizedQuartic, PaysOnPlatesAndNotOnTheStrip) {
   EXPECT_FALSE(gram.Pays());
 }
 
+// The residual's two grid products (PlateModel::Gradient, docs/model.md 3),
+// W_xi = N_xi q, W_eta = N_eta q and N_xi^T v + N_eta^T v', by groups against
+// the tabulated N_xi, N_eta: sums of the same signed products in another
+// order, so relative to the norm of the result (with seeded random q and v,
+// whose sums cancel mildly) a few eps times the number of terms per entry.
+TEST(SumFactorizedQuartic, GridFieldsAndTheirTransposeEqualTheTabulatedProducts) {
+  for (const Case& plate : PlateCases()) {
+    const TensorProductBasis basis = MakeModel(plate).basis();
+    const TensorGridTables grid =
+        basis.enrichment() ? basis.TabulateBlocks(basis.enrichment()->QuarticRule())
+                           : basis.Tabulate(basis.x_family().ExactRule(4, 0), basis.y_family().ExactRule(4, 0));
+    const SumFactorizedGram gram(basis, grid);
+    const Eigen::VectorXd q = SeededState(basis.Size());
+    Eigen::VectorXd w_x, w_y;
+    gram.Fields(q, grid, &w_x, &w_y);
+    const Eigen::VectorXd expected_x = grid.d_x * q, expected_y = grid.d_y * q;
+    EXPECT_LT((w_x - expected_x).norm() / expected_x.norm(), kAssemblyTolerance) << plate.name << ": W_xi";
+    EXPECT_LT((w_y - expected_y).norm() / expected_y.norm(), kAssemblyTolerance) << plate.name << ": W_eta";
+    const Eigen::VectorXd v_x = SeededState(gram.PointCount()), v_y = SeededState(gram.PointCount()).reverse();
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(basis.Size());
+    gram.AddTransposed(v_x, v_y, grid, gradient);
+    const Eigen::VectorXd expected = grid.d_x.transpose() * v_x + grid.d_y.transpose() * v_y;
+    EXPECT_LT((gradient - expected).norm() / expected.norm(), kAssemblyTolerance) << plate.name << ": N^T v";
+  }
+}
+
 // The strip keeps the rank update; the sum factorization applied to its grid
 // (groups of one point, S = diag(18 w W_xi^2, 0) as PlateModel::Hessian has
 // it, docs/model.md 3) must still give the same matrix.
