@@ -243,7 +243,9 @@ void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lamb
   // one symmetric rank update X^T X with 2 nq rows (three blocks of nq, one
   // per term, cost 3/2 the flops). A strip, whose N_eta vanish, has
   // S11 = 18 w W_xi^2 and needs only the r1 block: half the flops of the
-  // n = 128 strip's Jacobian (bench/RESULTS.md table 3).
+  // n = 128 strip's Jacobian (bench/RESULTS.md table 3). A plate sums the
+  // same products by xi groups instead (SumFactorizedGram::AddLower, ~nq / G
+  // times fewer flops; the rank update stays its kDirect reference).
   const Eigen::Index nq = grid.weights.size();
   const Eigen::ArrayXd w = grid.weights.array();
   Eigen::MatrixXd& stacked = workspace->stacked;

@@ -58,9 +58,12 @@ struct PlateLinearTerms {
 // 4 * max degree in each direction (its integrand, and that of its first and
 // second derivatives, are polynomials of at most that degree), so residual and
 // Jacobian are exact up to rounding. A residual costs O(n nq), a Jacobian
-// O(n^2 nq); no n^4 tensor is formed. The grid is tabulated on the first
-// nonlinear evaluation (Energy, Gradient, Hessian, QuarticParts at q != 0),
-// so the eigenvalue route (trivial state) never pays for it.
+// O(n^2 nq); no n^4 tensor is formed. On a plate both are sum-factorized over
+// the grid's distinct xi (core/ritz/sum_factorized_gram.h): O(n G + nq ny) and
+// O(n^2 G) for G distinct xi (G = 2 nx + 3 on the Gauss grid). The grid is
+// tabulated on the first nonlinear evaluation (Energy, Gradient, Hessian,
+// QuarticParts at q != 0), so the eigenvalue route (trivial state) never pays
+// for it.
 // With a corner enrichment (basis().enrichment(), problems/corner_enrichment.h)
 // the rows and columns of the enrichment functions in B, G, M come from the
 // enrichment's corner-graded rule, and the quartic is integrated on the
@@ -142,7 +145,7 @@ class PlateModel {
   struct QuarticGrid {
     std::once_flag once;
     TensorGridTables tables;
-    bool has_eta_derivatives = true;  // false for the strip (ny = 1): N_eta = 0
+    bool has_eta_derivatives = true;                  // false for the strip (ny = 1): N_eta = 0
     std::optional<SumFactorizedGram> sum_factorized;  // where it pays (SumFactorizedGram::Pays)
   };
   const QuarticGrid& Quartic() const;
