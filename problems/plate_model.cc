@@ -145,6 +145,10 @@ const PlateModel::QuarticGrid& PlateModel::Quartic() const {
                            ? basis_.TabulateBlocks(basis_.enrichment()->QuarticRule())
                            : basis_.Tabulate(basis_.x_family().ExactRule(4, 0), basis_.y_family().ExactRule(4, 0));
     quartic_->has_eta_derivatives = quartic_->tables.d_y.cwiseAbs().maxCoeff() > 0.0;
+    if (quartic_->has_eta_derivatives) {
+      SumFactorizedGram factorized(basis_, quartic_->tables);
+      if (factorized.Pays()) quartic_->sum_factorized.emplace(std::move(factorized));
+    }
   });
   return *quartic_;
 }
@@ -161,8 +165,12 @@ void PlateModel::MembraneFields(const Eigen::Ref<const Eigen::VectorXd>& q, Eige
                                 Eigen::VectorXd* w_eta, Eigen::VectorXd* a) const {
   const double inverse_c2 = 1.0 / (parameters_.aspect_ratio * parameters_.aspect_ratio);
   const TensorGridTables& grid = Quartic().tables;
-  w_xi->noalias() = grid.d_x * q;
-  w_eta->noalias() = grid.d_y * q;
+  if (Quartic().sum_factorized) {
+    Quartic().sum_factorized->Fields(q, grid, w_xi, w_eta);
+  } else {
+    w_xi->noalias() = grid.d_x * q;
+    w_eta->noalias() = grid.d_y * q;
+  }
   *a = w_xi->array().square() + inverse_c2 * w_eta->array().square();
 }
 
@@ -195,6 +203,11 @@ void PlateModel::Gradient(const Eigen::Ref<const Eigen::VectorXd>& q, double lam
   // d(3/2 Q)/dq = 6 int a (W_xi dN/dxi + W_eta dN/deta / c^2).
   Eigen::VectorXd& weighted_a = workspace->weighted_a;
   weighted_a = 6.0 * grid.weights.cwiseProduct(a);
+  if (Quartic().sum_factorized) {
+    Quartic().sum_factorized->AddTransposed(weighted_a.cwiseProduct(w_xi), inverse_c2 * weighted_a.cwiseProduct(w_eta),
+                                            grid, gradient);
+    return;
+  }
   gradient.noalias() += grid.d_x.transpose() * weighted_a.cwiseProduct(w_xi);
   if (has_eta_derivatives) {
     gradient.noalias() += grid.d_y.transpose() * (inverse_c2 * weighted_a.cwiseProduct(w_eta));
@@ -209,7 +222,7 @@ Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, 
 }
 
 void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda, Eigen::Ref<Eigen::MatrixXd> hessian,
-                         Workspace* workspace) const {
+                         Workspace* workspace, QuarticAssembly assembly) const {
   hessian = bending_matrix_ + lambda * load_matrix_;
   // The quartic's Hessian vanishes at W = 0: the trivial branch pays only O(n^2).
   if (q.cwiseAbs().maxCoeff() == 0.0) return;
@@ -230,7 +243,9 @@ void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lamb
   // one symmetric rank update X^T X with 2 nq rows (three blocks of nq, one
   // per term, cost 3/2 the flops). A strip, whose N_eta vanish, has
   // S11 = 18 w W_xi^2 and needs only the r1 block: half the flops of the
-  // n = 128 strip's Jacobian (bench/RESULTS.md table 3).
+  // n = 128 strip's Jacobian (bench/RESULTS.md table 3). A plate sums the
+  // same products by xi groups instead (SumFactorizedGram::AddLower, ~nq / G
+  // times fewer flops; the rank update stays its kDirect reference).
   const Eigen::Index nq = grid.weights.size();
   const Eigen::ArrayXd w = grid.weights.array();
   Eigen::MatrixXd& stacked = workspace->stacked;
@@ -245,6 +260,12 @@ void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lamb
   const Eigen::ArrayXd s11 = w * (12.0 * w_xi.array().square() + 6.0 * a.array());
   const Eigen::ArrayXd s21 = w * (12.0 * w_xi.array() * u_eta);
   const Eigen::ArrayXd s22 = w * (12.0 * u_eta.square() + 6.0 * inverse_c2 * a.array());
+  const std::optional<SumFactorizedGram>& factorized = Quartic().sum_factorized;
+  if (assembly == QuarticAssembly::kAuto && factorized) {
+    factorized->AddLower(s11.matrix(), s21.matrix(), s22.matrix(), grid, hessian, &workspace->sum_factorized);
+    hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
+    return;
+  }
   // s11 = 0 only where W_xi = W_eta = 0, i.e. S = 0 there.
   const Eigen::ArrayXd r11 = s11.sqrt();
   const Eigen::ArrayXd r21 = (s11 > 0.0).select(s21 / r11, 0.0);
