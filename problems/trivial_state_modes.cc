@@ -8,6 +8,7 @@
 
 #include "core/linalg/generalized_eigen.h"
 #include "core/linalg/symmetric_inertia.h"
+#include "core/ritz/ritz_family.h"
 
 namespace platebif {
 namespace {
@@ -30,6 +31,12 @@ std::string Number(double value) {
   return text;
 }
 
+std::string Precise(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", value);
+  return text;
+}
+
 // The discretization's own consistency (docs/model.md 3): M is positive
 // definite, so the number of varpi^2 < 0 equals the number of negative
 // eigenvalues of K_T alone (Sylvester's law of inertia), and at zero load,
@@ -41,18 +48,35 @@ std::string Number(double value) {
 // with 24 x 24 functions), the option the user set.
 constexpr double kNarrowAspectRatio = 0.01;
 
-std::string InconsistencyOf(const Eigen::MatrixXd& tangent, const Eigen::MatrixXd& mass, double load,
-                            const Eigen::VectorXd& varpi_squared, double aspect_ratio) {
-  const double condition = MassConditionLowerBound(mass);
-  const std::string narrow = aspect_ratio < kNarrowAspectRatio
-                                 ? "; plate.c = " + Number(aspect_ratio) +
+// The ritz.basis value that made this basis.
+std::string BasisName(const TensorProductBasis& basis) {
+  if (basis.enrichment() != nullptr) return "enriched";
+  const std::string family = basis.x_family().Name();
+  return family.substr(0, family.find('-'));
+}
+
+// Why a discretization that contradicts itself failed, in the options the
+// user set.
+std::string Remedy(const PlateModel& model) {
+  const TensorProductBasis& basis = model.basis();
+  const std::string c = Number(model.parameters().aspect_ratio);
+  const std::string narrow = model.parameters().aspect_ratio < kNarrowAspectRatio
+                                 ? "; plate.c = " + c +
                                        " is narrow: K_b's width terms grow as c^-4 (docs/model.md 3), so a larger "
                                        "plate.c or fewer functions across (ritz.ny) may be needed"
                                  : "";
+  return "double precision cannot represent this plate with this basis (plate.c = " + c + ", ritz.basis " +
+         BasisName(basis) + ", ritz.nx = " + std::to_string(basis.x_size()) +
+         ", ritz.ny = " + std::to_string(basis.y_family().Size()) +
+         "); use fewer functions (ritz.nx, ritz.ny, ritz.degree) or ritz.basis legendre" + narrow;
+}
+
+std::string InconsistencyOf(const Eigen::MatrixXd& tangent, const PlateModel& model, double load,
+                            const Eigen::VectorXd& varpi_squared) {
+  const double condition = MassConditionLowerBound(model.MassMatrix());
   const std::string advice =
       ": the discretization has lost definiteness in floating point (scaled condition numbers: M >= " +
-      Number(condition) + ", K_T >= " + Number(MassConditionLowerBound(tangent)) +
-      "); use fewer functions (ritz.nx, ritz.ny, ritz.degree) or ritz.basis legendre" + narrow;
+      Number(condition) + ", K_T >= " + Number(MassConditionLowerBound(tangent)) + "): " + Remedy(model);
   const int negative = static_cast<int>((varpi_squared.array() < 0.0).count());
   if (load == 0.0 && negative > 0) {
     return "internal consistency failure: varpi_1^2 = " + Number(varpi_squared(0)) +
@@ -67,6 +91,117 @@ std::string InconsistencyOf(const Eigen::MatrixXd& tangent, const Eigen::MatrixX
   if (negative != expected) {
     return "internal consistency failure: " + std::to_string(negative) + " varpi^2 < 0 but K_T has " +
            std::to_string(expected) + " negative eigenvalue(s)" + advice;
+  }
+  return "";
+}
+
+// The strip bounds of docs/model.md 7. With u = W_xixi, v = W_etaeta / c^2,
+// s = W_xieta / c the bending integrand of docs/model.md 3 is
+// u^2 + v^2 + 2 nu u v + 2 (1 - nu) s^2 >= (1 - nu^2) u^2, so every plate's
+// Rayleigh quotient is at least (1 - nu^2) times the clamped-free beam's (each
+// eta slice is a beam); a Ritz value lies above the plate's own. And W = f(xi)
+// makes the plate a beam, so where the eta functions span the constant, the
+// Ritz value lies below the strip's Ritz value on the same xi family.
+// kBeamVarpiSquared = (beta L)^4, beta L = 1.8751040687119612 the first root
+// of cos x cosh x = -1 (varpi_1 = 3.51602, docs/model.md 7); kGreenhillLoad is
+// the heavy column's p_c (docs/model.md 7).
+constexpr double kBeamVarpiSquared = 12.362363368326190;
+constexpr double kGreenhillLoad = 7.837347438943;
+// A basis that has lost definiteness misses these bounds by O(1) (measured:
+// 21.6 and 3.1 for [11.25, 12.36]); the rounding of a lowest eigenvalue that
+// holds is below 1e-10 relative at the documented sizes.
+constexpr double kBoundSlack = 1e-6;
+
+struct StripBounds {
+  double varpi_squared_lower = 0.0, varpi_squared_upper = 0.0;  // upper: +inf without the strip in the span
+  double load_lower = 0.0, load_upper = 0.0;                    // translation's p_c
+};
+
+// int f_i^(order) f_j^(order) weight(xi) over the family's exact rule.
+Eigen::MatrixXd FamilyGram(const RitzFamily1D& family, int order, double (*weight)(double)) {
+  const QuadratureRule rule = family.ExactRule(2, 1);
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(family.Size(), family.Size());
+  Eigen::VectorXd values(family.Size());
+  for (int p = 0; p < rule.points.size(); ++p) {
+    family.Evaluate(rule.points(p), order, values);
+    gram.noalias() += rule.weights(p) * weight(rule.points(p)) * values * values.transpose();
+  }
+  return gram;
+}
+
+double One(double) { return 1.0; }
+double FromTip(double xi) { return 1.0 - xi; }  // -(xi - 1), the translation prestress (docs/model.md 3)
+
+// The lowest lambda of A v = lambda B v, A positive definite, as 1 / the
+// largest mu of B v = mu A v (A's Cholesky, not the ill-conditioned B's).
+double LowestReversed(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(b, a, Eigen::EigenvaluesOnly);
+  if (solver.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
+  return 1.0 / solver.eigenvalues().maxCoeff();
+}
+
+// Whether the selected eta functions span the constant: 1 - b^T M_y^-1 b,
+// b_i = int g_i, is the squared L2 distance of 1 from their span.
+bool SpansConstant(const TensorProductBasis& basis) {
+  const Eigen::MatrixXd full = FamilyGram(basis.y_family(), 0, One);
+  const std::vector<int>& selected = basis.y_indices();
+  const int size = static_cast<int>(selected.size());
+  Eigen::MatrixXd gram(size, size);
+  Eigen::VectorXd integral(size);
+  const QuadratureRule rule = basis.y_family().ExactRule(2, 0);
+  Eigen::VectorXd values(basis.y_family().Size()), sums = Eigen::VectorXd::Zero(basis.y_family().Size());
+  for (int p = 0; p < rule.points.size(); ++p) {
+    basis.y_family().Evaluate(rule.points(p), 0, values);
+    sums += rule.weights(p) * values;
+  }
+  for (int i = 0; i < size; ++i) {
+    integral(i) = sums(selected[i]);
+    for (int j = 0; j < size; ++j) gram(i, j) = full(selected[i], selected[j]);
+  }
+  return 1.0 - integral.dot(gram.ldlt().solve(integral)) < 1e-10;
+}
+
+StripBounds BoundsOf(const PlateModel& model) {
+  const TensorProductBasis& basis = model.basis();
+  const double nu = model.parameters().poisson_ratio;
+  StripBounds bounds;
+  bounds.varpi_squared_lower = (1.0 - nu * nu) * kBeamVarpiSquared;
+  bounds.load_lower = (1.0 - nu * nu) * kGreenhillLoad;
+  bounds.varpi_squared_upper = bounds.load_upper = std::numeric_limits<double>::infinity();
+  if (!SpansConstant(basis)) return bounds;
+  const Eigen::MatrixXd bending = FamilyGram(basis.x_family(), 2, One);
+  bounds.varpi_squared_upper = LowestReversed(bending, FamilyGram(basis.x_family(), 0, One));
+  bounds.load_upper = LowestReversed(bending, FamilyGram(basis.x_family(), 1, FromTip));
+  return bounds;
+}
+
+bool Outside(double value, double lower, double upper) {
+  return !(value >= lower * (1.0 - kBoundSlack) && value <= upper * (1.0 + kBoundSlack));
+}
+
+std::string OutsideMessage(const std::string& what, double value, double lower, double upper, const PlateModel& model) {
+  return "internal consistency failure: " + what + " = " + Precise(value) + " lies outside [" + Precise(lower) + ", " +
+         Precise(upper) +
+         "], the clamped-free strip's bounds with D (1 - nu^2) and with D on this xi family (docs/model.md 7): " +
+         Remedy(model);
+}
+
+// "" when the first frequency at zero load and the first critical load of a
+// translation lie inside the strip bounds, else why not.
+std::string StripBoundViolation(const PlateModel& model, double load, const TrivialStateModes& modes) {
+  const StripBounds bounds = BoundsOf(model);
+  if (load == 0.0 && !modes.frequencies.empty()) {
+    const double first = modes.frequencies.front().varpi_squared;
+    if (Outside(first, bounds.varpi_squared_lower, bounds.varpi_squared_upper)) {
+      return OutsideMessage("varpi_1^2 at zero load", first, bounds.varpi_squared_lower, bounds.varpi_squared_upper,
+                            model);
+    }
+  }
+  if (model.parameters().kind == SceneKind::kTranslation && !modes.critical_loads.empty()) {
+    const double first = modes.critical_loads.front().load;
+    if (Outside(first, bounds.load_lower, bounds.load_upper)) {
+      return OutsideMessage("the first critical load p_c", first, bounds.load_lower, bounds.load_upper, model);
+    }
   }
   return "";
 }
@@ -127,8 +262,7 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
     modes.message = "natural frequencies: " + vibration.message;
     return modes;
   }
-  const std::string inconsistency =
-      InconsistencyOf(tangent, model.MassMatrix(), load, vibration.eigenvalues, model.parameters().aspect_ratio);
+  const std::string inconsistency = InconsistencyOf(tangent, model, load, vibration.eigenvalues);
   if (!inconsistency.empty()) {
     modes.message = inconsistency;
     return modes;
@@ -156,6 +290,13 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
     modes.critical_loads.push_back({buckling.eigenvalues(j),
                                     ClassifyEtaSymmetry(model.basis(), buckling.eigenvectors.col(j)),
                                     buckling.eigenvectors.col(j)});
+  }
+  const std::string violation = StripBoundViolation(model, load, modes);
+  if (!violation.empty()) {
+    modes.frequencies.clear();
+    modes.critical_loads.clear();
+    modes.message = violation;
+    return modes;
   }
   modes.success = true;
   modes.status = RunStatus::kCompleted;

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -104,6 +105,67 @@ TEST(FalseInstability, AWellConditionedPlateIsAcceptedWithinTheBounds) {
   const TrivialStateModes legendre = AtRest(1.0, Settings(RitzBasisKind::kLegendre, 16, 16, ParitySubspace::kAll));
   ASSERT_TRUE(legendre.success) << legendre.message;
   ExpectRefusedOrBounded(legendre, "legendre 16 x 16, c = 1");
+}
+
+// The sweep near the narrow-plate limit, where a basis may keep its
+// definiteness and still lose the lowest eigenvalue to the c^-4 width terms
+// (measured before the strip-bound check: 21.6, 13.7 and 4.9 with exit 0):
+// every accepted plate lies inside the bounds of the header to 1e-6 (the
+// check's slack), every refused one names plate.c and its value.
+TEST(FalseInstability, TheSweepNearTheNarrowLimitIsRefusedByPlateCOrBounded) {
+  struct Family {
+    RitzBasisKind kind;
+    std::vector<int> sizes;
+  };
+  for (const Family& family :
+       {Family{RitzBasisKind::kLegendre, {8, 16, 24}}, Family{RitzBasisKind::kEnriched, {8, 16, 24}},
+        Family{RitzBasisKind::kGraded, {12, 16, 24}}}) {
+    for (const int n : family.sizes) {
+      for (const double c : {2e-3, 3e-3, 5e-3, 7e-3, 1e-2}) {
+        const std::string what = ToString(family.kind) + " " + std::to_string(n) + ", c = " + std::to_string(c);
+        const TrivialStateModes modes = AtRest(c, Settings(family.kind, n, n, ParitySubspace::kAll));
+        if (!modes.success) {
+          EXPECT_EQ(modes.message.rfind("internal consistency failure", 0), 0u) << what << ": " << modes.message;
+          EXPECT_NE(modes.message.find("cannot represent this plate with this basis (plate.c = 0.0"), std::string::npos)
+              << what << ": " << modes.message;
+          continue;
+        }
+        const double first = modes.frequencies.front().varpi_squared;
+        EXPECT_GE(first, kStripVarpi1Squared * (1.0 - kNu * kNu) * (1.0 - 1e-6)) << what;
+        EXPECT_LE(first, kStripVarpi1Squared * (1.0 + 1e-6)) << what;
+      }
+    }
+  }
+}
+
+// The bound's message names every option that chose the basis: 24 x 24
+// legendre at c = 0.005 kept its definiteness and found varpi_1^2 = 4.9.
+TEST(FalseInstability, AnOutOfBoundsFrequencyNamesThePlateAndTheBasis) {
+  const TrivialStateModes modes = AtRest(5e-3, Settings(RitzBasisKind::kLegendre, 24, 24, ParitySubspace::kAll));
+  ASSERT_FALSE(modes.success);
+  EXPECT_EQ(modes.message.rfind("internal consistency failure: varpi_1^2 at zero load = ", 0), 0u) << modes.message;
+  EXPECT_NE(modes.message.find("lies outside [11.2498, 12.3624]"), std::string::npos) << modes.message;
+  EXPECT_NE(modes.message.find("double precision cannot represent this plate with this basis (plate.c = 0.005, "
+                               "ritz.basis legendre, ritz.nx = 24, ritz.ny = 24)"),
+            std::string::npos)
+      << modes.message;
+}
+
+// A translation's first critical load lies between the strip's bounds too
+// (docs/model.md 7: Greenhill's 7.837347 (1 - nu^2) and the strip's Ritz
+// value, 7.837347 at 12 functions): a sound plate is accepted inside them.
+TEST(FalseInstability, ATranslationsCriticalLoadIsAcceptedInsideTheStripBounds) {
+  PlateModelParameters parameters;
+  parameters.kind = SceneKind::kTranslation;
+  parameters.aspect_ratio = 0.05;
+  parameters.poisson_ratio = kNu;
+  const PlateModel model(parameters,
+                         MakePlateBasis(Settings(RitzBasisKind::kLegendre, 12, 8, ParitySubspace::kAll), parameters));
+  const TrivialStateModes modes = ComputeTrivialStateModes(model, 0.0, 1);
+  ASSERT_TRUE(modes.success) << modes.message;
+  ASSERT_FALSE(modes.critical_loads.empty());
+  EXPECT_GE(modes.critical_loads.front().load, 7.837347438943 * (1.0 - kNu * kNu));
+  EXPECT_LE(modes.critical_loads.front().load, 7.837347438943 * (1.0 + 1e-6));
 }
 
 }  // namespace
