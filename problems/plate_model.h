@@ -18,6 +18,22 @@ namespace platebif {
 inline constexpr double kMinPoissonRatio = -1.0;
 inline constexpr double kMaxPoissonRatio = 0.5;
 
+// The aspect ratios c = b / a a scene may have: kMinAspectRatio < c <
+// kMaxAspectRatio. K_b's width terms carry c^-2 and c^-4 (docs/model.md 3):
+// below 1e-4 they exceed the beam's terms by more than 1 / eps = 4.5e15, so no
+// basis that bends across the width keeps the lowest frequency (c^-4 overflows
+// at c = 1e-77); above 1e8 they fall below eps of the beam's, so the plate is
+// the strip (plate.model strip) to double precision, and beyond c = 1e77
+// their subnormal products make the assembly slow (measured: 19 s at c = 1e308).
+inline constexpr double kMinAspectRatio = 1e-4;
+inline constexpr double kMaxAspectRatio = 1e8;
+
+// The loads a scene or a load range may reach: |lambda| <= kLargestLoad (and
+// |r| for the hub). Beyond it K_T = K_b + lambda G overflows or keeps no digit
+// of K_b (its entries are O(1) to O(1e4), docs/model.md 3); no plate is
+// meaningful near it.
+inline constexpr double kLargestLoad = 1e100;
+
 // Dimensionless plate and motion of docs/model.md 3.
 struct PlateModelParameters {
   SceneKind kind = SceneKind::kTranslation;

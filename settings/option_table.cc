@@ -77,6 +77,17 @@ OptionTable MakeSceneOptionTable() {
                    "",
                    kPlateCaption};
   nu.symbol = "nu";
+  OptionSpec aspect_ratio = {"plate.c",
+                             OptionType::kReal,
+                             "",
+                             "aspect ratio c = b / a [-]",
+                             "",
+                             OptionCheck::kOpenRange,
+                             kMinAspectRatio,
+                             kMaxAspectRatio,
+                             "",
+                             kPlateCaption};
+  aspect_ratio.symbol = "c";
   return Finished({
       {"scene.kind", OptionType::kWord, ToString(defaults.scene.kind),
        "steady overall motion of the hub (docs/model.md 1): rest | translation | rotation", "", OptionCheck::kNone, 0.0,
@@ -92,7 +103,7 @@ OptionTable MakeSceneOptionTable() {
        "strip (W(xi) alone: cylindrical bending, the wide-plate limit; c and nu drop out); ritz.basis = paper "
        "implies strip",
        "", OptionCheck::kNone, 0.0, 0.0, "", kPlateCaption},
-      With(Positive("plate.c", "aspect ratio c = b / a [-]"), "",
+      With(aspect_ratio, "",
            "default " + Text(defaults.scene.model.aspect_ratio) + " (plate.b / plate.a for a physical plate)"),
       FiniteMotion("motion.A",
                    "hub acceleration A [m/s^2] along +x, root to tip (translation; needs a physical plate)"),

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "io/edit_distance.h"
+#include "io/report_format.h"
 #include "io/usage_error.h"
+#include "problems/plate_model.h"
 #include "settings/option_registration.h"
 #include "settings/option_table.h"
 #include "settings/option_values.h"
@@ -118,9 +120,17 @@ void CheckPhysicalMotionHasPlate(const po::variables_map& values, bool has_physi
   }
 }
 
-// |load| above this makes K_b + load G overflow or lose every digit of K_b
-// (its entries are O(1) to O(1e4)); no plate is meaningful near it.
-constexpr double kLargestLoad = 1e100;
+// c = b / a of a physical plate, named by the options the user gave (the
+// range of plate.c, problems/plate_model.h).
+void CheckAspectRatioOfPlate(const Scene& scene) {
+  const double c = scene.model.aspect_ratio;
+  if (c > kMinAspectRatio && c < kMaxAspectRatio) return;
+  throw UsageError("plate.b",
+                   "plate.a = " + FormatOptionValue(scene.length) + ", plate.b = " + FormatOptionValue(scene.width) +
+                       ": gives c = b / a = " + FormatOptionValue(c) + "; the aspect ratio must satisfy " +
+                       FormatShortest(kMinAspectRatio) + " < c < " + FormatShortest(kMaxAspectRatio) +
+                       " (beyond, double precision cannot represent the plate's width terms, docs/model.md 3)");
+}
 
 // The dimensionless load, named by the option the user gave.
 void CheckLoadRepresentable(double load, const std::string& name, const std::string& value, bool physical,
@@ -153,6 +163,7 @@ Scene BuildScene(const po::variables_map& values) {
     scene.youngs_modulus = *GivenOption<double>(values, "plate.E");
     scene.density = *GivenOption<double>(values, "plate.rho");
     scene.model.aspect_ratio = scene.width / scene.length;
+    CheckAspectRatioOfPlate(scene);
     const double rigidity = scene.FlexuralRigidity();
     if (!(std::isfinite(rigidity) && rigidity > 0.0)) {
       throw UsageError("plate.h", "plate.E = " + FormatOptionValue(scene.youngs_modulus) +

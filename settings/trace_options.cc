@@ -9,6 +9,7 @@
 
 #include "io/number_text.h"
 #include "io/usage_error.h"
+#include "problems/plate_model.h"
 #include "problems/plate_observables.h"
 #include "settings/option_registration.h"
 #include "settings/option_table.h"
@@ -55,6 +56,21 @@ void ReadUserLoads(const po::variables_map& values, const std::function<double(d
     settings->at.push_back(value);
     settings->at_lambda.push_back(lambda);
   }
+}
+
+// An end of the load range, named by the option the user set: its
+// dimensionless load within kLargestLoad (problems/plate_model.h), as the
+// scene's own load.
+void CheckRangeEndRepresentable(const std::string& name, double value, double lambda, bool physical,
+                                LoadParameter parameter) {
+  if (std::isfinite(lambda) && std::abs(lambda) <= kLargestLoad) return;
+  const bool translation = parameter == LoadParameter::kA || parameter == LoadParameter::kP;
+  const std::string symbol = translation ? "p" : "gamma2";
+  throw UsageError(name, name + " = " + FormatOptionValue(value) + ": " +
+                             (physical ? "gives " + symbol + " = " + FormatOptionValue(lambda) + "; " : "") +
+                             "the load range must satisfy |" + symbol + "| <= " + FormatOptionValue(kLargestLoad) +
+                             " (beyond, K_T = K_b + lambda G is not "
+                             "representable in double precision, docs/model.md 3)");
 }
 
 // The option's effective value in a message: as given or defaulted, else
@@ -170,11 +186,13 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
                                               ": gamma2 = Omega^2 a^4 rho h / D must be >= 0");
   }
   settings.lambda_from = to_lambda(settings.from);
+  CheckRangeEndRepresentable("continuation.from", settings.from, settings.lambda_from, physical, settings.parameter);
   if (const auto to = GivenOption<double>(values, "continuation.to")) {
     settings.to = *to;
     if (!std::isfinite(settings.to))
       throw UsageError("continuation.to", "continuation.to = " + FormatOptionValue(settings.to) + ": must be finite");
     settings.lambda_to = to_lambda(settings.to);
+    CheckRangeEndRepresentable("continuation.to", settings.to, settings.lambda_to, physical, settings.parameter);
   } else {
     settings.to_defaulted = true;
     settings.lambda_to = std::isfinite(first_critical_load) ? kRangeOverFirstCriticalLoad * first_critical_load

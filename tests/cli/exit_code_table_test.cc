@@ -66,7 +66,7 @@ TEST_F(ExitCodeTable, EveryRowOfTheDocumentedTableHoldsForOneCase) {
       {kExitFailure, {"", "trace " + strip + "--continuation.to 9 --out /proc/platebif_exit_code_table/out"}},
       {kExitBadInput, {"", "modes " + strip + "--plate.nu 0.7"}},
       // No discretization of so narrow a plate stays definite in double precision.
-      {kExitNumerical, {"", "modes --scene.kind rest --plate.c 1e-4"}},
+      {kExitNumerical, {"", "modes --scene.kind rest --plate.c 2e-4"}},
       {kExitInterrupted, {"PLATEBIF_TEST_SIGNAL_IN=poll", "modes " + strip}},
   };
   const std::set<int> documented = DocumentedCodes();

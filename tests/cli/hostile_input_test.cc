@@ -626,10 +626,10 @@ TEST_F(HostileSizes, AShapeGridOfSevenDigitsIsOutOfRangeNotMalformed) {
 }
 
 // A plate so narrow that no discretization stays definite in double
-// precision (c = 1e-4): refused as a numerical failure with the reason, never
+// precision (c = 2e-4): refused as a numerical failure with the reason, never
 // reported as an unstable plate at rest.
 TEST_F(HostileSizes, ANarrowPlateAtRestIsRefusedWithTheReasonNeverUnstable) {
-  const RunResult result = Run("modes --scene.kind rest --plate.c 1e-4");
+  const RunResult result = Run("modes --scene.kind rest --plate.c 2e-4");
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_EQ(result.err.rfind("platebif modes: numerical failure: no run of the refinement families succeeded; the "
                              "first, ",
