@@ -124,10 +124,15 @@ bool ParseConvergeRequest(int argc, char** argv, const CommandIo& io, ConvergeRe
     options.tolerance = *tolerance;
   }
   options.post_load_factor = parsed.values["load-factor"].as<double>();
+  // Above kLargestLoadFactor the buckled plate's deflection, ~ sqrt(F) thicknesses
+  // (docs/model.md 4), passes 1e3 and F p_c nears the loads double precision
+  // represents (problems/plate_model.h); measured: 1e6 converges in 10 s, 1e308
+  // overflowed the load.
+  constexpr double kLargestLoadFactor = 1e6;
   if (!(options.post_load_factor == 0.0 ||
-        (options.post_load_factor > 1.0 && std::isfinite(options.post_load_factor)))) {
+        (options.post_load_factor > 1.0 && options.post_load_factor <= kLargestLoadFactor))) {
     throw UsageError("--load-factor " + FormatOptionValue(options.post_load_factor) +
-                     ": must be 0 (no post-buckled state) or finite and > 1");
+                     ": must be 0 (no post-buckled state) or 1 < F <= " + FormatOptionValue(kLargestLoadFactor));
   }
   request->plot_directory = OptionOr<std::string>(parsed.values, "plot", "");
   return true;

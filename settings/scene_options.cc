@@ -133,11 +133,17 @@ void CheckAspectRatioOfPlate(const Scene& scene) {
 }
 
 // The dimensionless load, named by the option the user gave.
-void CheckLoadRepresentable(double load, const std::string& name, const std::string& value, bool physical,
+void CheckLoadRepresentable(const Scene& scene, const std::string& name, const std::string& value, bool physical,
                             const std::string& dimensionless_name) {
+  const double load = scene.load;
   if (std::isfinite(load) && std::abs(load) <= kLargestLoad) return;
+  // A physical load's p or gamma2 is a ratio of the plate's values too: name them.
+  const std::string plate =
+      " with plate.a = " + FormatOptionValue(scene.length) + ", plate.h = " + FormatOptionValue(scene.thickness) +
+      ", plate.E = " + FormatOptionValue(scene.youngs_modulus) + ", plate.rho = " + FormatOptionValue(scene.density);
   Fail(name, value,
-       (physical ? "gives " + dimensionless_name.substr(7) + " = " + FormatOptionValue(load) + "; " : std::string()) +
+       (physical ? "gives " + dimensionless_name.substr(7) + " = " + FormatOptionValue(load) + plate + "; "
+                 : std::string()) +
            "the dimensionless load must satisfy |" + dimensionless_name.substr(7) + "| <= 1e100 (beyond, K_T = K_b + " +
            dimensionless_name.substr(7) + " G is not representable in double precision)");
 }
@@ -200,7 +206,7 @@ Scene BuildScene(const po::variables_map& values) {
     const std::optional<double> physical = GivenOption<double>(values, physical_name);
     scene.load = physical ? scene.DimensionlessLoad(*physical)
                           : GivenOption<double>(values, dimensionless_name).value_or(scene.load);
-    CheckLoadRepresentable(scene.load, physical ? physical_name : dimensionless_name,
+    CheckLoadRepresentable(scene, physical ? physical_name : dimensionless_name,
                            physical ? FormatOptionValue(*physical) : FormatOptionValue(scene.load),
                            physical.has_value(), dimensionless_name);
     const double r = scene.model.hub_radius_ratio;

@@ -186,7 +186,7 @@ TEST_F(ConvergeCli, RejectsBadInput) {
   const std::string scene = Scene("paper_translation.ini");
   ExpectUsageError("converge " + scene + " --tol 0", "platebif converge: --tol 0: must satisfy 1e-13 <= tol <= 0.1");
   ExpectUsageError("converge " + scene + " --load-factor 0.5",
-                   "platebif converge: --load-factor 0.5: must be 0 (no post-buckled state) or finite and > 1");
+                   "platebif converge: --load-factor 0.5: must be 0 (no post-buckled state) or 1 < F <= 1e+06");
   ExpectUsageError("converge " + scene + " --ritz.basis paper --ritz.nx 1",
                    "platebif converge: ritz.basis = paper: has one function, nothing to converge; use ritz.basis = "
                    "legendre");
