@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -623,6 +624,105 @@ TEST_F(HostileSizes, AShapeGridOfSevenDigitsIsOutOfRangeNotMalformed) {
   EXPECT_EQ(result.err,
             "platebif trace: output.grid = 1000000,1000000: NX and NY must be integers with 2 <= NX, NY <= 1001\n");
   EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+// Extreme values of the scene's and the continuation's options, each given
+// on the command line or in a scene file (SCENE below is replaced by the file,
+// whose text is `scene`): refused before the work (well under the 20 s such a
+// value ran for, and before anything is written) with exit 2 and a message
+// naming the option, the value and the allowed range. The ranges come from
+// problems/plate_model.h (kMinAspectRatio, kMaxAspectRatio, kLargestLoad) and
+// cli/converge_command.cc (the load factor's).
+TEST_F(HostileSizes, ExtremeValuesAreRefusedAtOnceNamingTheOptionAndTheRange) {
+  struct Case {
+    std::string arguments, scene, message;
+  };
+  const std::string aspect = ": must satisfy 1e-04 < c < 1e+08\n";
+  // A physical plate: the paper's panel with one value changed.
+  const auto physical = [](const std::string& a, const std::string& b, const std::string& E) {
+    return "--plate.a " + a + " --plate.b " + b + " --plate.h 0.005 --plate.E " + E + " --plate.rho 2700 ";
+  };
+  const std::string plate = physical("1", "0.5", "7e10");
+  const std::string width =
+      "the aspect ratio must satisfy 1e-04 < c < 1e+08 (beyond, double precision cannot "
+      "represent the plate's width terms, docs/model.md 3)\n";
+  const std::string range =
+      "the load range must satisfy |p| <= 1e+100 (beyond, K_T = K_b + lambda G is not "
+      "representable in double precision, docs/model.md 3)\n";
+  const std::string out = " --out '" + Path("out") + "'";
+  const std::vector<Case> cases = {
+      {"modes --scene.kind translation --plate.c 1e-308", "", "platebif modes: plate.c = 1e-308" + aspect},
+      {"modes --scene.kind translation --plate.c 1e308", "", "platebif modes: plate.c = 1e+308" + aspect},
+      {"modes --scene.kind translation --plate.c 4.9e-324", "", "platebif modes: plate.c = 5e-324" + aspect},
+      {"modes --scene.kind translation --plate.c -0", "", "platebif modes: plate.c = -0" + aspect},
+      {"modes --scene.kind translation --plate.c -1e308", "", "platebif modes: plate.c = -1e+308" + aspect},
+      {"modes --scene SCENE", "[scene]\nkind = rest\n[plate]\nc = 1e308\n",
+       "platebif modes: scene file SCENE, line 4: plate.c = 1e+308" + aspect},
+      {"trace --scene.kind translation --plate.c 1e308" + out, "", "platebif trace: plate.c = 1e+308" + aspect},
+      {"converge --scene.kind translation --plate.c 1e-308", "", "platebif converge: plate.c = 1e-308" + aspect},
+      {"locus --scene.kind translation --plate.c 1e-308 --vary nu --from 0 --to 0.3" + out, "",
+       "platebif locus: plate.c = 1e-308" + aspect},
+      {"modes --scene.kind translation " + physical("1", "1e-308", "7e10"), "",
+       "platebif modes: plate.a = 1, plate.b = 1e-308: gives c = b / a = 1e-308; " + width},
+      {"modes --scene.kind translation " + physical("4.9e-324", "0.5", "7e10"), "",
+       "platebif modes: plate.a = 5e-324, plate.b = 0.5: gives c = b / a = inf; " + width},
+      {"modes --scene.kind translation " + physical("1e308", "0.5", "7e10"), "",
+       "platebif modes: plate.a = 1e+308, plate.b = 0.5: gives c = b / a = 5e-309; " + width},
+      {"modes --scene.kind translation " + physical("1", "0.5", "1e-308") + "--motion.A 200", "",
+       "platebif modes: motion.A = 200: gives p = inf with plate.a = 1, plate.h = 0.005, plate.E = 1e-308, "
+       "plate.rho = 2700; the dimensionless load must satisfy |p| <= 1e100 (beyond, K_T = K_b + p G is not "
+       "representable in double precision)\n"},
+      {"trace --scene.kind translation --continuation.to 1e308" + out, "",
+       "platebif trace: continuation.to = 1e+308: " + range},
+      {"trace --scene.kind translation --continuation.from -1e308 --continuation.to 1" + out, "",
+       "platebif trace: continuation.from = -1e+308: " + range},
+      {"trace --scene SCENE" + out, "[scene]\nkind = translation\n[continuation]\nto = 1e308\n",
+       "platebif trace: scene file SCENE, line 4: continuation.to = 1e+308: " + range},
+      {"trace --scene.kind translation " + plate + "--continuation.parameter A --continuation.to 1e308" + out, "",
+       "platebif trace: continuation.to = 1e+308: gives p = 1.6848e+306; " + range},
+      {"trace --scene.kind rotation --continuation.to 1e308" + out, "",
+       "platebif trace: continuation.to = 1e+308: the load range must satisfy |gamma2| <= 1e+100 (beyond, K_T = "
+       "K_b + lambda G is not representable in double precision, docs/model.md 3)\n"},
+      {"converge --scene.kind translation --load-factor 1e308", "",
+       "platebif converge: --load-factor 1e+308: must be 0 (no post-buckled state) or 1 < F <= 1e+06\n"},
+  };
+  const std::string scene = Path("extreme.ini");
+  const auto with_scene = [&scene](std::string text) {
+    for (size_t at = text.find("SCENE"); at != std::string::npos; at = text.find("SCENE", at + scene.size())) {
+      text.replace(at, 5, scene);
+    }
+    return text;
+  };
+  for (const Case& c : cases) {
+    if (!c.scene.empty()) std::ofstream(scene) << c.scene;
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult result = Run(with_scene(c.arguments));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(result.exit_code, 2) << c.arguments << "\n" << result.err;
+    EXPECT_EQ(result.err, with_scene(c.message)) << c.arguments;
+    EXPECT_EQ(result.out, "") << c.arguments;
+    EXPECT_LT(seconds, 5.0) << c.arguments << ": refused only after the work";
+    EXPECT_FALSE(fs::exists(Path("out"))) << c.arguments;
+  }
+}
+
+// A plate just above the narrow limit whose basis keeps its definiteness but
+// loses the lowest eigenvalue (16 x 16 enriched at c = 0.002: varpi_1^2 =
+// 13.7 against the strip's bounds [11.2498, 12.3624], docs/model.md 7): trace
+// and modes refuse it as an internal consistency failure naming plate.c and
+// the basis, never a diagram or a frequency with exit 0.
+TEST_F(HostileSizes, APlateNearTheNarrowLimitOutsideTheStripBoundsIsRefusedByTraceAndModes) {
+  const std::string basis = "--plate.c 2e-3 --ritz.basis enriched --ritz.nx 16 --ritz.ny 16";
+  for (const std::string& command : {"trace --scene.kind translation " + basis + " --out '" + Path("out") + "'",
+                                     "modes --scene.kind rest " + basis}) {
+    const RunResult result = Run(command);
+    EXPECT_EQ(result.exit_code, 3) << command << "\n" << result.err;
+    EXPECT_NE(result.err.find("internal consistency failure: varpi_1^2"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("(plate.c = 0.002, ritz.basis enriched, ritz.nx = 16, ritz.ny = 16)"), std::string::npos)
+        << result.err;
+    EXPECT_EQ(result.out, "") << command;
+    EXPECT_FALSE(fs::exists(Path("out"))) << command;
+  }
 }
 
 // A plate so narrow that no discretization stays definite in double
