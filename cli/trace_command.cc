@@ -683,7 +683,8 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   settings.builder.continuation.newton.interrupt_requested = InterruptSignal::PendingPollIn("newton");
   // And inside each point's eigensolves.
   settings.builder.continuation.stability_interrupt_requested = InterruptSignal::PendingPollIn("stability");
-  const PlateSystem system(model);
+  // And inside each Jacobian's assembly (seconds per Newton step at n = 784).
+  const PlateSystem system(model, InterruptSignal::PendingPollIn("assembly"));
   ProgressReporter progress(io.err, ProgressOptions(request.setup.scene, request.quiet, request.verbose, io));
   if (progress.Active()) {
     settings.builder.continuation.on_step = [&progress](const StepReport& step) { progress.OnStep(step); };

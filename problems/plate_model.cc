@@ -208,11 +208,11 @@ Eigen::MatrixXd PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, 
   return hessian;
 }
 
-void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda, Eigen::Ref<Eigen::MatrixXd> hessian,
-                         Workspace* workspace) const {
+bool PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda, Eigen::Ref<Eigen::MatrixXd> hessian,
+                         Workspace* workspace, const InterruptPoll& interrupt_requested) const {
   hessian = bending_matrix_ + lambda * load_matrix_;
   // The quartic's Hessian vanishes at W = 0: the trivial branch pays only O(n^2).
-  if (q.cwiseAbs().maxCoeff() == 0.0) return;
+  if (q.cwiseAbs().maxCoeff() == 0.0) return true;
   const TensorGridTables& grid = Quartic().tables;
   const bool has_eta_derivatives = Quartic().has_eta_derivatives;
   const Eigen::VectorXd& w_xi = workspace->w_xi;
@@ -237,9 +237,9 @@ void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lamb
   if (!has_eta_derivatives) {
     stacked.resize(nq, Size());
     stacked.noalias() = (std::sqrt(18.0) * w.sqrt() * w_xi.array()).matrix().asDiagonal() * grid.d_x;
-    workspace->rank_update.Apply(stacked, hessian);
+    if (!workspace->rank_update.Apply(stacked, hessian, interrupt_requested)) return false;
     hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
-    return;
+    return true;
   }
   const Eigen::ArrayXd u_eta = inverse_c2 * w_eta.array();
   const Eigen::ArrayXd s11 = w * (12.0 * w_xi.array().square() + 6.0 * a.array());
@@ -255,8 +255,9 @@ void PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lamb
   first.noalias() = r11.matrix().asDiagonal() * grid.d_x;
   first.noalias() += r21.matrix().asDiagonal() * grid.d_y;
   stacked.bottomRows(nq).noalias() = r22.matrix().asDiagonal() * grid.d_y;
-  workspace->rank_update.Apply(stacked, hessian);
+  if (!workspace->rank_update.Apply(stacked, hessian, interrupt_requested)) return false;
   hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
+  return true;
 }
 
 Eigen::VectorXd PlateModel::LoadDerivative(const Eigen::Ref<const Eigen::VectorXd>& q) const {

@@ -108,8 +108,11 @@ class PlateModel {
                 Workspace* workspace) const;
   // K_T = d^2 PiBar / dq^2 (symmetric).
   Eigen::MatrixXd Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda) const;
-  void Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda, Eigen::Ref<Eigen::MatrixXd> hessian,
-               Workspace* workspace) const;
+  // interrupt_requested, if given, is polled between the quartic's rank-update
+  // blocks (core/linalg/symmetric_rank_update.h: ~0.03 s each at n = 784):
+  // false when it said stop, the hessian then partial.
+  bool Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lambda, Eigen::Ref<Eigen::MatrixXd> hessian,
+               Workspace* workspace, const InterruptPoll& interrupt_requested = {}) const;
   // dF/dlambda = G q.
   Eigen::VectorXd LoadDerivative(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 

@@ -1,8 +1,12 @@
 #include "problems/plate_system.h"
 
+#include <limits>
+#include <utility>
+
 namespace platebif {
 
-PlateSystem::PlateSystem(const PlateModel& model) : model_(model) {
+PlateSystem::PlateSystem(const PlateModel& model, InterruptPoll assembly_interrupt)
+    : model_(model), assembly_interrupt_(std::move(assembly_interrupt)) {
   symmetries_.push_back({"w->-w", -Eigen::VectorXd::Ones(model_.Size())});
   const Eigen::VectorXd eta_signs = model_.EtaReflectionSigns();
   // Only a basis with both parities has a non-trivial eta reflection.
@@ -21,7 +25,9 @@ void PlateSystem::Residual(const Eigen::Ref<const Eigen::VectorXd>& x, double la
 
 void PlateSystem::Jacobian(const Eigen::Ref<const Eigen::VectorXd>& x, double lambda,
                            Eigen::Ref<Eigen::MatrixXd> jacobian) const {
-  model_.Hessian(x, lambda, jacobian, &workspace_);
+  if (!model_.Hessian(x, lambda, jacobian, &workspace_, assembly_interrupt_)) {
+    jacobian.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
 }
 
 void PlateSystem::ParameterDerivative(const Eigen::Ref<const Eigen::VectorXd>& x, double /*lambda*/,

@@ -15,8 +15,12 @@ namespace platebif {
 // the basis has both parities, eta -> 1 - eta and their composite.
 class PlateSystem final : public ParameterizedSystem {
  public:
-  // The model must outlive the system.
-  explicit PlateSystem(const PlateModel& model);
+  // The model must outlive the system. assembly_interrupt, if given, is
+  // polled inside each Jacobian's assembly (PlateModel::Hessian); a Jacobian
+  // it stopped is all NaN, which every caller's finiteness check refuses (the
+  // corrector's, the eigensolves'), and the caller's own poll of the same flag
+  // then ends its work interrupted.
+  explicit PlateSystem(const PlateModel& model, InterruptPoll assembly_interrupt = {});
 
   int Dimension() const override { return model_.Size(); }
   void Residual(const Eigen::Ref<const Eigen::VectorXd>& x, double lambda,
@@ -34,6 +38,7 @@ class PlateSystem final : public ParameterizedSystem {
 
  private:
   const PlateModel& model_;
+  InterruptPoll assembly_interrupt_;
   std::vector<Symmetry> symmetries_;
   // The model's scratch, kept between evaluations so that a step allocates no
   // large temporaries (PlateModel::Workspace); one evaluation at a time per system.

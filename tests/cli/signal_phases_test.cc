@@ -223,6 +223,22 @@ TEST_F(SignalPhases, TraceStopsInsideAPointsEigensolve) {
   }
 }
 
+// The seam "assembly" signals at the first poll inside a Jacobian's assembly
+// (the quartic's rank update, PlateModel::Hessian; the trivial branch has
+// none, so it is the first step off it): the assembly stops, the corrector
+// refuses its NaN Jacobian and stops at its next poll, and the run ends
+// interrupted, not with a convergence failure. Without the poll the seam never
+// fires and the trace ends completed with exit 0.
+TEST_F(SignalPhases, TraceStopsInsideAJacobiansAssembly) {
+  const RunResult result = RunSignalledIn("assembly", "trace --scene '" + Strip() + "' --out '" + Path("out") + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("failed"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("not converged"), std::string::npos) << summary;
+  EXPECT_NE(result.err.find("platebif trace: interrupted by SIGTERM: the "), std::string::npos) << result.err;
+}
+
 // SIGTERM during the continuation at n = 784 (ritz 28 x 28, the size where a
 // Hessian takes 0.3 s and a row's mode characters 0.23 s): the partial
 // diagram is written without the characters (NaN, said in summary.json) and

@@ -1,7 +1,9 @@
 #include "problems/plate_model.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <string>
@@ -431,6 +433,51 @@ TEST(PlateModel, SymmetricSubspaceGivesTheFirstCriticalLoadAtLowerSize) {
   EXPECT_EQ(modes.critical_loads.front().symmetry, ModeSymmetry::kSymmetric)
       << "expected the first buckling mode symmetric about eta = 1/2, got "
       << ToString(modes.critical_loads.front().symmetry);
+}
+
+}  // namespace
+}  // namespace platebif
+
+namespace platebif {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The assembly polls between the quartic's rank-update blocks: at n = 784
+// (legendre 28 x 28, a Hessian of about 0.3 s) a poll that never says stop
+// leaves the Hessian the same bit for bit (its cost is printed: the A/B of
+// one run), and a stop requested a quarter of the way through returns within
+// a quarter of a full assembly and 0.1 s (without the poll it would return
+// only at the end, three quarters later).
+TEST(PlateModel, TheHessiansAssemblyStopsSoonAfterAStopRequest) {
+  const PlateModel model = MakeModel(SceneKind::kTranslation, 1.0, 0.3, 0.0, RitzBasisKind::kLegendre, 28, 28);
+  ASSERT_EQ(model.Size(), 784);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-0.1, 0.1);
+  Eigen::VectorXd q(model.Size());
+  for (int k = 0; k < q.size(); ++k) q(k) = uniform(random);
+  PlateModel::Workspace workspace;
+  Eigen::MatrixXd plain(model.Size(), model.Size()), polled(model.Size(), model.Size());
+  ASSERT_TRUE(model.Hessian(q, 2.0, plain, &workspace));  // tabulates the quartic's grid
+  auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(model.Hessian(q, 2.0, plain, &workspace));
+  const double full = SecondsSince(start);
+  int polls = 0;
+  start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(model.Hessian(q, 2.0, polled, &workspace, [&polls] { return ++polls < 0; }));
+  const double with_polls = SecondsSince(start);
+  EXPECT_EQ((plain - polled).cwiseAbs().maxCoeff(), 0.0) << "the polled sum is the same bit for bit";
+  EXPECT_GE(polls, 10) << "a poll per block";
+  std::cout << "n = 784 Hessian: " << full << " s plain, " << with_polls << " s with " << polls << " polls (ratio "
+            << with_polls / full << ")\n";
+  const double stop_after = full / 4.0;
+  start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(model.Hessian(q, 2.0, polled, &workspace, [&] { return SecondsSince(start) > stop_after; }));
+  const double delay = SecondsSince(start) - stop_after;
+  EXPECT_LT(delay, full / 4.0) << "full assembly " << full << " s";
+  EXPECT_LT(delay, 0.1);
 }
 
 }  // namespace
