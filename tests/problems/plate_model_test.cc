@@ -469,7 +469,7 @@ TEST(PlateModel, TheHessiansAssemblyStopsSoonAfterAStopRequest) {
   ASSERT_TRUE(model.Hessian(q, 2.0, polled, &workspace, [&polls] { return ++polls < 0; }));
   const double with_polls = SecondsSince(start);
   EXPECT_EQ((plain - polled).cwiseAbs().maxCoeff(), 0.0) << "the polled sum is the same bit for bit";
-  EXPECT_GE(polls, 10) << "a poll per block";
+  EXPECT_GE(polls, 4) << "a poll per block: at least four, so a stop waits for a quarter at most";
   std::cout << "n = 784 Hessian: " << full << " s plain, " << with_polls << " s with " << polls << " polls (ratio "
             << with_polls / full << ")\n";
   const double stop_after = full / 4.0;

@@ -134,7 +134,9 @@ TEST(SceneFile, OutOfRangeValuesNameTheOptionValueAndRule) {
   EXPECT_EQ(ErrorOf("[plate]\nE = 0\n"), "plate.E = 0: must be finite and > 0");
   EXPECT_EQ(ErrorOf("[plate]\nrho = nan\n"), "plate.rho = nan: must be finite and > 0");
   EXPECT_EQ(ErrorOf("[plate]\nh = inf\n"), "plate.h = inf: must be finite and > 0");
-  EXPECT_EQ(ErrorOf("[plate]\nc = 0\n"), "plate.c = 0: must be finite and > 0");
+  // plate.c's range: kMinAspectRatio < c < kMaxAspectRatio (problems/plate_model.h).
+  EXPECT_EQ(ErrorOf("[plate]\nc = 0\n"), "plate.c = 0: must satisfy 1e-04 < c < 1e+08");
+  EXPECT_EQ(ErrorOf("[plate]\nc = 1e308\n"), "plate.c = 1e+308: must satisfy 1e-04 < c < 1e+08");
   EXPECT_EQ(ErrorOf("[scene]\nkind = rotation\n[motion]\nr = inf\n"), "motion.r = inf: must be finite");
   EXPECT_EQ(ErrorOf(std::string("[scene]\nkind = rotation\n") + kPanel + "[motion]\nR = inf\n"),
             "motion.R = inf: must be finite");
