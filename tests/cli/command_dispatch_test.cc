@@ -86,7 +86,7 @@ TEST(CommandDispatch, InProcessTraceReportsOnItsOwnStreamAndFindsGreenhillsPitch
 TEST(CommandDispatch, BadInputIsItsMessageAndExitTwoNotAnException) {
   const CommandOutput result = RunInProcess({"modes", "--scene.kind", "translation", "--plate.c", "-1"});
   EXPECT_EQ(result.code, 2);
-  EXPECT_EQ(result.err, "platebif modes: plate.c = -1: must be finite and > 0\n");
+  EXPECT_EQ(result.err, "platebif modes: plate.c = -1: must satisfy 1e-04 < c < 1e+08\n");
   EXPECT_EQ(result.out, "");
   const CommandOutput unknown = RunInProcess({"mode"});
   EXPECT_EQ(unknown.code, 2);

@@ -153,7 +153,7 @@ TEST_F(SceneFileErrors, OutOfRangeValuesNameFileLineAndRule) {
       {"modes", "[plate]\nrho = 0\n", "line 2: plate.rho = 0: must be finite and > 0"},
       {"modes", "[plate]\nnu = 0.5\n", "line 2: plate.nu = 0.5: " + kNuRule},
       {"modes", "[plate]\nnu = -1\n", "line 2: plate.nu = -1: " + kNuRule},
-      {"modes", "[plate]\nc = 0\n", "line 2: plate.c = 0: must be finite and > 0"},
+      {"modes", "[plate]\nc = 0\n", "line 2: plate.c = 0: must satisfy 1e-04 < c < 1e+08"},
       {"modes", rotation + "[motion]\ngamma2 = -1\n",
        "line 4: motion.gamma2 = -1: " + FindOption(SceneOptionTable(), "motion.gamma2").rule},
       {"modes", "[ritz]\nnx = 0\n", "line 2: ritz.nx = 0: " + kRitzSizeRule.Rule("nx")},
