@@ -140,9 +140,9 @@ void BM_QuarticHessianAssembly(benchmark::State& state) {
   const Eigen::VectorXd q = bench::SeededState(model.Size());
   Eigen::MatrixXd hessian(model.Size(), model.Size());
   PlateModel::Workspace workspace;
-  model.Hessian(q, 4.0, hessian, &workspace, assembly);  // tables and workspace built outside the timing
+  model.Hessian(q, 4.0, hessian, &workspace, {}, assembly);  // tables and workspace built outside the timing
   for (auto _ : state) {
-    model.Hessian(q, 4.0, hessian, &workspace, assembly);
+    model.Hessian(q, 4.0, hessian, &workspace, {}, assembly);
     benchmark::DoNotOptimize(hessian.data());
     benchmark::ClobberMemory();
   }

@@ -67,7 +67,7 @@ Eigen::MatrixXd QuarticHessian(const PlateModel& model, const Eigen::VectorXd& q
                                PlateModel::QuarticAssembly assembly) {
   Eigen::MatrixXd hessian(model.Size(), model.Size());
   PlateModel::Workspace workspace;
-  model.Hessian(q, lambda, hessian, &workspace, assembly);
+  model.Hessian(q, lambda, hessian, &workspace, {}, assembly);
   return hessian - (model.BendingMatrix() + lambda * model.LoadMatrix());
 }
 
@@ -195,7 +195,7 @@ TEST(SumFactorizedQuartic, NewtonOnTheBuckledPlateIsUnaffected) {
     for (; k < 30; ++k) {
       model.Gradient(q, lambda, residual, &workspace);
       if (residual.norm() <= 1e-12 * model.BendingMatrix().norm() * q.norm()) break;
-      model.Hessian(q, lambda, hessian, &workspace, assembly);
+      model.Hessian(q, lambda, hessian, &workspace, {}, assembly);
       q -= hessian.ldlt().solve(residual);
     }
     solutions.push_back(q);
