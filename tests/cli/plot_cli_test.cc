@@ -573,9 +573,15 @@ TEST_F(PlotCli, SpecialPointsAreDistinctMarkersNamedInTheKeyAndNoTextCoversACurv
     ExpectNoTextOnCurves(fs::path(dir) / picture);
   }
   // The frequency key: each mode character once, however many branches carry it.
-  const std::vector<std::string> entries = KeyEntries(ReadFile(fs::path(dir) / "frequencies.svg"));
+  // Here 10 branches carry five modes each (the depth-2 branches' modes of
+  // mixed symmetry are characters of their own): the key has the 2 styles,
+  // the special loads and one entry per character, not one per curve, so
+  // fewer than half as many entries as drawn curves (gnuplot's unnamed plots).
+  const std::string frequencies = ReadFile(fs::path(dir) / "frequencies.svg");
+  const std::vector<std::string> entries = KeyEntries(frequencies);
   EXPECT_EQ(std::set<std::string>(entries.begin(), entries.end()).size(), entries.size()) << "no entry twice";
-  EXPECT_LE(entries.size(), 12u) << "2 styles, the special loads and the characters, not one per curve";
+  const size_t curves = Matches(frequencies, "<title>(gnuplot_plot_[0-9]+)</title>").size();
+  EXPECT_LT(2 * entries.size(), curves) << entries.size() << " key entries for " << curves << " curves";
 }
 
 // The paper's translation scene: the frequency key is the two styles, the

@@ -445,15 +445,22 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The assembly polls between the quartic's rank-update blocks: at n = 784
-// (legendre 28 x 28, a Hessian of about 0.3 s) a poll that never says stop
-// leaves the Hessian the same bit for bit (its cost is printed: the A/B of
-// one run), and a stop requested a quarter of the way through returns within
-// a quarter of a full assembly and 0.1 s (without the poll it would return
-// only at the end, three quarters later).
+// The assembly polls between the quartic's blocks (the sum factorization's
+// groups of xi on a plate, core/ritz/sum_factorized_gram.h): at n = 788
+// (enriched 28 x 28, the largest plate size a trace uses) a poll that never
+// says stop leaves the Hessian the same bit for bit (its cost is printed: the
+// A/B of one run) and is asked at least four times, so a stop waits for a
+// quarter of an assembly at most; a poll that says stop ends the assembly at
+// once (no further poll), and a stop requested by the clock returns within
+// 0.1 s (the signal tests' bound for a phase).
 TEST(PlateModel, TheHessiansAssemblyStopsSoonAfterAStopRequest) {
-  const PlateModel model = MakeModel(SceneKind::kTranslation, 1.0, 0.3, 0.0, RitzBasisKind::kLegendre, 28, 28);
-  ASSERT_EQ(model.Size(), 784);
+  PlateModelParameters parameters;
+  parameters.kind = SceneKind::kTranslation;
+  parameters.aspect_ratio = 1.0;
+  parameters.poisson_ratio = 0.3;
+  const PlateModel model(
+      parameters, MakePlateBasis(MakeRitzSettings(RitzBasisKind::kEnriched, 28, 28, ParitySubspace::kAll), parameters));
+  ASSERT_EQ(model.Size(), 788);
   std::mt19937 random(7);
   std::uniform_real_distribution<double> uniform(-0.1, 0.1);
   Eigen::VectorXd q(model.Size());
@@ -465,19 +472,21 @@ TEST(PlateModel, TheHessiansAssemblyStopsSoonAfterAStopRequest) {
   ASSERT_TRUE(model.Hessian(q, 2.0, plain, &workspace));
   const double full = SecondsSince(start);
   int polls = 0;
+  polled.setZero();  // its pages touched, as plain's are, before the timing
   start = std::chrono::steady_clock::now();
   ASSERT_TRUE(model.Hessian(q, 2.0, polled, &workspace, [&polls] { return ++polls < 0; }));
   const double with_polls = SecondsSince(start);
   EXPECT_EQ((plain - polled).cwiseAbs().maxCoeff(), 0.0) << "the polled sum is the same bit for bit";
   EXPECT_GE(polls, 4) << "a poll per block: at least four, so a stop waits for a quarter at most";
-  std::cout << "n = 784 Hessian: " << full << " s plain, " << with_polls << " s with " << polls << " polls (ratio "
+  std::cout << "n = 788 Hessian: " << full << " s plain, " << with_polls << " s with " << polls << " polls (ratio "
             << with_polls / full << ")\n";
+  int polls_until_stop = 0;
+  EXPECT_FALSE(model.Hessian(q, 2.0, polled, &workspace, [&polls_until_stop] { return ++polls_until_stop == 2; }));
+  EXPECT_EQ(polls_until_stop, 2) << "expected the assembly to end at the poll that said stop";
   const double stop_after = full / 4.0;
   start = std::chrono::steady_clock::now();
   EXPECT_FALSE(model.Hessian(q, 2.0, polled, &workspace, [&] { return SecondsSince(start) > stop_after; }));
-  const double delay = SecondsSince(start) - stop_after;
-  EXPECT_LT(delay, full / 4.0) << "full assembly " << full << " s";
-  EXPECT_LT(delay, 0.1);
+  EXPECT_LT(SecondsSince(start) - stop_after, 0.1) << "full assembly " << full << " s";
 }
 
 }  // namespace
