@@ -1,6 +1,6 @@
 # Layer cli: the platebif command: subcommands, reports, progress, signals.
 # May include: io, core, continuation, problems, settings, studies, output, cli (cmake/CheckLayers.cmake); links the layers it uses.
-platebif_add_layer(platebif_cli
+platebif_add_layer(platebif_cli PRECOMPILED options
   SOURCES
     command_dispatch.cc
     command_io.cc

@@ -1,6 +1,6 @@
 # Layer continuation: pseudo-arclength continuation, branch switching, special points, eigenvalue loci.
 # May include: io, core, continuation (cmake/CheckLayers.cmake); links the layers it uses.
-platebif_add_layer(platebif_continuation
+platebif_add_layer(platebif_continuation PRECOMPILED numerics
   SOURCES
     arclength_corrector.cc
     bifurcation_diagram.cc

@@ -1,6 +1,6 @@
 # Layer core: numerics: dense linear algebra (linalg/), Ritz bases and quadrature (ritz/), Newton solves (newton/).
 # May include: io, core (cmake/CheckLayers.cmake); links the layers it uses.
-platebif_add_layer(platebif_core
+platebif_add_layer(platebif_core PRECOMPILED numerics
   SOURCES
     linalg/bunch_kaufman.cc
     linalg/generalized_eigen.cc

@@ -1,6 +1,6 @@
 # Layer output: diagram and shape files, their readers, plot scripts.
 # May include: io, core, continuation, problems, settings, studies, output (cmake/CheckLayers.cmake); links the layers it uses.
-platebif_add_layer(platebif_output
+platebif_add_layer(platebif_output PRECOMPILED options
   SOURCES
     diagram_files.cc
     locus_plot_script.cc

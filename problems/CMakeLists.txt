@@ -1,6 +1,6 @@
 # Layer problems: the plate model on a moving hub (docs/model.md): bases, energies, systems, modes, shapes.
 # May include: io, core, continuation, problems (cmake/CheckLayers.cmake); links the layers it uses.
-platebif_add_layer(platebif_problems
+platebif_add_layer(platebif_problems PRECOMPILED numerics
   SOURCES
     corner_enrichment.cc
     plate_basis.cc

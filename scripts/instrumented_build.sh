@@ -18,7 +18,7 @@ launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$BUILD_DIR" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DPLATEBIF_SANITIZE=address,undefined -DPLATEBIF_FUZZ=ON \
-      -DPLATEBIF_BUILD_BENCH=OFF -DPLATEBIF_NATIVE=OFF "${launcher[@]}" >/dev/null
+      -DPLATEBIF_BUILD_BENCH=OFF -DPLATEBIF_NATIVE=OFF -DPLATEBIF_PCH=OFF "${launcher[@]}" >/dev/null
 if [ "$#" -gt 0 ]; then
   cmake --build "$BUILD_DIR" -j"$(nproc)" --target "$@"
 else

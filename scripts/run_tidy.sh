@@ -37,12 +37,32 @@ if [ ${#missing[@]} -gt 0 ]; then
   printf '  %s\n' "${missing[@]}" >&2
 fi
 log=${TIDY_LOG:-$(mktemp)}
-[ -n "${TIDY_LOG:-}" ] || trap 'rm -f "$log"' EXIT
+# The database without the precompiled header (cmake/PlatebifLayers.cmake,
+# PLATEBIF_PCH): clang cannot read GCC's, and each file is checked with the
+# includes it names itself.
+database_dir=$(mktemp -d)
+if [ -n "${TIDY_LOG:-}" ]; then
+  trap 'rm -rf "$database_dir"' EXIT
+else
+  trap 'rm -rf "$log" "$database_dir"' EXIT
+fi
+python3 -c 'import json, shlex, sys
+entries = json.load(open(sys.argv[1]))
+for entry in entries:
+    words = shlex.split(entry.pop("command")) if "command" in entry else entry.pop("arguments")
+    kept = []
+    for word in words:
+        if kept and kept[-1] == "-include" and word.endswith("cmake_pch.hxx"):
+            kept.pop()
+        elif word not in ("-Winvalid-pch", "-Werror=invalid-pch"):
+            kept.append(word)
+    entry["arguments"] = kept
+json.dump(entries, open(sys.argv[2], "w"), indent=1)' "$database" "$database_dir/compile_commands.json"
 start=$(date +%s)
 # GCC's warning flags that clang does not know are not findings.
 status=0
 printf '%s\n' "${units[@]}" |
-  xargs -P "$jobs" -n 1 clang-tidy -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option \
+  xargs -P "$jobs" -n 1 clang-tidy -p "$database_dir" --quiet --extra-arg=-Wno-unknown-warning-option \
     --extra-arg=-Wno-ignored-optimization-argument --extra-arg=-Wno-unused-command-line-argument >"$log" 2>&1 ||
   status=$?
 seconds=$(($(date +%s) - start))

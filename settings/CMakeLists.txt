@@ -1,6 +1,6 @@
 # Layer settings: the option table, scene files and the plain settings structs of a run.
 # May include: io, core, continuation, problems, settings (cmake/CheckLayers.cmake); links the layers it uses.
-platebif_add_layer(platebif_settings
+platebif_add_layer(platebif_settings PRECOMPILED options
   SOURCES
     option_registration.cc
     option_table.cc

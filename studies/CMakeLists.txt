@@ -1,6 +1,6 @@
 # Layer studies: discretization choice, refinement error estimates, convergence studies, softening threshold.
 # May include: io, core, continuation, problems, settings, studies (cmake/CheckLayers.cmake); links the layers it uses.
-platebif_add_layer(platebif_studies
+platebif_add_layer(platebif_studies PRECOMPILED options
   SOURCES
     buckled_state_estimate.cc
     diagram_state_errors.cc

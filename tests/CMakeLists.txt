@@ -13,7 +13,7 @@ platebif_add_tests(platebif_io_tests LAYER platebif_io
   io/strip_ode_reference_test.cc
   io/value_rule_test.cc
 )
-platebif_add_tests(platebif_core_tests LAYER platebif_core
+platebif_add_tests(platebif_core_tests LAYER platebif_core PRECOMPILED tests_numerics
   core/linalg/generalized_eigen_test.cc
   core/linalg/lanczos_largest_eigenvalues_test.cc
   core/linalg/lowest_eigenpairs_test.cc
@@ -24,7 +24,7 @@ platebif_add_tests(platebif_core_tests LAYER platebif_core
   core/ritz/bspline_family_test.cc
   core/ritz/enrichment_functions_test.cc
 )
-platebif_add_tests(platebif_continuation_tests LAYER platebif_continuation
+platebif_add_tests(platebif_continuation_tests LAYER platebif_continuation PRECOMPILED tests_numerics
   continuation/arclength_tangent_test.cc
   continuation/bifurcation_diagram_test.cc
   continuation/branch_file_name_test.cc
@@ -32,7 +32,7 @@ platebif_add_tests(platebif_continuation_tests LAYER platebif_continuation
   continuation/continuation_step_test.cc
   continuation/diagram_writer_test.cc
 )
-platebif_add_tests(platebif_problems_tests LAYER platebif_problems
+platebif_add_tests(platebif_problems_tests LAYER platebif_problems PRECOMPILED tests_numerics
   problems/bunch_kaufman_test.cc
   problems/corner_enrichment_test.cc
   problems/enriched_accuracy_test.cc
@@ -48,13 +48,13 @@ platebif_add_tests(platebif_problems_tests LAYER platebif_problems
   problems/user_points_test.cc
   problems/williams_corner_test.cc
 )
-platebif_add_tests(platebif_settings_tests LAYER platebif_settings
+platebif_add_tests(platebif_settings_tests LAYER platebif_settings PRECOMPILED tests_options
   settings/extremes_test.cc
   settings/option_help_test.cc
   settings/scene_file_test.cc
   settings/sweep_grid_test.cc
 )
-platebif_add_tests(platebif_studies_tests LAYER platebif_studies
+platebif_add_tests(platebif_studies_tests LAYER platebif_studies PRECOMPILED tests_options
   studies/buckled_state_estimate_test.cc
   studies/convergence_study_test.cc
   studies/diagram_state_errors_test.cc
@@ -70,7 +70,7 @@ platebif_add_tests(platebif_studies_tests LAYER platebif_studies
   studies/trivial_branch_estimate_test.cc
   studies/campbell_crossing_test.cc
 )
-platebif_add_tests(platebif_output_tests LAYER platebif_output
+platebif_add_tests(platebif_output_tests LAYER platebif_output PRECOMPILED tests_options
   output/diagram_files_test.cc
   output/mode_tracking_test.cc
   output/plot_files_fuzz_corpus_test.cc
@@ -79,7 +79,7 @@ platebif_add_tests(platebif_output_tests LAYER platebif_output
   output/shape_plot_script_test.cc
   output/sweep_table_test.cc
 )
-platebif_add_tests(platebif_cli_tests LAYER platebif_cli
+platebif_add_tests(platebif_cli_tests LAYER platebif_cli PRECOMPILED tests_options
   cli/command_dispatch_test.cc
   cli/converge_cli_test.cc
   cli/default_accuracy_cli_test.cc
