@@ -139,12 +139,21 @@ TEST(FalseInstability, TheSweepNearTheNarrowLimitIsRefusedByPlateCOrBounded) {
 }
 
 // The bound's message names every option that chose the basis: 24 x 24
-// legendre at c = 0.005 kept its definiteness and found varpi_1^2 = 4.9.
+// legendre at c = 0.005 lost its lowest eigenvalue to rounding. What rounding
+// leaves depends on the code path: Eigen's AVX-512 kernels (the release
+// build) found varpi_1^2 = 4.9, inside definiteness but outside the strip
+// bounds; its SSE2 kernels (the portable, instrumented build) found -909,
+// caught by the sign check first. Either way it is refused as an internal
+// consistency failure that names the plate and the basis.
 TEST(FalseInstability, AnOutOfBoundsFrequencyNamesThePlateAndTheBasis) {
   const TrivialStateModes modes = AtRest(5e-3, Settings(RitzBasisKind::kLegendre, 24, 24, ParitySubspace::kAll));
   ASSERT_FALSE(modes.success);
-  EXPECT_EQ(modes.message.rfind("internal consistency failure: varpi_1^2 at zero load = ", 0), 0u) << modes.message;
-  EXPECT_NE(modes.message.find("lies outside [11.2498, 12.3624]"), std::string::npos) << modes.message;
+  const bool out_of_bounds = modes.message.rfind("internal consistency failure: varpi_1^2 at zero load = ", 0) == 0 &&
+                             modes.message.find("lies outside [11.2498, 12.3624]") != std::string::npos;
+  const bool negative = modes.message.rfind("internal consistency failure: varpi_1^2 = -", 0) == 0 &&
+                        modes.message.find("< 0 at zero load") != std::string::npos;
+  EXPECT_TRUE(out_of_bounds || negative) << "expected the strip-bounds or the sign consistency failure, got: "
+                                         << modes.message;
   EXPECT_NE(modes.message.find("double precision cannot represent this plate with this basis (plate.c = 0.005, "
                                "ritz.basis legendre, ritz.nx = 24, ritz.ny = 24)"),
             std::string::npos)
