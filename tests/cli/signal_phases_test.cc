@@ -31,6 +31,16 @@ using testing_cli::RunResult;
 
 class SignalPhases : public CliTest {
  protected:
+  // A trace stopped inside a continuation step: exit 130, summary.json of
+  // Path("out") interrupted, not a convergence failure, and the message says so.
+  void ExpectInterruptedInTheContinuation(const RunResult& result) const {
+    EXPECT_EQ(result.exit_code, 130) << result.err;
+    const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
+    EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+    EXPECT_EQ(summary.find("failed"), std::string::npos) << summary;
+    EXPECT_EQ(summary.find("not converged"), std::string::npos) << summary;
+    EXPECT_NE(result.err.find("platebif trace: interrupted by SIGTERM: the "), std::string::npos) << result.err;
+  }
   RunResult RunSignalledIn(const std::string& phase, const std::string& arguments) const {
     const std::string out = Path("stdout"), err = Path("stderr");
     const std::string command = "PLATEBIF_TEST_SIGNAL_IN=" + phase + " '" + std::string(PLATEBIF_EXECUTABLE) + "' " +
@@ -102,12 +112,7 @@ TEST_F(SignalPhases, TraceAfterTheContinuationKeepsTheWholeDiagramMarkedInterrup
 // interrupted, not with a convergence failure.
 TEST_F(SignalPhases, TraceStopsInsideANewtonIteration) {
   const RunResult result = RunSignalledIn("newton", "trace --scene '" + Strip() + "' --out '" + Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
-  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
-  EXPECT_EQ(summary.find("failed"), std::string::npos) << summary;
-  EXPECT_EQ(summary.find("not converged"), std::string::npos) << summary;
-  EXPECT_NE(result.err.find("platebif trace: interrupted by SIGTERM: the "), std::string::npos) << result.err;
+  ExpectInterruptedInTheContinuation(result);
 }
 
 TEST_F(SignalPhases, LocusStopsInsideANewtonIteration) {
@@ -231,12 +236,7 @@ TEST_F(SignalPhases, TraceStopsInsideAPointsEigensolve) {
 // fires and the trace ends completed with exit 0.
 TEST_F(SignalPhases, TraceStopsInsideAJacobiansAssembly) {
   const RunResult result = RunSignalledIn("assembly", "trace --scene '" + Strip() + "' --out '" + Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
-  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
-  EXPECT_EQ(summary.find("failed"), std::string::npos) << summary;
-  EXPECT_EQ(summary.find("not converged"), std::string::npos) << summary;
-  EXPECT_NE(result.err.find("platebif trace: interrupted by SIGTERM: the "), std::string::npos) << result.err;
+  ExpectInterruptedInTheContinuation(result);
 }
 
 // SIGTERM during the continuation at n = 784 (ritz 28 x 28, the size where a

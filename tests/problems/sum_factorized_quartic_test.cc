@@ -55,6 +55,13 @@ PlateModel MakeModel(const Case& plate, SceneKind kind = SceneKind::kTranslation
                     MakePlateBasis(MakeRitzSettings(plate.basis, plate.nx, plate.ny, plate.symmetry), parameters));
 }
 
+// The quartic's grid as PlateModel tabulates it: the enrichment's graded
+// blocks, or the tensor rule exact for degree 4.
+TensorGridTables QuarticGridOf(const TensorProductBasis& basis) {
+  return basis.enrichment() ? basis.TabulateBlocks(basis.enrichment()->QuarticRule())
+                            : basis.Tabulate(basis.x_family().ExactRule(4, 0), basis.y_family().ExactRule(4, 0));
+}
+
 Eigen::VectorXd SeededState(int size) {
   std::mt19937 generator(20261218);
   std::uniform_real_distribution<double> uniform(-0.5, 0.5);
@@ -92,9 +99,7 @@ TEST(SumFactorizedQuartic, PlateHessianEqualsTheRankUpdateOverThePoints) {
 TEST(SumFactorizedQuartic, PaysOnPlatesAndNotOnTheStrip) {
   for (const Case& plate : PlateCases()) {
     const TensorProductBasis basis = MakeModel(plate).basis();
-    const TensorGridTables grid =
-        basis.enrichment() ? basis.TabulateBlocks(basis.enrichment()->QuarticRule())
-                           : basis.Tabulate(basis.x_family().ExactRule(4, 0), basis.y_family().ExactRule(4, 0));
+    const TensorGridTables grid = QuarticGridOf(basis);
     const SumFactorizedGram gram(basis, grid);
     EXPECT_TRUE(gram.Pays()) << plate.name << ": " << gram.GroupCount() << " groups for " << gram.PointCount()
                              << " points";
@@ -115,9 +120,7 @@ TEST(SumFactorizedQuartic, PaysOnPlatesAndNotOnTheStrip) {
 TEST(SumFactorizedQuartic, GridFieldsAndTheirTransposeEqualTheTabulatedProducts) {
   for (const Case& plate : PlateCases()) {
     const TensorProductBasis basis = MakeModel(plate).basis();
-    const TensorGridTables grid =
-        basis.enrichment() ? basis.TabulateBlocks(basis.enrichment()->QuarticRule())
-                           : basis.Tabulate(basis.x_family().ExactRule(4, 0), basis.y_family().ExactRule(4, 0));
+    const TensorGridTables grid = QuarticGridOf(basis);
     const SumFactorizedGram gram(basis, grid);
     const Eigen::VectorXd q = SeededState(basis.Size());
     Eigen::VectorXd w_x, w_y;
