@@ -459,6 +459,8 @@ bool ParseTraceRequest(int argc, char** argv, const CommandIo& io, TraceRequest*
     throw UsageError("--out: missing; give the output directory (--out DIR or output.dir)");
   }
   if (request->quiet && request->verbose) throw UsageError("--quiet and --verbose: give at most one");
+  // Before the discretization's choice and the direct eigen solve, not after them.
+  CheckTraceOptionsBeforeTheWork(values, request->setup.scene, request->setup.mode_count);
   return true;
 }
 

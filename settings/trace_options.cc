@@ -21,6 +21,15 @@ namespace po = boost::program_options;
 
 namespace {
 
+bool IsPhysical(LoadParameter parameter) {
+  return parameter == LoadParameter::kA || parameter == LoadParameter::kOmega;
+}
+
+// A load in continuation.parameter's units as the dimensionless lambda.
+double ToLambda(const Scene& scene, LoadParameter parameter, double value) {
+  return IsPhysical(parameter) ? scene.DimensionlessLoad(value) : value;
+}
+
 // continuation.at: finite numbers, comma separated, each inside the load range.
 void ReadUserLoads(const po::variables_map& values, const std::function<double(double)>& to_lambda,
                    TraceSettings* settings) {
@@ -148,86 +157,125 @@ void CheckBuilderOptions(const po::variables_map& values, const BifurcationDiagr
 
 void AddTraceOptions(po::options_description* description) { AddOptionTable(TraceOptionTable(), description); }
 
-TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Scene& scene, int mode_count,
-                                       double first_critical_load) {
-  TraceSettings settings;
+namespace {
+
+// continuation.parameter: the scene's own load unless given; A and Omega need a physical plate.
+void ReadLoadParameter(const po::variables_map& values, const Scene& scene, TraceSettings* settings) {
   if (scene.kind == SceneKind::kRest) {
     throw UsageError("scene.kind", "scene.kind = rest: has no load to continue in; use translation or rotation");
   }
   const bool translation = scene.kind == SceneKind::kTranslation;
-  settings.parameter = translation ? LoadParameter::kP : LoadParameter::kGamma2;
+  settings->parameter = translation ? LoadParameter::kP : LoadParameter::kGamma2;
   if (const auto name = GivenOption<std::string>(values, "continuation.parameter")) {
-    if (!FromString(*name, &settings.parameter)) {
+    if (!FromString(*name, &settings->parameter)) {
       throw UsageError("continuation.parameter",
                        "continuation.parameter = " + *name + ": must be one of p, A, gamma2, Omega");
     }
     const bool fits =
-        translation ? (settings.parameter == LoadParameter::kP || settings.parameter == LoadParameter::kA)
-                    : (settings.parameter == LoadParameter::kGamma2 || settings.parameter == LoadParameter::kOmega);
+        translation ? (settings->parameter == LoadParameter::kP || settings->parameter == LoadParameter::kA)
+                    : (settings->parameter == LoadParameter::kGamma2 || settings->parameter == LoadParameter::kOmega);
     if (!fits) {
       throw UsageError("continuation.parameter", "continuation.parameter = " + *name + ": a " + ToString(scene.kind) +
                                                      " scene continues in " +
                                                      (translation ? "p or A" : "gamma2 or Omega"));
     }
   }
-  const bool physical = settings.parameter == LoadParameter::kA || settings.parameter == LoadParameter::kOmega;
-  if (physical && !scene.has_physical_plate) {
+  if (IsPhysical(settings->parameter) && !scene.has_physical_plate) {
     throw UsageError("continuation.parameter",
-                     "continuation.parameter = " + ToString(settings.parameter) +
+                     "continuation.parameter = " + ToString(settings->parameter) +
                          ": needs a physical plate (plate.a, plate.b, plate.h, plate.E, plate.rho)");
   }
-  auto to_lambda = [&](double value) { return physical ? scene.DimensionlessLoad(value) : value; };
-  settings.from = values["continuation.from"].as<double>();
-  if (!std::isfinite(settings.from))
+}
+
+// continuation.from: finite, >= 0 for gamma2 and Omega, representable as a load.
+void ReadRangeStart(const po::variables_map& values, const Scene& scene, TraceSettings* settings) {
+  settings->from = values["continuation.from"].as<double>();
+  if (!std::isfinite(settings->from))
     throw UsageError("continuation.from",
-                     "continuation.from = " + FormatOptionValue(settings.from) + ": must be finite");
-  if (settings.parameter == LoadParameter::kOmega && settings.from < 0.0) {
-    throw UsageError("continuation.from", "continuation.from = " + FormatOptionValue(settings.from) +
+                     "continuation.from = " + FormatOptionValue(settings->from) + ": must be finite");
+  if (settings->parameter == LoadParameter::kOmega && settings->from < 0.0) {
+    throw UsageError("continuation.from", "continuation.from = " + FormatOptionValue(settings->from) +
                                               ": Omega ranges must be >= 0 (the sense of spin does not matter)");
   }
-  if (settings.parameter == LoadParameter::kGamma2 && settings.from < 0.0) {
-    throw UsageError("continuation.from", "continuation.from = " + FormatOptionValue(settings.from) +
+  if (settings->parameter == LoadParameter::kGamma2 && settings->from < 0.0) {
+    throw UsageError("continuation.from", "continuation.from = " + FormatOptionValue(settings->from) +
                                               ": gamma2 = Omega^2 a^4 rho h / D must be >= 0");
   }
-  settings.lambda_from = to_lambda(settings.from);
-  CheckRangeEndRepresentable("continuation.from", settings.from, settings.lambda_from, physical, settings.parameter);
+  settings->lambda_from = ToLambda(scene, settings->parameter, settings->from);
+  CheckRangeEndRepresentable("continuation.from", settings->from, settings->lambda_from,
+                             IsPhysical(settings->parameter), settings->parameter);
+}
+
+// continuation.to: given (finite, representable), else from the first
+// critical load; the range must not be empty.
+void ReadRangeEnd(const po::variables_map& values, const Scene& scene, double first_critical_load,
+                  TraceSettings* settings) {
   if (const auto to = GivenOption<double>(values, "continuation.to")) {
-    settings.to = *to;
-    if (!std::isfinite(settings.to))
-      throw UsageError("continuation.to", "continuation.to = " + FormatOptionValue(settings.to) + ": must be finite");
-    settings.lambda_to = to_lambda(settings.to);
-    CheckRangeEndRepresentable("continuation.to", settings.to, settings.lambda_to, physical, settings.parameter);
+    settings->to = *to;
+    if (!std::isfinite(settings->to))
+      throw UsageError("continuation.to", "continuation.to = " + FormatOptionValue(settings->to) + ": must be finite");
+    settings->lambda_to = ToLambda(scene, settings->parameter, settings->to);
+    CheckRangeEndRepresentable("continuation.to", settings->to, settings->lambda_to, IsPhysical(settings->parameter),
+                               settings->parameter);
   } else {
-    settings.to_defaulted = true;
-    settings.lambda_to = std::isfinite(first_critical_load) ? kRangeOverFirstCriticalLoad * first_critical_load
-                                                            : kLambdaToWithoutCriticalLoad;
-    settings.to = physical ? scene.PhysicalLoad(settings.lambda_to) : settings.lambda_to;
+    settings->to_defaulted = true;
+    settings->lambda_to = std::isfinite(first_critical_load) ? kRangeOverFirstCriticalLoad * first_critical_load
+                                                             : kLambdaToWithoutCriticalLoad;
+    settings->to = IsPhysical(settings->parameter) ? scene.PhysicalLoad(settings->lambda_to) : settings->lambda_to;
   }
-  if (!(settings.lambda_to > settings.lambda_from)) {
+  if (!(settings->lambda_to > settings->lambda_from)) {
     throw UsageError("continuation.to",
-                     "continuation.to = " + FormatOptionValue(settings.to) +
+                     "continuation.to = " + FormatOptionValue(settings->to) +
                          ": the load range is empty; continuation.to must exceed continuation.from = " +
-                         FormatOptionValue(settings.from));
+                         FormatOptionValue(settings->from));
   }
-  settings.lambda_start = std::min(std::max(scene.load, settings.lambda_from), settings.lambda_to);
-  ReadUserLoads(values, to_lambda, &settings);
-  settings.shape_grid = DefaultShapeGrid(scene.model.aspect_ratio);
-  settings.observable = values["output.observable"].as<std::string>();
+}
+
+// output.observable and output.grid.
+void ReadOutputOptions(const po::variables_map& values, const Scene& scene, TraceSettings* settings) {
+  settings->shape_grid = DefaultShapeGrid(scene.model.aspect_ratio);
+  settings->observable = values["output.observable"].as<std::string>();
   PlateObservable observable;
-  if (!FromString(settings.observable, &observable)) {
-    throw UsageError("output.observable", "output.observable = " + settings.observable +
+  if (!FromString(settings->observable, &observable)) {
+    throw UsageError("output.observable", "output.observable = " + settings->observable +
                                               ": must be one of tip, corner, max_abs_w, l2_norm, mode_amplitude");
   }
   if (const auto grid = GivenOption<std::string>(values, "output.grid")) {
     std::string error;
-    if (!ParseShapeGrid(*grid, &settings.shape_grid, &error)) throw UsageError("output.grid", error);
+    if (!ParseShapeGrid(*grid, &settings->shape_grid, &error)) throw UsageError("output.grid", error);
   }
+}
+
+}  // namespace
+
+TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Scene& scene, int mode_count,
+                                       double first_critical_load) {
+  TraceSettings settings;
+  ReadLoadParameter(values, scene, &settings);
+  ReadRangeStart(values, scene, &settings);
+  ReadRangeEnd(values, scene, first_critical_load, &settings);
+  settings.lambda_start = std::min(std::max(scene.load, settings.lambda_from), settings.lambda_to);
+  ReadUserLoads(
+      values, [&](double value) { return ToLambda(scene, settings.parameter, value); }, &settings);
+  ReadOutputOptions(values, scene, &settings);
   settings.frequency_count = mode_count;
   settings.builder.continuation.parameter_min = settings.lambda_from;
   settings.builder.continuation.parameter_max = settings.lambda_to;
   ReadBuilderOptions(values, settings.lambda_to - settings.lambda_from, mode_count, &settings.builder);
   CheckBuilderOptions(values, settings.builder);
   return settings;
+}
+
+void CheckTraceOptionsBeforeTheWork(const po::variables_map& values, const Scene& scene, int mode_count) {
+  if (GivenOption<double>(values, "continuation.to")) {
+    // The range is the user's own: nothing depends on the first critical load.
+    (void)TraceSettingsFromOptions(values, scene, mode_count, std::nan(""));
+    return;
+  }
+  TraceSettings settings;
+  ReadLoadParameter(values, scene, &settings);
+  ReadRangeStart(values, scene, &settings);
+  ReadOutputOptions(values, scene, &settings);
 }
 
 }  // namespace platebif

@@ -57,11 +57,13 @@ class CliTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(directory_); }
 
-  // `arguments` go to the shell as written (quote what needs it).
-  RunResult Run(const std::string& arguments) const {
+  // `arguments` go to the shell as written (quote what needs it);
+  // `environment` (NAME=value ..., quoted as needed) comes before the executable.
+  RunResult Run(const std::string& arguments, const std::string& environment = "") const {
     const std::filesystem::path out = directory_ / "stdout", err = directory_ / "stderr";
-    const std::string command = "'" + std::string(PLATEBIF_EXECUTABLE) + "' " + arguments + " >'" + out.string() +
-                                "' 2>'" + err.string() + "' </dev/null";
+    const std::string command = (environment.empty() ? "" : "env " + environment + " ") + "'" +
+                                std::string(PLATEBIF_EXECUTABLE) + "' " + arguments + " >'" + out.string() + "' 2>'" +
+                                err.string() + "' </dev/null";
     const int status = std::system(command.c_str());
     RunResult result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

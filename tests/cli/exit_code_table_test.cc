@@ -41,21 +41,7 @@ std::set<int> DocumentedCodes() {
   return codes;
 }
 
-class ExitCodeTable : public CliTest {
- protected:
-  // `environment` (NAME=value ...) before the executable.
-  RunResult RunWith(const std::string& environment, const std::string& arguments) const {
-    const std::string out = Path("stdout"), err = Path("stderr");
-    const std::string command = environment + " '" + std::string(PLATEBIF_EXECUTABLE) + "' " + arguments + " >'" + out +
-                                "' 2>'" + err + "' </dev/null";
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = ReadFile(out);
-    result.err = ReadFile(err);
-    return result;
-  }
-};
+using ExitCodeTable = CliTest;
 
 TEST_F(ExitCodeTable, EveryRowOfTheDocumentedTableHoldsForOneCase) {
   const std::string strip = "--scene.kind translation --plate.model strip --ritz.nx 6 ";
@@ -74,7 +60,7 @@ TEST_F(ExitCodeTable, EveryRowOfTheDocumentedTableHoldsForOneCase) {
   for (const int code : documented) {
     const auto found = cases.find(code);
     ASSERT_NE(found, cases.end()) << "documented exit code " << code << " has no case here";
-    const RunResult result = RunWith(found->second.first, found->second.second);
+    const RunResult result = Run(found->second.second, found->second.first);
     EXPECT_EQ(result.exit_code, code) << found->second.second << "\n" << result.err;
     if (code == kExitSuccess) {
       EXPECT_NE(result.out, "");

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -628,9 +627,13 @@ TEST_F(HostileSizes, AShapeGridOfSevenDigitsIsOutOfRangeNotMalformed) {
 
 // Extreme values of the scene's and the continuation's options, each given
 // on the command line or in a scene file (SCENE below is replaced by the file,
-// whose text is `scene`): refused before the work (well under the 20 s such a
-// value ran for, and before anything is written) with exit 2 and a message
-// naming the option, the value and the allowed range. The ranges come from
+// whose text is `scene`): refused before the work (such a value ran for 20 s)
+// and before anything is written, with exit 2 and a message naming the option,
+// the value and the allowed range. "Before the work" is checked without a
+// clock: the test seam PLATEBIF_TEST_SIGNAL_IN (cli/interrupt_signal.h) raises
+// SIGTERM at the first poll of the work (the discretization's choice, or the
+// convergence study's start), so a refusal that came after any of it would
+// end interrupted (exit 130), not with exit 2. The ranges come from
 // problems/plate_model.h (kMinAspectRatio, kMaxAspectRatio, kLargestLoad) and
 // cli/converge_command.cc (the load factor's).
 TEST_F(HostileSizes, ExtremeValuesAreRefusedAtOnceNamingTheOptionAndTheRange) {
@@ -695,13 +698,12 @@ TEST_F(HostileSizes, ExtremeValuesAreRefusedAtOnceNamingTheOptionAndTheRange) {
   };
   for (const Case& c : cases) {
     if (!c.scene.empty()) std::ofstream(scene) << c.scene;
-    const auto start = std::chrono::steady_clock::now();
-    const RunResult result = Run(with_scene(c.arguments));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_EQ(result.exit_code, 2) << c.arguments << "\n" << result.err;
+    const bool converge = c.arguments.rfind("converge ", 0) == 0;
+    const RunResult result =
+        Run(with_scene(c.arguments), std::string("PLATEBIF_TEST_SIGNAL_IN=") + (converge ? "converge" : "poll"));
+    EXPECT_EQ(result.exit_code, 2) << c.arguments << "\n(130: refused only after the work began)\n" << result.err;
     EXPECT_EQ(result.err, with_scene(c.message)) << c.arguments;
     EXPECT_EQ(result.out, "") << c.arguments;
-    EXPECT_LT(seconds, 5.0) << c.arguments << ": refused only after the work";
     EXPECT_FALSE(fs::exists(Path("out"))) << c.arguments;
   }
 }

@@ -117,19 +117,6 @@ class PlotCli : public CliTest {
     return Path(name);
   }
 
-  // Runs platebif with PATH replaced by `path` (the executable is named absolutely).
-  RunResult RunWithPath(const std::string& path, const std::string& arguments) const {
-    const fs::path out = directory_ / "stdout", err = directory_ / "stderr";
-    const std::string command = "env PATH='" + path + "' '" + std::string(PLATEBIF_EXECUTABLE) + "' " + arguments +
-                                " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = ReadFile(out);
-    result.err = ReadFile(err);
-    return result;
-  }
-
   static void ExpectPicture(const fs::path& path) {
     ASSERT_TRUE(fs::is_regular_file(path)) << "expected the picture " << path;
     EXPECT_GT(fs::file_size(path), 1000u) << path << " is (nearly) empty";
@@ -244,7 +231,7 @@ TEST_F(PlotCli, ScriptReadsOnlyFilesOfTheDirectoryAndRunsOnItsOwn) {
 TEST_F(PlotCli, MissingGnuplotNamesTheFix) {
   const std::string dir = Trace("paper_translation.ini", "paper");
   fs::create_directories(directory_ / "empty_path");
-  const RunResult result = RunWithPath(Path("empty_path"), "plot '" + dir + "'");
+  const RunResult result = Run("plot '" + dir + "'", "PATH='" + Path("empty_path") + "'");
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_EQ(result.err,
             "platebif plot: gnuplot not found on PATH; install it with `sudo apt-get install gnuplot-nox` "
@@ -256,8 +243,9 @@ TEST_F(PlotCli, MissingGnuplotNamesTheFix) {
 
 TEST_F(PlotCli, TracePlotWithoutGnuplotIsRefusedBeforeTracing) {
   fs::create_directories(directory_ / "empty_path");
-  const RunResult result = RunWithPath(Path("empty_path"), "trace --scene '" + ShippedScene("paper_translation.ini") +
-                                                               "' --out '" + Path("paper") + "' --plot");
+  const RunResult result =
+      Run("trace --scene '" + ShippedScene("paper_translation.ini") + "' --out '" + Path("paper") + "' --plot",
+          "PATH='" + Path("empty_path") + "'");
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_EQ(result.err,
             "platebif trace: --plot: gnuplot not found on PATH; install it with `sudo apt-get install "

@@ -42,15 +42,7 @@ class SignalPhases : public CliTest {
     EXPECT_NE(result.err.find("platebif trace: interrupted by SIGTERM: the "), std::string::npos) << result.err;
   }
   RunResult RunSignalledIn(const std::string& phase, const std::string& arguments) const {
-    const std::string out = Path("stdout"), err = Path("stderr");
-    const std::string command = "PLATEBIF_TEST_SIGNAL_IN=" + phase + " '" + std::string(PLATEBIF_EXECUTABLE) + "' " +
-                                arguments + " >'" + out + "' 2>'" + err + "' </dev/null";
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = ReadFile(out);
-    result.err = ReadFile(err);
-    return result;
+    return Run(arguments, "PLATEBIF_TEST_SIGNAL_IN=" + phase);
   }
   std::string Strip() const {
     return WriteFile("quick.ini",
@@ -241,12 +233,11 @@ TEST_F(SignalPhases, TraceStopsInsideAJacobiansAssembly) {
 
 // SIGTERM during the continuation at n = 784 (ritz 28 x 28, the size where a
 // Hessian takes 0.3 s and a row's mode characters 0.23 s): the partial
-// diagram is written without the characters (NaN, said in summary.json) and
-// the process exits soon. Measured on 2 loaded cores: 0.3-1.4 s after the
-// signal; 4-23 s when every row's characters were computed. 5 s is generous
-// for a loaded machine and below the old delay once a few dozen points are
-// traced (the signal comes after 30 of them).
-TEST_F(SignalPhases, TraceAtN784EndsWithinSecondsOfASignalInTheContinuation) {
+// diagram is written without the characters (NaN, said in summary.json), the
+// 4-23 s they took after the signal when every row's were computed, and the
+// run ends interrupted. The check is on what was computed, not on a clock
+// (a loaded or instrumented machine stretches any delay).
+TEST_F(SignalPhases, TraceAtN784InterruptedInTheContinuationSkipsTheModeCharacters) {
   const std::string out = Path("out"), err = Path("stderr");
   const pid_t child = fork();
   if (child == 0) {
@@ -274,12 +265,9 @@ TEST_F(SignalPhases, TraceAtN784EndsWithinSecondsOfASignalInTheContinuation) {
     waitpid(child, &status, 0);
     FAIL() << "expected 30 accepted steps within 60 s, got " << accepted() << ": " << ReadFile(err);
   }
-  const auto signalled = std::chrono::steady_clock::now();
   kill(child, SIGTERM);
   waitpid(child, &status, 0);
-  const double delay = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << ReadFile(err);
-  EXPECT_LT(delay, 5.0);
   const std::string summary = ReadFile(fs::path(out) / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("the mode characters (parity_k, across_k, along_k) are not computed (NaN)"), std::string::npos)
