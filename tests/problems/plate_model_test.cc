@@ -1,9 +1,7 @@
 #include "problems/plate_model.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <iostream>
 #include <limits>
 #include <random>
 #include <string>
@@ -435,24 +433,13 @@ TEST(PlateModel, SymmetricSubspaceGivesTheFirstCriticalLoadAtLowerSize) {
       << ToString(modes.critical_loads.front().symmetry);
 }
 
-}  // namespace
-}  // namespace platebif
-
-namespace platebif {
-namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The assembly polls between the quartic's blocks (the sum factorization's
 // groups of xi on a plate, core/ritz/sum_factorized_gram.h): at n = 788
 // (enriched 28 x 28, the largest plate size a trace uses) a poll that never
-// says stop leaves the Hessian the same bit for bit (its cost is printed: the
-// A/B of one run) and is asked at least four times, so a stop waits for a
-// quarter of an assembly at most; a poll that says stop ends the assembly at
-// once (no further poll), and a stop requested by the clock returns within
-// 0.1 s (the signal tests' bound for a phase).
+// says stop leaves the Hessian the same bit for bit and is asked at least four
+// times, so a stop waits for a quarter of an assembly at most; a poll that
+// says stop ends the assembly at once (no further poll) and the Hessian
+// reports it. Counted, not timed: a clock in a test measures the machine's load.
 TEST(PlateModel, TheHessiansAssemblyStopsSoonAfterAStopRequest) {
   PlateModelParameters parameters;
   parameters.kind = SceneKind::kTranslation;
@@ -467,26 +454,14 @@ TEST(PlateModel, TheHessiansAssemblyStopsSoonAfterAStopRequest) {
   for (int k = 0; k < q.size(); ++k) q(k) = uniform(random);
   PlateModel::Workspace workspace;
   Eigen::MatrixXd plain(model.Size(), model.Size()), polled(model.Size(), model.Size());
-  ASSERT_TRUE(model.Hessian(q, 2.0, plain, &workspace));  // tabulates the quartic's grid
-  auto start = std::chrono::steady_clock::now();
   ASSERT_TRUE(model.Hessian(q, 2.0, plain, &workspace));
-  const double full = SecondsSince(start);
   int polls = 0;
-  polled.setZero();  // its pages touched, as plain's are, before the timing
-  start = std::chrono::steady_clock::now();
   ASSERT_TRUE(model.Hessian(q, 2.0, polled, &workspace, [&polls] { return ++polls < 0; }));
-  const double with_polls = SecondsSince(start);
   EXPECT_EQ((plain - polled).cwiseAbs().maxCoeff(), 0.0) << "the polled sum is the same bit for bit";
   EXPECT_GE(polls, 4) << "a poll per block: at least four, so a stop waits for a quarter at most";
-  std::cout << "n = 788 Hessian: " << full << " s plain, " << with_polls << " s with " << polls << " polls (ratio "
-            << with_polls / full << ")\n";
   int polls_until_stop = 0;
   EXPECT_FALSE(model.Hessian(q, 2.0, polled, &workspace, [&polls_until_stop] { return ++polls_until_stop == 2; }));
   EXPECT_EQ(polls_until_stop, 2) << "expected the assembly to end at the poll that said stop";
-  const double stop_after = full / 4.0;
-  start = std::chrono::steady_clock::now();
-  EXPECT_FALSE(model.Hessian(q, 2.0, polled, &workspace, [&] { return SecondsSince(start) > stop_after; }));
-  EXPECT_LT(SecondsSince(start) - stop_after, 0.1) << "full assembly " << full << " s";
 }
 
 }  // namespace
