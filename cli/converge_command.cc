@@ -143,6 +143,8 @@ ConvergenceStudy::Summary RunStudy(const ConvergeRequest& request, const Interru
                                    const CommandIo& io) {
   ConvergenceStudy::Options options = request.options;
   options.interrupt_requested = interrupt.Poll();
+  // Inside the post-buckled solves too: their Newton iterations and every K_T assembly.
+  options.post_buckling.interrupt_requested = InterruptSignal::PendingPollIn("assembly");
   if (io.err_is_terminal) {
     options.on_run = [&io](int number, int total, const char* phase, const RitzSettings& ritz) {
       io.err << "\rplatebif converge: " << phase << " run " << number << "/" << total << ": " << ritz.Describe()

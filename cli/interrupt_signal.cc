@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <mutex>
 
 namespace platebif {
@@ -65,6 +66,16 @@ void InterruptSignal::SignalHereIfTesting(const char* phase) {
   if (wanted != nullptr && std::strcmp(wanted, phase) == 0) std::raise(SIGTERM);
 }
 
+void InterruptSignal::SignalAtCallIfTesting(const char* phase, int call) {
+  const char* wanted = std::getenv("PLATEBIF_TEST_SIGNAL_IN");
+  if (wanted == nullptr) return;
+  const std::size_t length = std::strlen(phase);
+  if (std::strncmp(wanted, phase, length) != 0) return;
+  // "phase" is "phase:1".
+  const bool hit = wanted[length] == '\0' ? call == 1 : wanted[length] == ':' && std::atoi(wanted + length + 1) == call;
+  if (hit) std::raise(SIGTERM);
+}
+
 bool InterruptSignal::Requested() const { return g_received_signal.load(std::memory_order_relaxed) != 0; }
 
 int InterruptSignal::Signal() const { return g_received_signal.load(std::memory_order_relaxed); }
@@ -76,9 +87,11 @@ std::function<bool()> InterruptSignal::Poll() const { return PendingPoll(); }
 std::function<bool()> InterruptSignal::PendingPoll() { return PendingPollIn("poll"); }
 
 std::function<bool()> InterruptSignal::PendingPollIn(const char* phase) {
-  return [phase] {
+  // The seam's "phase:K" signals at this poll's K-th call (its copies share the count).
+  auto calls = std::make_shared<int>(0);
+  return [phase, calls] {
     // Once: a second SIGTERM would end the process by the default action.
-    if (!Pending()) SignalHereIfTesting(phase);
+    if (!Pending()) SignalAtCallIfTesting(phase, ++*calls);
     return Pending();
   };
 }

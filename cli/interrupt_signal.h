@@ -41,8 +41,8 @@ class InterruptSignal {
   static std::function<bool()> PendingPoll();
   // The same with the test seam `phase` instead ("newton": the first poll
   // inside a Newton iteration of the continuation, KinsolNewton's callbacks;
-  // "stability": the first inside the eigensolves of a point's stability
-  // analysis, StabilityMonitor).
+  // "step": the first poll of the continuation's steps, which their points'
+  // stability analyses poll too). "phase:K" signals at the poll's K-th call.
   static std::function<bool()> PendingPollIn(const char* phase);
   static const char* PendingName();
 
@@ -53,6 +53,9 @@ class InterruptSignal {
   // PendingPollIn), the process sends itself
   // SIGTERM here, as if the signal arrived at that moment.
   static void SignalHereIfTesting(const char* phase);
+  // The same for the `call`-th call of a poll: PLATEBIF_TEST_SIGNAL_IN =
+  // "phase:K" (or "phase", K = 1) signals when call == K.
+  static void SignalAtCallIfTesting(const char* phase, int call);
 };
 
 }  // namespace platebif

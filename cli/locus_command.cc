@@ -111,15 +111,16 @@ LocusSettings ReadSettings(const po::variables_map& values, const Scene& scene) 
   // The step policy's own bound (studies/locus_study.h); it also keeps ds_max > 0.
   const double smallest = SmallestLocusStepMax(settings.from, settings.to);
   if (!(ds_max >= smallest)) {
+    // The bound is derived, not set: its rounding's digits mean nothing (FormatForReport, as for every bound).
     throw UsageError("locus.ds_max", "locus.ds_max = " + FormatOptionValue(ds_max) + ": must be >= " +
-                                         FormatOptionValue(smallest / std::abs(settings.to - settings.from)) +
-                                         " |to - from| = " + FormatOptionValue(smallest));
+                                         FormatForReport(smallest / std::abs(settings.to - settings.from), 6) +
+                                         " |to - from| = " + FormatForReport(smallest, 6));
   }
   // A step as long as the range crosses it at once: a curve of two points, its events unlocated.
   const double longest = (settings.to - settings.from) / 10.0;
   if (ds_max > longest) {
     throw UsageError("locus.ds_max", "locus.ds_max = " + FormatOptionValue(ds_max) + ": must be <= 0.1 |to - from| = " +
-                                         FormatOptionValue(longest) + " (ten steps at least across the range)");
+                                         FormatForReport(longest, 6) + " (ten steps at least across the range)");
   }
   const int mode = values["locus.mode"].as<int>();
   if (mode > kMaxModeCount) {

@@ -257,9 +257,14 @@ std::shared_ptr<const PlateModel> RebuildRotationModel(const DiagramFiles& files
 // the trivial state (the file holds 17 digits, the eigensolver's rounding is
 // ~1e-13), to 1e-7 on a buckled one (both states are Newton solutions to a
 // residual of 1e-10, which moves varpi by far less).
+// The re-solves poll the signal inside every buckled state's solve and K_T
+// assembly (the test seam "assembly"); after a stop none is located, and the
+// caller ends interrupted.
 CampbellLocator MakeCampbellLocator(std::shared_ptr<const PlateModel> model) {
   if (!model) return {};
-  return [model](const CampbellCrossing& crossing, double* gamma) {
+  const InterruptPoll interrupted = InterruptSignal::PendingPollIn("assembly");
+  return [model, interrupted](const CampbellCrossing& crossing, double* gamma) {
+    if (InterruptSignal::Pending()) return false;
     CampbellBracket bracket;
     bracket.order = crossing.order;
     bracket.gamma_low = crossing.gamma_low;
@@ -270,14 +275,14 @@ CampbellLocator MakeCampbellLocator(std::shared_ptr<const PlateModel> model) {
     bracket.mode = crossing.mode_low;
     double varpi = 0.0;
     const double agreement = bracket.buckled ? 1e-7 : 1e-9;
-    if (!CampbellFrequency(*model, bracket, crossing.gamma_low, &varpi) ||
+    if (!CampbellFrequency(*model, bracket, crossing.gamma_low, &varpi, interrupted) ||
         !(std::abs(varpi - crossing.varpi_low) <= agreement * std::max(1.0, std::abs(crossing.varpi_low)))) {
       return false;
     }
     // The track is the same ordered eigenvalue at both ends (plot_script
     // asks for no bracket in which two modes swap their order).
     if (crossing.mode_high != crossing.mode_low) return false;
-    const LocatedCampbellCrossing located = LocateCampbellCrossing(*model, bracket);
+    const LocatedCampbellCrossing located = LocateCampbellCrossing(*model, bracket, 1e-10, 100, interrupted);
     if (located.status != LocatedCampbellCrossing::Status::kLocated) return false;
     *gamma = located.gamma;
     return true;
@@ -308,6 +313,12 @@ int RenderPictures(const std::string& directory, const PlotOptions& options, con
   } catch (const UsageError& error) {
     io.err << command << ": " << error.what() << "\n";
     return 2;
+  }
+  if (InterruptSignal::Pending()) {
+    // In the Campbell chart's re-solves: its crossings are incomplete.
+    io.err << command << ": interrupted by " << InterruptSignal::PendingName()
+           << " while the Campbell crossings were located; no picture was changed\n";
+    return kExitInterrupted;
   }
   const fs::path root(directory);
   const fs::path script_path = root / "plot.gp";

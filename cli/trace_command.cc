@@ -366,7 +366,10 @@ void PrintSummary(const BifurcationDiagram& diagram, const BifurcationDiagramBui
                   branch.mirrored ? " (mirror image, verified)" : "", BranchErrorText(branch, state_errors).c_str());
   }
   if (summary.status != BifurcationDiagramBuilder::Summary::Status::kCompleted) {
-    out << Printf("  %s: %s\n", ToString(summary.status).c_str(), summary.message.c_str());
+    // The status once: an interrupted diagram's message already begins with it.
+    const std::string status = ToString(summary.status) + ": ";
+    const bool named = summary.message.compare(0, status.size(), status) == 0;
+    out << "  " << (named ? "" : status) << summary.message << "\n";
   }
   out << Printf("diagram written to %s\n", directory.c_str());
 }
@@ -535,7 +538,9 @@ DiagramPresentation TracePresentation(const SceneSetup& setup, const TraceStart&
   presentation.extra_columns = PlateObservableColumns(
       model, start.direct.success && !start.direct.critical_loads.empty() ? start.direct.critical_loads.front().shape
                                                                           : Eigen::VectorXd());
-  std::vector<ExtraColumn> characters = PlateModeCharacterColumns(model, settings.frequency_count);
+  // Each row's K_T assembly polls (seam "characters"); the write stops at its next row.
+  std::vector<ExtraColumn> characters =
+      PlateModeCharacterColumns(model, settings.frequency_count, InterruptSignal::PendingPollIn("characters"));
   if (skip_characters) characters = NotComputed(std::move(characters));
   presentation.extra_columns.insert(presentation.extra_columns.end(), characters.begin(), characters.end());
   const std::vector<ExtraColumn> error_columns = StateErrorColumns(model, state_errors);
@@ -576,8 +581,19 @@ int WriteTrace(const TraceRequest& request, const TraceStart& start, const Plate
   };
   if (request.shapes) {
     const ShapeWriter shape_writer(request.setup.scene, request.setup.ritz, model.basis(), settings.shape_grid);
-    if (!shape_writer.WriteAll(staging->path() + "/shapes", DiagramShapes(model, *diagram, settings.frequency_count),
-                               &error)) {
+    // Each state's K_T assembly polls (seam "shapes"): a signal there writes
+    // nothing. One before (a partial diagram, written marked interrupted) lets
+    // them run whole.
+    const bool interrupted_before_shapes = interrupt.Requested();
+    const std::vector<ShapeRecord> shapes =
+        DiagramShapes(model, *diagram, settings.frequency_count,
+                      interrupted_before_shapes ? InterruptPoll() : InterruptSignal::PendingPollIn("shapes"));
+    if (!interrupted_before_shapes && interrupt.Requested()) {
+      io.err << "platebif trace: interrupted by " << interrupt.SignalName()
+             << " while the shapes were solved; nothing written (" << staging->target() << " is as it was)\n";
+      return kExitInterrupted;
+    }
+    if (!shape_writer.WriteAll(staging->path() + "/shapes", shapes, &error)) {
       io.err << "platebif trace: cannot write the shapes: " << error << "\n";
       return kExitFailure;
     }
@@ -680,11 +696,10 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   // From here on Ctrl-C (or SIGTERM) ends the continuation at its next step
   // and the diagram found so far is written, marked interrupted.
   const InterruptSignal interrupt;
-  settings.builder.continuation.interrupt_requested = interrupt.Poll();
+  // The step poll is the stability analyses' too (inside each point's eigensolves).
+  settings.builder.continuation.interrupt_requested = InterruptSignal::PendingPollIn("step");
   // Inside a corrector's iterations too: one Newton step of a large basis takes seconds.
   settings.builder.continuation.newton.interrupt_requested = InterruptSignal::PendingPollIn("newton");
-  // And inside each point's eigensolves.
-  settings.builder.continuation.stability_interrupt_requested = InterruptSignal::PendingPollIn("stability");
   // And inside each Jacobian's assembly (seconds per Newton step at n = 784).
   const PlateSystem system(model, InterruptSignal::PendingPollIn("assembly"));
   ProgressReporter progress(io.err, ProgressOptions(request.setup.scene, request.quiet, request.verbose, io));

@@ -96,7 +96,7 @@ PseudoArclength::PseudoArclength(const ParameterizedSystem& system, const Option
     : system_(system),
       options_(options),
       corrector_(system, CorrectorOptions(options)),
-      monitor_(system, options.eigenvalue_count, options.monitor_eigenvalues, options.stability_interrupt_requested) {
+      monitor_(system, options.eigenvalue_count, options.monitor_eigenvalues, options.interrupt_requested) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
 }

@@ -68,17 +68,14 @@ class PseudoArclength {
     KinsolNewton::Options newton;  // corrector (defaults: residual 1e-10, 10 iterations)
     // Called after every step (accepted or rejected); may be empty. Must not throw.
     std::function<void(const StepReport&)> on_step;
-    // Polled before every step; may be empty. When it returns true the trace
-    // ends at once with BranchEnd::kInterrupted, keeping its accepted points
-    // (a user's Ctrl-C: the caller sets a flag from its signal handler). Must
-    // be cheap and must not throw.
+    // Polled before every step and inside each point's eigensolves (the
+    // subspace iteration, the dense fallback's Lanczos; StabilityMonitor);
+    // may be empty. When it returns true the trace ends at once with
+    // BranchEnd::kInterrupted, keeping its accepted points (not the point
+    // whose eigensolve it stopped): a user's Ctrl-C, the caller sets a flag
+    // from its signal handler. Must be cheap and must not throw.
     std::function<bool()> interrupt_requested;
     bool InterruptRequested() const { return interrupt_requested && interrupt_requested(); }
-    // Polled inside each point's eigensolves (the subspace iteration, the
-    // dense fallback's Lanczos; StabilityMonitor); may be empty (then they
-    // run whole). When it says stop the point is not kept and the trace ends
-    // with BranchEnd::kInterrupted.
-    std::function<bool()> stability_interrupt_requested;
     // Messages name the field, the value and the rule; *field (if not null)
     // the field alone ("ds_min", "newton.max_iterations").
     bool IsValid(std::string* error, std::string* field = nullptr) const;

@@ -31,19 +31,24 @@ ShapeRecord StateRecord(const Branch& branch, const std::string& label, double l
 
 void AddStateAndModes(const PlateModel& model, const Branch& branch, const std::string& label, double lambda,
                       const Eigen::VectorXd& state, const std::string& stem, int mode_count,
-                      std::vector<ShapeRecord>* records) {
+                      const InterruptPoll& interrupt_requested, std::vector<ShapeRecord>* records) {
   records->push_back(StateRecord(branch, label, lambda, state, stem));
-  const std::vector<ShapeRecord> modes = VibrationModeShapes(model, state, lambda, mode_count, records->back(), stem);
+  const std::vector<ShapeRecord> modes =
+      VibrationModeShapes(model, state, lambda, mode_count, records->back(), stem, interrupt_requested);
   records->insert(records->end(), modes.begin(), modes.end());
 }
 
 }  // namespace
 
 std::vector<ShapeRecord> VibrationModeShapes(const PlateModel& model, const Eigen::VectorXd& state, double lambda,
-                                             int count, const ShapeRecord& like, const std::string& stem) {
+                                             int count, const ShapeRecord& like, const std::string& stem,
+                                             const InterruptPoll& interrupt_requested) {
   std::vector<ShapeRecord> records;
   if (count <= 0) return records;
-  const SymmetricEigenResult eigen = SolveGeneralizedSymmetric(model.Hessian(state, lambda), model.MassMatrix(), true);
+  Eigen::MatrixXd hessian(model.Size(), model.Size());
+  PlateModel::Workspace workspace;
+  if (!model.Hessian(state, lambda, hessian, &workspace, interrupt_requested)) return records;
+  const SymmetricEigenResult eigen = SolveGeneralizedSymmetric(hessian, model.MassMatrix(), true);
   if (!eigen.success) return records;
   const int available = std::min<int>(count, static_cast<int>(eigen.eigenvalues.size()));
   for (int j = 0; j < available; ++j) {
@@ -83,7 +88,8 @@ std::vector<ShapeRecord> StraightPlateShapes(const TrivialStateModes& modes, dou
   return records;
 }
 
-std::vector<ShapeRecord> DiagramShapes(const PlateModel& model, const BifurcationDiagram& diagram, int mode_count) {
+std::vector<ShapeRecord> DiagramShapes(const PlateModel& model, const BifurcationDiagram& diagram, int mode_count,
+                                       const InterruptPoll& interrupt_requested) {
   std::vector<ShapeRecord> records;
   for (size_t s = 0; s < diagram.special_points.size(); ++s) {
     const SpecialPoint& point = diagram.special_points[s];
@@ -107,7 +113,7 @@ std::vector<ShapeRecord> DiagramShapes(const PlateModel& model, const Bifurcatio
       if (branch.id != point.branch) continue;
       const std::string stem = MakeShapeName({"user" + TwoDigits(point.target_index), BranchStem(branch)});
       AddStateAndModes(model, branch, "user point " + std::to_string(point.target_index), point.parameter, point.state,
-                       stem, mode_count, &records);
+                       stem, mode_count, interrupt_requested, &records);
     }
   }
   for (size_t b = 0; b < diagram.branches.size(); ++b) {
@@ -116,11 +122,11 @@ std::vector<ShapeRecord> DiagramShapes(const PlateModel& model, const Bifurcatio
     if (b == 0) {
       const BranchPoint& first = branch.points.front();
       AddStateAndModes(model, branch, "start", first.parameter, first.state,
-                       MakeShapeName({"start", BranchStem(branch)}), mode_count, &records);
+                       MakeShapeName({"start", BranchStem(branch)}), mode_count, interrupt_requested, &records);
     }
     const BranchPoint& last = branch.points.back();
     AddStateAndModes(model, branch, "end", last.parameter, last.state, MakeShapeName({"end", BranchStem(branch)}),
-                     mode_count, &records);
+                     mode_count, interrupt_requested, &records);
   }
   return records;
 }

@@ -23,13 +23,17 @@ std::vector<ShapeRecord> StraightPlateShapes(const TrivialStateModes& modes, dou
 //  - the same at each branch's last point ("end_b1_bif1p_...") and at the
 //    primary branch's first point ("start_b0_primary_...").
 // A vibration solve that fails leaves that point's modes out (the state is
-// still written).
-std::vector<ShapeRecord> DiagramShapes(const PlateModel& model, const BifurcationDiagram& diagram, int mode_count);
+// still written); so does one whose K_T assembly interrupt_requested stopped
+// (PlateModel::Hessian): the caller that polls knows why.
+std::vector<ShapeRecord> DiagramShapes(const PlateModel& model, const BifurcationDiagram& diagram, int mode_count,
+                                       const InterruptPoll& interrupt_requested = {});
 
 // The lowest `count` vibration modes of K_T(q, lambda) against M as records
-// named <stem>_vib01, ...; empty if the eigensolve fails.
+// named <stem>_vib01, ...; empty if the eigensolve fails or
+// interrupt_requested stopped the assembly of K_T.
 std::vector<ShapeRecord> VibrationModeShapes(const PlateModel& model, const Eigen::VectorXd& state, double lambda,
-                                             int count, const ShapeRecord& like, const std::string& stem);
+                                             int count, const ShapeRecord& like, const std::string& stem,
+                                             const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
 

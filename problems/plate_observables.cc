@@ -124,9 +124,9 @@ bool RitzVectorsConverged(const Eigen::MatrixXd& hessian, const Eigen::MatrixXd&
 // eigenvector cost 0.23 s CPU a row at n = 784, 70% of a short trace
 // (measured with perf); the dense solve where it cannot certify its result.
 void CharacterizeLowestModes(const PlateModel& plate, const ModeCharacterizer& characterizer, int count,
-                             CharacterCache* cache) {
+                             const InterruptPoll& interrupt_requested, CharacterCache* cache) {
   cache->hessian.resize(plate.Size(), plate.Size());
-  plate.Hessian(cache->state, cache->parameter, cache->hessian, &cache->workspace);
+  if (!plate.Hessian(cache->state, cache->parameter, cache->hessian, &cache->workspace, interrupt_requested)) return;
   const Eigen::MatrixXd& hessian = cache->hessian;
   const Eigen::MatrixXd& mass = plate.MassMatrix();
   if (hessian.rows() >= LowestEigenpairsOptions().min_size) {
@@ -154,12 +154,13 @@ void CharacterizeLowestModes(const PlateModel& plate, const ModeCharacterizer& c
 
 }  // namespace
 
-std::vector<ExtraColumn> PlateModeCharacterColumns(const PlateModel& model, int count) {
+std::vector<ExtraColumn> PlateModeCharacterColumns(const PlateModel& model, int count,
+                                                   const InterruptPoll& interrupt_requested) {
   auto cache = std::make_shared<CharacterCache>();
   const PlateModel* plate = &model;
   auto characterizer = std::make_shared<const ModeCharacterizer>(model.basis());
-  auto characters = [cache, plate, count, characterizer](const Eigen::VectorXd& q,
-                                                         double lambda) -> const CharacterCache& {
+  auto characters = [cache, plate, count, characterizer, interrupt_requested](const Eigen::VectorXd& q,
+                                                                              double lambda) -> const CharacterCache& {
     if (cache->valid && cache->parameter == lambda && cache->state.size() == q.size() && cache->state == q) {
       return *cache;
     }
@@ -167,7 +168,7 @@ std::vector<ExtraColumn> PlateModeCharacterColumns(const PlateModel& model, int 
     cache->parameter = lambda;
     cache->characters.clear();
     cache->valid = true;
-    CharacterizeLowestModes(*plate, *characterizer, count, cache.get());
+    CharacterizeLowestModes(*plate, *characterizer, count, interrupt_requested, cache.get());
     return *cache;
   };
   std::vector<ExtraColumn> columns;

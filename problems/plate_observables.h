@@ -36,8 +36,11 @@ std::vector<ExtraColumn> PlateObservableColumns(const PlateModel& model, const E
 // (problems/shape_field.h), as numeric columns parity_k (+1 symmetric, -1
 // antisymmetric, 0 mixed), across_k and along_k (nodal-line counts), k = 1..count:
 // the modes of K_T(q, lambda) phi = varpi^2 M phi, computed once per point
-// (the columns share the solve). NaN where the eigensolve fails.
-std::vector<ExtraColumn> PlateModeCharacterColumns(const PlateModel& model, int count);
+// (the columns share the solve). NaN where the eigensolve fails, and where
+// interrupt_requested (polled inside each row's K_T assembly,
+// PlateModel::Hessian) said stop.
+std::vector<ExtraColumn> PlateModeCharacterColumns(const PlateModel& model, int count,
+                                                   const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
 

@@ -45,6 +45,7 @@ std::string PostBuckledSolver::ToString(Summary::Status status) {
     case Summary::Status::kBelowCritical: return "below_critical";
     case Summary::Status::kSubcritical: return "subcritical";
     case Summary::Status::kFailed: return "failed";
+    case Summary::Status::kInterrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -62,7 +63,33 @@ std::string PostBuckledSolver::Summary::BriefReport() const {
 PostBuckledSolver::PostBuckledSolver(const Options& options) : options_(options) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+  // One poll: the corrector's iterations stop with the assemblies it polls.
+  if (!options_.newton.interrupt_requested) options_.newton.interrupt_requested = options_.interrupt_requested;
 }
+
+namespace {
+
+// The Morse index of K_T(q, load), Bunch-Kaufman inertia; false when the
+// poll stopped its assembly.
+bool MorseIndex(const PlateModel& model, const Eigen::VectorXd& q, double load, const InterruptPoll& poll, int* index) {
+  Eigen::MatrixXd hessian(model.Size(), model.Size());
+  PlateModel::Workspace workspace;
+  if (!model.Hessian(q, load, hessian, &workspace, poll)) return false;
+  *index = ComputeInertia(hessian).negative;
+  return true;
+}
+
+// What Continue returns when the poll stopped it: no state.
+PostBuckledSolver::Summary Interrupted(const PostBuckledSolver::Summary& previous, double load) {
+  PostBuckledSolver::Summary summary = previous;
+  summary.status = PostBuckledSolver::Summary::Status::kInterrupted;
+  summary.message = kInterruptedMessage;
+  summary.state.resize(0);
+  summary.load = load;
+  return summary;
+}
+
+}  // namespace
 
 PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, double load) const {
   if (!std::isfinite(load)) throw std::invalid_argument("PostBuckledSolver::Solve: load not finite");
@@ -117,7 +144,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
   const double target_offset = load - critical;
   summary.predicted_tip = std::sqrt(target_offset / summary.kappa) * model.TipDeflection(mode);
 
-  const PlateSystem system(model);
+  const PlateSystem system(model, options_.interrupt_requested);
   const int n = model.Size();
   double offset = std::min(target_offset, critical);
   Eigen::VectorXd guess = std::sqrt(offset / summary.kappa) * mode;
@@ -135,6 +162,7 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
     y(n) = lambda;
     const KinsolNewton::Summary solve = corrector.CorrectAtParameter(lambda, &y);
     summary.newton_iterations += solve.iterations;
+    if (StopRequested(options_.interrupt_requested)) return finish(Summary::Status::kInterrupted, kInterruptedMessage);
     const Eigen::VectorXd state = y.head(n);
     const bool on_branch = solve.IsUsable() && state.dot(guess) > 0.0 && state.norm() >= 0.25 * guess.norm();
     if (on_branch) {
@@ -170,7 +198,11 @@ PostBuckledSolver::Summary PostBuckledSolver::Solve(const PlateModel& model, dou
   }
   summary.state = accepted;
   summary.tip = model.TipDeflection(accepted);
-  if (options_.compute_morse_index) summary.morse_index = ComputeInertia(model.Hessian(accepted, load)).negative;
+  if (options_.compute_morse_index &&
+      !MorseIndex(model, accepted, load, options_.interrupt_requested, &summary.morse_index)) {
+    summary.state.resize(0);
+    return finish(Summary::Status::kInterrupted, kInterruptedMessage);
+  }
   return finish(Summary::Status::kConverged, "buckled state of the pitchfork at lambda_c = " + Report(critical));
 }
 
@@ -191,13 +223,14 @@ PostBuckledSolver::Summary PostBuckledSolver::Continue(const PlateModel& model, 
   const Eigen::VectorXd guess = previous.state * std::sqrt((load - critical) / (previous.load - critical));
   KinsolNewton::Options newton = options_.newton;
   newton.residual_tolerance *= std::max(1.0, (load * (model.LoadMatrix() * guess)).lpNorm<Eigen::Infinity>());
-  const PlateSystem system(model);
+  const PlateSystem system(model, options_.interrupt_requested);
   ArclengthCorrector corrector(system, newton);
   const int n = model.Size();
   Eigen::VectorXd y(n + 1);
   y.head(n) = guess;
   y(n) = load;
   const KinsolNewton::Summary solve = corrector.CorrectAtParameter(load, &y);
+  if (StopRequested(options_.interrupt_requested)) return Interrupted(previous, load);
   const Eigen::VectorXd state = y.head(n);
   if (!solve.IsUsable() || !(state.dot(guess) > 0.0) || state.norm() < 0.25 * guess.norm()) {
     Summary fresh = Solve(model, load);
@@ -211,7 +244,11 @@ PostBuckledSolver::Summary PostBuckledSolver::Continue(const PlateModel& model, 
   summary.tip = model.TipDeflection(state);
   summary.predicted_tip = previous.predicted_tip * std::sqrt((load - critical) / (previous.load - critical));
   summary.residual_norm = solve.residual_norm;
-  summary.morse_index = options_.compute_morse_index ? ComputeInertia(model.Hessian(state, load)).negative : -1;
+  summary.morse_index = -1;
+  if (options_.compute_morse_index &&
+      !MorseIndex(model, state, load, options_.interrupt_requested, &summary.morse_index)) {
+    return Interrupted(previous, load);
+  }
   summary.load_steps = 1;
   summary.rejected_steps = 0;
   summary.newton_iterations = solve.iterations;

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "core/newton/kinsol_newton.h"
+#include "core/run_status.h"
 #include "problems/plate_model.h"
 
 namespace platebif {
@@ -58,6 +59,11 @@ class PostBuckledSolver {
     // Bunch-Kaufman factorization per state (a caller that solves the
     // frequencies of the state anyway reads the inertia from them).
     bool compute_morse_index = true;
+    // Polled inside every assembly of K_T (the corrector's Jacobians, the
+    // Morse index's; PlateModel::Hessian) and, unless newton has its own,
+    // inside the corrector's iterations; may be empty. When it says stop the
+    // solve ends with Summary::Status::kInterrupted.
+    InterruptPoll interrupt_requested;
     bool IsValid(std::string* error) const;
   };
 
@@ -69,6 +75,7 @@ class PostBuckledSolver {
       kBelowCritical,   // the load is not above lambda_c: no buckled state of this pitchfork there
       kSubcritical,     // kappa <= 0
       kFailed,          // the corrector did not converge (message says where)
+      kInterrupted,     // Options::interrupt_requested said stop
     };
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     Status status = Status::kNotRun;

@@ -206,6 +206,59 @@ std::string StripBoundViolation(const PlateModel& model, double load, const Triv
   return "";
 }
 
+// The functions of a subspace give a Ritz value no lower than the whole
+// basis's (the minimum of the Rayleigh quotient over fewer functions,
+// docs/model.md 3): K_b, M and G restricted to the tensor functions with the
+// first kNestedEtaFunctions selected eta functions (the constant and the
+// anticlastic quadratic for the polynomial families) are such a subspace, and
+// are well conditioned at every c (measured: Legendre 32 x 4 at c = 1e-3). A
+// basis whose lowest value lies above its own subspace's has lost it to
+// rounding, inside the strip bounds (measured: Legendre 24 x 24 at
+// c = 0.007, varpi_1^2 = 11.73 against 11.276 for its 24 x 4 subspace and
+// 11.2613 converged).
+constexpr int kNestedEtaFunctions = 3;
+
+Eigen::MatrixXd Restricted(const Eigen::MatrixXd& matrix, const std::vector<int>& indices) {
+  Eigen::MatrixXd restricted(indices.size(), indices.size());
+  for (size_t i = 0; i < indices.size(); ++i) {
+    for (size_t j = 0; j < indices.size(); ++j) restricted(i, j) = matrix(indices[i], indices[j]);
+  }
+  return restricted;
+}
+
+// "" when the first frequency at zero load and the first critical load lie at
+// or below their values on the basis's own subspace, else why not.
+std::string SubspaceBoundViolation(const PlateModel& model, double load, const TrivialStateModes& modes) {
+  const TensorProductBasis& basis = model.basis();
+  const int across = basis.y_selected_size();
+  if (across <= kNestedEtaFunctions) return "";
+  std::vector<int> indices;
+  for (int i = 0; i < basis.x_size(); ++i) {
+    for (int j = 0; j < kNestedEtaFunctions; ++j) indices.push_back(i * across + j);
+  }
+  const Eigen::MatrixXd bending = Restricted(model.BendingMatrix(), indices);
+  const std::string subspace = "the Ritz value of the same basis with only its first " +
+                               std::to_string(kNestedEtaFunctions) +
+                               " eta functions (fewer functions cannot give a lower value, docs/model.md 3): ";
+  if (load == 0.0 && !modes.frequencies.empty()) {
+    const double first = modes.frequencies.front().varpi_squared;
+    const double bound = LowestReversed(bending, Restricted(model.MassMatrix(), indices));
+    if (first > bound * (1.0 + kBoundSlack)) {
+      return "internal consistency failure: varpi_1^2 at zero load = " + Precise(first) + " lies above " +
+             Precise(bound) + ", " + subspace + Remedy(model);
+    }
+  }
+  if (!modes.critical_loads.empty()) {
+    const double first = modes.critical_loads.front().load;
+    const double bound = LowestReversed(bending, -Restricted(model.LoadMatrix(), indices));
+    if (bound > 0.0 && first > bound * (1.0 + kBoundSlack)) {
+      return "internal consistency failure: the first critical load " + Precise(first) + " lies above " +
+             Precise(bound) + ", " + subspace + Remedy(model);
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string ToString(ModeSymmetry symmetry) {
@@ -293,7 +346,8 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
                                     ClassifyEtaSymmetry(model.basis(), buckling.eigenvectors.col(j)),
                                     buckling.eigenvectors.col(j)});
   }
-  const std::string violation = StripBoundViolation(model, load, modes);
+  std::string violation = StripBoundViolation(model, load, modes);
+  if (violation.empty()) violation = SubspaceBoundViolation(model, load, modes);
   if (!violation.empty()) {
     modes.frequencies.clear();
     modes.critical_loads.clear();

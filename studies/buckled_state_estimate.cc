@@ -51,6 +51,8 @@ std::vector<BuckledRun> WalkRun(const SceneSetup& setup, const RitzSettings& rit
   PostBuckledSolver::Options options;
   options.near_critical_load = targets.front().critical_load;
   options.compute_morse_index = false;  // only the tip and the frequencies are estimated
+  // Inside each solve's iterations and K_T assemblies too.
+  options.interrupt_requested = interrupt_requested;
   const PostBuckledSolver solver(options);
   const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
   PostBuckledSolver::Summary previous;
@@ -63,6 +65,10 @@ std::vector<BuckledRun> WalkRun(const SceneSetup& setup, const RitzSettings& rit
     const BuckledStateTarget& target = targets[i];
     const PostBuckledSolver::Summary state =
         previous.IsUsable() ? solver.Continue(model, previous, target.load) : solver.Solve(model, target.load);
+    if (state.status == PostBuckledSolver::Summary::Status::kInterrupted) {
+      run.message = kInterruptedMessage;
+      continue;
+    }
     if (!state.IsUsable()) {
       run.message = "the buckled state of " + ritz.Describe() + " at this load: " + state.BriefReport();
       continue;
@@ -78,8 +84,13 @@ std::vector<BuckledRun> WalkRun(const SceneSetup& setup, const RitzSettings& rit
     run.state_norm = state.state.norm();
     run.state_max = state.state.lpNorm<Eigen::Infinity>();
     if (count > 0) {
-      const SymmetricEigenResult spectrum =
-          SolveGeneralizedSymmetric(model.Hessian(state.state, target.load), model.MassMatrix(), false);
+      Eigen::MatrixXd hessian(model.Size(), model.Size());
+      PlateModel::Workspace workspace;
+      if (!model.Hessian(state.state, target.load, hessian, &workspace, interrupt_requested)) {
+        run.message = kInterruptedMessage;
+        continue;
+      }
+      const SymmetricEigenResult spectrum = SolveGeneralizedSymmetric(hessian, model.MassMatrix(), false);
       if (!spectrum.success) {
         run.message = "the frequencies of " + ritz.Describe() + " at this state: " + spectrum.message;
         continue;

@@ -13,33 +13,42 @@ namespace {
 
 // g(gamma) = varpi_k - n gamma; false when the eigensolver fails.
 // mu_k of the buckled state at lambda: K_T(q, lambda) phi = mu M phi (dense).
-bool BuckledEigenvalue(const PlateModel& model, double lambda, int k, double near_critical_load, double* mu) {
+bool BuckledEigenvalue(const PlateModel& model, double lambda, int k, double near_critical_load,
+                       const InterruptPoll& interrupt_requested, double* mu) {
   PostBuckledSolver::Options options;
   options.newton.residual_tolerance = 1e-12;
   options.near_critical_load = near_critical_load;
+  options.interrupt_requested = interrupt_requested;
   const PostBuckledSolver::Summary state = PostBuckledSolver(options).Solve(model, lambda);
   if (!state.IsUsable() || k > model.Size()) return false;
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(model.Hessian(state.state, lambda),
-                                                                         model.MassMatrix(), Eigen::EigenvaluesOnly);
+  Eigen::MatrixXd hessian(model.Size(), model.Size());
+  PlateModel::Workspace workspace;
+  if (!model.Hessian(state.state, lambda, hessian, &workspace, interrupt_requested)) return false;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(hessian, model.MassMatrix(),
+                                                                         Eigen::EigenvaluesOnly);
   if (solver.info() != Eigen::Success) return false;
   *mu = solver.eigenvalues()(k - 1);
   return true;
 }
 
-bool Gap(const PlateModel& model, const CampbellBracket& bracket, double gamma, double* gap, int* evaluations) {
+bool Gap(const PlateModel& model, const CampbellBracket& bracket, double gamma,
+         const InterruptPoll& interrupt_requested, double* gap, int* evaluations) {
   ++*evaluations;
   double varpi = 0.0;
-  if (!CampbellFrequency(model, bracket, gamma, &varpi)) return false;
+  if (!CampbellFrequency(model, bracket, gamma, &varpi, interrupt_requested)) return false;
   *gap = varpi - bracket.order * gamma;
   return true;
 }
 
 }  // namespace
 
-bool CampbellFrequency(const PlateModel& model, const CampbellBracket& bracket, double gamma, double* varpi) {
+bool CampbellFrequency(const PlateModel& model, const CampbellBracket& bracket, double gamma, double* varpi,
+                       const InterruptPoll& interrupt_requested) {
   double mu = 0.0;
   if (bracket.buckled) {
-    if (!BuckledEigenvalue(model, gamma * gamma, bracket.mode, bracket.near_critical_load, &mu)) return false;
+    if (!BuckledEigenvalue(model, gamma * gamma, bracket.mode, bracket.near_critical_load, interrupt_requested, &mu)) {
+      return false;
+    }
   } else {
     const TrivialStateModes modes = ComputeTrivialStateModes(model, gamma * gamma, bracket.mode);
     if (!modes.success || static_cast<int>(modes.frequencies.size()) < bracket.mode) return false;
@@ -50,7 +59,8 @@ bool CampbellFrequency(const PlateModel& model, const CampbellBracket& bracket, 
 }
 
 LocatedCampbellCrossing LocateCampbellCrossing(const PlateModel& model, const CampbellBracket& bracket,
-                                               double relative_tolerance, int max_evaluations) {
+                                               double relative_tolerance, int max_evaluations,
+                                               const InterruptPoll& interrupt_requested) {
   if (bracket.mode < 1 || bracket.order < 1 || !(bracket.gamma_low >= 0.0) ||
       !(bracket.gamma_high > bracket.gamma_low) || !std::isfinite(bracket.gamma_high) || !(relative_tolerance > 0.0) ||
       max_evaluations < 2) {
@@ -60,7 +70,8 @@ LocatedCampbellCrossing LocateCampbellCrossing(const PlateModel& model, const Ca
   }
   LocatedCampbellCrossing result;
   double a = bracket.gamma_low, b = bracket.gamma_high, ga = 0.0, gb = 0.0;
-  if (!Gap(model, bracket, a, &ga, &result.evaluations) || !Gap(model, bracket, b, &gb, &result.evaluations)) {
+  if (!Gap(model, bracket, a, interrupt_requested, &ga, &result.evaluations) ||
+      !Gap(model, bracket, b, interrupt_requested, &gb, &result.evaluations)) {
     result.status = LocatedCampbellCrossing::Status::kEigenFailure;
     result.message = "the eigensolver failed at an end of the bracket";
     return result;
@@ -81,7 +92,7 @@ LocatedCampbellCrossing LocateCampbellCrossing(const PlateModel& model, const Ca
   while (result.evaluations < max_evaluations) {
     const double c = (a * gb - b * ga) / (gb - ga);
     double gc = 0.0;
-    if (!Gap(model, bracket, c, &gc, &result.evaluations)) {
+    if (!Gap(model, bracket, c, interrupt_requested, &gc, &result.evaluations)) {
       result.status = LocatedCampbellCrossing::Status::kEigenFailure;
       result.message = "the eigensolver failed inside the bracket";
       return result;

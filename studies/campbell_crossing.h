@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "core/run_status.h"
 #include "problems/plate_model.h"
 
 namespace platebif {
@@ -39,8 +40,11 @@ struct LocatedCampbellCrossing {
 };
 
 // varpi_k = sign(mu_k) sqrt(|mu_k|) at gamma on the bracket's state (its
-// mode and buckled fields); false if the state or the eigensolve fails.
-bool CampbellFrequency(const PlateModel& model, const CampbellBracket& bracket, double gamma, double* varpi);
+// mode and buckled fields); false if the state or the eigensolve fails, or
+// interrupt_requested (polled inside a buckled state's solve and the
+// assembly of its K_T, PlateModel::Hessian) said stop.
+bool CampbellFrequency(const PlateModel& model, const CampbellBracket& bracket, double gamma, double* varpi,
+                       const InterruptPoll& interrupt_requested = {});
 
 // Re-solves the eigenproblem at trial speeds (the Illinois variant of regula
 // falsi on g(gamma) = varpi_k(gamma) - n gamma, which keeps a bracket and
@@ -48,8 +52,11 @@ bool CampbellFrequency(const PlateModel& model, const CampbellBracket& bracket, 
 // below relative_tolerance * gamma. The k-th ordered eigenvalue is continuous
 // in gamma^2, so a sign change of g over the bracket holds a root. Throws
 // std::invalid_argument for a bracket or options outside the rules above.
+// interrupt_requested as for CampbellFrequency: a stop is kEigenFailure (the
+// caller that polls knows why).
 LocatedCampbellCrossing LocateCampbellCrossing(const PlateModel& model, const CampbellBracket& bracket,
-                                               double relative_tolerance = 1e-10, int max_evaluations = 100);
+                                               double relative_tolerance = 1e-10, int max_evaluations = 100,
+                                               const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
 

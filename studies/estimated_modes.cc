@@ -179,9 +179,37 @@ std::vector<EstimatedValue> Merge(std::vector<EstimatedValue> values, int count)
   return values;
 }
 
+// A narrow plate's clamped root holds its anticlastic curvature in a layer
+// about b long (docs/model.md 3: the width terms grow as c^-4), which the
+// corner-enriched runs resolve only once the coarsest of an estimate has
+// nx^2 c >= kEnrichedRootLayerResolution. Below it their sequence looks
+// asymptotic and the estimate falls short of the error (measured against the
+// graded 24 x 24 and enriched 28 x 28 runs, which agree to 3e-8: 1.4 to 3.7
+// times at c = 0.007 to 0.0185, nx^2 c = 0.5 to 1.4; covered from 2.3 on;
+// tests/cli/narrow_plate_estimate_test.cc). The Legendre and graded
+// families' estimates covered every case of the same sweep.
+constexpr double kEnrichedRootLayerResolution = 2.0;
+
+// Why the enriched runs ending at `last` cannot estimate a narrow plate's
+// error, "" if they can.
+std::string UnresolvedRootLayer(const SceneSetup& setup, const RefinementFamily& family, size_t last) {
+  if (setup.plate_model != PlateModelKind::kPlate || last + 1 < kRunsPerEstimate) return "";
+  const RitzSettings& coarsest = family.steps[last + 1 - kRunsPerEstimate];
+  const double c = setup.scene.model.aspect_ratio;
+  if (coarsest.basis != RitzBasisKind::kEnriched || coarsest.nx * coarsest.nx * c >= kEnrichedRootLayerResolution) {
+    return "";
+  }
+  return "plate.c = " + FormatForReport(c, 3) +
+         " is narrow for the enriched runs (ritz.nx = " + std::to_string(coarsest.nx) + " .. " +
+         std::to_string(family.steps[last].nx) +
+         "): their estimate is not certified below nx^2 c = " + FormatForReport(kEnrichedRootLayerResolution, 3) +
+         " for the coarsest (the clamped root's layer, about b long); ritz.basis graded or a larger ritz.nx";
+}
+
 // The reported values of the family's step `last`.
 EstimatedModes Assemble(const SceneSetup& setup, FamilyRuns* runs, const RefinementFamily& family, size_t last,
-                        const std::string& too_small) {
+                        std::string too_small) {
+  if (too_small.empty()) too_small = UnresolvedRootLayer(setup, family, last);
   EstimatedModes result;
   result.family = family.name;
   result.ritz = family.steps[last];

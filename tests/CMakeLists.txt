@@ -91,6 +91,7 @@ platebif_add_tests(platebif_cli_tests LAYER platebif_cli PRECOMPILED tests_optio
   cli/install_cli_test.cc
   cli/locus_cli_test.cc
   cli/modes_cli_test.cc
+  cli/narrow_plate_estimate_test.cc
   cli/plot_cli_test.cc
   cli/progress_cli_test.cc
   cli/readme_walkthrough_test.cc

@@ -304,8 +304,23 @@ TEST_F(HostileSizes, ATinyLocusStepIsAUsageErrorNamingTheOption) {
   const RunResult result =
       Run("locus --scene.kind rotation --vary r --from -5 --to 0 --locus.ds_max 1e-300 --out '" + Path("out") + "'");
   EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_EQ(result.err.rfind("platebif locus: locus.ds_max = 1e-300: must be >= 4e-10 |to - from| = ", 0), 0u)
-      << result.err;
+  EXPECT_EQ(result.err, "platebif locus: locus.ds_max = 1e-300: must be >= 4e-10 |to - from| = 2e-09\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
+// The bounds are derived (4e-10 and 0.1 times |to - from|, whose rounding
+// leaves 3.2000000000000003e-10 and 0.06999999999999999 in double): printed
+// to the digits they mean, the value the user typed as typed.
+TEST_F(HostileSizes, ALocusStepsBoundsArePrintedToTheDigitsTheyMean) {
+  const std::string base = "locus --scene.kind rotation --motion.r -2 --vary r --from -1 ";
+  const RunResult tiny = Run(base + "--to -0.2 --locus.ds_max 1e-20 --out '" + Path("out") + "'");
+  EXPECT_EQ(tiny.exit_code, 2) << tiny.err;
+  EXPECT_EQ(tiny.err, "platebif locus: locus.ds_max = 1e-20: must be >= 4e-10 |to - from| = 3.2e-10\n");
+  const RunResult long_step = Run(base + "--to -0.3 --locus.ds_max 1 --out '" + Path("out") + "'");
+  EXPECT_EQ(long_step.exit_code, 2) << long_step.err;
+  EXPECT_EQ(long_step.err,
+            "platebif locus: locus.ds_max = 1: must be <= 0.1 |to - from| = 0.07 (ten steps at least across the "
+            "range)\n");
   EXPECT_FALSE(fs::exists(Path("out")));
 }
 

@@ -202,22 +202,38 @@ std::vector<std::string> CsvColumn(const std::string& csv, const std::string& na
   return values;
 }
 
-// The seam "stability" signals at the first poll inside a point's
-// eigensolves: at n = 64 the subspace iteration (core/linalg/lowest_eigenpairs.h,
-// polled per iteration), at n = 36 the dense solve's Lanczos process
-// (core/linalg/lanczos_largest_eigenvalues.h, polled per step; its pencil's
-// first poll comes before the factorizations). The point is not kept and the run
-// ends interrupted; without the polls the seam never fires.
+// The continuation's one step poll is its points' stability analyses' too.
+// The seam "step:2" signals at its second call: the first is before the first
+// step, the second inside that step's eigensolves: at n = 64 the subspace
+// iteration (core/linalg/lowest_eigenpairs.h, polled per iteration), at n = 36
+// the dense solve's Lanczos process (core/linalg/lanczos_largest_eigenvalues.h,
+// polled per step; its pencil's first poll comes before the factorizations).
+// That point is not kept: the primary branch is its start alone. Without the
+// eigensolves' polls the second call is before the second step, after the
+// first point was kept (two rows).
 TEST_F(SignalPhases, TraceStopsInsideAPointsEigensolve) {
   for (const int nx : {8, 6}) {
     const std::string out = Path("out-" + std::to_string(nx));
     const RunResult result = RunSignalledIn(
-        "stability", "trace --scene '" + Strip() + "' --ritz.nx " + std::to_string(nx) + " --out '" + out + "'");
+        "step:2", "trace --scene '" + Strip() + "' --ritz.nx " + std::to_string(nx) + " --out '" + out + "'");
     EXPECT_EQ(result.exit_code, 130) << "nx = " << nx << ": " << result.err;
     const std::string summary = ReadFile(fs::path(out) / "summary.json");
     EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
     EXPECT_EQ(summary.find("failed"), std::string::npos) << summary;
+    const std::vector<std::string> load = CsvColumn(ReadFile(fs::path(out) / "branch_0_primary.csv"), "lambda");
+    EXPECT_EQ(load, std::vector<std::string>{"0"}) << "nx = " << nx << ": the start alone";
+    EXPECT_NE(summary.find("interrupted in the stability analysis after lambda = 0"), std::string::npos) << summary;
   }
+}
+
+// The summary's status line after a signal names the status once.
+TEST_F(SignalPhases, TraceInterruptedStatusLineNamesTheStatusOnce) {
+  const RunResult result = RunSignalledIn("newton", "trace --scene '" + Strip() + "' --out '" + Path("out") + "'");
+  ExpectInterruptedInTheContinuation(result);
+  EXPECT_EQ(result.out.find("interrupted: interrupted"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("\n  interrupted: the diagram holds the branches and special points found until then; "),
+            std::string::npos)
+      << result.out;
 }
 
 // The seam "assembly" signals at the first poll inside a Jacobian's assembly
@@ -229,6 +245,62 @@ TEST_F(SignalPhases, TraceStopsInsideAPointsEigensolve) {
 TEST_F(SignalPhases, TraceStopsInsideAJacobiansAssembly) {
   const RunResult result = RunSignalledIn("assembly", "trace --scene '" + Strip() + "' --out '" + Path("out") + "'");
   ExpectInterruptedInTheContinuation(result);
+}
+
+// Every assembly of K_T away from the trivial state polls (PlateModel::Hessian;
+// at W = 0 it is K_b + lambda G, no quartic, no poll): the commands pass their
+// poll to each caller, and the seam of that poll signals at its first call.
+// Without the poll the seam never fires and the run ends with exit 0.
+
+// converge's post-buckled pass (PostBuckledSolver: its Newton iterations'
+// Jacobians and the Morse index's K_T; seam "assembly").
+TEST_F(SignalPhases, ConvergeStopsInsideAPostBuckledStatesAssemblyAndPrintsNothing) {
+  const RunResult result = RunSignalledIn("assembly", "converge --scene '" + Strip() + "' --load-factor 1.5");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_NE(result.err.find("platebif converge: interrupted by SIGTERM"), std::string::npos) << result.err;
+  EXPECT_EQ(result.out, "");
+}
+
+// trace's rows' mode characters (seam "characters", the first buckled row's
+// K_T): the write stops at its next row and publishes nothing.
+TEST_F(SignalPhases, TraceStopsInsideARowsModeCharactersAndWritesNothing) {
+  const std::string out = Path("out");
+  const RunResult result = RunSignalledIn("characters", "trace --scene '" + Strip() + "' --out '" + out + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif trace: interrupted by SIGTERM while the diagram was written; nothing written (" +
+                            out + " is as it was)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// trace --shapes: the vibration modes of the buckled states (seam "shapes").
+TEST_F(SignalPhases, TraceStopsInsideAShapeStatesAssemblyAndWritesNothing) {
+  const std::string out = Path("out");
+  const RunResult result = RunSignalledIn("shapes", "trace --scene '" + Strip() + "' --shapes --out '" + out + "'");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(result.err, "platebif trace: interrupted by SIGTERM while the shapes were solved; nothing written (" + out +
+                            " is as it was)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// plot --campbell re-solves the crossings of the buckled branches
+// (studies/campbell_crossing.h: their states' Newton iterations and K_T,
+// seam "assembly"): a signal there changes nothing, not even plot.gp. The
+// trivial branch's crossings solve at W = 0 and never poll, so the seam fires
+// in the first buckled one (bif1+ crosses 1 x Omega at 163 rpm here).
+TEST_F(SignalPhases, PlotCampbellStopsInsideABuckledStatesAssemblyAndChangesNothing) {
+  const std::string out = Path("out");
+  ASSERT_EQ(Run("trace --scene '" + testing_cli::ShippedScene("internal_rotation.ini") +
+                "' --ritz.nx 6 --ritz.ny 6 --continuation.parameter Omega --continuation.to 20 --out '" + out + "'")
+                .exit_code,
+            0);
+  const RunResult result = RunSignalledIn("assembly", "plot '" + out + "' --campbell --format svg");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_EQ(
+      result.err,
+      "platebif plot: interrupted by SIGTERM while the Campbell crossings were located; no picture was changed\n");
+  EXPECT_EQ(result.out, "");
+  EXPECT_FALSE(fs::exists(fs::path(out) / "plot.gp"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "campbell_crossings.csv"));
 }
 
 // SIGTERM during the continuation at n = 784 (ritz 28 x 28, the size where a

@@ -205,11 +205,14 @@ TEST(Interrupt, ARequestEndsTheRunAtTheNextStepKeepingValidBranches) {
   const PlateModel model = OneModeTranslation();
   const PlateSystem system(model);
   BifurcationDiagramBuilder::Options options = RangeOptions(0.0, 12.0);
-  // The "signal" arrives while the trivial branch is traced past p_c = 8.
-  int polls = 0;
-  const int polls_before_interrupt = 15;
-  options.continuation.interrupt_requested = [&polls, polls_before_interrupt] {
-    return ++polls > polls_before_interrupt;
+  // The "signal" arrives while the trivial branch is traced past p_c = 8,
+  // after 15 accepted steps (the poll is the stability analyses' too, so its
+  // calls are not counted).
+  int steps = 0;
+  const int steps_before_interrupt = 15;
+  options.continuation.on_step = [&steps](const StepReport& step) { steps += step.accepted ? 1 : 0; };
+  options.continuation.interrupt_requested = [&steps, steps_before_interrupt] {
+    return steps >= steps_before_interrupt;
   };
   BifurcationDiagramBuilder builder(system, options);
   BifurcationDiagram diagram;
@@ -219,8 +222,8 @@ TEST(Interrupt, ARequestEndsTheRunAtTheNextStepKeepingValidBranches) {
   ASSERT_EQ(diagram.branches.size(), 1u) << "no switching after the interrupt";
   const Branch& primary = diagram.branches[0];
   EXPECT_EQ(primary.end_forward, BranchEnd::kInterrupted);
-  // One poll per tried step: the 15 steps before the request were all taken.
-  EXPECT_EQ(static_cast<int>(primary.points.size()), polls_before_interrupt + 1);
+  // The start and the 15 steps accepted before the request, nothing after it.
+  EXPECT_EQ(static_cast<int>(primary.points.size()), steps_before_interrupt + 1);
   EXPECT_LT(primary.points.back().parameter, 12.0);
   Eigen::VectorXd residual(1);
   for (const BranchPoint& point : primary.points) {
