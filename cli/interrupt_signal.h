@@ -49,8 +49,9 @@ class InterruptSignal {
   // A test seam: if the environment variable PLATEBIF_TEST_SIGNAL_IN equals
   // `phase` ("direct", "shapes", "analysis": after trace's continuation,
   // "write", "locus", "converge", "plot", "poll":
-  // the first poll of a long computation's loops, "newton": see
-  // PendingPollIn), the process sends itself
+  // the first poll of a long computation's loops, "newton", "step": see
+  // PendingPollIn; "assembly", "characters", "shapes": a K_T assembly's,
+  // PlateModel::Hessian), the process sends itself
   // SIGTERM here, as if the signal arrived at that moment.
   static void SignalHereIfTesting(const char* phase);
   // The same for the `call`-th call of a poll: PLATEBIF_TEST_SIGNAL_IN =
