@@ -41,18 +41,22 @@ class InterruptSignal {
   static std::function<bool()> PendingPoll();
   // The same with the test seam `phase` instead ("newton": the first poll
   // inside a Newton iteration of the continuation, KinsolNewton's callbacks;
-  // "stability": the first inside the eigensolves of a point's stability
-  // analysis, StabilityMonitor).
+  // "step": the first poll of the continuation's steps, which their points'
+  // stability analyses poll too). "phase:K" signals at the poll's K-th call.
   static std::function<bool()> PendingPollIn(const char* phase);
   static const char* PendingName();
 
   // A test seam: if the environment variable PLATEBIF_TEST_SIGNAL_IN equals
   // `phase` ("direct", "shapes", "analysis": after trace's continuation,
   // "write", "locus", "converge", "plot", "poll":
-  // the first poll of a long computation's loops, "newton": see
-  // PendingPollIn), the process sends itself
+  // the first poll of a long computation's loops, "newton", "step": see
+  // PendingPollIn; "assembly", "characters", "shapes": a K_T assembly's,
+  // PlateModel::Hessian), the process sends itself
   // SIGTERM here, as if the signal arrived at that moment.
   static void SignalHereIfTesting(const char* phase);
+  // The same for the `call`-th call of a poll: PLATEBIF_TEST_SIGNAL_IN =
+  // "phase:K" (or "phase", K = 1) signals when call == K.
+  static void SignalAtCallIfTesting(const char* phase, int call);
 };
 
 }  // namespace platebif
