@@ -308,8 +308,8 @@ void WriteToleranceJson(const ConvergeReport& report, JsonWriter* json) {
     json->Field("model", ToString(choice.refinement.model));
     json->Field("rate", Finite(choice.refinement.rate));
     json->Field("rule",
-                "the run of least work n^2 nq (one Jacobian) whose estimate (from it and the next two runs of its "
-                "series) is <= tol");
+                "the run of least work (a trace's cost, n^2 G + 42 nq ny^2 + 2.1 n^3) whose estimate (from it and the "
+                "next two runs of its series) is <= tol");
     json->EndObject();
   } else {
     json->Null();

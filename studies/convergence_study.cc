@@ -246,8 +246,7 @@ bool PostBuckledPass(StudyPass* pass) {
     ++number;
     if (!run.success || !std::isfinite(run.critical_load.value)) continue;
     if (DiscretizationWork(run.ritz) > budget) {
-      run.post_buckling.message =
-          "skipped: its work n^2 nq exceeds the study's budget (that of legendre 28x28 symmetric)";
+      run.post_buckling.message = "skipped: its work exceeds the study's budget (that of legendre 28x28 symmetric)";
       continue;
     }
     if (pass->Interrupted()) return false;

@@ -94,7 +94,7 @@ class ConvergenceStudy {
     // phase ("direct" or "post-buckled") and the discretization; may be empty.
     std::function<void(int number, int total, const char* phase, const RitzSettings& ritz)> on_run;
     // The post-buckled solve (the quartic Hessian per Newton step) is skipped
-    // on runs whose work n^2 nq (DiscretizationWork) exceeds this: the
+    // on runs whose work (DiscretizationWork) exceeds this: the
     // graded splines' corner quadrature makes their tip cost 30 s at 20 x 32
     // against 0.6 s for legendre 28 x 28 symmetric (the default: that run's work;
     // legendre 32 x 32 would double the peak memory to 226 MB).

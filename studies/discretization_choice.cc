@@ -26,12 +26,26 @@ const std::vector<int> kLegendrePlateSizes = {4, 6, 8, 10, 12, 14, 16, 20, 24, 2
 // xi: at c = 1, nu = 0.3 the eta layers saturate at about ny = nx + 10
 // (measured: 16 x 26 = 16 x 28 to 3e-11, 12 x 20 = 12 x 24 to 2e-11).
 const std::vector<std::pair<int, int>> kGradedSizes = {{10, 18}, {12, 20}, {14, 24}, {16, 26}, {20, 32}};
-// nx = ny of the enriched series (Legendre + Williams corner functions): up to
-// the basis's limit kEnrichedMaxSize. At c = 1, nu = 0.3 (symmetric): 6.0e-6,
-// 1.4e-7, 7.9e-9, 1.2e-9, 3.3e-10 at 6 .. 14 (docs/graded_basis.md).
-const std::vector<int> kEnrichedPlateSizes = {6, 8, 10, 12, 14};
+// nx = ny of the enriched series (Legendre + Williams corner functions, the
+// polynomials projected out of them): at c = 1, nu = 0.3 (symmetric): 6.0e-6,
+// 1.4e-7, 7.9e-9, 1.2e-9, 3.3e-10 at 6 .. 14 (docs/graded_basis.md). Its mass
+// matrix stays definite up to the basis's limit kEnrichedMaxSize = 40
+// (measured at c = 1, nu = 0.3, both parities: cond(M) 2.9e8 at 16 x 16,
+// 7.4e9 at 24, 7.4e10 at 32, 4.4e11 at 40, every critical load and varpi^2
+// decreasing with the size).
+const std::vector<int> kEnrichedPlateSizes = {6, 8, 10, 12, 14, 16, 20, 24, 28, 32};
 // No run of a series beyond this many functions (dense solves of n^3).
 constexpr int kMaxSeriesSize = 1200;
+// DiscretizationWork's weights, in units of the quartic Hessian's tensor
+// product n^2 G: fitted (least squares in relative error) to the CPU time of
+// whole traces of the shipped panel (trivial branch, pitchfork, buckled
+// halves, the estimates of every written state) at enriched 16, 20, 24,
+// Legendre 20, 28, 32 and graded 16 x 26, each within 20 % of the fit
+// (docs/accuracy.md, the table after "Measured"). The grid term (the y sums per
+// xi group, the grid's tables and products) weighs 42 nq ny^2, the dense
+// factorizations and eigen solves 2.1 n^3.
+constexpr double kGridWorkPerPoint = 42.0;
+constexpr double kDenseWorkPerCube = 2.1;
 
 std::string Scientific(double value, int digits = 2) { return FormatScientific(value, digits); }
 
@@ -66,14 +80,47 @@ int BasisSize(const RitzSettings& ritz, const PlateModelParameters& plate = Plat
 
 }  // namespace
 
+namespace {
+
+// The quartic's grid as PlateModel builds it (problems/plate_model.cc): its
+// point count nq and its number G of distinct xi (SumFactorizedGram's groups).
+struct QuarticGridSize {
+  double points = 0.0;
+  double groups = 0.0;
+};
+
+QuarticGridSize QuarticGridOf(const TensorProductBasis& basis) {
+  QuarticGridSize size;
+  if (const EnrichmentFunctions* enrichment = basis.enrichment()) {
+    const BlockQuadrature2D rule = enrichment->QuarticRule();
+    const bool mirrored = rule.lower_half && basis.subspace() == ParitySubspace::kAll;
+    std::vector<double> xi;
+    for (const BlockQuadrature2D::Block& block : rule.blocks) xi.insert(xi.end(), block.x.begin(), block.x.end());
+    std::sort(xi.begin(), xi.end());
+    size.groups = static_cast<double>(std::unique(xi.begin(), xi.end()) - xi.begin());
+    size.points = (mirrored ? 2.0 : 1.0) * rule.PointCount();
+    return size;
+  }
+  size.groups = static_cast<double>(basis.x_family().ExactRule(4, 0).points.size());
+  size.points = size.groups * static_cast<double>(basis.y_family().ExactRule(4, 0).points.size());
+  return size;
+}
+
+}  // namespace
+
 double DiscretizationWork(const RitzSettings& ritz) {
   if (!ritz.IsValid(nullptr)) return std::numeric_limits<double>::infinity();
   const TensorProductBasis basis = MakePlateBasis(ritz, PlateModelParameters());
-  // The quartic's grid, as PlateModel builds it.
-  const double points = static_cast<double>(basis.x_family().ExactRule(4, 0).points.size()) *
-                        static_cast<double>(basis.y_family().ExactRule(4, 0).points.size());
+  const QuarticGridSize grid = QuarticGridOf(basis);
   const double n = basis.Size();
-  return n * n * points;
+  const double ny = basis.y_selected_size();
+  // The quartic Hessian's product of the pairs' x factors and the groups' y
+  // sums, 4 G n^2 flops (core/ritz/sum_factorized_gram.h), is the unit; a
+  // strip (one eta function, G = nq) has the rank update over the points,
+  // 2 nq n^2 flops.
+  const double quartic =
+      ny > 1.0 ? n * n * grid.groups + kGridWorkPerPoint * grid.points * ny * ny : 0.5 * n * n * grid.points;
+  return quartic + kDenseWorkPerCube * n * n * n;
 }
 
 namespace {
@@ -359,8 +406,8 @@ void WriteJson(const DiscretizationChoice& choice, JsonWriter* json) {
   json->Field("seconds", choice.seconds);
   json->Field(
       "rule",
-      "the run of least work n^2 nq whose relative error, estimated from it and the next two runs of its series "
-      "(Q = Q_inf + C nx^-alpha), is <= tol");
+      "the run of least work (a trace's cost, n^2 G + 42 nq ny^2 + 2.1 n^3) whose relative error, estimated from it "
+      "and the next two runs of its series (Q = Q_inf + C nx^-alpha), is <= tol");
   json->EndObject();
 }
 

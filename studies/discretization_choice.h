@@ -47,11 +47,12 @@ std::vector<DiscretizationSeries> ConvergenceSequence(const SceneSetup& setup);
 //
 // Plates also get the series `enriched symmetric` (or antisymmetric): the
 // Legendre basis plus the Williams corner functions (ritz.basis = enriched,
-// problems/corner_enrichment.h), nx = ny = 6, 8, ..., 14, nested, in both
-// sequences: after the legendre and graded series in ConvergenceSequence,
-// first in ToleranceSequence. Its runs are the least
-// work (n^2 nq) at every accuracy it reaches (3e-10 at 14 x 14 for
-// c = 1, nu = 0.3), so --tol picks it whenever it qualifies.
+// problems/corner_enrichment.h), nx = ny = 6, 8, ..., 14, 16, 20, ..., 32,
+// nested, in both sequences: after the legendre and graded series in
+// ConvergenceSequence, first in ToleranceSequence. Its runs are the least
+// work (DiscretizationWork) at every accuracy it reaches (3e-10 at 14 x 14,
+// 1.4e-12 at 32 x 32 for c = 1, nu = 0.3), so --tol picks it whenever it
+// qualifies.
 std::vector<DiscretizationSeries> ToleranceSequence(const SceneSetup& setup);
 
 // The error of one run estimated from three successive runs of a series,
@@ -87,11 +88,14 @@ inline constexpr double kRoundingFloor = 1e-14;
 
 RefinementEstimate EstimateFromRefinements(const double sizes[3], const double values[3]);
 
-// The work of one Jacobian (tangent stiffness) evaluation, n^2 nq, with nq
-// the points of the tensor Gauss grid PlateModel evaluates the quartic Q on:
-// what one continuation step pays about four times, and the measure by which
-// --tol calls one discretization smaller than another (a graded basis has far
-// more quadrature points per function than a polynomial one). +inf for
+// The work of a discretization, the measure by which --tol calls one run
+// smaller than another: what a trace on it costs, in units of the quartic
+// Hessian's sum-factorized tensor product n^2 G (G the distinct xi of the
+// quartic's grid, core/ritz/sum_factorized_gram.h), plus the grid's y sums
+// and tables, 42 nq ny^2 (nq points, ny eta functions), plus the dense
+// factorizations and eigen solves, 2.1 n^3; the weights measured on whole
+// traces of the three plate families (studies/discretization_choice.cc).
+// A strip keeps the rank update over the points, n^2 nq / 2. +inf for
 // settings that are not valid.
 double DiscretizationWork(const RitzSettings& ritz);
 
@@ -132,7 +136,7 @@ DiscretizationChoice ApplyToleranceRule(const std::vector<DiscretizationSeries>&
 // run k (smallest first), estimate the error of the quantity at run k from
 // runs k, k+1, k+2 by EstimateFromRefinements (the last two runs of a
 // series: from its last three); pick, over all series, the run
-// of least work n^2 nq (DiscretizationWork) whose estimate is <= tolerance.
+// of least work (DiscretizationWork) whose estimate is <= tolerance.
 // Its basis family, nx and ny
 // are applied in the scene's own subspace (the first critical load is that
 // of the symmetric subspace whenever the first mode is symmetric, which the

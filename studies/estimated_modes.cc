@@ -40,7 +40,7 @@ constexpr int kStripMaxSize = 48;
 // across the width), nx above ny for narrow ones (measured: c = 4 reaches
 // 1e-10 at 16 x 32, c = 0.02 1e-9 at 40 x 16).
 const std::vector<std::pair<int, int>> kEnrichedSquareSizes = {{6, 6},   {8, 8},   {10, 10}, {12, 12}, {14, 14},
-                                                               {16, 16}, {20, 20}, {24, 24}, {28, 28}};
+                                                               {16, 16}, {20, 20}, {24, 24}, {28, 28}, {32, 32}};
 const std::vector<std::pair<int, int>> kEnrichedWideSizes = {{8, 12}, {10, 16}, {12, 20}, {16, 28}, {20, 32}, {24, 40}};
 const std::vector<std::pair<int, int>> kEnrichedNarrowSizes = {{12, 8},  {16, 10}, {20, 12},
                                                                {28, 12}, {32, 14}, {40, 16}};

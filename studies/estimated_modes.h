@@ -37,8 +37,9 @@ struct RefinementFamily {
 
 // The families a scene is refined in, fastest first: the strip's Legendre
 // series (nx = 4, 6, ..., 48); the plate's corner-enriched Legendre
-// (nx = ny = 6 .. 14), Legendre (nx = ny = 4 .. 32) and, not nested, the
-// corner-graded splines. Empty for the paper basis.
+// (nx = ny = 6 .. 32 for 0.5 <= c <= 2, ny above nx for wider plates, nx
+// above ny for narrower ones), Legendre (nx = ny = 4 .. 32) and, not nested,
+// the corner-graded splines. Empty for the paper basis.
 std::vector<RefinementFamily> RefinementFamilies(const SceneSetup& setup);
 
 // A reported value with its estimated discretization error.

@@ -10,25 +10,17 @@ namespace platebif {
 
 // The discretization a trace runs on (docs/accuracy.md "Along the branches"),
 // from `tolerance`, the default tolerance or the scene's own ritz sizes
-// (EstimateModes), chosen on the trivial state's values at the scene's load:
-//   - the strip: every reported critical load and frequency (its series
-//     converges geometrically: nx = 24 gives five to 1e-10 at microseconds
-//     per step), then raised to nx = kBuckledStateMinimumRun + 6 when the
-//     choice is smaller, so that the buckled states' refinement family has
-//     runs of at least kBuckledStateMinimumRun (a few functions more), and
-//     estimated there;
-//   - a plate: the first critical load and the lowest frequency (all five
-//     frequencies of the shipped panel to 1e-8 need enriched 24 x 24, minutes
-//     of continuation); the other values are estimated after the trace and
-//     checked against the same tolerance (studies/diagram_state_errors.h).
-// The status and tolerance are those of the choice; interrupt_requested as
-// for EstimateModes.
+// (EstimateModes), chosen on every value the trivial state reports at the
+// scene's load (the lowest setup.mode_count critical loads and frequencies,
+// both eta-parities of a plate), then raised to nx = kBuckledStateMinimumRun
+// + 6 (a plate's ny by as many functions) when the choice is smaller, so
+// that the buckled states' refinement family has runs of at least
+// kBuckledStateMinimumRun, and estimated there. The values along the
+// branches are estimated after the trace and checked against the same
+// tolerance (studies/diagram_state_errors.h). The status and tolerance are
+// those of the choice; interrupt_requested as for EstimateModes.
 EstimatedModes ChooseTraceDiscretization(const SceneSetup& setup, const std::optional<double>& tolerance,
                                          const InterruptPoll& interrupt_requested = {});
-
-// The number of the lowest critical loads and frequencies the choice above
-// is made on: setup.mode_count for the strip, at most 1 for a plate.
-int TraceChoiceModeCount(const SceneSetup& setup);
 
 }  // namespace platebif
 

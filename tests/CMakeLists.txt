@@ -97,6 +97,7 @@ platebif_add_tests(platebif_cli_tests LAYER platebif_cli PRECOMPILED tests_optio
   cli/reliability_cli_test.cc
   cli/scene_file_errors_test.cc
   cli/shapes_cli_test.cc
+  cli/shipped_scene_accuracy_cli_test.cc
   cli/signal_phases_test.cc
   cli/sweep_cli_test.cc
   cli/trace_cli_test.cc
