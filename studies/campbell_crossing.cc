@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/linalg/lowest_eigenpairs.h"
 #include "problems/post_buckled_state.h"
 #include "problems/trivial_state_modes.h"
 
@@ -19,8 +20,20 @@ bool BuckledEigenvalue(const PlateModel& model, double lambda, int k, double nea
   options.near_critical_load = near_critical_load;
   const PostBuckledSolver::Summary state = PostBuckledSolver(options).Solve(model, lambda);
   if (!state.IsUsable() || k > model.Size()) return false;
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(model.Hessian(state.state, lambda),
-                                                                         model.MassMatrix(), Eigen::EigenvaluesOnly);
+  const Eigen::MatrixXd tangent = model.Hessian(state.state, lambda);
+  // The shift-invert subspace iteration, as the trace computes the branch's
+  // frequencies: the dense solve through M's Cholesky factor loses the lowest
+  // eigenvalues to cond(M) (measured on a buckled state at enriched 24 x 24,
+  // cond(M) ~1e10: varpi_1 8.7e-7 from the iteration's, which agrees with the
+  // trace's to 5e-13 and with 28 x 28 to 4e-12); dense where the
+  // iteration does not apply (small n) or cannot certify its result.
+  const LowestEigenpairs lowest = ComputeLowestEigenpairs(tangent, model.MassMatrix(), k, Eigen::MatrixXd());
+  if (lowest.success && lowest.eigenvalues.size() >= k) {
+    *mu = lowest.eigenvalues(k - 1);
+    return true;
+  }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(tangent, model.MassMatrix(),
+                                                                         Eigen::EigenvaluesOnly);
   if (solver.info() != Eigen::Success) return false;
   *mu = solver.eigenvalues()(k - 1);
   return true;

@@ -89,7 +89,7 @@ TEST_F(CliTest, ModesRefusesABadGrid) {
 // load-stepped KINSOL Newton at fixed load, not the continuation) to 1e-10;
 // the shape files exist and `plot` draws them.
 TEST_F(CliTest, PlateTraceUserPointEqualsAnIndependentSolve) {
-  const double a_critical = 443.6427377;  // the panel's first critical A (estimate 1.9e-9)
+  const double a_critical = 443.6427377;  // the panel's first critical A, 443.642737183 (estimate 1.3e-11), to 1e-9
   const std::string at = "665.46410655";  // 1.5 a_critical
   const auto result =
       Run("trace --scene '" + ShippedScene("paper_translation.ini") +
@@ -113,7 +113,9 @@ TEST_F(CliTest, PlateTraceUserPointEqualsAnIndependentSolve) {
   EXPECT_GT(p / (a_critical * 2700.0 * 0.005 / rigidity), 1.4999);
   const PlateModel model(plate, MakePlateBasis(ritz, plate));
   PostBuckledSolver::Options options;
-  options.newton.residual_tolerance = 1e-13;
+  // The residual's rounding floor of the default enriched 24 x 24 (n = 580):
+  // KINSOL stalls at ||F|| = 4e-13 there (measured), so 1e-12.
+  options.newton.residual_tolerance = 1e-12;
   const PostBuckledSolver::Summary independent = PostBuckledSolver(options).Solve(model, p);
   ASSERT_TRUE(independent.IsUsable()) << independent.BriefReport();
   int buckled = 0, trivial = 0;

@@ -21,7 +21,7 @@ def test_the_walkthrough_example_writes_its_png(tmp_path):
 
 
 def test_the_walkthrough_scene_buckles_where_the_readme_says():
-    # README: the pitchfork at p = 7.474492845 (error estimate 1.9e-9); its independent check is
+    # README: the pitchfork at p = 7.47449283606 (error estimate 1.3e-11); its independent check is
     # the direct route's critical load of the same scene at the same tolerance.
     diagram = platebif.trace(REPOSITORY / "scenes" / "paper_translation.ini", table="numpy")
     point = diagram.special_points[0]
