@@ -50,11 +50,6 @@
 namespace platebif {
 namespace {
 
-// What trace certifies of the trivial branch: its first critical load (the
-// pitchfork its buckled branches leave from) and its lowest frequency at the
-// scene's load. Two of each double the basis (the antisymmetric second
-// frequency converges slowly) and make the trace 20 times slower.
-
 namespace po = boost::program_options;
 
 CommandLineSpec TraceCommandSpec() {
