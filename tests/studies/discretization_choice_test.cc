@@ -1,8 +1,12 @@
 #include "studies/discretization_choice.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "core/ritz/sum_factorized_gram.h"
+#include "problems/plate_basis.h"
 
 namespace platebif {
 namespace {
@@ -48,6 +52,50 @@ TEST(EstimateFromRefinements, RecognizesRoundingAndRefusesNonAsymptoticData) {
   EXPECT_TRUE(std::isnan(none.errors[0]));
   const double unsizes[3] = {10.0, 10.0, 12.0};
   EXPECT_THROW(EstimateFromRefinements(unsizes, growing), std::invalid_argument);
+}
+
+// The work of a run counts the quartic grid PlateModel builds: G and nq from
+// the sum factorization of the tabulated grid itself (an independent count of
+// what DiscretizationWork derives from the rules), with the weights of its
+// fit, n^2 G + 42 nq ny^2 + 2.1 n^3 (docs/accuracy.md).
+TEST(DiscretizationWork, CountsTheQuarticGridPlateModelBuilds) {
+  for (const RitzSettings& ritz : {MakeRitzSettings(RitzBasisKind::kEnriched, 12, 12, ParitySubspace::kAll),
+                                   MakeRitzSettings(RitzBasisKind::kEnriched, 10, 10, ParitySubspace::kSymmetric),
+                                   MakeRitzSettings(RitzBasisKind::kLegendre, 12, 12, ParitySubspace::kAll),
+                                   MakeRitzSettings(RitzBasisKind::kGraded, 10, 18, ParitySubspace::kSymmetric)}) {
+    const TensorProductBasis basis = MakePlateBasis(ritz, PlateModelParameters());
+    const TensorGridTables grid =
+        basis.enrichment() ? basis.TabulateBlocks(basis.enrichment()->QuarticRule())
+                           : basis.Tabulate(basis.x_family().ExactRule(4, 0), basis.y_family().ExactRule(4, 0));
+    const SumFactorizedGram factorized(basis, grid);
+    const double n = basis.Size(), ny = basis.y_selected_size();
+    const double expected =
+        n * n * factorized.GroupCount() + 42.0 * factorized.PointCount() * ny * ny + 2.1 * n * n * n;
+    EXPECT_NEAR(DiscretizationWork(ritz), expected, 1e-12 * expected) << ritz.Describe();
+  }
+  EXPECT_TRUE(std::isinf(DiscretizationWork(MakeRitzSettings(RitzBasisKind::kLegendre, 0, 0, ParitySubspace::kAll))));
+}
+
+// The work orders runs as the CPU time of whole traces of the shipped panel
+// does (measured, one run each, docs/accuracy.md): enriched 16 x 16 2.7 s,
+// Legendre 20 x 20 3.4 s, enriched 20 x 20 6.6 s, enriched 24 x 24 15.6 s,
+// Legendre 28 x 28 18.2 s, graded 16 x 26 27.9 s, Legendre 32 x 32 39.8 s.
+TEST(DiscretizationWork, OrdersRunsAsTheirMeasuredTraceTimes) {
+  const std::vector<RitzSettings> by_time = {MakeRitzSettings(RitzBasisKind::kEnriched, 16, 16, ParitySubspace::kAll),
+                                             MakeRitzSettings(RitzBasisKind::kLegendre, 20, 20, ParitySubspace::kAll),
+                                             MakeRitzSettings(RitzBasisKind::kEnriched, 20, 20, ParitySubspace::kAll),
+                                             MakeRitzSettings(RitzBasisKind::kEnriched, 24, 24, ParitySubspace::kAll),
+                                             MakeRitzSettings(RitzBasisKind::kLegendre, 28, 28, ParitySubspace::kAll),
+                                             MakeRitzSettings(RitzBasisKind::kGraded, 16, 26, ParitySubspace::kAll),
+                                             MakeRitzSettings(RitzBasisKind::kLegendre, 32, 32, ParitySubspace::kAll)};
+  for (size_t k = 1; k < by_time.size(); ++k) {
+    EXPECT_LT(DiscretizationWork(by_time[k - 1]), DiscretizationWork(by_time[k]))
+        << by_time[k - 1].Describe() << " against " << by_time[k].Describe();
+  }
+  // Enriched 24 x 24 against Legendre 32 x 32: measured 15.6 / 39.8 = 0.39;
+  // within the fit's scatter of up to 20 % per run, so 40 % for a ratio.
+  const double ratio = DiscretizationWork(by_time[3]) / DiscretizationWork(by_time[6]);
+  EXPECT_NEAR(ratio, 15.6 / 39.8, 0.4 * 15.6 / 39.8);
 }
 
 // The rule picks the smallest run whose own estimate is within the
