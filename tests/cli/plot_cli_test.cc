@@ -110,7 +110,11 @@ std::vector<SvgCurve> Curves(const std::string& svg) {
 class PlotCli : public CliTest {
  protected:
   // Traces a shipped scene into DIR = Path(name) and checks that it worked.
-  std::string Trace(const std::string& scene, const std::string& name, const std::string& extra = "") {
+  // By default on enriched 12 x 12 (a second per trace; the default
+  // discretization, enriched 24 x 24, takes 15 s of CPU and draws the same
+  // pictures); extra = "" traces at the default.
+  static constexpr const char* kPictureBasis = "--ritz.basis enriched --ritz.nx 12 --ritz.ny 12";
+  std::string Trace(const std::string& scene, const std::string& name, const std::string& extra = kPictureBasis) {
     const RunResult result =
         Run("trace --scene '" + ShippedScene(scene) + "' --out '" + Path(name) + "' --quiet " + extra);
     EXPECT_EQ(result.exit_code, 0) << result.err;
@@ -469,7 +473,8 @@ TEST_F(PlotCli, PhysicalLoadGivesFrequenciesInHertzAndCaptionsInTheKey) {
 // (the data behind it); the lines are labelled; the range holds the lines up
 // to the largest speed and mode 1, so modes wholly above it leave the key.
 TEST_F(PlotCli, CampbellCrossingsAreLocatedListedAndLabelled) {
-  const std::string dir = Trace("internal_rotation.ini", "rotation");
+  // At the default discretization: the buckled crossings' re-solve at n = 580.
+  const std::string dir = Trace("internal_rotation.ini", "rotation", "");
   ASSERT_EQ(Run("plot '" + dir + "' --campbell --load physical --format svg").exit_code, 0);
   const auto crossings = CsvRecords(fs::path(dir) / "campbell_crossings.csv");
   ASSERT_FALSE(crossings.empty());
