@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/linalg/lowest_eigenpairs.h"
 #include "problems/post_buckled_state.h"
 #include "problems/trivial_state_modes.h"
 
@@ -12,7 +13,7 @@ namespace platebif {
 namespace {
 
 // g(gamma) = varpi_k - n gamma; false when the eigensolver fails.
-// mu_k of the buckled state at lambda: K_T(q, lambda) phi = mu M phi (dense).
+// mu_k of the buckled state at lambda: K_T(q, lambda) phi = mu M phi.
 bool BuckledEigenvalue(const PlateModel& model, double lambda, int k, double near_critical_load,
                        const InterruptPoll& interrupt_requested, double* mu) {
   PostBuckledSolver::Options options;
@@ -21,10 +22,25 @@ bool BuckledEigenvalue(const PlateModel& model, double lambda, int k, double nea
   options.interrupt_requested = interrupt_requested;
   const PostBuckledSolver::Summary state = PostBuckledSolver(options).Solve(model, lambda);
   if (!state.IsUsable() || k > model.Size()) return false;
-  Eigen::MatrixXd hessian(model.Size(), model.Size());
+  Eigen::MatrixXd tangent(model.Size(), model.Size());
   PlateModel::Workspace workspace;
-  if (!model.Hessian(state.state, lambda, hessian, &workspace, interrupt_requested)) return false;
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(hessian, model.MassMatrix(),
+  if (!model.Hessian(state.state, lambda, tangent, &workspace, interrupt_requested)) return false;
+  // The shift-invert subspace iteration, as the trace computes the branch's
+  // frequencies: the dense solve through M's Cholesky factor loses the lowest
+  // eigenvalues to cond(M) (measured on a buckled state at enriched 24 x 24,
+  // cond(M) ~1e10: varpi_1 8.7e-7 from the iteration's, which agrees with the
+  // trace's to 5e-13 and with 28 x 28 to 4e-12); dense where the
+  // iteration does not apply (small n) or cannot certify its result.
+  LowestEigenpairsOptions eigen_options;
+  eigen_options.interrupt_requested = interrupt_requested;
+  const LowestEigenpairs lowest =
+      ComputeLowestEigenpairs(tangent, model.MassMatrix(), k, Eigen::MatrixXd(), eigen_options);
+  if (interrupt_requested && interrupt_requested()) return false;
+  if (lowest.success && lowest.eigenvalues.size() >= k) {
+    *mu = lowest.eigenvalues(k - 1);
+    return true;
+  }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(tangent, model.MassMatrix(),
                                                                          Eigen::EigenvaluesOnly);
   if (solver.info() != Eigen::Success) return false;
   *mu = solver.eigenvalues()(k - 1);
