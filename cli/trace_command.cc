@@ -400,9 +400,10 @@ void CheckBranchMemory(const TraceSettings& settings, int n) {
 
 // A signal during the discretization's choice or the direct eigensolve:
 // they stop at their next poll, before anything is written.
-int TraceInterruptedBeforeTheContinuation(std::ostream& err) {
-  err << "platebif trace: interrupted by " << InterruptSignal::PendingName()
-      << " during the direct eigensolve, before the continuation; nothing written\n";
+// `phase`: what was under way ("during the direct eigensolve").
+int TraceInterruptedBeforeTheContinuation(std::ostream& err, const char* phase) {
+  err << "platebif trace: interrupted by " << InterruptSignal::PendingName() << " " << phase
+      << ", before the continuation; nothing written\n";
   return kExitInterrupted;
 }
 
@@ -480,7 +481,9 @@ int PrepareTrace(TraceRequest* request, const CommandIo& io, TraceStart* start) 
   SceneSetup& setup = request->setup;
   const InterruptPoll interrupted = InterruptSignal::PendingPoll();
   start->estimate = ChooseTraceDiscretization(setup, request->tolerance, interrupted);
-  if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err);
+  if (InterruptSignal::Pending()) {
+    return TraceInterruptedBeforeTheContinuation(io.err, "while the discretization was chosen");
+  }
   if (start->estimate.status == EstimatedModes::Status::kFailed) {
     io.err << "platebif trace: numerical failure: " << start->estimate.message << "\n";
     return kExitNumerical;
@@ -491,7 +494,7 @@ int PrepareTrace(TraceRequest* request, const CommandIo& io, TraceStart* start) 
   start->direct = ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupted);
   start->direct_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - direct_start).count();
   InterruptSignal::SignalHereIfTesting("direct");
-  if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err);
+  if (InterruptSignal::Pending()) return TraceInterruptedBeforeTheContinuation(io.err, "during the direct eigensolve");
   const TrivialStateModes& direct = start->direct;
   if (!direct.success) {
     // A discretization that contradicts itself (docs/model.md 3) gives no trustworthy branch either.

@@ -267,15 +267,19 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
 }
 
 void CheckTraceOptionsBeforeTheWork(const po::variables_map& values, const Scene& scene, int mode_count) {
-  if (GivenOption<double>(values, "continuation.to")) {
-    // The range is the user's own: nothing depends on the first critical load.
+  // Without continuation.to the range's end comes from the first critical
+  // load (not known yet): checked with a provisional end, the rules that
+  // depend on it (the end itself, continuation.at inside the range, the step
+  // sizes derived from it) wait for TraceSettingsFromOptions.
+  const bool end_given = GivenOption<double>(values, "continuation.to").has_value();
+  try {
     (void)TraceSettingsFromOptions(values, scene, mode_count, std::nan(""));
-    return;
+  } catch (const UsageError& error) {
+    const std::string& option = error.option();
+    const bool on_the_end = option == "continuation.to" || option == "continuation.at" || option == "continuation.ds" ||
+                            option == "continuation.ds_max" || option == "continuation.ds_min";
+    if (end_given || !on_the_end) throw;
   }
-  TraceSettings settings;
-  ReadLoadParameter(values, scene, &settings);
-  ReadRangeStart(values, scene, &settings);
-  ReadOutputOptions(values, scene, &settings);
 }
 
 }  // namespace platebif

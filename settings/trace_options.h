@@ -20,9 +20,9 @@ void AddTraceOptions(boost::program_options::options_description* description);
 TraceSettings TraceSettingsFromOptions(const boost::program_options::variables_map& values, const Scene& scene,
                                        int mode_count, double first_critical_load);
 
-// The same rules where they need no discretization (before the direct eigen
-// solve): all of them with continuation.to given, else those of the load
-// parameter, continuation.from and output.*. Throws as TraceSettingsFromOptions.
+// The same rules before the direct eigen solve: all of them with
+// continuation.to given; else those that do not depend on the range's
+// default end (the first critical load). Throws as TraceSettingsFromOptions.
 void CheckTraceOptionsBeforeTheWork(const boost::program_options::variables_map& values, const Scene& scene,
                                     int mode_count);
 

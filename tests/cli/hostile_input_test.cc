@@ -629,6 +629,18 @@ TEST_F(HostileSizes, ASmallestStepAboveTheDefaultLargestNamesTheOptionGiven) {
   EXPECT_FALSE(fs::exists(Path("out")));
 }
 
+// A continuation option that does not depend on the range's default end
+// (the first critical load) is refused before the discretization's choice:
+// the test seam signals at the choice's first poll (cli/interrupt_signal.h),
+// so a refusal after it would end interrupted (exit 130).
+TEST_F(HostileSizes, AContinuationOptionIsRefusedBeforeTheDiscretizationsChoice) {
+  const std::string trace = "trace --scene.kind translation --out '" + Path("out") + "' ";
+  const RunResult points = Run(trace + "--continuation.max_points 1", "PLATEBIF_TEST_SIGNAL_IN=poll");
+  EXPECT_EQ(points.exit_code, 2) << "(130: refused only after the work began)\n" << points.err;
+  EXPECT_EQ(points.err, "platebif trace: continuation.max_points = 1: must be >= 2\n");
+  EXPECT_FALSE(fs::exists(Path("out")));
+}
+
 TEST_F(HostileSizes, AShapeGridOfSevenDigitsIsOutOfRangeNotMalformed) {
   const RunResult result =
       Run("trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 9 --shapes --output.grid "

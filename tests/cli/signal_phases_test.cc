@@ -157,8 +157,8 @@ TEST_F(SignalPhases, TraceStopsInsideTheDiscretizationChoiceAndWritesNothing) {
       "poll", "trace --scene.kind translation --plate.model strip --continuation.to 12 --out '" + Path("out") + "'");
   EXPECT_EQ(result.exit_code, 130) << result.err;
   EXPECT_EQ(result.err,
-            "platebif trace: interrupted by SIGTERM during the direct eigensolve, before the continuation; nothing "
-            "written\n");
+            "platebif trace: interrupted by SIGTERM while the discretization was chosen, before the continuation; "
+            "nothing written\n");
   EXPECT_FALSE(fs::exists(Path("out")));
 }
 
