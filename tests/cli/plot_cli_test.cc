@@ -259,8 +259,8 @@ TEST_F(PlotCli, TracePlotWithoutGnuplotIsRefusedBeforeTracing) {
 }
 
 TEST_F(PlotCli, TracePlotDrawsAfterTracing) {
-  const RunResult result =
-      Run("trace --scene '" + ShippedScene("paper_translation.ini") + "' --out '" + Path("paper") + "' --plot");
+  const RunResult result = Run("trace --scene '" + ShippedScene("paper_translation.ini") + "' --out '" + Path("paper") +
+                               "' --plot " + kPictureBasis);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("diagram written to " + Path("paper") + "\npictures written to " + Path("paper") +
                             ": bifurcation.png bifurcation.svg frequencies.png frequencies.svg frequencies_squared.png "
@@ -1105,7 +1105,7 @@ TEST_F(PlotCli, DirectoryWithoutSummarySaysWhatIsMissing) {
 TEST_F(PlotCli, OptionsThatDoNotFitTheDiagramAreUsageErrors) {
   // A dimensionless scene: no physical plate.
   const RunResult traced =
-      Run("trace --scene.kind translation --plate.c 0.5 --motion.p 2 --continuation.to 10 "
+      Run("trace --scene.kind translation --plate.model strip --plate.c 0.5 --motion.p 2 --continuation.to 10 "
           "--out '" +
           Path("strip") + "' --quiet");
   ASSERT_EQ(traced.exit_code, 0) << traced.err;
