@@ -6,6 +6,7 @@ platebif_add_layer(platebif_core PRECOMPILED numerics
     linalg/generalized_eigen.cc
     linalg/lanczos_largest_eigenvalues.cc
     linalg/lowest_eigenpairs.cc
+    linalg/matrix_arena.cc
     linalg/symmetric_inertia.cc
     linalg/symmetric_rank_update.cc
     linalg/tridiagonal_eigenvalues.cc
@@ -21,6 +22,7 @@ platebif_add_layer(platebif_core PRECOMPILED numerics
     linalg/generalized_eigen.h
     linalg/lanczos_largest_eigenvalues.h
     linalg/lowest_eigenpairs.h
+    linalg/matrix_arena.h
     linalg/symmetric_inertia.h
     linalg/symmetric_rank_update.h
     linalg/tridiagonal_eigenvalues.h

@@ -162,7 +162,7 @@ ProjectedEnrichment::Options EnrichedProjectionOptions(const PlateModelParameter
   return options;
 }
 
-TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate) {
+TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate, MatrixArena* arena) {
   std::string error;
   if (!settings.IsValid(&error)) throw std::invalid_argument(error);
   std::shared_ptr<const RitzFamily1D> x_family;
@@ -185,7 +185,8 @@ TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModel
   if (settings.basis == RitzBasisKind::kEnriched) {
     if (!plate.IsValid(&error)) throw std::invalid_argument(error);
     const auto corners = std::make_shared<CornerEnrichment>(EnrichedCornerOptions(settings, plate));
-    enrichment = std::make_shared<ProjectedEnrichment>(x_family, y_family, corners, EnrichedProjectionOptions(plate));
+    enrichment =
+        std::make_shared<ProjectedEnrichment>(x_family, y_family, corners, EnrichedProjectionOptions(plate), arena);
   }
   return TensorProductBasis(x_family, y_family, settings.symmetry, enrichment);
 }

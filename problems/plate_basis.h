@@ -102,8 +102,10 @@ RitzSettings MakeRitzSettings(RitzBasisKind basis, int nx, int ny, ParitySubspac
 // Throws std::invalid_argument when !settings.IsValid(). The enriched basis's
 // corner functions depend on the plate (Poisson's ratio, aspect ratio):
 // `plate` gives them; the one-argument form throws std::invalid_argument for
-// the enriched basis.
-TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate);
+// the enriched basis. arena, if given, holds the enriched basis's projection
+// scratch (ProjectedEnrichment).
+TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate,
+                                  MatrixArena* arena = nullptr);
 TensorProductBasis MakePlateBasis(const RitzSettings& settings);
 
 // The graded basis's 1D families (see RitzSettings), for tests and benchmarks.

@@ -39,66 +39,134 @@ namespace {
 
 // 0.5 (A + A^T) in place: each pair of entries once, the same sums as the
 // out-of-place form, without a second n x n matrix.
-void Symmetrize(Eigen::MatrixXd* matrix) {
-  Eigen::MatrixXd& a = *matrix;
+void Symmetrize(Eigen::Ref<Eigen::MatrixXd> a) {
   for (Eigen::Index j = 0; j < a.cols(); ++j) {
     for (Eigen::Index i = j + 1; i < a.rows(); ++i) a(i, j) = a(j, i) = 0.5 * (a(i, j) + a(j, i));
     a(j, j) = 0.5 * (a(j, j) + a(j, j));
   }
 }
 
-// The full Gram matrix from its tensor block (Kronecker products of exact 1D
-// Gram matrices) and its enrichment columns (all functions x enrichment).
-Eigen::MatrixXd Assembled(Eigen::MatrixXd tensor_block, const Eigen::MatrixXd& enrichment_columns) {
-  const Eigen::Index nt = tensor_block.rows(), ne = enrichment_columns.cols(), n = nt + ne;
-  if (ne == 0) {
-    Symmetrize(&tensor_block);
-    return tensor_block;
+// The Gram matrices of the linear terms (docs/model.md 3), PlateLinearTerms' fields.
+enum class LinearTerm { kXX, kMixed, kYY, kTwist, kMass, kTranslation, kRotation, kHub };
+constexpr int kLinearTermCount = 8;
+
+// The arena's slots of the construction's scratch.
+enum ArenaSlot { kTermSlot = 0, kSecondKroneckerSlot = 1 };
+
+double TranslationWeight(double x) { return x - 1.0; }
+double RotationWeight(double x) { return 0.5 * (1.0 - x * x); }
+double HubWeight(double x) { return 1.0 - x; }
+
+// Builds the terms one at a time into storage the caller gives: the tensor
+// block from Kronecker products of exact 1D Gram matrices, the enrichment
+// rows and columns from the enrichment's rule (none without enrichment).
+class LinearTermAssembler {
+ public:
+  // Only the enrichment columns of `terms` are integrated.
+  LinearTermAssembler(const TensorProductBasis& basis, const std::vector<LinearTerm>& terms, MatrixArena* arena)
+      : basis_(basis), arena_(arena) {
+    const RitzFamily1D& fx = basis.x_family();
+    const RitzFamily1D& fy = basis.y_family();
+    x00_ = GramMatrix(fx, 0, 0, One, 0), x11_ = GramMatrix(fx, 1, 1, One, 0);
+    x22_ = GramMatrix(fx, 2, 2, One, 0), x20_ = GramMatrix(fx, 2, 0, One, 0);
+    y00_ = GramMatrix(fy, 0, 0, One, 0), y11_ = GramMatrix(fy, 1, 1, One, 0);
+    y22_ = GramMatrix(fy, 2, 2, One, 0), y20_ = GramMatrix(fy, 2, 0, One, 0);
+    IntegrateEnrichmentColumns(terms);
   }
-  Eigen::MatrixXd full(n, n);
-  full.topLeftCorner(nt, nt) = tensor_block;
-  tensor_block.resize(0, 0);  // freed before the next term's block is made
-  full.rightCols(ne) = enrichment_columns;
-  full.bottomLeftCorner(ne, nt) = enrichment_columns.topRows(nt).transpose();
-  Symmetrize(&full);
-  return full;
-}
+
+  // Term `term`'s full symmetric Size() x Size() matrix into `full`.
+  void Assemble(LinearTerm term, Eigen::Ref<Eigen::MatrixXd> full) const {
+    const Eigen::Index nt = basis_.TensorSize(), ne = basis_.EnrichmentSize();
+    auto block = full.topLeftCorner(nt, nt);
+    const RitzFamily1D& fx = basis_.x_family();
+    switch (term) {
+      case LinearTerm::kXX: basis_.Kronecker(x22_, y00_, block); break;
+      case LinearTerm::kMixed: {
+        basis_.Kronecker(x20_, y20_.transpose(), block);
+        Eigen::Map<Eigen::MatrixXd> second = arena_->Matrix(kSecondKroneckerSlot, nt, nt);
+        basis_.Kronecker(x20_.transpose(), y20_, second);
+        block += second;
+        break;
+      }
+      case LinearTerm::kYY: basis_.Kronecker(x00_, y22_, block); break;
+      case LinearTerm::kTwist: basis_.Kronecker(x11_, y11_, block); break;
+      case LinearTerm::kMass: basis_.Kronecker(x00_, y00_, block); break;
+      case LinearTerm::kTranslation: basis_.Kronecker(GramMatrix(fx, 1, 1, TranslationWeight, 1), y00_, block); break;
+      case LinearTerm::kRotation: basis_.Kronecker(GramMatrix(fx, 1, 1, RotationWeight, 2), y00_, block); break;
+      case LinearTerm::kHub: basis_.Kronecker(GramMatrix(fx, 1, 1, HubWeight, 1), y00_, block); break;
+    }
+    if (ne > 0) {
+      const Eigen::MatrixXd& columns = columns_[static_cast<int>(term)];
+      full.rightCols(ne) = columns;
+      full.bottomLeftCorner(ne, nt) = columns.topRows(nt).transpose();
+    }
+    Symmetrize(full);
+  }
+
+ private:
+  void IntegrateEnrichmentColumns(const std::vector<LinearTerm>& terms) {
+    using D = Derivative2D;
+    std::vector<GramTerm> integrals;
+    for (const LinearTerm term : terms) {
+      switch (term) {
+        case LinearTerm::kXX: integrals.push_back({D::kXX, D::kXX, One}); break;
+        case LinearTerm::kMixed:  // its two halves
+          integrals.push_back({D::kXX, D::kYY, One});
+          integrals.push_back({D::kYY, D::kXX, One});
+          break;
+        case LinearTerm::kYY: integrals.push_back({D::kYY, D::kYY, One}); break;
+        case LinearTerm::kTwist: integrals.push_back({D::kXY, D::kXY, One}); break;
+        case LinearTerm::kMass: integrals.push_back({D::kValue, D::kValue, One}); break;
+        case LinearTerm::kTranslation: integrals.push_back({D::kX, D::kX, TranslationWeight}); break;
+        case LinearTerm::kRotation: integrals.push_back({D::kX, D::kX, RotationWeight}); break;
+        case LinearTerm::kHub: integrals.push_back({D::kX, D::kX, HubWeight}); break;
+      }
+    }
+    const std::vector<Eigen::MatrixXd> columns = basis_.EnrichmentGram(integrals);
+    size_t next = 0;
+    for (const LinearTerm term : terms) {
+      Eigen::MatrixXd& target = columns_[static_cast<int>(term)];
+      target = columns[next++];
+      if (term == LinearTerm::kMixed) target += columns[next++];
+    }
+  }
+
+  const TensorProductBasis& basis_;
+  MatrixArena* arena_;
+  Eigen::MatrixXd x00_, x11_, x22_, x20_, y00_, y11_, y22_, y20_;
+  Eigen::MatrixXd columns_[kLinearTermCount];
+};
 
 PlateLinearTerms ComputeLinearTerms(const TensorProductBasis& basis) {
-  const RitzFamily1D& fx = basis.x_family();
-  const RitzFamily1D& fy = basis.y_family();
-  const Eigen::MatrixXd x00 = GramMatrix(fx, 0, 0, One, 0), x11 = GramMatrix(fx, 1, 1, One, 0);
-  const Eigen::MatrixXd x22 = GramMatrix(fx, 2, 2, One, 0), x20 = GramMatrix(fx, 2, 0, One, 0);
-  const Eigen::MatrixXd y00 = GramMatrix(fy, 0, 0, One, 0), y11 = GramMatrix(fy, 1, 1, One, 0);
-  const Eigen::MatrixXd y22 = GramMatrix(fy, 2, 2, One, 0), y20 = GramMatrix(fy, 2, 0, One, 0);
-  const auto translation_weight = [](double x) { return x - 1.0; };
-  const auto rotation_weight = [](double x) { return 0.5 * (1.0 - x * x); };
-  const auto hub_weight = [](double x) { return 1.0 - x; };
-  // The same integrals over the enrichment columns (none without enrichment):
-  // xx, mixed (two halves), yy, twist, mass, translation, rotation, hub.
-  using D = Derivative2D;
-  const std::vector<Eigen::MatrixXd> columns = basis.EnrichmentGram({{D::kXX, D::kXX, One},
-                                                                     {D::kXX, D::kYY, One},
-                                                                     {D::kYY, D::kXX, One},
-                                                                     {D::kYY, D::kYY, One},
-                                                                     {D::kXY, D::kXY, One},
-                                                                     {D::kValue, D::kValue, One},
-                                                                     {D::kX, D::kX, translation_weight},
-                                                                     {D::kX, D::kX, rotation_weight},
-                                                                     {D::kX, D::kX, hub_weight}});
+  using T = LinearTerm;
+  MatrixArena arena;
+  const LinearTermAssembler assembler(
+      basis, {T::kXX, T::kMixed, T::kYY, T::kTwist, T::kMass, T::kTranslation, T::kRotation, T::kHub}, &arena);
+  const int n = basis.Size();
   PlateLinearTerms terms;
-  terms.xx = Assembled(basis.Kronecker(x22, y00), columns[0]);
-  Eigen::MatrixXd mixed = basis.Kronecker(x20, y20.transpose());
-  mixed += basis.Kronecker(x20.transpose(), y20);
-  terms.mixed = Assembled(std::move(mixed), columns[1] + columns[2]);
-  terms.yy = Assembled(basis.Kronecker(x00, y22), columns[3]);
-  terms.twist = Assembled(basis.Kronecker(x11, y11), columns[4]);
-  terms.mass = Assembled(basis.Kronecker(x00, y00), columns[5]);
-  terms.translation_prestress =
-      Assembled(basis.Kronecker(GramMatrix(fx, 1, 1, translation_weight, 1), y00), columns[6]);
-  terms.rotation_prestress = Assembled(basis.Kronecker(GramMatrix(fx, 1, 1, rotation_weight, 2), y00), columns[7]);
-  terms.hub_prestress = Assembled(basis.Kronecker(GramMatrix(fx, 1, 1, hub_weight, 1), y00), columns[8]);
+  const auto assemble = [&](LinearTerm term, Eigen::MatrixXd* matrix) {
+    matrix->resize(n, n);
+    assembler.Assemble(term, *matrix);
+  };
+  assemble(T::kXX, &terms.xx);
+  assemble(T::kMixed, &terms.mixed);
+  assemble(T::kYY, &terms.yy);
+  assemble(T::kTwist, &terms.twist);
+  assemble(T::kMass, &terms.mass);
+  assemble(T::kTranslation, &terms.translation_prestress);
+  assemble(T::kRotation, &terms.rotation_prestress);
+  assemble(T::kHub, &terms.hub_prestress);
   return terms;
+}
+
+// The terms the scene kind's G needs beside M (PlateLinearTerms::Load).
+std::vector<LinearTerm> LoadTerms(SceneKind kind) {
+  switch (kind) {
+    case SceneKind::kRest: return {};
+    case SceneKind::kTranslation: return {LinearTerm::kTranslation};
+    case SceneKind::kRotation: return {LinearTerm::kRotation, LinearTerm::kHub};
+  }
+  return {};
 }
 
 }  // namespace
@@ -123,38 +191,100 @@ Eigen::MatrixXd PlateLinearTerms::Load(SceneKind kind, double r) const {
   return translation_prestress;
 }
 
-PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis)
+PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis, MatrixArena* arena)
     : parameters_(parameters), basis_(std::move(basis)) {
   std::string error;
   if (!parameters_.IsValid(&error)) throw std::invalid_argument(error);
-  terms_ = ComputeLinearTerms(basis_);
-  bending_matrix_ = terms_.Bending(parameters_.aspect_ratio, parameters_.poisson_ratio);
-  load_matrix_ = terms_.Load(parameters_.kind, parameters_.hub_radius_ratio);
-  mass_matrix_ = terms_.mass;
+  MatrixArena own;
+  MatrixArena& scratch = arena != nullptr ? *arena : own;
+  AssembleLinearMatrices(&scratch);
   tip_functional_ = basis_.PointFunctional(1.0, 0.5, 0, 0);
   quartic_ = std::make_shared<QuarticGrid>();
+  linear_terms_ = std::make_shared<LinearTermsCache>();
+}
+
+void PlateModel::AssembleLinearMatrices(MatrixArena* arena) {
+  // Only K_b, G and M are kept (PlateLinearTerms::Bending and Load at this
+  // model's c, nu, r, summed in the same order): each term is built into the
+  // arena's scratch and added in.
+  using T = LinearTerm;
+  std::vector<LinearTerm> terms = {T::kMass, T::kXX, T::kMixed, T::kYY, T::kTwist};
+  const std::vector<LinearTerm> load_terms = LoadTerms(parameters_.kind);
+  terms.insert(terms.end(), load_terms.begin(), load_terms.end());
+  const LinearTermAssembler assembler(basis_, terms, arena);
+  const int n = Size();
+  Eigen::Map<Eigen::MatrixXd> term = arena->Matrix(kTermSlot, n, n);
+  assembler.Assemble(T::kMass, term);
+  mass_matrix_ = term;
+  // docs/model.md 3, B[W] expanded: W_xx^2 + 2 nu/c^2 W_xx W_yy + W_yy^2/c^4 + 2 (1 - nu)/c^2 W_xy^2.
+  const double c2 = parameters_.aspect_ratio * parameters_.aspect_ratio, nu = parameters_.poisson_ratio;
+  assembler.Assemble(T::kXX, term);
+  bending_matrix_ = term;
+  assembler.Assemble(T::kMixed, term);
+  bending_matrix_ += (nu / c2) * term;
+  assembler.Assemble(T::kYY, term);
+  bending_matrix_ += (1.0 / (c2 * c2)) * term;
+  assembler.Assemble(T::kTwist, term);
+  bending_matrix_ += (2.0 * (1.0 - nu) / c2) * term;
+  switch (parameters_.kind) {
+    case SceneKind::kRest: load_matrix_ = Eigen::MatrixXd::Zero(n, n); break;
+    case SceneKind::kTranslation:
+      assembler.Assemble(T::kTranslation, term);
+      load_matrix_ = term;
+      break;
+    case SceneKind::kRotation:
+      assembler.Assemble(T::kRotation, term);
+      load_matrix_ = term;
+      assembler.Assemble(T::kHub, term);
+      load_matrix_ += parameters_.hub_radius_ratio * term;
+      load_matrix_ -= mass_matrix_;
+      break;
+  }
+}
+
+const PlateLinearTerms& PlateModel::linear_terms() const {
+  std::call_once(linear_terms_->once, [this] { linear_terms_->terms = ComputeLinearTerms(basis_); });
+  return linear_terms_->terms;
+}
+
+TensorGridTables PlateModel::TabulateQuartic(TensorProductBasis::TableColumns columns) const {
+  // With corner functions the integrand ~ rho^(4 Re s) is not a polynomial:
+  // their corner-graded quartic rule (docs/graded_basis.md).
+  return basis_.enrichment()
+             ? basis_.TabulateBlocks(basis_.enrichment()->QuarticRule(), columns)
+             : basis_.Tabulate(basis_.x_family().ExactRule(4, 0), basis_.y_family().ExactRule(4, 0), columns);
 }
 
 const PlateModel::QuarticGrid& PlateModel::Quartic() const {
-  // Built on first use: the linear (eigenvalue) route never needs it, and it
-  // is the largest table of the model (nq x n, twice).
+  // Built on first use: the linear (eigenvalue) route never needs it.
   std::call_once(quartic_->once, [this] {
-    // With corner functions the integrand ~ rho^(4 Re s) is not a polynomial:
-    // their corner-graded quartic rule (docs/graded_basis.md).
-    quartic_->tables = basis_.enrichment()
-                           ? basis_.TabulateBlocks(basis_.enrichment()->QuarticRule())
-                           : basis_.Tabulate(basis_.x_family().ExactRule(4, 0), basis_.y_family().ExactRule(4, 0));
-    quartic_->has_eta_derivatives = quartic_->tables.d_y.cwiseAbs().maxCoeff() > 0.0;
-    if (quartic_->has_eta_derivatives) {
-      SumFactorizedGram factorized(basis_, quartic_->tables);
-      if (factorized.Pays()) quartic_->sum_factorized.emplace(std::move(factorized));
+    // Where the sum factorization pays (every plate) it reads only the
+    // enrichment's columns of the nq x n tables, the largest of the model
+    // (core/ritz/sum_factorized_gram.h): the rest are not made.
+    using Columns = TensorProductBasis::TableColumns;
+    quartic_->tables = TabulateQuartic(Columns::kEnrichment);
+    SumFactorizedGram factorized(basis_, quartic_->tables);
+    const bool enrichment_has_eta = quartic_->tables.d_y.size() > 0 && quartic_->tables.d_y.cwiseAbs().maxCoeff() > 0.0;
+    if (factorized.Pays() && (factorized.HasYDerivatives() || enrichment_has_eta)) {
+      quartic_->sum_factorized.emplace(std::move(factorized));
+      return;
     }
+    quartic_->tables = TabulateQuartic(Columns::kAll);
+    quartic_->has_eta_derivatives = quartic_->tables.d_y.cwiseAbs().maxCoeff() > 0.0;
   });
   return *quartic_;
 }
 
+const TensorGridTables& PlateModel::DirectTables() const {
+  const QuarticGrid& grid = Quartic();
+  if (!grid.sum_factorized) return grid.tables;
+  std::call_once(quartic_->direct_once,
+                 [this] { quartic_->direct_tables = TabulateQuartic(TensorProductBasis::TableColumns::kAll); });
+  return quartic_->direct_tables;
+}
+
 Eigen::Vector3d PlateModel::QuarticParts(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  const TensorGridTables& grid = Quartic().tables;
+  const TensorGridTables& grid = DirectTables();
   const Eigen::VectorXd w_xi = grid.d_x * q, w_eta = grid.d_y * q;
   const Eigen::ArrayXd xi2 = w_xi.array().square(), eta2 = w_eta.array().square();
   return Eigen::Vector3d(grid.weights.dot((xi2 * xi2).matrix()), grid.weights.dot((xi2 * eta2).matrix()),
@@ -270,6 +400,7 @@ bool PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lamb
     hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
     return true;
   }
+  const TensorGridTables& direct = DirectTables();  // every column: the rank update reads them all
   // s11 = 0 only where W_xi = W_eta = 0, i.e. S = 0 there.
   const Eigen::ArrayXd r11 = s11.sqrt();
   const Eigen::ArrayXd r21 = (s11 > 0.0).select(s21 / r11, 0.0);
@@ -277,9 +408,9 @@ bool PlateModel::Hessian(const Eigen::Ref<const Eigen::VectorXd>& q, double lamb
   const Eigen::ArrayXd r22 = (s22 - r21.square()).max(0.0).sqrt();
   stacked.resize(2 * nq, Size());
   auto first = stacked.topRows(nq);
-  first.noalias() = r11.matrix().asDiagonal() * grid.d_x;
-  first.noalias() += r21.matrix().asDiagonal() * grid.d_y;
-  stacked.bottomRows(nq).noalias() = r22.matrix().asDiagonal() * grid.d_y;
+  first.noalias() = r11.matrix().asDiagonal() * direct.d_x;
+  first.noalias() += r21.matrix().asDiagonal() * direct.d_y;
+  stacked.bottomRows(nq).noalias() = r22.matrix().asDiagonal() * direct.d_y;
   if (!workspace->rank_update.Apply(stacked, hessian, interrupt_requested)) return false;
   hessian.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
   return true;

@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/linalg/matrix_arena.h"
 #include "core/linalg/symmetric_rank_update.h"
 #include "core/ritz/sum_factorized_gram.h"
 #include "core/ritz/tensor_product_basis.h"
@@ -85,10 +86,14 @@ struct PlateLinearTerms {
 // enrichment's corner-graded rule, and the quartic is integrated on the
 // enrichment's QuarticRule() instead of the Gauss grid (its integrand is not
 // a polynomial there; docs/graded_basis.md, "Quadrature").
-// Immutable after construction (the lazy grid is built once, thread-safely).
+// Immutable after construction (the lazy grid and linear terms are built once,
+// thread-safely).
 class PlateModel {
  public:
-  PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis);
+  // arena, if given, holds the construction's n x n scratch (one Gram term at a
+  // time, core/linalg/matrix_arena.h): a caller that builds models of growing
+  // size one after another (a refinement series) keeps one for all of them.
+  PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis, MatrixArena* arena = nullptr);
 
   int Size() const { return basis_.Size(); }
   const PlateModelParameters& parameters() const { return parameters_; }
@@ -140,7 +145,9 @@ class PlateModel {
   double TipDeflection(const Eigen::Ref<const Eigen::VectorXd>& q) const { return tip_functional_.dot(q); }
   const Eigen::VectorXd& TipFunctional() const { return tip_functional_; }
 
-  const PlateLinearTerms& linear_terms() const { return terms_; }
+  // Built on first use (a locus's parameter family, the softening threshold):
+  // the model itself keeps only K_b, G and M.
+  const PlateLinearTerms& linear_terms() const;
   // (int W_xi^4, int W_xi^2 W_eta^2, int W_eta^4), so that
   // Q[W] = Q0 + 2 Q1 / c^2 + Q2 / c^4 for any aspect ratio c.
   Eigen::Vector3d QuarticParts(const Eigen::Ref<const Eigen::VectorXd>& q) const;
@@ -156,7 +163,6 @@ class PlateModel {
 
   PlateModelParameters parameters_;
   TensorProductBasis basis_;
-  PlateLinearTerms terms_;
   Eigen::MatrixXd bending_matrix_;
   Eigen::MatrixXd load_matrix_;
   Eigen::MatrixXd mass_matrix_;
@@ -165,12 +171,24 @@ class PlateModel {
   // of the model, which have the same basis.
   struct QuarticGrid {
     std::once_flag once;
+    // Only the enrichment's columns where sum_factorized is set.
     TensorGridTables tables;
     bool has_eta_derivatives = true;                  // false for the strip (ny = 1): N_eta = 0
     std::optional<SumFactorizedGram> sum_factorized;  // where it pays (SumFactorizedGram::Pays)
+    std::once_flag direct_once;
+    TensorGridTables direct_tables;  // every column, for kDirect and QuarticParts beside sum_factorized
   };
+  TensorGridTables TabulateQuartic(TensorProductBasis::TableColumns columns) const;
   const QuarticGrid& Quartic() const;
+  // The grid's tables with every column (DirectTables().weights are Quartic().tables.weights).
+  const TensorGridTables& DirectTables() const;
   std::shared_ptr<QuarticGrid> quartic_;
+  struct LinearTermsCache {
+    std::once_flag once;
+    PlateLinearTerms terms;
+  };
+  std::shared_ptr<LinearTermsCache> linear_terms_;  // shared by copies, as the grid
+  void AssembleLinearMatrices(MatrixArena* arena);
 };
 
 }  // namespace platebif

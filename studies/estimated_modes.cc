@@ -73,8 +73,9 @@ struct ParityRun {
 
 // An interrupt_requested that says stop (polled before the assembly, after
 // it and inside the solves) gives success = false; the callers read the poll.
-ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz,
-                           const InterruptPoll& interrupt_requested) {
+// arena holds the basis's and the model's construction scratch, shared by the runs of a family.
+ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz, const InterruptPoll& interrupt_requested,
+                           MatrixArena* arena) {
   ParityRun run;
   if (!ritz.IsValid(nullptr)) {
     run.message = "not a valid discretization: " + ritz.Describe();
@@ -82,9 +83,9 @@ ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz,
   }
   run.message = kInterruptedMessage;
   if (StopRequested(interrupt_requested)) return run;
-  TensorProductBasis basis = MakePlateBasis(ritz, setup.scene.model);
+  TensorProductBasis basis = MakePlateBasis(ritz, setup.scene.model, arena);
   if (StopRequested(interrupt_requested)) return run;
-  const PlateModel model(setup.scene.model, std::move(basis));
+  const PlateModel model(setup.scene.model, std::move(basis), arena);
   run.size = model.Size();
   const TrivialStateModes modes =
       ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupt_requested);
@@ -105,9 +106,10 @@ class FamilyRuns {
     const auto key = std::make_pair(step, static_cast<int>(parity));
     auto found = runs_.find(key);
     if (found == runs_.end()) {
-      found =
-          runs_.emplace(key, ComputeParityRun(setup_, WithSymmetry(family_.steps[step], parity), interrupt_requested_))
-              .first;
+      found = runs_
+                  .emplace(key, ComputeParityRun(setup_, WithSymmetry(family_.steps[step], parity),
+                                                 interrupt_requested_, &arena_))
+                  .first;
       ++solves_;
     }
     return found->second;
@@ -121,6 +123,9 @@ class FamilyRuns {
   const InterruptPoll& interrupt_requested_;
   std::map<std::pair<size_t, int>, ParityRun> runs_;
   int solves_ = 0;
+  // The runs' models are built one after another, growing: one scratch for all
+  // (core/linalg/matrix_arena.h).
+  MatrixArena arena_;
 };
 
 enum class Quantity { kFrequency, kCriticalLoad };

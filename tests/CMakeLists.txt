@@ -17,6 +17,7 @@ platebif_add_tests(platebif_core_tests LAYER platebif_core PRECOMPILED tests_num
   core/linalg/generalized_eigen_test.cc
   core/linalg/lanczos_largest_eigenvalues_test.cc
   core/linalg/lowest_eigenpairs_test.cc
+  core/linalg/matrix_arena_test.cc
   core/linalg/symmetric_inertia_test.cc
   core/linalg/symmetric_rank_update_test.cc
   core/linalg/tridiagonal_eigenvalues_test.cc

@@ -15,7 +15,8 @@ double One(double) { return 1.0; }
 
 ProjectedEnrichment::ProjectedEnrichment(std::shared_ptr<const RitzFamily1D> x_family,
                                          std::shared_ptr<const RitzFamily1D> y_family,
-                                         std::shared_ptr<const EnrichmentFunctions> base, const Options& options)
+                                         std::shared_ptr<const EnrichmentFunctions> base, const Options& options,
+                                         MatrixArena* arena)
     : x_family_(std::move(x_family)), y_family_(std::move(y_family)), base_(std::move(base)) {
   if (!x_family_ || !y_family_ || !base_) throw std::invalid_argument("ProjectedEnrichment: null argument");
   if (!(options.drop_tolerance >= 0.0 && options.drop_tolerance < 1.0) || options.inner_product.empty()) {
@@ -24,23 +25,27 @@ ProjectedEnrichment::ProjectedEnrichment(std::shared_ptr<const RitzFamily1D> x_f
   }
   mixing_.resize(base_->Size(), 0);
   coefficients_.resize(x_family_->Size() * y_family_->Size(), 0);
-  AddParityClass(ParitySubspace::kSymmetric, options);
-  AddParityClass(ParitySubspace::kAntisymmetric, options);
+  MatrixArena own;
+  AddParityClass(ParitySubspace::kSymmetric, options, arena != nullptr ? arena : &own);
+  AddParityClass(ParitySubspace::kAntisymmetric, options, arena != nullptr ? arena : &own);
 }
 
-void ProjectedEnrichment::AddParityClass(ParitySubspace subspace, const Options& options) {
+void ProjectedEnrichment::AddParityClass(ParitySubspace subspace, const Options& options, MatrixArena* arena) {
   const TensorProductBasis basis(x_family_, y_family_, subspace, base_);
   const int nt = basis.TensorSize(), ne = basis.EnrichmentSize();
   if (ne == 0) return;
   std::vector<GramTerm> terms;
   for (const InnerProductTerm& term : options.inner_product) terms.push_back({term.derivative, term.derivative, One});
   const std::vector<Eigen::MatrixXd> columns = basis.EnrichmentGram(terms);
-  Eigen::MatrixXd a_tt = Eigen::MatrixXd::Zero(nt, nt), a_te = Eigen::MatrixXd::Zero(nt, ne);
-  Eigen::MatrixXd a_ee = Eigen::MatrixXd::Zero(ne, ne);
+  // A_tt and each term's Kronecker product in the arena's storage (nt x nt).
+  Eigen::Map<Eigen::MatrixXd> a_tt = arena->Matrix(0, nt, nt), product = arena->Matrix(1, nt, nt);
+  a_tt.setZero();
+  Eigen::MatrixXd a_te = Eigen::MatrixXd::Zero(nt, ne), a_ee = Eigen::MatrixXd::Zero(ne, ne);
   for (size_t t = 0; t < terms.size(); ++t) {
     const double w = options.inner_product[t].coefficient;
     const int ox = XOrder(terms[t].a), oy = YOrder(terms[t].a);
-    a_tt += w * basis.Kronecker(GramMatrix(*x_family_, ox, ox, One, 0), GramMatrix(*y_family_, oy, oy, One, 0));
+    basis.Kronecker(GramMatrix(*x_family_, ox, ox, One, 0), GramMatrix(*y_family_, oy, oy, One, 0), product);
+    a_tt += w * product;
     a_te += w * columns[t].topRows(nt);
     a_ee += w * columns[t].bottomRows(ne);
   }

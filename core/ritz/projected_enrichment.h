@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/linalg/matrix_arena.h"
 #include "core/ritz/enrichment_functions.h"
 #include "core/ritz/ritz_family.h"
 #include "core/ritz/tensor_product_basis.h"
@@ -52,9 +53,12 @@ class ProjectedEnrichment final : public EnrichmentFunctions {
 
   // Throws std::invalid_argument for null arguments, an invalid tolerance, a
   // base function without parity, or a tensor Gram matrix that is not
-  // positive definite.
+  // positive definite. arena, if given, holds the projection's two nt x nt
+  // scratch matrices (core/linalg/matrix_arena.h), for a caller that builds
+  // bases of growing size one after another.
   ProjectedEnrichment(std::shared_ptr<const RitzFamily1D> x_family, std::shared_ptr<const RitzFamily1D> y_family,
-                      std::shared_ptr<const EnrichmentFunctions> base, const Options& options);
+                      std::shared_ptr<const EnrichmentFunctions> base, const Options& options,
+                      MatrixArena* arena = nullptr);
 
   int Size() const override { return static_cast<int>(parity_.size()); }
   std::string Name() const override { return base_->Name() + " (tensor space projected out)"; }
@@ -69,7 +73,7 @@ class ProjectedEnrichment final : public EnrichmentFunctions {
   int dropped() const { return dropped_; }
 
  private:
-  void AddParityClass(ParitySubspace subspace, const Options& options);
+  void AddParityClass(ParitySubspace subspace, const Options& options, MatrixArena* arena);
 
   std::shared_ptr<const RitzFamily1D> x_family_;
   std::shared_ptr<const RitzFamily1D> y_family_;

@@ -40,6 +40,9 @@ class SumFactorizedGram {
   // Whether the sum factorization does fewer flops than the rank update over
   // the points: 4 G < 2 nq (false for a strip, whose groups are single points).
   bool Pays() const { return 2 * GroupCount() < PointCount(); }
+  // Whether some selected y function has a nonzero slope at a grid point
+  // (false for the strip's constant).
+  bool HasYDerivatives() const { return dg_.size() > 0 && dg_.cwiseAbs().maxCoeff() > 0.0; }
 
   // Scratch of AddLower, reused across calls; one call at a time per workspace.
   struct Workspace {

@@ -76,8 +76,14 @@ TensorProductBasis::TensorProductBasis(std::shared_ptr<const RitzFamily1D> x_fam
 }
 
 Eigen::MatrixXd TensorProductBasis::Kronecker(const Eigen::MatrixXd& x_matrix, const Eigen::MatrixXd& y_matrix) const {
-  const int nx = x_size(), ny = y_selected_size();
   Eigen::MatrixXd result(TensorSize(), TensorSize());
+  Kronecker(x_matrix, y_matrix, result);
+  return result;
+}
+
+void TensorProductBasis::Kronecker(const Eigen::MatrixXd& x_matrix, const Eigen::MatrixXd& y_matrix,
+                                   Eigen::Ref<Eigen::MatrixXd> result) const {
+  const int nx = x_size(), ny = y_selected_size();
   for (int i = 0; i < nx; ++i) {
     for (int k = 0; k < nx; ++k) {
       for (int j = 0; j < ny; ++j) {
@@ -87,7 +93,6 @@ Eigen::MatrixXd TensorProductBasis::Kronecker(const Eigen::MatrixXd& x_matrix, c
       }
     }
   }
-  return result;
 }
 
 Eigen::VectorXd TensorProductBasis::PointFunctional(double x, double y, int x_order, int y_order) const {
@@ -185,7 +190,8 @@ std::vector<Eigen::MatrixXd> TensorProductBasis::EnrichmentGram(const std::vecto
   return results;
 }
 
-TensorGridTables TensorProductBasis::Tabulate(const QuadratureRule& x_rule, const QuadratureRule& y_rule) const {
+TensorGridTables TensorProductBasis::Tabulate(const QuadratureRule& x_rule, const QuadratureRule& y_rule,
+                                              TableColumns columns) const {
   const int nqx = static_cast<int>(x_rule.points.size());
   const int nqy = static_cast<int>(y_rule.points.size());
   const int nx = x_size(), ny = y_selected_size();
@@ -198,10 +204,12 @@ TensorGridTables TensorProductBasis::Tabulate(const QuadratureRule& x_rule, cons
     y_family_->Evaluate(y_rule.points(q), 0, gy.col(q));
     y_family_->Evaluate(y_rule.points(q), 1, dgy.col(q));
   }
+  const bool tensor = columns == TableColumns::kAll;
+  const int first_enrichment = tensor ? TensorSize() : 0;
   TensorGridTables tables;
   tables.weights.resize(nqx * nqy);
-  tables.d_x.resize(nqx * nqy, Size());
-  tables.d_y.resize(nqx * nqy, Size());
+  tables.d_x.resize(nqx * nqy, first_enrichment + EnrichmentSize());
+  tables.d_y.resize(nqx * nqy, first_enrichment + EnrichmentSize());
   tables.x.resize(nqx * nqy);
   tables.y.resize(nqx * nqy);
   Eigen::MatrixXd values(6, enrichment_ ? enrichment_->Size() : 0);
@@ -211,7 +219,7 @@ TensorGridTables TensorProductBasis::Tabulate(const QuadratureRule& x_rule, cons
       tables.weights(row) = x_rule.weights(p) * y_rule.weights(q);
       tables.x(row) = x_rule.points(p);
       tables.y(row) = y_rule.points(q);
-      for (int i = 0; i < nx; ++i) {
+      for (int i = 0; tensor && i < nx; ++i) {
         for (int j = 0; j < ny; ++j) {
           const int jy = y_indices_[j];
           tables.d_x(row, i * ny + j) = dfx(i, p) * gy(jy, q);
@@ -221,24 +229,26 @@ TensorGridTables TensorProductBasis::Tabulate(const QuadratureRule& x_rule, cons
       if (EnrichmentSize() == 0) continue;
       enrichment_->Evaluate(x_rule.points(p), y_rule.points(q), values);
       for (int k = 0; k < EnrichmentSize(); ++k) {
-        tables.d_x(row, TensorSize() + k) = values(1, enrichment_indices_[k]);
-        tables.d_y(row, TensorSize() + k) = values(2, enrichment_indices_[k]);
+        tables.d_x(row, first_enrichment + k) = values(1, enrichment_indices_[k]);
+        tables.d_y(row, first_enrichment + k) = values(2, enrichment_indices_[k]);
       }
     }
   }
   return tables;
 }
 
-TensorGridTables TensorProductBasis::TabulateBlocks(const BlockQuadrature2D& rule) const {
+TensorGridTables TensorProductBasis::TabulateBlocks(const BlockQuadrature2D& rule, TableColumns columns) const {
   const bool mirror = rule.lower_half && subspace_ == ParitySubspace::kAll;
   const double weight_factor = rule.lower_half && !mirror ? 2.0 : 1.0;
   const int copies = mirror ? 2 : 1;
   const int nq = copies * rule.PointCount();
   const int nx = x_size(), ny = y_selected_size();
+  const bool tensor = columns == TableColumns::kAll;
+  const int first_enrichment = tensor ? TensorSize() : 0;
   TensorGridTables tables;
   tables.weights.resize(nq);
-  tables.d_x.resize(nq, Size());
-  tables.d_y.resize(nq, Size());
+  tables.d_x.resize(nq, first_enrichment + EnrichmentSize());
+  tables.d_y.resize(nq, first_enrichment + EnrichmentSize());
   tables.x.resize(nq);
   tables.y.resize(nq);
   Eigen::VectorXd fx(nx), dfx(nx), gy(y_family_->Size()), dgy(y_family_->Size());
@@ -257,7 +267,7 @@ TensorGridTables TensorProductBasis::TabulateBlocks(const BlockQuadrature2D& rul
           tables.weights(row) = weight_factor * block.x_weights(p) * block.y_weights(q);
           tables.x(row) = x;
           tables.y(row) = y;
-          for (int i = 0; i < nx; ++i) {
+          for (int i = 0; tensor && i < nx; ++i) {
             for (int j = 0; j < ny; ++j) {
               tables.d_x(row, i * ny + j) = dfx(i) * gy(y_indices_[j]);
               tables.d_y(row, i * ny + j) = fx(i) * dgy(y_indices_[j]);
@@ -266,8 +276,8 @@ TensorGridTables TensorProductBasis::TabulateBlocks(const BlockQuadrature2D& rul
           if (EnrichmentSize() == 0) continue;
           enrichment_->Evaluate(x, y, values);
           for (int k = 0; k < EnrichmentSize(); ++k) {
-            tables.d_x(row, TensorSize() + k) = values(1, enrichment_indices_[k]);
-            tables.d_y(row, TensorSize() + k) = values(2, enrichment_indices_[k]);
+            tables.d_x(row, first_enrichment + k) = values(1, enrichment_indices_[k]);
+            tables.d_y(row, first_enrichment + k) = values(2, enrichment_indices_[k]);
           }
         }
       }

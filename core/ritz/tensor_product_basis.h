@@ -30,8 +30,8 @@ Eigen::MatrixXd GramMatrix(const RitzFamily1D& family, int derivative_a, int der
 // row p is grid point p, column k basis function k.
 struct TensorGridTables {
   Eigen::VectorXd weights;  // product weights, one per grid point
-  Eigen::MatrixXd d_x;      // d/dx of each basis function
-  Eigen::MatrixXd d_y;      // d/dy of each basis function
+  Eigen::MatrixXd d_x;      // d/dx of each basis function (TableColumns)
+  Eigen::MatrixXd d_y;      // d/dy of each basis function (TableColumns)
   Eigen::VectorXd x, y;     // coordinates of each grid point (sum factorization)
 };
 
@@ -72,6 +72,10 @@ class TensorProductBasis {
   // A (x) B restricted to the selected y functions; A is x_size^2, B is the
   // full y-family square matrix: the tensor block (TensorSize()^2) of a Gram matrix.
   Eigen::MatrixXd Kronecker(const Eigen::MatrixXd& x_matrix, const Eigen::MatrixXd& y_matrix) const;
+  // The same into `result` (TensorSize() x TensorSize(), e.g. a block of
+  // caller-owned storage).
+  void Kronecker(const Eigen::MatrixXd& x_matrix, const Eigen::MatrixXd& y_matrix,
+                 Eigen::Ref<Eigen::MatrixXd> result) const;
 
   // The enrichment columns of Gram matrices: entry (i, kk) of result t is
   // int w_t(x) D_a N_i D_b N_{TensorSize() + kk} for all Size() functions i,
@@ -90,13 +94,18 @@ class TensorProductBasis {
 
   // First derivatives on the tensor grid of the given 1D rules (enrichment
   // functions included, evaluated pointwise).
-  TensorGridTables Tabulate(const QuadratureRule& x_rule, const QuadratureRule& y_rule) const;
+  // kEnrichment tables only the enrichment functions' columns in d_x and d_y
+  // (nq x EnrichmentSize()): all that a sum factorization over the grid reads
+  // (core/ritz/sum_factorized_gram.h), which does the tensor part from 1D tables.
+  enum class TableColumns { kAll, kEnrichment };
+  TensorGridTables Tabulate(const QuadratureRule& x_rule, const QuadratureRule& y_rule,
+                            TableColumns columns = TableColumns::kAll) const;
   // The same on the points of a block rule. A lower-half rule is unfolded:
   // mirrored to y > 1/2 for the full basis, or its weights doubled in a
   // parity subspace, where every integrand built from products of an even
   // number of y-derivatives of same-parity functions (the quartic's, its
   // gradient's and Hessian's) is even about y = 1/2.
-  TensorGridTables TabulateBlocks(const BlockQuadrature2D& rule) const;
+  TensorGridTables TabulateBlocks(const BlockQuadrature2D& rule, TableColumns columns = TableColumns::kAll) const;
 
  private:
   std::shared_ptr<const RitzFamily1D> x_family_;

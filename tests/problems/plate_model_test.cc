@@ -489,5 +489,42 @@ TEST(PlateModel, TheHessiansAssemblyStopsSoonAfterAStopRequest) {
   EXPECT_LT(SecondsSince(start) - stop_after, 0.1) << "full assembly " << full << " s";
 }
 
+// The model keeps only K_b, G and M, built term by term into the arena's
+// scratch and summed (PlateModel::PlateModel); the full set of linear terms,
+// assembled on its own (linear_terms()) and combined by
+// PlateLinearTerms::Bending and Load, is the same bit for bit: the same sums
+// in the same order. So is a model built with an arena that a larger model
+// (and its enriched basis's projection) used first: the arena's stale values
+// are overwritten, never read.
+TEST(PlateModel, KeptMatricesAreTheLinearTermsCombinedWithOrWithoutAnArena) {
+  for (const SceneKind kind : {SceneKind::kRest, SceneKind::kTranslation, SceneKind::kRotation}) {
+    PlateModelParameters parameters;
+    parameters.kind = kind;
+    parameters.aspect_ratio = 0.7;
+    parameters.poisson_ratio = 0.25;
+    parameters.hub_radius_ratio = kind == SceneKind::kRotation ? 0.4 : 0.0;
+    const RitzSettings large = MakeRitzSettings(RitzBasisKind::kEnriched, 10, 10, ParitySubspace::kAll);
+    const RitzSettings small = MakeRitzSettings(RitzBasisKind::kEnriched, 8, 6, ParitySubspace::kSymmetric);
+    MatrixArena arena;
+    const PlateModel first(parameters, MakePlateBasis(large, parameters, &arena), &arena);
+    const PlateModel reused(parameters, MakePlateBasis(small, parameters, &arena), &arena);
+    const PlateModel own(parameters, MakePlateBasis(small, parameters));
+    ASSERT_GT(own.basis().EnrichmentSize(), 0);
+    ASSERT_EQ(reused.Size(), own.Size());
+    const auto same = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+      return a.rows() == b.rows() && a.cols() == b.cols() && (a.array() == b.array()).all();
+    };
+    const PlateLinearTerms& terms = own.linear_terms();
+    const std::string name = ToString(kind);
+    EXPECT_TRUE(same(own.BendingMatrix(), terms.Bending(0.7, 0.25))) << name;
+    EXPECT_TRUE(same(own.LoadMatrix(), terms.Load(kind, parameters.hub_radius_ratio))) << name;
+    EXPECT_TRUE(same(own.MassMatrix(), terms.mass)) << name;
+    EXPECT_TRUE(same(reused.BendingMatrix(), own.BendingMatrix())) << name;
+    EXPECT_TRUE(same(reused.LoadMatrix(), own.LoadMatrix())) << name;
+    EXPECT_TRUE(same(reused.MassMatrix(), own.MassMatrix())) << name;
+    EXPECT_GE(arena.Capacity(), static_cast<std::size_t>(first.Size()) * first.Size());
+  }
+}
+
 }  // namespace
 }  // namespace platebif

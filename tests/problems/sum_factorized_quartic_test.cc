@@ -57,9 +57,11 @@ PlateModel MakeModel(const Case& plate, SceneKind kind = SceneKind::kTranslation
 
 // The quartic's grid as PlateModel tabulates it: the enrichment's graded
 // blocks, or the tensor rule exact for degree 4.
-TensorGridTables QuarticGridOf(const TensorProductBasis& basis) {
-  return basis.enrichment() ? basis.TabulateBlocks(basis.enrichment()->QuarticRule())
-                            : basis.Tabulate(basis.x_family().ExactRule(4, 0), basis.y_family().ExactRule(4, 0));
+TensorGridTables QuarticGridOf(const TensorProductBasis& basis,
+                               TensorProductBasis::TableColumns columns = TensorProductBasis::TableColumns::kAll) {
+  return basis.enrichment()
+             ? basis.TabulateBlocks(basis.enrichment()->QuarticRule(), columns)
+             : basis.Tabulate(basis.x_family().ExactRule(4, 0), basis.y_family().ExactRule(4, 0), columns);
 }
 
 Eigen::VectorXd SeededState(int size) {
@@ -133,6 +135,29 @@ TEST(SumFactorizedQuartic, GridFieldsAndTheirTransposeEqualTheTabulatedProducts)
     gram.AddTransposed(v_x, v_y, grid, gradient);
     const Eigen::VectorXd expected = grid.d_x.transpose() * v_x + grid.d_y.transpose() * v_y;
     EXPECT_LT((gradient - expected).norm() / expected.norm(), kAssemblyTolerance) << plate.name << ": N^T v";
+  }
+}
+
+// What PlateModel tabulates where the sum factorization pays: only the
+// enrichment's columns, which are the full tables' last columns to the bit
+// (the same evaluations), so the grid products read from them are the full
+// tables' bit for bit.
+TEST(SumFactorizedQuartic, EnrichmentColumnsAloneGiveTheSameGridProducts) {
+  for (const Case& plate : PlateCases()) {
+    const TensorProductBasis basis = MakeModel(plate).basis();
+    const TensorGridTables full = QuarticGridOf(basis);
+    const TensorGridTables light = QuarticGridOf(basis, TensorProductBasis::TableColumns::kEnrichment);
+    const int ne = basis.EnrichmentSize();
+    ASSERT_EQ(light.d_x.cols(), ne) << plate.name;
+    EXPECT_TRUE((light.d_x.array() == full.d_x.rightCols(ne).array()).all()) << plate.name;
+    EXPECT_TRUE((light.d_y.array() == full.d_y.rightCols(ne).array()).all()) << plate.name;
+    EXPECT_TRUE((light.weights.array() == full.weights.array()).all()) << plate.name;
+    const SumFactorizedGram gram(basis, light);
+    const Eigen::VectorXd q = SeededState(basis.Size());
+    Eigen::VectorXd w_x, w_y, full_x, full_y;
+    gram.Fields(q, light, &w_x, &w_y);
+    SumFactorizedGram(basis, full).Fields(q, full, &full_x, &full_y);
+    EXPECT_TRUE((w_x.array() == full_x.array()).all() && (w_y.array() == full_y.array()).all()) << plate.name;
   }
 }
 
