@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "core/linalg/generalized_eigen.h"
 #include "core/linalg/symmetric_inertia.h"
 #include "core/ritz/ritz_family.h"
+#include "io/report_format.h"
 
 namespace platebif {
 namespace {
@@ -25,17 +25,10 @@ constexpr double kOffParityTolerance = 1e-8;
 // inertia ones below.
 constexpr double kMassConditionLimit = 1.0 / std::numeric_limits<double>::epsilon();
 
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.3g", value);
-  return text;
-}
-
-std::string Precise(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.6g", value);
-  return text;
-}
+// The messages' numbers: three significant digits for condition numbers and
+// c, six for the values checked against the strip bounds (io/report_format.h).
+std::string Number(double value) { return FormatForReport(value, 3); }
+std::string Precise(double value) { return FormatForReport(value, 6); }
 
 // The discretization's own consistency (docs/model.md 3): M is positive
 // definite, so the number of varpi^2 < 0 equals the number of negative
