@@ -41,6 +41,13 @@ inline std::vector<std::string> SplitCsvLine(const std::string& line) {
   return cells;
 }
 
+// The run ended with `exit_code` (2, a refusal; 130, an interrupt) and
+// exactly `err` on stderr.
+inline void ExpectExit(const RunResult& result, int exit_code, const std::string& err) {
+  EXPECT_EQ(result.exit_code, exit_code) << result.err;
+  EXPECT_EQ(result.err, err);
+}
+
 inline std::string ShippedScene(const std::string& name) {
   return std::string(PLATEBIF_SOURCE_DIR) + "/scenes/" + name;
 }
@@ -79,6 +86,14 @@ class CliTest : public ::testing::Test {
   }
 
   std::string Path(const std::string& name) const { return (directory_ / name).string(); }
+
+  // `platebif ARGUMENTS --out Path("out")` ends with `exit_code` and exactly
+  // `err` on stderr (ExpectExit), and Path("out") is not written.
+  void ExpectExitWritingNoOut(const std::string& arguments, int exit_code, const std::string& err,
+                              const std::string& environment = "") const {
+    ExpectExit(Run(arguments + " --out '" + Path("out") + "'", environment), exit_code, err);
+    EXPECT_FALSE(std::filesystem::exists(Path("out"))) << "platebif " << arguments;
+  }
 
   std::filesystem::path directory_;
 };

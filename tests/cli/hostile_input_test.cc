@@ -24,6 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing_cli::CliTest;
+using testing_cli::ExpectExit;
 using testing_cli::ReadFile;
 using testing_cli::RunResult;
 
@@ -137,12 +138,12 @@ class HostileOutput : public CliTest {
 TEST_F(HostileOutput, ForceNeverReplacesARegularFile) {
   const std::string file = WriteFile("thesis.tex", "my thesis");
   const RunResult result = Run("trace --scene '" + Scene() + "' --out '" + file + "' --force");
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_EQ(result.err, "platebif trace: " + file +
-                            " is a file, not an output directory of platebif; platebif replaces only an output "
-                            "directory it wrote (one holding .platebif-output): give another output "
-                            "directory, or move " +
-                            file + " away yourself\n");
+  ExpectExit(result, 2,
+             "platebif trace: " + file +
+                 " is a file, not an output directory of platebif; platebif replaces only an output "
+                 "directory it wrote (one holding .platebif-output): give another output "
+                 "directory, or move " +
+                 file + " away yourself\n");
   EXPECT_EQ(ReadFile(file), "my thesis");
 }
 
@@ -274,10 +275,9 @@ class HostileSizes : public CliTest {};
 
 TEST_F(HostileSizes, AModeCountOfIntMaxIsRefusedAtOnce) {
   const RunResult result = Run("modes --modes.count 2147483647");
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_EQ(result.err,
-            "platebif modes: modes.count = 2147483647: must be <= 1000 (the commands report at most n, "
-            "the basis size)\n");
+  ExpectExit(result, 2,
+             "platebif modes: modes.count = 2147483647: must be <= 1000 (the commands report at most n, "
+             "the basis size)\n");
 }
 
 TEST_F(HostileSizes, AModeCountAboveTheBasisSizeGivesNoColumnOfNaN) {
@@ -312,10 +312,9 @@ TEST_F(HostileSizes, ATinyLocusStepIsAUsageErrorNamingTheOption) {
 TEST_F(HostileSizes, TwoSpellingsOfTheOutputAreAUsageError) {
   const RunResult result =
       Run("trace --scene.kind translation --out '" + Path("a") + "' --output.dir '" + Path("b") + "'");
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_EQ(result.err,
-            "platebif trace: --out and --output.dir: two spellings of one option on the command line; "
-            "give one\n");
+  ExpectExit(result, 2,
+             "platebif trace: --out and --output.dir: two spellings of one option on the command line; "
+             "give one\n");
 }
 
 TEST_F(HostileSizes, TheCommandLinesDepthWinsOverTheScenes) {
@@ -363,8 +362,7 @@ TEST_F(HostileSizes, OverflowingInputsAreNamedInTheUsersTerms) {
 class HostileText : public CliTest {
  protected:
   void ExpectRefused(const RunResult& result, const std::string& message) const {
-    EXPECT_EQ(result.exit_code, 2) << result.err;
-    EXPECT_EQ(result.err, message);
+    ExpectExit(result, 2, message);
     EXPECT_EQ(result.out, "");
   }
 };
@@ -438,34 +436,26 @@ TEST_F(HostileText, ABidirectionalOverrideIsNamed) {
 // Extremes refused before the work, naming the option the user gave.
 TEST_F(HostileSizes, AGradingWhoseLayersUnderflowIsAUsageError) {
   const RunResult result = Run("modes --ritz.basis graded --ritz.grading 1e-300 --ritz.nx 10 --ritz.ny 10");
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_EQ(result.err,
-            "platebif modes: ritz.grading = 1e-300: the graded layers' widths grading^k underflow or merge in "
-            "double precision at ritz.nx = 10, ritz.ny = 10; use a grading closer to 1 (0 gives the default 0.6) "
-            "or fewer functions\n");
+  ExpectExit(result, 2,
+             "platebif modes: ritz.grading = 1e-300: the graded layers' widths grading^k underflow or merge in "
+             "double precision at ritz.nx = 10, ritz.ny = 10; use a grading closer to 1 (0 gives the default 0.6) "
+             "or fewer functions\n");
   EXPECT_EQ(result.out, "");
 }
 
 TEST_F(HostileSizes, AHubRadiusBeyondDoublePrecisionIsNamed) {
   const RunResult ratio = Run("modes --scene.kind rotation --plate.model strip --motion.r -1e300");
-  EXPECT_EQ(ratio.exit_code, 2) << ratio.err;
-  EXPECT_EQ(ratio.err,
-            "platebif modes: motion.r = -1e+300: the hub radius ratio must satisfy |r| <= 1e100 (beyond, the load "
-            "matrix G is not representable in double precision)\n");
+  ExpectExit(ratio, 2,
+             "platebif modes: motion.r = -1e+300: the hub radius ratio must satisfy |r| <= 1e100 (beyond, the load "
+             "matrix G is not representable in double precision)\n");
   const RunResult product = Run("modes --scene.kind rotation --plate.model strip --motion.r 1e90 --motion.gamma2 1e20");
-  EXPECT_EQ(product.exit_code, 2) << product.err;
-  EXPECT_EQ(product.err,
-            "platebif modes: motion.gamma2 = 1e+20, motion.r = 1e+90: gamma2 (1 + |r|) = 1e+110 must be <= 1e100 "
-            "(beyond, K_T = K_b + gamma2 G is not representable in double precision)\n");
-  const RunResult locus =
-      Run("locus --scene.kind rotation --motion.r -2 --plate.model strip --vary r --from -1e300 "
-          "--to -1 --out '" +
-          Path("out") + "'");
-  EXPECT_EQ(locus.exit_code, 2) << locus.err;
-  EXPECT_EQ(locus.err,
-            "platebif locus: --from = -1e+300: the locus in r needs |r| <= 1e4 (beyond, the extended system's "
-            "rounding, which grows as |r|, reaches the corrector's tolerance)\n");
-  EXPECT_FALSE(fs::exists(Path("out")));
+  ExpectExit(product, 2,
+             "platebif modes: motion.gamma2 = 1e+20, motion.r = 1e+90: gamma2 (1 + |r|) = 1e+110 must be <= 1e100 "
+             "(beyond, K_T = K_b + gamma2 G is not representable in double precision)\n");
+  ExpectExitWritingNoOut("locus --scene.kind rotation --motion.r -2 --plate.model strip --vary r --from -1e300 --to -1",
+                         2,
+                         "platebif locus: --from = -1e+300: the locus in r needs |r| <= 1e4 (beyond, the extended "
+                         "system's rounding, which grows as |r|, reaches the corrector's tolerance)\n");
 }
 
 // The first step onto a bifurcating branch x_c + eps v + eps^2 w (unit v):
@@ -592,37 +582,26 @@ TEST_F(HostileSizes, ALocusModeAboveTheBasisSizeIsAUsageError) {
       "locus --scene.kind rotation --motion.r -2 --plate.model strip --ritz.nx 8 --vary r --from -5 --to -1 --out '" +
       Path("out") + "' --locus.mode ";
   const RunResult above_n = Run(base + "9");
-  EXPECT_EQ(above_n.exit_code, 2) << above_n.err;
-  EXPECT_EQ(above_n.err,
-            "platebif locus: locus.mode = 9: must be <= n = 8, the size of the basis legendre 8x1 all (n = 8)\n");
+  ExpectExit(above_n, 2,
+             "platebif locus: locus.mode = 9: must be <= n = 8, the size of the basis legendre 8x1 all (n = 8)\n");
   const RunResult huge = Run(base + "2147483647");
-  EXPECT_EQ(huge.exit_code, 2) << huge.err;
-  EXPECT_EQ(huge.err, "platebif locus: locus.mode = 2147483647: must be <= 1000 (at most n, the basis size)\n");
+  ExpectExit(huge, 2, "platebif locus: locus.mode = 2147483647: must be <= 1000 (at most n, the basis size)\n");
   EXPECT_FALSE(fs::exists(Path("out")));
 }
 
 TEST_F(HostileSizes, ASmallestStepAboveTheDefaultLargestNamesTheOptionGiven) {
   // The default ds_max is (to - from) / 20 = 9 / 20 = 0.45.
-  const RunResult result =
-      Run("trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 9 --continuation.ds_min 1 "
-          "--out '" +
-          Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_EQ(result.err,
-            "platebif trace: continuation.ds_min = 1: must be <= continuation.ds_max = 0.45 (its default, (to - "
-            "from) / 20)\n");
-  EXPECT_FALSE(fs::exists(Path("out")));
+  ExpectExitWritingNoOut(
+      "trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 9 --continuation.ds_min 1", 2,
+      "platebif trace: continuation.ds_min = 1: must be <= continuation.ds_max = 0.45 (its default, (to - from) / "
+      "20)\n");
 }
 
 TEST_F(HostileSizes, AShapeGridOfSevenDigitsIsOutOfRangeNotMalformed) {
-  const RunResult result =
-      Run("trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 9 --shapes --output.grid "
-          "1000000,1000000 --out '" +
-          Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_EQ(result.err,
-            "platebif trace: output.grid = 1000000,1000000: NX and NY must be integers with 2 <= NX, NY <= 1001\n");
-  EXPECT_FALSE(fs::exists(Path("out")));
+  ExpectExitWritingNoOut(
+      "trace --scene.kind translation --plate.model strip --ritz.nx 6 --continuation.to 9 --shapes --output.grid "
+      "1000000,1000000",
+      2, "platebif trace: output.grid = 1000000,1000000: NX and NY must be integers with 2 <= NX, NY <= 1001\n");
 }
 
 // Extreme values of the scene's and the continuation's options, each given

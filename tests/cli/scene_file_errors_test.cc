@@ -47,6 +47,13 @@ class SceneFileErrors : public CliTest {
     EXPECT_EQ(result.out, "") << "platebif " << arguments << ": expected nothing on stdout";
   }
 
+  // Scene file `name` holding `text` makes `platebif modes` refuse it with
+  // "scene file PATH" + after_path (ExpectError).
+  void ExpectSceneError(const std::string& name, const std::string& text, const std::string& after_path) const {
+    const std::string path = Scene(name, text);
+    ExpectError("modes", path, "scene file " + path + after_path);
+  }
+
   // The same for a command line without a scene file.
   void ExpectCommandLineError(const std::string& arguments, const std::string& message) const {
     const RunResult result = Run(arguments);
@@ -76,13 +83,11 @@ const std::string kNuRule = FindOption(SceneOptionTable(), "plate.nu").rule;
 std::string TraceRule(const char* name) { return FindOption(TraceOptionTable(), name).rule; }
 
 TEST_F(SceneFileErrors, DuplicateKeyNamesTheKeyAndBothLines) {
-  const std::string path = Scene("duplicate.ini", "[plate]\nnu = 0.3\nc = 1\nnu = 0.2\n");
-  ExpectError("modes", path,
-              "scene file " + path + ", line 4: plate.nu is given twice (first on line 2); give it once");
+  ExpectSceneError("duplicate.ini", "[plate]\nnu = 0.3\nc = 1\nnu = 0.2\n",
+                   ", line 4: plate.nu is given twice (first on line 2); give it once");
   // A second [plate] header does not make the key new.
-  const std::string again = Scene("again.ini", "[plate]\nnu = 0.3\n[ritz]\nnx = 4\n[plate]\nnu = 0.2\n");
-  ExpectError("modes", again,
-              "scene file " + again + ", line 6: plate.nu is given twice (first on line 2); give it once");
+  ExpectSceneError("again.ini", "[plate]\nnu = 0.3\n[ritz]\nnx = 4\n[plate]\nnu = 0.2\n",
+                   ", line 6: plate.nu is given twice (first on line 2); give it once");
 }
 
 TEST_F(SceneFileErrors, DuplicateOptionOnTheCommandLineShowsBothValues) {
@@ -91,49 +96,39 @@ TEST_F(SceneFileErrors, DuplicateOptionOnTheCommandLineShowsBothValues) {
 }
 
 TEST_F(SceneFileErrors, KeyOutsideAnySectionSuggestsItsSection) {
-  const std::string path = Scene("no_section.ini", "nu = 0.3\n[plate]\nc = 1\n");
-  ExpectError("modes", path,
-              "scene file " + path +
-                  ", line 1: 'nu' is outside any section (a scene file needs [section] before "
-                  "key = value); did you mean 'plate.nu'?");
+  ExpectSceneError("no_section.ini", "nu = 0.3\n[plate]\nc = 1\n",
+                   ", line 1: 'nu' is outside any section (a scene file needs [section] before "
+                   "key = value); did you mean 'plate.nu'?");
 }
 
 TEST_F(SceneFileErrors, NonNumericTextSaysWhatIsAllowed) {
-  const std::string path = Scene("word.ini", "[plate]\nnu = abc\n");
-  ExpectError("modes", path, "scene file " + path + ", line 2: plate.nu = abc: not a number (" + kNuHelp + ")");
-  const std::string empty = Scene("empty_value.ini", "[plate]\nnu =\n");
-  ExpectError("modes", empty, "scene file " + empty + ", line 2: plate.nu = '': not a number (" + kNuHelp + ")");
+  ExpectSceneError("word.ini", "[plate]\nnu = abc\n", ", line 2: plate.nu = abc: not a number (" + kNuHelp + ")");
+  ExpectSceneError("empty_value.ini", "[plate]\nnu =\n", ", line 2: plate.nu = '': not a number (" + kNuHelp + ")");
   ExpectCommandLineError("modes --plate.nu abc",
                          std::string("platebif modes: plate.nu = abc: not a number (") + kNuHelp + ")");
 }
 
 TEST_F(SceneFileErrors, NanIsNotAFiniteNumber) {
-  const std::string path = Scene("nan.ini", "[plate]\nc = 1\nnu = nan\n");
-  ExpectError("modes", path, "scene file " + path + ", line 3: plate.nu = nan: not a finite number (" + kNuHelp + ")");
+  ExpectSceneError("nan.ini", "[plate]\nc = 1\nnu = nan\n",
+                   ", line 3: plate.nu = nan: not a finite number (" + kNuHelp + ")");
   // Boost's lexical_cast would take these; strtod would take "NaN(1)".
   ExpectCommandLineError("modes --plate.nu NaN",
                          std::string("platebif modes: plate.nu = NaN: not a finite number (") + kNuHelp + ")");
 }
 
 TEST_F(SceneFileErrors, InfinityIsNotAFiniteNumber) {
-  const std::string path = Scene("inf.ini", "[scene]\nkind = translation\n[motion]\np = inf\n");
-  ExpectError("modes", path,
-              "scene file " + path +
-                  ", line 4: motion.p = inf: not a finite number (dimensionless acceleration "
-                  "p = rho h A a^3 / D [-] (translation); finite; default 0)");
-  const std::string spelled = Scene("infinity.ini", "[scene]\nkind = translation\n[motion]\np = Infinity\n");
-  ExpectError("modes", spelled,
-              "scene file " + spelled +
-                  ", line 4: motion.p = Infinity: not a finite number (dimensionless "
-                  "acceleration p = rho h A a^3 / D [-] (translation); finite; default 0)");
+  ExpectSceneError("inf.ini", "[scene]\nkind = translation\n[motion]\np = inf\n",
+                   ", line 4: motion.p = inf: not a finite number (dimensionless acceleration "
+                   "p = rho h A a^3 / D [-] (translation); finite; default 0)");
+  ExpectSceneError("infinity.ini", "[scene]\nkind = translation\n[motion]\np = Infinity\n",
+                   ", line 4: motion.p = Infinity: not a finite number (dimensionless "
+                   "acceleration p = rho h A a^3 / D [-] (translation); finite; default 0)");
 }
 
 TEST_F(SceneFileErrors, MinusInfinityIsNotAFiniteNumber) {
-  const std::string path = Scene("minus_inf.ini", "[scene]\nkind = rotation\n[motion]\nr = -inf\n");
-  ExpectError("modes", path,
-              "scene file " + path +
-                  ", line 4: motion.r = -inf: not a finite number (hub radius ratio r = R / a "
-                  "[-] (rotation); finite; default 0)");
+  ExpectSceneError("minus_inf.ini", "[scene]\nkind = rotation\n[motion]\nr = -inf\n",
+                   ", line 4: motion.r = -inf: not a finite number (hub radius ratio r = R / a "
+                   "[-] (rotation); finite; default 0)");
 }
 
 // Every option's own range, each value read from the file: the message names
@@ -204,34 +199,26 @@ TEST_F(SceneFileErrors, OutOfRangeValuesNameFileLineAndRule) {
 // who names a file means its contents, and an empty one is a truncated write
 // or the wrong path. Without --scene the defaults apply (docs/scenes.md).
 TEST_F(SceneFileErrors, EmptyFileIsRefused) {
-  const std::string path = Scene("empty.ini", "");
-  ExpectError("modes", path,
-              "scene file " + path +
-                  ": is empty; give at least one [section] and key = value, or leave out "
-                  "--scene for the documented defaults");
-  const std::string comments = Scene("comments.ini", "# nothing yet\n[plate]\n\n");
-  ExpectError("modes", comments,
-              "scene file " + comments +
-                  ": holds no options, only comments or section headers; give at least "
-                  "one [section] and key = value, or leave out --scene for the documented defaults");
+  ExpectSceneError("empty.ini", "",
+                   ": is empty; give at least one [section] and key = value, or leave out "
+                   "--scene for the documented defaults");
+  ExpectSceneError("comments.ini", "# nothing yet\n[plate]\n\n",
+                   ": holds no options, only comments or section headers; give at least "
+                   "one [section] and key = value, or leave out --scene for the documented defaults");
 }
 
 TEST_F(SceneFileErrors, BinaryFileWithNulIsNotText) {
   const char with_nul[] = "[plate]\nnu = 0.3\0\n";
-  const std::string path = Scene("nul.ini", std::string(with_nul, sizeof(with_nul) - 1));
-  ExpectError("modes", path,
-              "scene file " + path + ": is not a text file (NUL byte on line 2, column 9, counted in characters)");
-  const std::string escape = Scene("escape.ini", "[plate]\n\x1b[31mnu = 0.3\n");
-  ExpectError("modes", escape,
-              "scene file " + escape +
-                  ": is not a text file (control character 0x1b on line 2, column 1, counted in characters)");
+  ExpectSceneError("nul.ini", std::string(with_nul, sizeof(with_nul) - 1),
+                   ": is not a text file (NUL byte on line 2, column 9, counted in characters)");
+  ExpectSceneError("escape.ini", "[plate]\n\x1b[31mnu = 0.3\n",
+                   ": is not a text file (control character 0x1b on line 2, column 1, counted in characters)");
 }
 
 TEST_F(SceneFileErrors, InvalidUtf8IsNotText) {
   // "café" in Latin-1: 0xe9 starts a 3-byte UTF-8 sequence that '\n' breaks.
-  const std::string path = Scene("latin1.ini", "[plate]\n# caf\xe9\nnu = 0.3\n");
-  ExpectError("modes", path,
-              "scene file " + path + ": is not UTF-8 text (byte 0xe9 on line 2, column 6, counted in characters)");
+  ExpectSceneError("latin1.ini", "[plate]\n# caf\xe9\nnu = 0.3\n",
+                   ": is not UTF-8 text (byte 0xe9 on line 2, column 6, counted in characters)");
 }
 
 TEST_F(SceneFileErrors, Utf8CommentsByteOrderMarkAndCrlfAreFine) {
@@ -306,41 +293,33 @@ TEST_F(SceneFileErrors, FifoWithoutWriterReadsAsEmptyInsteadOfHanging) {
 
 TEST_F(SceneFileErrors, HugeFileIsRefusedUnread) {
   // 1 MiB of comment plus a line: one byte past kMaxSceneFileBytes.
-  const std::string path = Scene("huge.ini", "#" + std::string(1 << 20, 'x') + "\n");
-  ExpectError("modes", path,
-              "scene file " + path + ": is larger than 1048576 bytes; a scene file is a few lines of text");
+  ExpectSceneError("huge.ini", "#" + std::string(1 << 20, 'x') + "\n",
+                   ": is larger than 1048576 bytes; a scene file is a few lines of text");
 }
 
 TEST_F(SceneFileErrors, LineWithoutEqualsIsNeitherSectionNorKey) {
-  const std::string path = Scene("no_equals.ini", "[plate]\nnu 0.3\n");
-  ExpectError("modes", path, "scene file " + path + ", line 2: 'nu 0.3' is neither a [section] header nor key = value");
-  const std::string header = Scene("open_header.ini", "[plate\nnu = 0.3\n");
-  ExpectError("modes", header,
-              "scene file " + header + ", line 1: '[plate' is neither a [section] header nor key = value");
-  const std::string keyless = Scene("keyless.ini", "[plate]\n= 0.3\n");
-  ExpectError("modes", keyless, "scene file " + keyless + ", line 2: '= 0.3' has no key before '='");
+  ExpectSceneError("no_equals.ini", "[plate]\nnu 0.3\n",
+                   ", line 2: 'nu 0.3' is neither a [section] header nor key = value");
+  ExpectSceneError("open_header.ini", "[plate\nnu = 0.3\n",
+                   ", line 1: '[plate' is neither a [section] header nor key = value");
+  ExpectSceneError("keyless.ini", "[plate]\n= 0.3\n", ", line 2: '= 0.3' has no key before '='");
 }
 
 TEST_F(SceneFileErrors, TrailingGarbageAfterANumber) {
-  const std::string path = Scene("garbage.ini", "[plate]\nnu = 0.3abc\n");
-  ExpectError("modes", path, "scene file " + path + ", line 2: plate.nu = 0.3abc: not a number (" + kNuHelp + ")");
+  ExpectSceneError("garbage.ini", "[plate]\nnu = 0.3abc\n",
+                   ", line 2: plate.nu = 0.3abc: not a number (" + kNuHelp + ")");
 }
 
 TEST_F(SceneFileErrors, HugeExponentIsOutOfRange) {
-  const std::string path = Scene("big.ini", "[plate]\nnu = 1e999\n");
-  ExpectError("modes", path,
-              "scene file " + path + ", line 2: plate.nu = 1e999: too large or too small in magnitude for a double (" +
-                  kNuHelp + ")");
+  ExpectSceneError("big.ini", "[plate]\nnu = 1e999\n",
+                   ", line 2: plate.nu = 1e999: too large or too small in magnitude for a double (" + kNuHelp + ")");
   // A nonzero value below the least subnormal is not silently zero.
-  const std::string tiny = Scene("tiny.ini", "[plate]\nnu = 1e-999\n");
-  ExpectError("modes", tiny,
-              "scene file " + tiny + ", line 2: plate.nu = 1e-999: too large or too small in magnitude for a double (" +
-                  kNuHelp + ")");
+  ExpectSceneError("tiny.ini", "[plate]\nnu = 1e-999\n",
+                   ", line 2: plate.nu = 1e-999: too large or too small in magnitude for a double (" + kNuHelp + ")");
 }
 
 TEST_F(SceneFileErrors, IntegerOptionGivenAFraction) {
-  const std::string path = Scene("fraction.ini", "[ritz]\nnx = 12.5\n");
-  ExpectError("modes", path, "scene file " + path + ", line 2: ritz.nx = 12.5: not an integer (" + kNxHelp + ")");
+  ExpectSceneError("fraction.ini", "[ritz]\nnx = 12.5\n", ", line 2: ritz.nx = 12.5: not an integer (" + kNxHelp + ")");
   ExpectCommandLineError("modes --ritz.nx 1e3",
                          std::string("platebif modes: ritz.nx = 1e3: not an integer (") + kNxHelp + ")");
 }
@@ -354,17 +333,13 @@ TEST_F(SceneFileErrors, IntegerOptionOutOfIntRange) {
 }
 
 TEST_F(SceneFileErrors, UnknownOptionSuggestsTheNearestOne) {
-  const std::string typo = Scene("typo.ini", "[ritz]\nsymetry = all\n");
-  ExpectError("modes", typo,
-              "scene file " + typo + ", line 2: unrecognised option 'ritz.symetry'; did you mean 'ritz.symmetry'?");
-  const std::string moved = Scene("moved.ini", "[ritz]\nnu = 0.3\n");
-  ExpectError("modes", moved,
-              "scene file " + moved + ", line 2: unrecognised option 'ritz.nu'; did you mean 'plate.nu'?");
-  const std::string cased = Scene("cased.ini", "[Plate]\nnu = 0.3\n");
-  ExpectError("modes", cased,
-              "scene file " + cased + ", line 2: unrecognised option 'Plate.nu'; did you mean 'plate.nu'?");
-  const std::string far = Scene("far.ini", "[solver]\ntolerance = 1\n");
-  ExpectError("modes", far, "scene file " + far + ", line 2: unrecognised option 'solver.tolerance'");
+  ExpectSceneError("typo.ini", "[ritz]\nsymetry = all\n",
+                   ", line 2: unrecognised option 'ritz.symetry'; did you mean 'ritz.symmetry'?");
+  ExpectSceneError("moved.ini", "[ritz]\nnu = 0.3\n",
+                   ", line 2: unrecognised option 'ritz.nu'; did you mean 'plate.nu'?");
+  ExpectSceneError("cased.ini", "[Plate]\nnu = 0.3\n",
+                   ", line 2: unrecognised option 'Plate.nu'; did you mean 'plate.nu'?");
+  ExpectSceneError("far.ini", "[solver]\ntolerance = 1\n", ", line 2: unrecognised option 'solver.tolerance'");
   ExpectCommandLineError("modes --motion.omega 3",
                          "platebif modes: unrecognised option '--motion.omega'; did you mean '--motion.Omega'?");
   ExpectCommandLineError("modes --jsno", "platebif modes: unrecognised option '--jsno'; did you mean '--json'?");
@@ -373,22 +348,18 @@ TEST_F(SceneFileErrors, UnknownOptionSuggestsTheNearestOne) {
 TEST_F(SceneFileErrors, DescriptiveNameSuggestsTheOptionItMeans) {
   // A descriptive name: a misspelt plate.thickness is the option plate.h
   // (settings/scene_file.h SceneOptionAliases, docs/model.md 1 symbols).
-  const std::string typo = Scene("thick.ini", "[plate]\nthiknes = 0.005\n");
-  ExpectError("modes", typo,
-              "scene file " + typo + ", line 2: unrecognised option 'plate.thiknes'; did you mean 'plate.h'?");
-  const std::string spelled = Scene("spelled.ini", "[plate]\ndensity = 2700\n");
-  ExpectError("modes", spelled,
-              "scene file " + spelled + ", line 2: unrecognised option 'plate.density'; did you mean 'plate.rho'?");
+  ExpectSceneError("thick.ini", "[plate]\nthiknes = 0.005\n",
+                   ", line 2: unrecognised option 'plate.thiknes'; did you mean 'plate.h'?");
+  ExpectSceneError("spelled.ini", "[plate]\ndensity = 2700\n",
+                   ", line 2: unrecognised option 'plate.density'; did you mean 'plate.rho'?");
   ExpectCommandLineError("modes --plate.thickness 0.005",
                          "platebif modes: unrecognised option '--plate.thickness'; did you mean '--plate.h'?");
 }
 
 TEST_F(SceneFileErrors, UnknownNameOfAValueSuggestsTheNearestOne) {
-  const std::string path = Scene("kind.ini", "[scene]\nkind = translaton\n");
-  ExpectError("modes", path,
-              "scene file " + path +
-                  ", line 2: scene.kind = translaton: must be one of rest, translation, rotation; "
-                  "did you mean 'translation'?");
+  ExpectSceneError("kind.ini", "[scene]\nkind = translaton\n",
+                   ", line 2: scene.kind = translaton: must be one of rest, translation, rotation; "
+                   "did you mean 'translation'?");
 }
 
 // Exit code 2 and the file's name and line for every command that reads a

@@ -26,6 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing_cli::CliTest;
+using testing_cli::ExpectExit;
 using testing_cli::ReadFile;
 using testing_cli::RunResult;
 
@@ -41,8 +42,20 @@ class SignalPhases : public CliTest {
     EXPECT_EQ(summary.find("not converged"), std::string::npos) << summary;
     EXPECT_NE(result.err.find("platebif trace: interrupted by SIGTERM: the "), std::string::npos) << result.err;
   }
+  // The rotation strip's locus in r signalled at `phase`: exit 130 and
+  // summary.json of Path("out") interrupted.
+  void ExpectLocusEndsInterrupted(const std::string& phase) const {
+    const RunResult result = RunSignalledIn(
+        phase,
+        "locus --scene.kind rotation --motion.r -2 --ritz.nx 8 --vary r --from -5 --to 0 --out '" + Path("out") + "'");
+    EXPECT_EQ(result.exit_code, 130) << result.err;
+    const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
+    EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  }
+  // The environment of a run signalled at `phase` (cli/interrupt_signal.h).
+  static std::string SignalIn(const std::string& phase) { return "PLATEBIF_TEST_SIGNAL_IN=" + phase; }
   RunResult RunSignalledIn(const std::string& phase, const std::string& arguments) const {
-    return Run(arguments, "PLATEBIF_TEST_SIGNAL_IN=" + phase);
+    return Run(arguments, SignalIn(phase));
   }
   std::string Strip() const {
     return WriteFile("quick.ini",
@@ -53,8 +66,7 @@ class SignalPhases : public CliTest {
 
 TEST_F(SignalPhases, ModesDuringTheDirectEigensolve) {
   const RunResult result = RunSignalledIn("direct", "modes --scene '" + Strip() + "'");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  EXPECT_EQ(result.err, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
+  ExpectExit(result, 130, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
   EXPECT_EQ(result.out, "");
 }
 
@@ -72,9 +84,9 @@ TEST_F(SignalPhases, TraceDuringTheFinalWriteWritesNothingAndKeepsTheOldResult) 
   ASSERT_EQ(Run("trace --scene '" + Strip() + "' --out '" + out + "'").exit_code, 0);
   const std::string old_summary = ReadFile(fs::path(out) / "summary.json");
   const RunResult result = RunSignalledIn("write", "trace --scene '" + Strip() + "' --out '" + out + "' --force");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  EXPECT_EQ(result.err, "platebif trace: interrupted by SIGTERM while the diagram was written; nothing written (" +
-                            out + " is as it was)\n");
+  ExpectExit(result, 130,
+             "platebif trace: interrupted by SIGTERM while the diagram was written; nothing written (" + out +
+                 " is as it was)\n");
   EXPECT_EQ(result.out, "");
   EXPECT_EQ(ReadFile(fs::path(out) / "summary.json"), old_summary);
   for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
@@ -107,25 +119,9 @@ TEST_F(SignalPhases, TraceStopsInsideANewtonIteration) {
   ExpectInterruptedInTheContinuation(result);
 }
 
-TEST_F(SignalPhases, LocusStopsInsideANewtonIteration) {
-  const RunResult result = RunSignalledIn("newton",
-                                          "locus --scene.kind rotation --motion.r -2 --ritz.nx 8 --vary r "
-                                          "--from -5 --to 0 --out '" +
-                                              Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
-  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
-}
+TEST_F(SignalPhases, LocusStopsInsideANewtonIteration) { ExpectLocusEndsInterrupted("newton"); }
 
-TEST_F(SignalPhases, LocusEndsInterrupted) {
-  const RunResult result = RunSignalledIn("locus",
-                                          "locus --scene.kind rotation --motion.r -2 --ritz.nx 8 --vary r "
-                                          "--from -5 --to 0 --out '" +
-                                              Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  const std::string summary = ReadFile(fs::path(Path("out")) / "summary.json");
-  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
-}
+TEST_F(SignalPhases, LocusEndsInterrupted) { ExpectLocusEndsInterrupted("locus"); }
 
 TEST_F(SignalPhases, ConvergeEndsInterruptedAndPrintsNothing) {
   const RunResult result = RunSignalledIn("converge", "converge --scene '" + Strip() + "' --load-factor 0");
@@ -140,45 +136,35 @@ TEST_F(SignalPhases, ConvergeEndsInterruptedAndPrintsNothing) {
 TEST_F(SignalPhases, ModesStopsInsideTheRefinementRunsAndPrintsNothing) {
   const RunResult result =
       RunSignalledIn("poll", "modes --scene.kind translation --plate.c 0.5 --plate.model strip --tol 1e-12");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  EXPECT_EQ(result.err, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
+  ExpectExit(result, 130, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
   EXPECT_EQ(result.out, "");
 }
 
 TEST_F(SignalPhases, ModesDuringTheShapesSolvePrintsNothing) {
   const RunResult result = RunSignalledIn("shapes", "modes --scene '" + Strip() + "'");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  EXPECT_EQ(result.err, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
+  ExpectExit(result, 130, "platebif modes: interrupted by SIGTERM during the direct eigensolve; nothing printed\n");
   EXPECT_EQ(result.out, "");
 }
 
 TEST_F(SignalPhases, TraceStopsInsideTheDiscretizationChoiceAndWritesNothing) {
-  const RunResult result = RunSignalledIn(
-      "poll", "trace --scene.kind translation --plate.model strip --continuation.to 12 --out '" + Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  EXPECT_EQ(result.err,
-            "platebif trace: interrupted by SIGTERM during the direct eigensolve, before the continuation; nothing "
-            "written\n");
-  EXPECT_FALSE(fs::exists(Path("out")));
+  ExpectExitWritingNoOut("trace --scene.kind translation --plate.model strip --continuation.to 12", 130,
+                         "platebif trace: interrupted by SIGTERM during the direct eigensolve, before the "
+                         "continuation; nothing written\n",
+                         SignalIn("poll"));
 }
 
 TEST_F(SignalPhases, LocusStopsInsideTheDiscretizationChoiceAndWritesNothing) {
-  const RunResult result = RunSignalledIn("poll",
-                                          "locus --scene.kind rotation --motion.r -2 --plate.model strip --vary r "
-                                          "--from -5 --to -1 --out '" +
-                                              Path("out") + "'");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  EXPECT_EQ(result.err,
-            "platebif locus: interrupted by SIGTERM while the discretization was chosen; nothing written\n");
-  EXPECT_FALSE(fs::exists(Path("out")));
+  ExpectExitWritingNoOut(
+      "locus --scene.kind rotation --motion.r -2 --plate.model strip --vary r --from -5 --to -1", 130,
+      "platebif locus: interrupted by SIGTERM while the discretization was chosen; nothing written\n",
+      SignalIn("poll"));
 }
 
 // The strip's study has 11 runs (nx = 4 .. 24, tests/studies/convergence_study_test.cc);
 // a signal at the first poll keeps none of them.
 TEST_F(SignalPhases, ConvergeStopsBeforeTheEndOfItsRunsAndPrintsNothing) {
   const RunResult result = RunSignalledIn("poll", "converge --scene.kind translation --plate.model strip");
-  EXPECT_EQ(result.exit_code, 130) << result.err;
-  EXPECT_EQ(result.err, "platebif converge: interrupted by SIGTERM (interrupted after 0 runs); nothing written\n");
+  ExpectExit(result, 130, "platebif converge: interrupted by SIGTERM (interrupted after 0 runs); nothing written\n");
   EXPECT_EQ(result.out, "");
 }
 
@@ -292,6 +278,13 @@ std::string FakeGnuplot(const std::string& pid_file) {
   return "#!/bin/sh\necho $$ > '" + pid_file + "'\nexec sleep 60\n";
 }
 
+// FakeGnuplot as `gnuplot` in directory `bin` (made if missing).
+void InstallFakeGnuplot(const std::string& bin, const std::string& pid_file) {
+  fs::create_directories(bin);
+  std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
+  fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
+}
+
 // `plot` with a gnuplot that hangs, sent `signal_number` once gnuplot runs.
 // Returns platebif's wait status; *gnuplot gets the fake gnuplot's PID.
 int PlotSignalledWhileGnuplotRuns(const std::string& directory, const std::string& bin, const std::string& pid_file,
@@ -319,9 +312,7 @@ int PlotSignalledWhileGnuplotRuns(const std::string& directory, const std::strin
 TEST_F(SignalPhases, PlotStopsGnuplotAndRemovesItsStaging) {
   ASSERT_EQ(Run("trace --scene '" + Strip() + "' --out '" + Path("out") + "'").exit_code, 0);
   const std::string bin = Path("bin"), pid_file = Path("gnuplot.pid");
-  fs::create_directories(bin);
-  std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
-  fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
+  InstallFakeGnuplot(bin, pid_file);
   pid_t gnuplot = -1;
   const int status = PlotSignalledWhileGnuplotRuns(Path("out"), bin, pid_file, SIGTERM, &gnuplot);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130);
@@ -335,9 +326,7 @@ TEST_F(SignalPhases, PlotStopsGnuplotAndRemovesItsStaging) {
 TEST_F(SignalPhases, PlotKilledTakesGnuplotAlongAndTheNextPlotRemovesTheStaging) {
   ASSERT_EQ(Run("trace --scene '" + Strip() + "' --out '" + Path("out") + "'").exit_code, 0);
   const std::string bin = Path("bin"), pid_file = Path("gnuplot.pid");
-  fs::create_directories(bin);
-  std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
-  fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
+  InstallFakeGnuplot(bin, pid_file);
   pid_t gnuplot = -1;
   const int status = PlotSignalledWhileGnuplotRuns(Path("out"), bin, pid_file, SIGKILL, &gnuplot);
   EXPECT_TRUE(WIFSIGNALED(status));
@@ -364,8 +353,7 @@ TEST_F(SignalPhases, TracePlotStopsGnuplotAndMarksTheDiagramInterrupted) {
   fs::create_directories(bin);
   for (const auto& [signal_number, name] : {std::pair<int, std::string>{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}}) {
     const std::string pid_file = Path("gnuplot-" + name + ".pid"), out = Path("out-" + name);
-    std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
-    fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
+    InstallFakeGnuplot(bin, pid_file);
     const std::string err = Path("stderr"), scene = Strip();
     const pid_t child = fork();
     if (child == 0) {
@@ -411,8 +399,7 @@ TEST_F(SignalPhases, ConvergePicturesStopGnuplotAndPrintNothing) {
   fs::create_directories(bin);
   for (const auto& [signal_number, name] : {std::pair<int, std::string>{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}}) {
     const std::string pid_file = Path("gnuplot-" + name + ".pid");
-    std::ofstream(fs::path(bin) / "gnuplot") << FakeGnuplot(pid_file);
-    fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
+    InstallFakeGnuplot(bin, pid_file);
     const std::string out = Path("stdout"), err = Path("stderr"), pictures = Path("pictures");
     const pid_t child = fork();
     if (child == 0) {

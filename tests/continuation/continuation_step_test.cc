@@ -40,6 +40,17 @@ PseudoArclength::Options LineOptions(double low, double high) {
   return options;
 }
 
+// `system` traced with `options` from its start point x = 2 at lambda = -3
+// (the fold's branch x^2 = 1 - lambda), lambda increasing.
+void TraceFromTwo(const LambdaSystem& system, const PseudoArclength::Options& options,
+                  PseudoArclength::Summary* summary, std::vector<BranchPoint>* points) {
+  PseudoArclength continuation(system, options);
+  BranchPoint start;
+  std::string message;
+  ASSERT_TRUE(continuation.MakeStartPoint(Vec({2.0}), -3.0, +1.0, &start, &message)) << message;
+  *summary = continuation.Trace(start, points);
+}
+
 // F = (x1 - lambda x2, x2 + lambda x1 - 1): J = [1, -lambda; lambda, 1] is
 // not symmetric; the branch is x1 = lambda / (1 + lambda^2), x2 = 1 / (1 +
 // lambda^2) (Cramer), and J's eigenvalues 1 +- i lambda have real part 1, so
@@ -198,12 +209,9 @@ TEST(ContinuationStep, AStopInsideTheCorrectorEndsTheTraceInterrupted) {
   options.newton.interrupt_requested = [&polls] { return ++polls >= 10; };
   int rejected = 0;
   options.on_step = [&rejected](const StepReport& report) { rejected += report.accepted ? 0 : 1; };
-  PseudoArclength continuation(system, options);
-  BranchPoint start;
-  std::string message;
-  ASSERT_TRUE(continuation.MakeStartPoint(Vec({2.0}), -3.0, +1.0, &start, &message)) << message;
+  PseudoArclength::Summary result;
   std::vector<BranchPoint> points;
-  const PseudoArclength::Summary result = continuation.Trace(start, &points);
+  ASSERT_NO_FATAL_FAILURE(TraceFromTwo(system, options, &result, &points));
   EXPECT_EQ(result.end, BranchEnd::kInterrupted) << result.message;
   EXPECT_EQ(result.status, RunStatus::kInterrupted) << result.BriefReport();
   EXPECT_EQ(result.message.rfind("interrupted in the corrector after lambda = ", 0), 0u) << result.message;
@@ -224,12 +232,9 @@ TEST(ContinuationStep, TheCorrectorPollsTheTracesInterruptToo) {
   int polls = 0, steps = 0;
   options.interrupt_requested = [&polls] { return ++polls < 0; };
   options.on_step = [&steps](const StepReport&) { ++steps; };
-  PseudoArclength continuation(system, options);
-  BranchPoint start;
-  std::string message;
-  ASSERT_TRUE(continuation.MakeStartPoint(Vec({2.0}), -3.0, +1.0, &start, &message)) << message;
+  PseudoArclength::Summary result;
   std::vector<BranchPoint> points;
-  const PseudoArclength::Summary result = continuation.Trace(start, &points);
+  ASSERT_NO_FATAL_FAILURE(TraceFromTwo(system, options, &result, &points));
   EXPECT_EQ(result.end, BranchEnd::kParameterBound) << result.message;
   EXPECT_GT(polls, steps + 1) << "the corrector's callbacks polled";
 }
