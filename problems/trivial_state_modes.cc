@@ -236,7 +236,8 @@ std::optional<double> NaturalFrequency::Varpi() const {
 }
 
 TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load, int count,
-                                           const InterruptPoll& interrupt_requested) {
+                                           const InterruptPoll& interrupt_requested,
+                                           GeneralizedEigenWorkspace* solve_workspace) {
   if (count < 1) {
     throw std::invalid_argument("ComputeTrivialStateModes: count = " + std::to_string(count) +
                                 ". Violated: count >= 1");
@@ -244,8 +245,10 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
   if (!std::isfinite(load)) throw std::invalid_argument("ComputeTrivialStateModes: load not finite");
   TrivialStateModes modes;
   const Eigen::MatrixXd tangent = model.BendingMatrix() + load * model.LoadMatrix();
-  // One scratch for both pencils of this size (bench/RESULTS.md, "Heap settings").
-  GeneralizedEigenWorkspace workspace;
+  // One scratch for both pencils of this size (bench/RESULTS.md, "Heap settings"),
+  // the caller's when given.
+  GeneralizedEigenWorkspace own;
+  GeneralizedEigenWorkspace& workspace = solve_workspace != nullptr ? *solve_workspace : own;
   const SymmetricEigenResult vibration = SolveGeneralizedSymmetric(
       tangent, model.MassMatrix(), true, std::numeric_limits<double>::quiet_NaN(), 0, interrupt_requested, &workspace);
   if (vibration.status == RunStatus::kInterrupted || StopRequested(interrupt_requested)) {

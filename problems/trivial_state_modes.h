@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/linalg/generalized_eigen.h"
 #include "core/ritz/tensor_product_basis.h"
 #include "core/run_status.h"
 #include "problems/plate_model.h"
@@ -61,9 +62,13 @@ struct TrivialStateModes {
 // interrupt_requested is polled before and between the two eigensolves (and
 // inside them, core/linalg/generalized_eigen.h): when it says stop, success =
 // false with status RunStatus::kInterrupted.
+// solve_workspace, if given, is the two eigensolves' scratch
+// (core/linalg/generalized_eigen.h): a caller that solves models of the same
+// size one after another (a refinement run's two parity subspaces) keeps one.
 // Throws std::invalid_argument for count < 1 or a non-finite load.
 TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load, int count,
-                                           const InterruptPoll& interrupt_requested = {});
+                                           const InterruptPoll& interrupt_requested = {},
+                                           GeneralizedEigenWorkspace* solve_workspace = nullptr);
 
 }  // namespace platebif
 

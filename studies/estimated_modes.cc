@@ -73,9 +73,10 @@ struct ParityRun {
 
 // An interrupt_requested that says stop (polled before the assembly, after
 // it and inside the solves) gives success = false; the callers read the poll.
-// arena holds the basis's and the model's construction scratch, shared by the runs of a family.
+// arena holds the basis's and the model's construction scratch, workspace the
+// eigensolves' scratch, both shared by the runs of a family.
 ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz, const InterruptPoll& interrupt_requested,
-                           MatrixArena* arena) {
+                           MatrixArena* arena, GeneralizedEigenWorkspace* workspace) {
   ParityRun run;
   if (!ritz.IsValid(nullptr)) {
     run.message = "not a valid discretization: " + ritz.Describe();
@@ -88,7 +89,7 @@ ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz, co
   const PlateModel model(setup.scene.model, std::move(basis), arena);
   run.size = model.Size();
   const TrivialStateModes modes =
-      ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupt_requested);
+      ComputeTrivialStateModes(model, setup.scene.load, setup.mode_count, interrupt_requested, workspace);
   run.success = modes.success;
   run.message = modes.message;
   run.frequencies = modes.frequencies;
@@ -108,7 +109,7 @@ class FamilyRuns {
     if (found == runs_.end()) {
       found = runs_
                   .emplace(key, ComputeParityRun(setup_, WithSymmetry(family_.steps[step], parity),
-                                                 interrupt_requested_, &arena_))
+                                                 interrupt_requested_, &arena_, &workspace_))
                   .first;
       ++solves_;
     }
@@ -126,6 +127,9 @@ class FamilyRuns {
   // The runs' models are built one after another, growing: one scratch for all
   // (core/linalg/matrix_arena.h).
   MatrixArena arena_;
+  // Reused while the size stays (a step's two parity subspaces, run one after
+  // the other, have the same size on a square family).
+  GeneralizedEigenWorkspace workspace_;
 };
 
 enum class Quantity { kFrequency, kCriticalLoad };
