@@ -365,46 +365,43 @@ class HostileText : public CliTest {
     ExpectExit(result, 2, message);
     EXPECT_EQ(result.out, "");
   }
+  // Scene file `name` holding `text` makes `platebif modes` refuse it with
+  // "platebif modes: scene file PATH" + after_path (ExpectRefused).
+  void ExpectSceneRefused(const std::string& name, const std::string& text, const std::string& after_path) const {
+    const std::string scene = WriteFile(name, text);
+    ExpectRefused(Run("modes --scene '" + scene + "'"), "platebif modes: scene file " + scene + after_path);
+  }
 };
 
 // plate.c's help as the option table makes it (settings/option_table.h).
 const std::string kAspectRule = ": not a number (" + FindOption(SceneOptionTable(), "plate.c").help + ")\n";
 
 TEST_F(HostileText, ANoBreakSpaceAfterASceneValueIsNamedWithItsLineAndColumn) {
-  const std::string scene = WriteFile("nbsp.ini", "[scene]\nkind = rest\n[plate]\nc = 0.5\xC2\xA0\n");
-  ExpectRefused(Run("modes --scene '" + scene + "'"),
-                "platebif modes: scene file " + scene +
-                    ", line 4, column 8 (counted in characters): plate.c = 0.5<U+00A0 no-break space>" + kAspectRule);
+  ExpectSceneRefused("nbsp.ini", "[scene]\nkind = rest\n[plate]\nc = 0.5\xC2\xA0\n",
+                     ", line 4, column 8 (counted in characters): plate.c = 0.5<U+00A0 no-break space>" + kAspectRule);
 }
 
 TEST_F(HostileText, AByteOrderMarkInTheMiddleIsNamedButTheOneStartingTheFileIsNot) {
-  const std::string scene = WriteFile("bom.ini", "\xEF\xBB\xBF[scene]\nkind = rest\n[plate]\nc =\xEF\xBB\xBF 0.5\n");
-  ExpectRefused(Run("modes --scene '" + scene + "'"),
-                "platebif modes: scene file " + scene +
-                    ", line 4, column 4 (counted in characters): plate.c = <U+FEFF byte order mark> 0.5" + kAspectRule);
+  ExpectSceneRefused(
+      "bom.ini", "\xEF\xBB\xBF[scene]\nkind = rest\n[plate]\nc =\xEF\xBB\xBF 0.5\n",
+      ", line 4, column 4 (counted in characters): plate.c = <U+FEFF byte order mark> 0.5" + kAspectRule);
 }
 
 TEST_F(HostileText, AZeroWidthSpaceInAKeyIsNamedWithItsColumnInCharacters) {
-  const std::string scene = WriteFile("zwsp.ini", "[plate]\nc\xE2\x80\x8B = 0.5\n");
-  ExpectRefused(Run("modes --scene '" + scene + "'"),
-                "platebif modes: scene file " + scene +
-                    ", line 2, column 2 (counted in characters): unrecognised option 'plate.c<U+200B zero width "
-                    "space>'\n");
+  ExpectSceneRefused("zwsp.ini", "[plate]\nc\xE2\x80\x8B = 0.5\n",
+                     ", line 2, column 2 (counted in characters): unrecognised option 'plate.c<U+200B zero width "
+                     "space>'\n");
 }
 
 TEST_F(HostileText, AnEmSpaceStartingAKeyIsNamed) {
-  const std::string scene = WriteFile("emsp.ini", "[plate]\n\xE2\x80\x83nu = 0.3\n");
-  ExpectRefused(Run("modes --scene '" + scene + "'"),
-                "platebif modes: scene file " + scene +
-                    ", line 2, column 1 (counted in characters): unrecognised option 'plate.<U+2003 em space>nu'\n");
+  ExpectSceneRefused("emsp.ini", "[plate]\n\xE2\x80\x83nu = 0.3\n",
+                     ", line 2, column 1 (counted in characters): unrecognised option 'plate.<U+2003 em space>nu'\n");
 }
 
 TEST_F(HostileText, AnInvisibleCharacterAfterASectionHeaderIsNamedWithItsColumn) {
-  const std::string scene = WriteFile("header.ini", "[plate]\xE2\x80\x8B\nc = 0.5\n");
-  ExpectRefused(Run("modes --scene '" + scene + "'"),
-                "platebif modes: scene file " + scene +
-                    ", line 1, column 8 (counted in characters): '[plate]<U+200B zero width space>' is neither a "
-                    "[section] header nor key = value\n");
+  ExpectSceneRefused("header.ini", "[plate]\xE2\x80\x8B\nc = 0.5\n",
+                     ", line 1, column 8 (counted in characters): '[plate]<U+200B zero width space>' is neither a "
+                     "[section] header nor key = value\n");
 }
 
 TEST_F(HostileText, ACommandLineValueWithANoBreakSpaceNamesItsArgumentAndColumn) {

@@ -285,16 +285,33 @@ void InstallFakeGnuplot(const std::string& bin, const std::string& pid_file) {
   fs::permissions(fs::path(bin) / "gnuplot", fs::perms::owner_all);
 }
 
+// In a forked child before its exec: `bin` first on PATH, stdout and stderr
+// into the files named.
+void PrepareChild(const std::string& bin, const char* out, const char* err) {
+  const std::string path = bin + ":" + std::getenv("PATH");
+  setenv("PATH", path.c_str(), 1);
+  freopen(out, "w", stdout);
+  freopen(err, "w", stderr);
+}
+
+// Waits up to 20 s for the fake gnuplot to write pid_file; *gnuplot its PID
+// (err, the command's stderr file, explains a gnuplot that never ran).
+void WaitForGnuplot(const std::string& pid_file, const std::string& err, pid_t* gnuplot) {
+  for (int wait = 0; wait < 400 && !fs::exists(pid_file); ++wait) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(fs::exists(pid_file)) << ReadFile(err);
+  *gnuplot = static_cast<pid_t>(std::stol(ReadFile(pid_file)));
+}
+
 // `plot` with a gnuplot that hangs, sent `signal_number` once gnuplot runs.
 // Returns platebif's wait status; *gnuplot gets the fake gnuplot's PID.
 int PlotSignalledWhileGnuplotRuns(const std::string& directory, const std::string& bin, const std::string& pid_file,
                                   int signal_number, pid_t* gnuplot) {
   const pid_t child = fork();
   if (child == 0) {
-    const std::string path = bin + ":" + std::getenv("PATH");
-    setenv("PATH", path.c_str(), 1);
-    freopen("/dev/null", "w", stdout);
-    freopen("/dev/null", "w", stderr);
+    PrepareChild(bin, "/dev/null", "/dev/null");
     execl(PLATEBIF_EXECUTABLE, PLATEBIF_EXECUTABLE, "plot", directory.c_str(), "--format", "svg", nullptr);
     _exit(127);
   }
@@ -357,20 +374,13 @@ TEST_F(SignalPhases, TracePlotStopsGnuplotAndMarksTheDiagramInterrupted) {
     const std::string err = Path("stderr"), scene = Strip();
     const pid_t child = fork();
     if (child == 0) {
-      const std::string path = bin + ":" + std::getenv("PATH");
-      setenv("PATH", path.c_str(), 1);
-      freopen("/dev/null", "w", stdout);
-      freopen(err.c_str(), "w", stderr);
+      PrepareChild(bin, "/dev/null", err.c_str());
       execl(PLATEBIF_EXECUTABLE, PLATEBIF_EXECUTABLE, "trace", "--scene", scene.c_str(), "--out", out.c_str(), "--plot",
             nullptr);
       _exit(127);
     }
-    for (int wait = 0; wait < 400 && !fs::exists(pid_file); ++wait) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    ASSERT_TRUE(fs::exists(pid_file)) << ReadFile(err);
-    const pid_t gnuplot = static_cast<pid_t>(std::stol(ReadFile(pid_file)));
+    pid_t gnuplot = -1;
+    ASSERT_NO_FATAL_FAILURE(WaitForGnuplot(pid_file, err, &gnuplot));
     EXPECT_FALSE(fs::exists(out)) << "nothing is published before the pictures";
     kill(child, signal_number);
     int status = 0;
@@ -403,20 +413,13 @@ TEST_F(SignalPhases, ConvergePicturesStopGnuplotAndPrintNothing) {
     const std::string out = Path("stdout"), err = Path("stderr"), pictures = Path("pictures");
     const pid_t child = fork();
     if (child == 0) {
-      const std::string path = bin + ":" + std::getenv("PATH");
-      setenv("PATH", path.c_str(), 1);
-      freopen(out.c_str(), "w", stdout);
-      freopen(err.c_str(), "w", stderr);
+      PrepareChild(bin, out.c_str(), err.c_str());
       execl(PLATEBIF_EXECUTABLE, PLATEBIF_EXECUTABLE, "converge", "--scene.kind", "translation", "--plate.model",
             "strip", "--plot", pictures.c_str(), nullptr);
       _exit(127);
     }
-    for (int wait = 0; wait < 400 && !fs::exists(pid_file); ++wait) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    ASSERT_TRUE(fs::exists(pid_file)) << ReadFile(err);
-    const pid_t gnuplot = static_cast<pid_t>(std::stol(ReadFile(pid_file)));
+    pid_t gnuplot = -1;
+    ASSERT_NO_FATAL_FAILURE(WaitForGnuplot(pid_file, err, &gnuplot));
     kill(child, signal_number);
     int status = 0;
     waitpid(child, &status, 0);
