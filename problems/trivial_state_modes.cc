@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "core/linalg/generalized_eigen.h"
 #include "core/linalg/symmetric_inertia.h"
 #include "core/ritz/ritz_family.h"
+#include "io/report_format.h"
 
 namespace platebif {
 namespace {
@@ -25,17 +25,10 @@ constexpr double kOffParityTolerance = 1e-8;
 // inertia ones below.
 constexpr double kMassConditionLimit = 1.0 / std::numeric_limits<double>::epsilon();
 
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.3g", value);
-  return text;
-}
-
-std::string Precise(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.6g", value);
-  return text;
-}
+// The messages' numbers: three significant digits for condition numbers and
+// c, six for the values checked against the strip bounds (io/report_format.h).
+std::string Number(double value) { return FormatForReport(value, 3); }
+std::string Precise(double value) { return FormatForReport(value, 6); }
 
 // The discretization's own consistency (docs/model.md 3): M is positive
 // definite, so the number of varpi^2 < 0 equals the number of negative
@@ -296,7 +289,8 @@ std::optional<double> NaturalFrequency::Varpi() const {
 }
 
 TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load, int count,
-                                           const InterruptPoll& interrupt_requested) {
+                                           const InterruptPoll& interrupt_requested,
+                                           GeneralizedEigenWorkspace* solve_workspace) {
   if (count < 1) {
     throw std::invalid_argument("ComputeTrivialStateModes: count = " + std::to_string(count) +
                                 ". Violated: count >= 1");
@@ -304,8 +298,10 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
   if (!std::isfinite(load)) throw std::invalid_argument("ComputeTrivialStateModes: load not finite");
   TrivialStateModes modes;
   const Eigen::MatrixXd tangent = model.BendingMatrix() + load * model.LoadMatrix();
-  // One scratch for both pencils of this size (bench/RESULTS.md, "Heap settings").
-  GeneralizedEigenWorkspace workspace;
+  // One scratch for both pencils of this size (bench/RESULTS.md, "Heap settings"),
+  // the caller's when given.
+  GeneralizedEigenWorkspace own;
+  GeneralizedEigenWorkspace& workspace = solve_workspace != nullptr ? *solve_workspace : own;
   const SymmetricEigenResult vibration = SolveGeneralizedSymmetric(
       tangent, model.MassMatrix(), true, std::numeric_limits<double>::quiet_NaN(), 0, interrupt_requested, &workspace);
   if (vibration.status == RunStatus::kInterrupted || StopRequested(interrupt_requested)) {
