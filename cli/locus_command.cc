@@ -364,6 +364,14 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif locus: " << sources.Describe(error) << "\n";
     return kExitBadInput;
   }
+  // The output directory is refused (or staged) before the discretization's
+  // choice; every return below removes the staging directory unless committed.
+  StagingDirectory staging(settings.out);
+  std::string error;
+  if (!staging.Open(settings.force, &error)) {
+    io.err << "platebif locus: " << error << "\n";
+    return staging.refused() ? kExitBadInput : kExitFailure;
+  }
   if (const int exit_code = ChooseLocusDiscretization(settings, io, &setup); exit_code >= 0) return exit_code;
   const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
   if (settings.locus.mode > model.Size()) {
@@ -376,12 +384,6 @@ int RunLocusCommand(int argc, char** argv, const CommandIo& io) {
   }
   const PlatePencilFamily family(model, settings.vary);
   const double start = LocusStart(family, settings);
-  StagingDirectory staging(settings.out);
-  std::string error;
-  if (!staging.Open(settings.force, &error)) {
-    io.err << "platebif locus: " << error << "\n";
-    return staging.refused() ? kExitBadInput : kExitFailure;
-  }
   const InterruptSignal interrupt;
   const EigenvalueLocus::Result result = TraceLocus(family, settings, start, interrupt);
   if (!result.summary.IsUsable() && interrupt.Requested()) {

@@ -678,18 +678,21 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     io.err << "platebif trace: --plot: " << GnuplotMissingMessage() << ", or trace without --plot\n";
     return kExitFailure;
   }
+  // The output directory too: an existing one without --force, or one
+  // platebif did not write, is refused before the discretization's choice.
+  // Every return below removes the staging directory unless it is committed.
+  StagingDirectory staging(request.out_directory);
+  std::string error;
+  if (!staging.Open(request.force, &error)) {
+    io.err << "platebif trace: " << error << "\n";
+    return staging.refused() ? kExitBadInput : kExitFailure;
+  }
   TraceStart start;
   if (const int exit_code = PrepareTrace(&request, io, &start); exit_code >= 0) return exit_code;
   TraceSettings& settings = start.settings;
   const PlateModel& model = *start.model;
   if (start.estimate.status == EstimatedModes::Status::kNotReached) {
     io.err << "platebif trace: warning: " << start.estimate.Describe() << "\n";
-  }
-  StagingDirectory staging(request.out_directory);
-  std::string error;
-  if (!staging.Open(request.force, &error)) {
-    io.err << "platebif trace: " << error << "\n";
-    return staging.refused() ? kExitBadInput : kExitFailure;
   }
   // From here on Ctrl-C (or SIGTERM) ends the continuation at its next step
   // and the diagram found so far is written, marked interrupted.

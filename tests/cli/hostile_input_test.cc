@@ -147,14 +147,21 @@ TEST_F(HostileOutput, ForceNeverReplacesARegularFile) {
   EXPECT_EQ(ReadFile(file), "my thesis");
 }
 
+// trace and locus, refused before the work: the test seam signals at the
+// discretization's first poll (cli/interrupt_signal.h), so a refusal after
+// it would end with exit 130.
 TEST_F(HostileOutput, ForceNeverReplacesAForeignDirectory) {
   fs::create_directories(Path("thesis"));
   const std::string chapter = WriteFile("thesis/chapter1.tex", "chapter one");
-  const RunResult result = Run("trace --scene '" + Scene() + "' --out '" + Path("thesis") + "' --force");
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_NE(result.err.find(Path("thesis") + " is a directory platebif did not write"), std::string::npos)
-      << result.err;
-  EXPECT_EQ(ReadFile(chapter), "chapter one");
+  for (const std::string& command :
+       {"trace --scene '" + Scene() + "'",
+        std::string("locus --scene.kind rotation --motion.r -2 --vary r --from -5 --to -1")}) {
+    const RunResult result = Run(command + " --out '" + Path("thesis") + "' --force", "PLATEBIF_TEST_SIGNAL_IN=poll");
+    EXPECT_EQ(result.exit_code, 2) << command << "\n" << result.err;
+    EXPECT_NE(result.err.find(Path("thesis") + " is a directory platebif did not write"), std::string::npos)
+        << result.err;
+    EXPECT_EQ(ReadFile(chapter), "chapter one");
+  }
 }
 
 TEST_F(HostileOutput, ForceReplacesPlatebifsOwnResult) {

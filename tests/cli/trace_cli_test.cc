@@ -93,18 +93,22 @@ TEST_F(TraceCli, PhysicalParameterCarriesBothUnits) {
 }
 
 TEST_F(TraceCli, ExistingOutputDirectoryIsRefusedWithoutForce) {
-  // A directory of someone's own files: refused with and without --force.
+  // A directory of someone's own files: refused with and without --force,
+  // before the work (the test seam signals at its first poll,
+  // cli/interrupt_signal.h: a refusal after it would end with exit 130).
+  const std::string before_the_work = "PLATEBIF_TEST_SIGNAL_IN=poll";
   std::filesystem::create_directories(Path("mine"));
   WriteFile("mine/keep.txt", "mine");
   for (const char* force : {"", " --force"}) {
-    const auto refused = Run("trace --scene '" + StripScene() + "' --out '" + Path("mine") + "'" + force);
+    const auto refused =
+        Run("trace --scene '" + StripScene() + "' --out '" + Path("mine") + "'" + force, before_the_work);
     EXPECT_EQ(refused.exit_code, 2);
     EXPECT_NE(refused.err.find("is a directory platebif did not write"), std::string::npos) << refused.err;
     EXPECT_EQ(ReadFile(std::filesystem::path(Path("mine")) / "keep.txt"), "mine") << "nothing damaged";
   }
   // platebif's own result: refused without --force, replaced with it.
   ASSERT_EQ(Run("trace --scene '" + StripScene() + "' --out '" + Path("out") + "'").exit_code, 0);
-  const auto refused = Run("trace --scene '" + StripScene() + "' --out '" + Path("out") + "'");
+  const auto refused = Run("trace --scene '" + StripScene() + "' --out '" + Path("out") + "'", before_the_work);
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("exists; pass --force to replace it"), std::string::npos) << refused.err;
   const auto forced = Run("trace --scene '" + StripScene() + "' --out '" + Path("out") + "' --force");
