@@ -184,12 +184,20 @@ TEST_F(NarrowPlateEstimates, TheEnrichedRunsThatMissedTheirErrorAreNotCertified)
 // varpi_1^2 = 11.73 inside the strip bounds [11.2498, 12.3624] of
 // docs/model.md 7 (exit 0, the converged value is 11.2613, graded 20 x 20 to
 // 4e-6): above 11.2761, its own 24 x 3 subspace's value, which no larger basis
-// can exceed.
+// can exceed. The rounding of a basis past double precision depends on
+// Eigen's code path: the portable (SSE2) build of the sanitizer pass gives
+// 10.7461 for the same basis, below the strip's lower bound and refused by
+// that check instead. Either refusal is right; a value printed with exit 0
+// is not.
 TEST_F(NarrowPlateEstimates, ARunPastDoublePrecisionIsRefusedNamingPlateC) {
   const NarrowRun run = Modes(0.007, "legendre", 24);
   EXPECT_EQ(run.exit_code, 3) << run.err;
-  EXPECT_NE(run.err.find("internal consistency failure: varpi_1^2 at zero load = 11.73"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("lies above 11.276"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("internal consistency failure: varpi_1^2 at zero load = "), std::string::npos) << run.err;
+  const bool above_its_subspace =
+      run.err.find("= 11.73") != std::string::npos && run.err.find("lies above 11.276") != std::string::npos;
+  const bool outside_the_strip_bounds = run.err.find("lies outside [11.2498, 12.3624]") != std::string::npos;
+  EXPECT_TRUE(above_its_subspace || outside_the_strip_bounds)
+      << "expected 11.73 above its 24 x 3 subspace's 11.276, or a value outside the strip bounds: " << run.err;
   EXPECT_NE(run.err.find("plate.c = 0.007"), std::string::npos) << run.err;
   const RunResult trace =
       Run("trace --scene.kind translation --plate.c 0.007 --ritz.nx 24 --ritz.ny 24 --continuation.to 8 --out '" +
