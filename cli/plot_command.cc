@@ -282,7 +282,8 @@ CampbellLocator MakeCampbellLocator(std::shared_ptr<const PlateModel> model) {
     // The track is the same ordered eigenvalue at both ends (plot_script
     // asks for no bracket in which two modes swap their order).
     if (crossing.mode_high != crossing.mode_low) return false;
-    const LocatedCampbellCrossing located = LocateCampbellCrossing(*model, bracket, 1e-10, 100, interrupted);
+    const LocatedCampbellCrossing located =
+        LocateCampbellCrossing(*model, bracket, kCampbellRelativeTolerance, kCampbellMaxEvaluations, interrupted);
     if (located.status != LocatedCampbellCrossing::Status::kLocated) return false;
     *gamma = located.gamma;
     return true;

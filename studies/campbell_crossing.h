@@ -54,8 +54,11 @@ bool CampbellFrequency(const PlateModel& model, const CampbellBracket& bracket, 
 // std::invalid_argument for a bracket or options outside the rules above.
 // interrupt_requested as for CampbellFrequency: a stop is kEigenFailure (the
 // caller that polls knows why).
+inline constexpr double kCampbellRelativeTolerance = 1e-10;
+inline constexpr int kCampbellMaxEvaluations = 100;
 LocatedCampbellCrossing LocateCampbellCrossing(const PlateModel& model, const CampbellBracket& bracket,
-                                               double relative_tolerance = 1e-10, int max_evaluations = 100,
+                                               double relative_tolerance = kCampbellRelativeTolerance,
+                                               int max_evaluations = kCampbellMaxEvaluations,
                                                const InterruptPoll& interrupt_requested = {});
 
 }  // namespace platebif
