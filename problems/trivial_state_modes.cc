@@ -58,10 +58,14 @@ std::string Remedy(const PlateModel& model) {
                                        " is narrow: K_b's width terms grow as c^-4 (docs/model.md 3), so a larger "
                                        "plate.c or fewer functions across (ritz.ny) may be needed"
                                  : "";
-  return "double precision cannot represent this plate with this basis (plate.c = " + c + ", ritz.basis " +
-         BasisName(basis) + ", ritz.nx = " + std::to_string(basis.x_size()) +
-         ", ritz.ny = " + std::to_string(basis.y_family().Size()) +
-         "); use fewer functions (ritz.nx, ritz.ny, ritz.degree) or ritz.basis legendre" + narrow;
+  // Only the options that apply: ritz.degree is the graded basis's, and the
+  // Legendre basis is the remedy of the other two, not of itself.
+  const std::string name = BasisName(basis);
+  const std::string fewer = name == "graded" ? "(ritz.nx, ritz.ny, ritz.degree)" : "(ritz.nx, ritz.ny)";
+  const std::string other = name == "legendre" ? "" : " or ritz.basis legendre";
+  return "double precision cannot represent this plate with this basis (plate.c = " + c + ", ritz.basis " + name +
+         ", ritz.nx = " + std::to_string(basis.x_size()) + ", ritz.ny = " + std::to_string(basis.y_family().Size()) +
+         "); use fewer functions " + fewer + other + narrow;
 }
 
 std::string InconsistencyOf(const Eigen::MatrixXd& tangent, const PlateModel& model, double load,

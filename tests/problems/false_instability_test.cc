@@ -10,6 +10,7 @@
 // (cylindrical bending, which the plate's Ritz space contains).
 
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,7 @@ TEST(FalseInstability, TheSweepNearTheNarrowLimitIsRefusedByPlateCOrBounded) {
     RitzBasisKind kind;
     std::vector<int> sizes;
   };
+  std::map<int, int> refused;  // per basis kind: the advice is checked in every family
   for (const Family& family :
        {Family{RitzBasisKind::kLegendre, {8, 16, 24}}, Family{RitzBasisKind::kEnriched, {8, 16, 24}},
         Family{RitzBasisKind::kGraded, {12, 16, 24}}}) {
@@ -128,6 +130,14 @@ TEST(FalseInstability, TheSweepNearTheNarrowLimitIsRefusedByPlateCOrBounded) {
           EXPECT_EQ(modes.message.rfind("internal consistency failure", 0), 0u) << what << ": " << modes.message;
           EXPECT_NE(modes.message.find("cannot represent this plate with this basis (plate.c = 0.0"), std::string::npos)
               << what << ": " << modes.message;
+          // The advice names only what applies: no Legendre basis for a
+          // Legendre basis, ritz.degree only for the graded one.
+          EXPECT_EQ(modes.message.find("or ritz.basis legendre") != std::string::npos,
+                    family.kind != RitzBasisKind::kLegendre)
+              << what << ": " << modes.message;
+          EXPECT_EQ(modes.message.find("ritz.degree") != std::string::npos, family.kind == RitzBasisKind::kGraded)
+              << what << ": " << modes.message;
+          ++refused[static_cast<int>(family.kind)];
           continue;
         }
         const double first = modes.frequencies.front().varpi_squared;
@@ -135,6 +145,7 @@ TEST(FalseInstability, TheSweepNearTheNarrowLimitIsRefusedByPlateCOrBounded) {
         EXPECT_LE(first, kStripVarpi1Squared * (1.0 + 1e-6)) << what;
       }
     }
+    EXPECT_GT(refused[static_cast<int>(family.kind)], 0) << ToString(family.kind) << ": no refusal to check";
   }
 }
 
@@ -156,6 +167,10 @@ TEST(FalseInstability, AnOutOfBoundsFrequencyNamesThePlateAndTheBasis) {
                                          << modes.message;
   EXPECT_NE(modes.message.find("double precision cannot represent this plate with this basis (plate.c = 0.005, "
                                "ritz.basis legendre, ritz.nx = 24, ritz.ny = 24)"),
+            std::string::npos)
+      << modes.message;
+  // It is the Legendre basis already: the advice is fewer functions only.
+  EXPECT_NE(modes.message.find("); use fewer functions (ritz.nx, ritz.ny); plate.c = 0.005 is narrow"),
             std::string::npos)
       << modes.message;
 }
