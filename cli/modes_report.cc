@@ -145,16 +145,20 @@ void WriteFrequenciesJson(const ModesReport& report, JsonWriter* json) {
   json->BeginArray();
   int index = 1;
   for (const NaturalFrequency& frequency : report.modes.frequencies) {
-    const std::optional<double> varpi = frequency.Varpi();
     json->BeginObject();
     const int position = index++;
+    const RefinementError& error = ErrorOf(report.estimate.frequencies, position - 1);
+    // No digits without an estimate: the value fields are null and the
+    // discretization's number is kept only under a name that says so.
+    const std::optional<double> varpi = error.Certified() ? frequency.Varpi() : std::nullopt;
     json->Field("index", position);
-    json->Field("varpi2", frequency.varpi_squared);
+    json->Field("varpi2", Certain(frequency.varpi_squared, error));
     json->Field("varpi", varpi);
     json->Field("hz", varpi ? Finite(report.setup.scene.FrequencyHz(*varpi)) : std::nullopt);
+    json->Field("uncertified_value", Uncertain(frequency.varpi_squared, error));
     json->Field("symmetry", ToString(frequency.symmetry));
     json->Field("unstable", frequency.Unstable());
-    WriteErrorJson(ErrorOf(report.estimate.frequencies, position - 1), json);
+    WriteErrorJson(error, json);
     WriteCharacterJson(report.frequency_characters, position - 1, json);
     json->EndObject();
   }
@@ -168,11 +172,13 @@ void WriteCriticalLoadsJson(const ModesReport& report, JsonWriter* json) {
   for (const CriticalLoad& critical : report.modes.critical_loads) {
     json->BeginObject();
     const int position = index++;
+    const RefinementError& error = ErrorOf(report.estimate.critical_loads, position - 1);
     json->Field("index", position);
-    json->Field("lambda", critical.load);
-    json->Field("physical", Finite(report.setup.scene.PhysicalLoad(critical.load)));
+    json->Field("lambda", Certain(critical.load, error));
+    json->Field("physical", error.Certified() ? Finite(report.setup.scene.PhysicalLoad(critical.load)) : std::nullopt);
+    json->Field("uncertified_value", Uncertain(critical.load, error));
     json->Field("symmetry", ToString(critical.symmetry));
-    WriteErrorJson(ErrorOf(report.estimate.critical_loads, position - 1), json);
+    WriteErrorJson(error, json);
     WriteCharacterJson(report.critical_characters, position - 1, json);
     json->EndObject();
   }
@@ -187,6 +193,14 @@ void WriteCriticalLoadsJson(const ModesReport& report, JsonWriter* json) {
 }
 
 }  // namespace
+
+std::optional<double> Certain(double value, const RefinementError& error) {
+  return error.Certified() ? Finite(value) : std::nullopt;
+}
+
+std::optional<double> Uncertain(double value, const RefinementError& error) {
+  return error.Certified() ? std::nullopt : Finite(value);
+}
 
 void WriteErrorJson(const RefinementError& error, JsonWriter* json) {
   json->Field("error_estimate", error.Certified() ? std::optional<double>(error.relative_error) : std::nullopt);

@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_CLI_MODES_REPORT_H_
 #define PLATEBIF_CLI_MODES_REPORT_H_
 
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -34,6 +35,11 @@ std::string FormatEstimated(double value, const RefinementError& error, double e
 // error_estimate (relative; null when not certified), certified, and
 // error_method or error_reason.
 void WriteErrorJson(const RefinementError& error, JsonWriter* json);
+// A JSON value field beside its estimate: the value when certified, else
+// null; Uncertain is its complement, the field `uncertified_value`
+// (docs/outputs.md), so that no number without an estimate passes for one.
+std::optional<double> Certain(double value, const RefinementError& error);
+std::optional<double> Uncertain(double value, const RefinementError& error);
 
 // Why the critical-load list is empty ("" when it is not): a rest scene has
 // no load; a rotation with r >= 0 stiffens every mode (proven, docs/model.md

@@ -181,7 +181,8 @@ void WriteStateErrorFields(const StateErrorEstimate& state, JsonWriter* json) {
   json->BeginArray();
   for (const RefinementError& error : state.varpi2) {
     json->BeginObject();
-    json->Field("value", error.value);
+    json->Field("value", Certain(error.value, error));
+    json->Field("uncertified_value", Uncertain(error.value, error));
     WriteErrorFields("error_estimate", error, json);
     json->EndObject();
   }
@@ -257,7 +258,8 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors&
     json->BeginArray();
     for (const EstimatedValue& value : list) {
       json->BeginObject();
-      json->Field("value", value.value);
+      json->Field("value", Certain(value.value, value.error));
+      json->Field("uncertified_value", Uncertain(value.value, value.error));
       json->Field("symmetry", ToString(value.symmetry));
       WriteErrorJson(value.error, json);
       json->EndObject();
@@ -299,7 +301,7 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors&
 
 // docs/accuracy.md: "= value" with the digits its estimate (and the
 // location's precision) supports, or "not certified" in the value's place
-// (summary.json and the branch files keep every digit).
+// (summary.json's special points and the branch files keep the located digits).
 std::string EstimatedText(double value, const RefinementError* error, double precision) {
   if (error == nullptr || !error->Certified()) return "not certified";
   RefinementError bound = *error;

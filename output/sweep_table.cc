@@ -28,16 +28,17 @@ struct CommandColumns {
 
 CommandColumns ColumnsOf(const std::string& command) {
   if (command == "modes") {
-    return {{"accuracy.status", "accuracy.worst_error_estimate", "discretization.basis", "discretization.nx",
-             "discretization.ny", "discretization.size"},
-            {{"critical_loads", {"lambda", "physical", "symmetry", "error_estimate", "certified"}},
-             {"frequencies", {"varpi2", "varpi", "hz", "symmetry", "error_estimate", "certified"}}}};
+    return {
+        {"accuracy.status", "accuracy.worst_error_estimate", "discretization.basis", "discretization.nx",
+         "discretization.ny", "discretization.size"},
+        {{"critical_loads", {"lambda", "physical", "symmetry", "error_estimate", "certified", "uncertified_value"}},
+         {"frequencies", {"varpi2", "varpi", "hz", "symmetry", "error_estimate", "certified", "uncertified_value"}}}};
   }
   if (command == "trace") {
     return {{"status.status", "accuracy.status", "accuracy.worst_error_estimate", "accuracy.states_status",
              "discretization.nx", "discretization.ny"},
             {{"special_points", {"type", "branch", "lambda", "physical", "precision", "criticality", "tip"}},
-             {"accuracy.critical_loads", {"value", "error_estimate"}},
+             {"accuracy.critical_loads", {"value", "error_estimate", "uncertified_value"}},
              {"accuracy.buckled_branches",
               {"branch_label", "certified_points", "worst_tip_error_estimate", "worst_varpi2_error_estimate"}},
              {"branch_ends", {"label", "lambda", "physical", "tip"}}}};

@@ -49,6 +49,11 @@ def _significant(value, estimate, cap=15):
     return f"{value:.{digits}g}"
 
 
+def _certified(row, value, estimate):
+    """A modes row's value with its supported digits, or "not certified" in its place."""
+    return _significant(value, estimate) if row.get("certified") else "not certified"
+
+
 def _estimate_text(estimate):
     return "uncertified" if estimate is None else f"est {estimate:.1e}"
 
@@ -136,19 +141,20 @@ _MODE_FIELDS = [
     ("index", np.int64, lambda row: row["index"]),
     ("error_estimate", np.float64, lambda row: _number(row.get("error_estimate"))),
     ("certified", np.bool_, lambda row: bool(row.get("certified"))),
+    ("uncertified_value", np.float64, lambda row: _number(row.get("uncertified_value"))),
     ("symmetry", "U13", lambda row: row.get("symmetry", "")),
     ("character", "U40", lambda row: _character(row, "name")),
     ("nodal_across", np.int64, lambda row: _character(row, "nodal_across")),
     ("nodal_along", np.int64, lambda row: _character(row, "nodal_along")),
 ]
 _FREQUENCY_FIELDS = _MODE_FIELDS[:1] + [
-    ("varpi2", np.float64, lambda row: row["varpi2"]),
+    ("varpi2", np.float64, lambda row: _number(row.get("varpi2"))),
     ("varpi", np.float64, lambda row: _number(row.get("varpi"))),
     ("hz", np.float64, lambda row: _number(row.get("hz"))),
     ("unstable", np.bool_, lambda row: bool(row.get("unstable"))),
 ] + _MODE_FIELDS[1:]
 _CRITICAL_FIELDS = _MODE_FIELDS[:1] + [
-    ("lambda", np.float64, lambda row: row["lambda"]),
+    ("lambda", np.float64, lambda row: _number(row.get("lambda"))),
     ("physical", np.float64, lambda row: _number(row.get("physical"))),
 ] + _MODE_FIELDS[1:]
 
@@ -158,9 +164,12 @@ class ModesResult:
     critical loads, each with its estimated relative error (docs/outputs.md, modes --json).
 
     ``frequencies`` and ``critical_loads`` are NumPy structured arrays, one row per mode, with the
-    JSON's fields (``varpi2``, ``varpi``, ``hz``; ``lambda``, ``physical``; ``error_estimate`` (NaN
-    when not certified), ``certified``, ``symmetry``, ``character``, ``nodal_across``, ``nodal_along``);
-    absent values are NaN. ``json`` is the whole parsed JSON.
+    JSON's fields (``varpi2``, ``varpi``, ``hz``; ``lambda``, ``physical``; ``error_estimate``,
+    ``certified``, ``uncertified_value``, ``symmetry``, ``character``, ``nodal_across``,
+    ``nodal_along``); absent values are NaN. A value that is not certified is NaN in its own fields
+    (``varpi2``, ``varpi``, ``hz``; ``lambda``, ``physical``) and ``error_estimate``; the
+    discretization's number is only in ``uncertified_value`` (varpi^2 or lambda; NaN when certified).
+    ``json`` is the whole parsed JSON.
     """
 
     def __init__(self, document, messages=""):
@@ -199,8 +208,10 @@ class ModesResult:
 
     @property
     def critical_load(self):
-        """The first critical load lambda, or None when there is none."""
-        return float(self.critical_loads["lambda"][0]) if len(self.critical_loads) else None
+        """The first critical load lambda, or None when there is none or it is not certified."""
+        if not len(self.critical_loads) or not self.critical_loads["certified"][0]:
+            return None
+        return float(self.critical_loads["lambda"][0])
 
     @property
     def status(self):
@@ -222,7 +233,7 @@ class ModesResult:
             for row in self.json["critical_loads"]:
                 estimate = row.get("error_estimate")
                 physical = "" if row.get("physical") is None else f"  {_significant(row['physical'], estimate)}"
-                lines.append(f"  {row['index']:3d}  {_significant(row['lambda'], estimate):>16}{physical}"
+                lines.append(f"  {row['index']:3d}  {_certified(row, row.get('lambda'), estimate):>16}{physical}"
                              f"  {_estimate_text(estimate)}  {row['symmetry']}  {_character(row, 'name')}")
         elif self.critical_loads_note:
             lines.append(f"critical loads: {self.critical_loads_note}")
@@ -231,8 +242,8 @@ class ModesResult:
             estimate = row.get("error_estimate")
             half = None if estimate is None else estimate / 2  # varpi and Hz carry half of varpi^2's error
             hz = "" if row.get("hz") is None else f"  {_significant(row['hz'], half)}"
-            lines.append(f"  {row['index']:3d}  {_significant(row['varpi2'], estimate):>16}"
-                         f"  {_significant(row.get('varpi'), half):>16}{hz}  {_estimate_text(estimate)}"
+            lines.append(f"  {row['index']:3d}  {_certified(row, row.get('varpi2'), estimate):>16}"
+                         f"  {_certified(row, row.get('varpi'), half):>16}{hz}  {_estimate_text(estimate)}"
                          f"  {row['symmetry']}  {_character(row, 'name')}")
         return "\n".join(lines)
 
@@ -264,7 +275,9 @@ def _point_estimate(point, accuracy):
     if point.get("branch") != 0 or point.get("type") == "fold":
         return None
     for load in accuracy.get("critical_loads", []):
-        if abs(load["value"] - point["lambda"]) <= 1e-6 * abs(load["value"]):
+        # an uncertified load has its number only under uncertified_value (and no estimate)
+        value = load["value"] if load.get("value") is not None else load.get("uncertified_value")
+        if value is not None and abs(value - point["lambda"]) <= 1e-6 * abs(value):
             return load.get("error_estimate")
     return None
 

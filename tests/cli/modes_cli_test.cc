@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/json_reader.h"
 #include "problems/plate_basis.h"
 #include "settings/option_table.h"
 #include "tests/cli/cli_test_support.h"
@@ -68,15 +69,20 @@ constexpr double kOneModeTolerance = 1e-12;
 TEST_F(ModesCli, PaperBasisTranslationGivesTheOneModeResults) {
   const RunResult result = Run("modes --scene.kind translation --ritz.basis paper --motion.p 2 --json");
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  const std::vector<std::string> lambda = ValuesOf(result.out, "lambda");
-  ASSERT_EQ(lambda.size(), 1u) << "expected one critical load from one function:\n" << result.out;
-  EXPECT_LT(RelativeError(NumberOf(lambda[0]), 8.0), kOneModeTolerance) << "expected p_c = 8, got " << lambda[0];
-  const std::vector<std::string> varpi2 = ValuesOf(result.out, "varpi2");
-  ASSERT_EQ(varpi2.size(), 1u) << result.out;
+  // One assumed function has nothing to refine: its values are not certified
+  // (the plate's are not the one-mode model's), so their own fields are null
+  // and the one-mode numbers are under uncertified_value (docs/outputs.md).
+  EXPECT_EQ(ValuesOf(result.out, "lambda"), std::vector<std::string>{"null"}) << result.out;
+  EXPECT_EQ(ValuesOf(result.out, "varpi2"), std::vector<std::string>{"null"}) << result.out;
+  EXPECT_EQ(ValuesOf(result.out, "varpi"), std::vector<std::string>{"null"}) << result.out;
+  const std::vector<std::string> uncertified = ValuesOf(result.out, "uncertified_value");
+  ASSERT_EQ(uncertified.size(), 2u) << "expected one frequency and one critical load from one function:\n"
+                                    << result.out;
+  EXPECT_LT(RelativeError(NumberOf(uncertified[1]), 8.0), kOneModeTolerance)
+      << "expected p_c = 8, got " << uncertified[1];
   const double expected = 162.0 / 13.0 - 81.0 / 52.0 * 2.0;
-  EXPECT_LT(RelativeError(NumberOf(varpi2[0]), expected), kOneModeTolerance)
-      << "expected varpi^2 = 162/13 - (81/52) 2, got " << varpi2[0];
-  EXPECT_LT(RelativeError(NumberOf(ValuesOf(result.out, "varpi")[0]), std::sqrt(expected)), kOneModeTolerance);
+  EXPECT_LT(RelativeError(NumberOf(uncertified[0]), expected), kOneModeTolerance)
+      << "expected varpi^2 = 162/13 - (81/52) 2, got " << uncertified[0];
   EXPECT_EQ(ValuesOf(result.out, "hz"), std::vector<std::string>{"null"}) << "expected no Hz without a physical plate";
   EXPECT_EQ(ValuesOf(result.out, "unstable"), std::vector<std::string>{"false"});
   EXPECT_EQ(ValuesOf(result.out, "symmetry"), (std::vector<std::string>{"\"all\"", "\"symmetric\"", "\"symmetric\""}))
@@ -196,6 +202,48 @@ TEST_F(ModesCli, SmallInternalHubNeverClaimsStiffening) {
                             "4 / sqrt(|r|) = 1265, beyond the largest 200\n"),
             std::string::npos)
       << beyond.out;
+}
+
+TEST_F(ModesCli, AnUncertifiedValueCarriesNoDigitsInItsOwnFields) {
+  // The four-function strip has no three smaller runs to estimate from: its
+  // values are not certified. The text prints "not certified" in their place;
+  // the JSON must not carry their digits either: its value fields are null,
+  // the discretization's number only under uncertified_value. That number is a
+  // Rayleigh-Ritz upper bound of the exact one (Greenhill's p_c = 7.8373474,
+  // docs/model.md 7; the clamped-free beam's varpi_1^2 = 1.8751041^4 =
+  // 12.362363, Blevins table 8-1), within 1e-3 at four functions.
+  const double greenhill = 7.8373474389434839, beam = std::pow(1.875104068711961, 4);
+  const RunResult text = Run("modes --scene.kind translation --plate.model strip --ritz.nx 4");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("  critical load 1: not certified: "), std::string::npos) << text.out;
+  const RunResult result = Run("modes --scene.kind translation --plate.model strip --ritz.nx 4 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  JsonValue json;
+  std::string error;
+  ASSERT_TRUE(ParseJson(result.out, &json, &error)) << error;
+  const JsonValue& critical = json.Find("critical_loads")->Elements().at(0);
+  const JsonValue& frequency = json.Find("frequencies")->Elements().at(0);
+  for (const JsonValue* entry : {&critical, &frequency}) {
+    EXPECT_FALSE(entry->Find("certified")->AsBool(true));
+    EXPECT_TRUE(entry->Find("error_estimate")->IsNull());
+  }
+  for (const char* field : {"lambda", "physical"}) EXPECT_TRUE(critical.Find(field)->IsNull()) << field;
+  for (const char* field : {"varpi2", "varpi", "hz"}) EXPECT_TRUE(frequency.Find(field)->IsNull()) << field;
+  const double load = critical.Find("uncertified_value")->AsNumber(std::nan(""));
+  EXPECT_GE(load, greenhill * (1.0 - 1e-14));
+  EXPECT_LT(RelativeError(load, greenhill), 1e-3);
+  const double varpi2 = frequency.Find("uncertified_value")->AsNumber(std::nan(""));
+  EXPECT_GE(varpi2, beam * (1.0 - 1e-14));
+  EXPECT_LT(RelativeError(varpi2, beam), 1e-3);
+  // A certified value is the other way round: its number in its own field.
+  const RunResult certified = Run("modes --scene.kind translation --plate.model strip --json");
+  ASSERT_EQ(certified.exit_code, 0) << certified.err;
+  ASSERT_TRUE(ParseJson(certified.out, &json, &error)) << error;
+  const JsonValue& first = json.Find("critical_loads")->Elements().at(0);
+  ASSERT_TRUE(first.Find("certified")->AsBool(false));
+  EXPECT_TRUE(first.Find("uncertified_value")->IsNull());
+  EXPECT_LE(RelativeError(first.Find("lambda")->AsNumber(0.0), greenhill),
+            2.0 * first.Find("error_estimate")->AsNumber(0.0));
 }
 
 TEST_F(ModesCli, SmallInternalHubFindsTheCriticalSpeed) {

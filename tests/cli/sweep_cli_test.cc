@@ -154,7 +154,12 @@ TEST_F(SweepCliTest, FailingCaseIsARowAndTheSweepGoesOn) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0]["status"], "ok");
   // Greenhill's load to the 12-function basis's own accuracy (explicit sizes: 1e-8 relative at 12 x 1).
-  EXPECT_NEAR(rows[0]["critical_loads.1.lambda"].get<double>(), kGreenhillCriticalLoad, 1e-8 * kGreenhillCriticalLoad);
+  // No three smaller runs estimate it: not certified, so its number is only
+  // under uncertified_value, lambda is empty (docs/sweeps.md).
+  EXPECT_EQ(rows[0]["critical_loads.1.certified"], false);
+  EXPECT_TRUE(rows[0]["critical_loads.1.lambda"].is_null());
+  EXPECT_NEAR(rows[0]["critical_loads.1.uncertified_value"].get<double>(), kGreenhillCriticalLoad,
+              1e-8 * kGreenhillCriticalLoad);
   EXPECT_EQ(rows[1]["status"], "failed");
   EXPECT_EQ(rows[1]["exit_code"], 3);
   EXPECT_NE(rows[1]["message"].get<std::string>().find("platebif modes: numerical failure"), std::string::npos);

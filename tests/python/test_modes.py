@@ -44,7 +44,12 @@ def test_the_one_function_paper_basis_gives_the_closed_form_eight():
     # docs/model.md 4: one function gives p_c = 8 exactly in translation.
     result = platebif.modes({"scene.kind": "translation", "ritz.basis": "paper"}, count=1)
     assert len(result.critical_loads) == 1
-    assert relative_error(result.critical_load, 8.0) <= 1e-13
+    # One assumed function has nothing to refine: not certified, so the number is only under
+    # uncertified_value, never in lambda (the text prints "not certified" in its place).
+    assert not result.critical_loads["certified"][0] and result.critical_load is None
+    assert np.isnan(result.lambda_[0]) and np.isnan(result.critical_loads["error_estimate"][0])
+    assert relative_error(result.critical_loads["uncertified_value"][0], 8.0) <= 1e-13
+    assert "not certified" in repr(result)
     assert result.accuracy["status"] == "explicit"
 
 
