@@ -235,8 +235,14 @@ std::string CriticalLoadNote(const ModesReport& report) {
              Printf("%.10g", r) + " >= 0: G is positive definite, docs/model.md 6)";
     }
     const int needed = RootLayerResolvingSize(r);
+    // --tol helps only where its route resolves the layer (the strip's root
+    // layer series) and has not run yet (the scene's own ritz sizes): at a
+    // tolerance that series has already been used, and a plate has none.
+    const bool tolerance_helps =
+        report.estimate.status == EstimatedModes::Status::kExplicit && RootLayerSeriesFor(report.setup).has_value();
     const std::string remedy = needed <= kRootLayerLargestSize
-                                   ? "use --tol, or ritz.nx >= " + std::to_string(needed) + " (4 / sqrt(|r|))"
+                                   ? std::string(tolerance_helps ? "use --tol, or " : "") +
+                                         "ritz.nx >= " + std::to_string(needed) + " (4 / sqrt(|r|))"
                                    : "resolving it needs ritz.nx of about 4 / sqrt(|r|) = " + std::to_string(needed) +
                                          ", beyond the largest " + std::to_string(kRootLayerLargestSize);
     return "none found in this basis (" + report.setup.ritz.Describe() +

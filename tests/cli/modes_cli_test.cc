@@ -246,6 +246,24 @@ TEST_F(ModesCli, AnUncertifiedValueCarriesNoDigitsInItsOwnFields) {
             2.0 * first.Find("error_estimate")->AsNumber(0.0));
 }
 
+TEST_F(ModesCli, TheRootLayerAdviceOffersTolOnlyWhereItHelps) {
+  // r = -0.001 on the plate: its refinement families (nx <= 32) do not resolve
+  // the root layer (4 / sqrt(|r|) = 127 functions along xi), so the default
+  // tolerance finds no critical speed and a tighter --tol would not either:
+  // the advice is the size alone. With the strip's explicit 12 functions the
+  // tolerance route (the root layer series) does resolve it: --tol is offered.
+  const RunResult plate = Run("modes --scene.kind rotation --motion.r -0.001 --tol 1e-4");
+  ASSERT_EQ(plate.exit_code, 0) << plate.err;
+  EXPECT_NE(plate.out.find("(r = -0.001, gamma2 ~ 2 / r^2, docs/model.md 6): ritz.nx >= 127 (4 / sqrt(|r|))\n"),
+            std::string::npos)
+      << plate.out;
+  EXPECT_EQ(plate.out.find("use --tol"), std::string::npos) << plate.out;
+  const RunResult strip = Run("modes --scene.kind rotation --plate.model strip --motion.r -0.001 --ritz.nx 12");
+  ASSERT_EQ(strip.exit_code, 0) << strip.err;
+  EXPECT_NE(strip.out.find("docs/model.md 6): use --tol, or ritz.nx >= 127 (4 / sqrt(|r|))\n"), std::string::npos)
+      << strip.out;
+}
+
 TEST_F(ModesCli, SmallInternalHubFindsTheCriticalSpeed) {
   // The ODE reference (50 digits, tests/problems/strip_ode_reference.h):
   // gamma_c^2 = 80805.019992543808 at r = -0.005. --tol 1e-10 must hold it
