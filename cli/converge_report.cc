@@ -78,9 +78,10 @@ constexpr const char* kReferenceRule =
     "evidence); without estimates, the lowest upper bound";
 constexpr const char* kDifferenceRule = "|value - reference| / |reference|";
 constexpr const char* kEstimateRule =
-    "from this run and the next two of its series (the last two: the last three): Q_k = Q_inf + C nx^-alpha "
-    "through three runs (geometric Q_inf + C rho^k when alpha > 60; rounding when the last change is below "
-    "1e-14 relative); error |Q_k - Q_inf| / |Q_inf|";
+    "the run's own estimate, as modes makes it (docs/accuracy.md): from it and the three runs before it in its "
+    "series, in their asymptotic regime, the rate capped by the corner singularity the basis lacks; unless the "
+    "most accurate run of the same subspace (by its own estimate) shows it more than twice too small: then, and "
+    "for a run without its own, the difference to that run plus that run's estimate; - where none is certified";
 constexpr const char* kPostBuckledMethod =
     "PostBuckledSolver: Koiter predictor q = eps v, lambda - lambda_c = kappa eps^2, then exact Newton at fixed "
     "lambda (the continuation engine's corrector), load steps (lambda - lambda_c) x 4";
@@ -109,7 +110,7 @@ void WriteConvergeLegend(const ConvergeReport& report, const std::string& critic
   }
   out << "  d_*       " << kDifferenceRule << ", the reference being " << kReferenceRule
       << "; ~ marks the reference's own estimate\n"
-      << "  est       the --tol estimate of " << controlled << ": " << kEstimateRule << "\n"
+      << "  est       the estimate of " << controlled << ": " << kEstimateRule << "\n"
       << "  UP        an upper-bound value (" << critical
       << ", varpi_1^2) above the previous run's of its nested series by more than 1e-14 relative: ill-conditioning\n"
       << "  cond(M), cond(K_b)  2-norm condition numbers of the mass and bending matrices (>1e16: beyond\n"
@@ -185,7 +186,8 @@ void WriteConvergeText(const ConvergeReport& report, std::ostream& out) {
   if (std::isfinite(report.tolerance)) {
     const DiscretizationChoice& choice = summary.choice;
     out << "\n--tol " << Printf("%.0e", report.tolerance) << ": " << choice.ritz.Describe() << " (estimated in "
-        << RunName(choice.estimated_in) << "): estimated relative error " << Printf("%.2e", choice.estimate) << " in "
+        << RunName(choice.estimated_in) << "): estimated relative error "
+        << (std::isfinite(choice.estimate) ? Printf("%.2e", choice.estimate) : std::string("not certified")) << " in "
         << choice.quantity << (choice.reached ? " <= tol" : " > tol: not reached by the sequence") << " ("
         << choice.refinement.Describe() << ")\n";
   }
@@ -308,8 +310,8 @@ void WriteToleranceJson(const ConvergeReport& report, JsonWriter* json) {
     json->Field("model", ToString(choice.refinement.model));
     json->Field("rate", Finite(choice.refinement.rate));
     json->Field("rule",
-                "the run of least work (a trace's cost, n^2 G + 42 nq ny^2 + 2.1 n^3) whose estimate (from it and the "
-                "next two runs of its series) is <= tol");
+                "the run of least work (a trace's cost, n^2 G + 42 nq ny^2 + 2.1 n^3) whose estimate (rules.estimate) "
+                "is <= tol; model and rate: the rate observed at it and the two runs before it");
     json->EndObject();
   } else {
     json->Null();

@@ -2,6 +2,7 @@
 
 #include "io/report_format.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -12,6 +13,8 @@
 #include <Eigen/Eigenvalues>
 
 #include "problems/plate_model.h"
+#include "studies/estimated_modes.h"
+#include "studies/refinement_error.h"
 
 namespace platebif {
 namespace {
@@ -19,6 +22,8 @@ namespace {
 std::string Report(double value) { return FormatForReport(value, 10); }
 
 using Clock = ReportClock;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Largest over smallest eigenvalue of a symmetric positive definite matrix;
 // +inf if the smallest computed eigenvalue is not positive.
@@ -29,27 +34,57 @@ double ConditionNumber(const Eigen::MatrixXd& matrix) {
   return smallest > 0.0 ? largest / smallest : std::numeric_limits<double>::infinity();
 }
 
-// Refinement estimates of one quantity along one series (indices into runs).
-void EstimateAlongSeries(const std::vector<int>& members, std::vector<ConvergenceRun>* runs,
-                         StudiedValue ConvergenceRun::*field, bool upper_bound, bool nested,
-                         RefinementEstimate* last_triple) {
+// The parameters `platebif modes` estimates a run of this series' basis
+// with (studies/estimated_modes.h): the rate cap of the corner singularity
+// the basis lacks, the noise floor and the smallest estimating size.
+RefinementFamily FamilyParameters(const SceneSetup& setup, const DiscretizationSeries& series) {
+  if (series.steps.empty()) return RefinementFamily();
+  // A series of one function across is the strip's, as ConvergenceSequence
+  // reads ritz.ny = 1.
+  SceneSetup model = setup;
+  if (series.steps.front().ny == 1) model.plate_model = PlateModelKind::kStrip;
+  for (const RefinementFamily& family : RefinementFamilies(model)) {
+    if (!family.steps.empty() && family.steps.front().basis == series.steps.front().basis) return family;
+  }
+  return RefinementFamily();
+}
+
+// Each run's own estimate, the one `platebif modes` gives at that
+// discretization (docs/accuracy.md, "How the estimate is made"): from it and
+// the three runs before it in its series, by EstimateRefinementError with the
+// family's rate cap and noise floor; NaN when not certified or when fewer
+// than four runs (or runs below the family's estimating size) precede it.
+// Not three runs through the run itself: three values fit any rate exactly,
+// and the graded 20 x 32 plate's fitted nx^-14.9 put its p_c error 4x too low.
+void EstimateAlongSeries(const std::vector<int>& members, const RefinementFamily& family,
+                         std::vector<ConvergenceRun>* runs, StudiedValue ConvergenceRun::*field, bool upper_bound,
+                         bool nested, RefinementEstimate* last_triple) {
   std::vector<int> usable;
   for (const int index : members) {
     if ((*runs)[index].success && std::isfinite(((*runs)[index].*field).value)) usable.push_back(index);
   }
-  for (size_t k = 0; k + 2 < usable.size(); ++k) {
+  for (size_t k = 0; k < usable.size(); ++k) {
+    StudiedValue& value = (*runs)[usable[k]].*field;
+    value.estimate = kNaN;
+    if (k < 3 || (*runs)[usable[k - 3]].ritz.nx < family.min_estimating_size) continue;
+    std::vector<double> sizes, values;
+    for (size_t j = k - 3; j <= k; ++j) {
+      sizes.push_back((*runs)[usable[j]].ritz.nx);
+      values.push_back(((*runs)[usable[j]].*field).value);
+    }
+    const RefinementError error =
+        EstimateRefinementError(sizes, values, upper_bound && nested, family.max_rate, family.noise);
+    if (error.Certified()) value.estimate = error.relative_error;
+  }
+  // The observed rate of the last three runs (a description, not an estimate).
+  if (usable.size() >= 3) {
+    const size_t k = usable.size() - 3;
     const double sizes[3] = {static_cast<double>((*runs)[usable[k]].ritz.nx),
                              static_cast<double>((*runs)[usable[k + 1]].ritz.nx),
                              static_cast<double>((*runs)[usable[k + 2]].ritz.nx)};
     const double values[3] = {((*runs)[usable[k]].*field).value, ((*runs)[usable[k + 1]].*field).value,
                               ((*runs)[usable[k + 2]].*field).value};
-    const RefinementEstimate estimate = EstimateFromRefinements(sizes, values);
-    ((*runs)[usable[k]].*field).estimate = estimate.errors[0];
-    if (k + 3 == usable.size()) {
-      ((*runs)[usable[k + 1]].*field).estimate = estimate.errors[1];
-      ((*runs)[usable[k + 2]].*field).estimate = estimate.errors[2];
-      *last_triple = estimate;
-    }
+    *last_triple = EstimateFromRefinements(sizes, values);
   }
   if (!(upper_bound && nested)) return;
   for (size_t k = 1; k < usable.size(); ++k) {
@@ -59,24 +94,59 @@ void EstimateAlongSeries(const std::vector<int>& members, std::vector<Convergenc
   }
 }
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A run's own estimate stands unless the study's most accurate run of the
+// same parity subspace (smallest own estimate) shows it more than twice too
+// small: |Q_i - Q_b| - e_b is a lower bound of the true error when e_b bounds
+// Q_b's. Then, and for a run without an estimate of its own, the estimate is
+// the upper bound |Q_i - Q_b| + e_b (relative). The most accurate run keeps
+// its own.
+void CrossCheckEstimates(std::vector<ConvergenceRun>* runs, StudiedValue ConvergenceRun::*field) {
+  std::vector<double> own;
+  for (const ConvergenceRun& run : *runs) own.push_back((run.*field).estimate);
+  for (size_t i = 0; i < runs->size(); ++i) {
+    StudiedValue& value = (*runs)[i].*field;
+    if (!(*runs)[i].success || !std::isfinite(value.value)) continue;
+    int best = -1;
+    for (size_t j = 0; j < runs->size(); ++j) {
+      const ConvergenceRun& other = (*runs)[j];
+      if (j == i || !other.success || !std::isfinite((other.*field).value) || !std::isfinite(own[j]) ||
+          other.ritz.symmetry != (*runs)[i].ritz.symmetry || !(std::isnan(own[i]) || own[j] < own[i])) {
+        continue;
+      }
+      if (best < 0 || own[j] < own[best]) best = static_cast<int>(j);
+    }
+    if (best < 0) continue;
+    const double reference = ((*runs)[best].*field).value;
+    if (reference == 0.0) continue;
+    const double gap = std::abs(value.value - reference) / std::abs(reference);
+    if (std::isfinite(own[i]) && 2.0 * own[i] >= gap - own[best]) continue;
+    value.estimate = gap + own[best];
+  }
+}
 
-// Refinement estimates of every quantity along every series.
-void EstimateSeries(const std::vector<DiscretizationSeries>& sequence, const std::vector<std::vector<int>>& members,
-                    ConvergenceStudy::Summary* summary) {
+// Refinement estimates of every quantity along every series, then checked
+// across the series.
+void EstimateSeries(const SceneSetup& setup, const std::vector<DiscretizationSeries>& sequence,
+                    const std::vector<std::vector<int>>& members, ConvergenceStudy::Summary* summary) {
   summary->series.clear();
   for (size_t s = 0; s < sequence.size(); ++s) {
     ConvergenceStudy::SeriesReport report;
     report.name = sequence[s].name;
+    const RefinementFamily family = FamilyParameters(setup, sequence[s]);
     RefinementEstimate ignored;
-    EstimateAlongSeries(members[s], &summary->runs, &ConvergenceRun::critical_load, true, sequence[s].nested,
+    EstimateAlongSeries(members[s], family, &summary->runs, &ConvergenceRun::critical_load, true, sequence[s].nested,
                         &report.critical_load);
-    EstimateAlongSeries(members[s], &summary->runs, &ConvergenceRun::second_critical_load, true, sequence[s].nested,
-                        &ignored);
-    EstimateAlongSeries(members[s], &summary->runs, &ConvergenceRun::varpi_squared, true, sequence[s].nested,
+    EstimateAlongSeries(members[s], family, &summary->runs, &ConvergenceRun::second_critical_load, true,
+                        sequence[s].nested, &ignored);
+    EstimateAlongSeries(members[s], family, &summary->runs, &ConvergenceRun::varpi_squared, true, sequence[s].nested,
                         &report.varpi_squared);
-    EstimateAlongSeries(members[s], &summary->runs, &ConvergenceRun::tip, false, sequence[s].nested, &report.tip);
+    EstimateAlongSeries(members[s], family, &summary->runs, &ConvergenceRun::tip, false, sequence[s].nested,
+                        &report.tip);
     summary->series.push_back(report);
+  }
+  for (StudiedValue ConvergenceRun::*field : {&ConvergenceRun::critical_load, &ConvergenceRun::second_critical_load,
+                                              &ConvergenceRun::varpi_squared, &ConvergenceRun::tip}) {
+    CrossCheckEstimates(&summary->runs, field);
   }
 }
 
@@ -219,9 +289,9 @@ bool DirectPass(const std::vector<DiscretizationSeries>& sequence, StudyPass* pa
 
 // The load the buckled state is computed at comes from the critical-load
 // reference, chosen from the direct runs' estimates.
-void ChooseReferences(const std::vector<DiscretizationSeries>& sequence, const std::vector<std::vector<int>>& members,
-                      Summary* summary) {
-  EstimateSeries(sequence, members, summary);
+void ChooseReferences(const SceneSetup& setup, const std::vector<DiscretizationSeries>& sequence,
+                      const std::vector<std::vector<int>>& members, Summary* summary) {
+  EstimateSeries(setup, sequence, members, summary);
   summary->reference_critical_load = BestByEstimate(summary->runs, &ConvergenceRun::critical_load, true);
   summary->reference_second_critical_load = BestByEstimate(summary->runs, &ConvergenceRun::second_critical_load, true);
   summary->reference_varpi_squared = BestByEstimate(summary->runs, &ConvergenceRun::varpi_squared, true);
@@ -276,9 +346,14 @@ void DifferencesToReferences(Summary* summary) {
         {&ConvergenceRun::tip, summary->reference_tip}}) {
     if (reference_index < 0) continue;
     const double target = (summary->runs[reference_index].*field).value;
+    const ParitySubspace subspace = summary->runs[reference_index].ritz.symmetry;
     for (size_t i = 0; i < summary->runs.size(); ++i) {
       StudiedValue& value = summary->runs[i].*field;
       value.difference = std::numeric_limits<double>::quiet_NaN();
+      // The full basis's second critical load may be the other parity's
+      // first (measured: 45.48 against the symmetric 53.97 at c = 1): a
+      // different mode, no difference to take.
+      if (field == &ConvergenceRun::second_critical_load && summary->runs[i].ritz.symmetry != subspace) continue;
       if (static_cast<int>(i) != reference_index && std::isfinite(value.value) && std::isfinite(target) &&
           target != 0.0) {
         value.difference = std::abs(value.value - target) / std::abs(target);
@@ -310,29 +385,62 @@ void CollectWarnings(Summary* summary) {
   }
 }
 
-bool SameDiscretization(const RitzSettings& a, const RitzSettings& b) {
-  return a.basis == b.basis && a.nx == b.nx && a.ny == b.ny && a.symmetry == b.symmetry;
-}
-
-// --tol on the study's own runs.
-void ApplyTolerance(const SceneSetup& setup, double tolerance, Summary* summary) {
-  const std::vector<DiscretizationSeries> tolerance_series = ToleranceSequence(setup);
-  const auto quantity = [&](const RitzSettings& ritz) {
-    for (const ConvergenceRun& run : summary->runs) {
-      if (SameDiscretization(run.ritz, ritz) && run.success) {
-        return summary->has_critical_load ? run.critical_load.value : run.varpi_squared.value;
-      }
-    }
-    return std::nan("");
-  };
-  summary->choice = ApplyToleranceRule(tolerance_series, quantity, tolerance);
-  summary->choice.quantity = summary->has_critical_load ? setup.scene.LoadName() : "varpi2";
-  for (size_t i = 0; i < summary->runs.size(); ++i) {
-    if (SameDiscretization(summary->runs[i].ritz, summary->choice.estimated_in)) {
-      summary->tolerance_pick = static_cast<int>(i);
-      break;
+// The observed rate at run `index` (from it and the two runs before it in
+// its series): a description of the pick, not its estimate.
+RefinementEstimate ObservedRate(const Summary& summary, int index, StudiedValue ConvergenceRun::*field) {
+  std::vector<int> before;
+  for (int i = 0; i <= index; ++i) {
+    const ConvergenceRun& run = summary.runs[i];
+    if (run.series == summary.runs[index].series && run.success && std::isfinite((run.*field).value)) {
+      before.push_back(i);
     }
   }
+  if (before.size() < 3) return RefinementEstimate();
+  double sizes[3], values[3];
+  for (int k = 0; k < 3; ++k) {
+    const ConvergenceRun& run = summary.runs[before[before.size() - 3 + k]];
+    sizes[k] = run.ritz.nx;
+    values[k] = (run.*field).value;
+  }
+  return EstimateFromRefinements(sizes, values);
+}
+
+// --tol on the study's own runs and their estimates (EstimateSeries, the
+// same the est column shows): the run of least DiscretizationWork, among the
+// ToleranceSequence's series, whose estimate of the controlled quantity is
+// <= tolerance; without one, the run with the smallest estimate (reached =
+// false); without any estimate, the reference run (estimate NaN).
+void ApplyTolerance(const SceneSetup& setup, double tolerance, Summary* summary) {
+  std::vector<std::string> names;
+  for (const DiscretizationSeries& series : ToleranceSequence(setup)) names.push_back(series.name);
+  StudiedValue ConvergenceRun::*field =
+      summary->has_critical_load ? &ConvergenceRun::critical_load : &ConvergenceRun::varpi_squared;
+  int pick = -1, best = -1;
+  DiscretizationChoice& choice = summary->choice;
+  choice = DiscretizationChoice();
+  choice.tolerance = tolerance;
+  for (size_t i = 0; i < summary->runs.size(); ++i) {
+    const ConvergenceRun& run = summary->runs[i];
+    if (std::find(names.begin(), names.end(), run.series) == names.end()) continue;
+    ++choice.solves;
+    const double estimate = (run.*field).estimate;
+    if (!run.success || !std::isfinite(estimate)) continue;
+    if (best < 0 || estimate < (summary->runs[best].*field).estimate) best = static_cast<int>(i);
+    if (estimate <= tolerance &&
+        (pick < 0 || DiscretizationWork(run.ritz) < DiscretizationWork(summary->runs[pick].ritz))) {
+      pick = static_cast<int>(i);
+    }
+  }
+  const int chosen = pick >= 0 ? pick : best >= 0 ? best : summary->reference;
+  const ConvergenceRun& run = summary->runs[chosen];
+  choice.reached = pick >= 0;
+  choice.series = run.series;
+  choice.estimated_in = run.ritz;
+  choice.value = (run.*field).value;
+  choice.estimate = (run.*field).estimate;
+  choice.refinement = ObservedRate(*summary, chosen, field);
+  choice.quantity = summary->has_critical_load ? setup.scene.LoadName() : "varpi2";
+  summary->tolerance_pick = chosen;
   // As ChooseDiscretization applies it: nx and ny in the scene's own family and subspace.
   summary->choice.ritz = setup.ritz;
   summary->choice.ritz.basis = summary->choice.estimated_in.basis;
@@ -366,7 +474,7 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
   }
   std::vector<std::vector<int>> members(sequence.size());
   if (!DirectPass(sequence, &pass, &members)) return summary;
-  ChooseReferences(sequence, members, &summary);
+  ChooseReferences(setup, sequence, members, &summary);
   if (summary.reference < 0) {
     summary.status = Summary::Status::kFailed;
     summary.message = "no run succeeded: " + pass.failures.front();
@@ -375,7 +483,7 @@ ConvergenceStudy::Summary ConvergenceStudy::Run(const SceneSetup& setup) const {
   }
   if (!PostBuckledPass(&pass)) return summary;
   // Errors: from successive refinements, then against each quantity's reference.
-  EstimateSeries(sequence, members, &summary);
+  EstimateSeries(setup, sequence, members, &summary);
   summary.reference_tip = BestByEstimate(summary.runs, &ConvergenceRun::tip, false);
   DifferencesToReferences(&summary);
   CollectWarnings(&summary);

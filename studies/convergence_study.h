@@ -23,8 +23,14 @@ struct StudiedValue {
   // |value - reference| / |reference|, the reference being the same quantity
   // of the study's reference run (see ConvergenceStudy); NaN for that run.
   double difference = kNaN;
-  // From this run and the next two of its series (the last two runs: from
-  // the last three), by EstimateFromRefinements: the rule --tol uses.
+  // The run's own estimate, as `platebif modes` makes it at this
+  // discretization: from it and the three runs before it in its series
+  // (EstimateRefinementError with the family's rate cap and noise floor,
+  // studies/estimated_modes.h), unless the study's most accurate run of the
+  // same parity subspace shows it more than twice too small; then, and for a
+  // run without its own, |value - that run's| / |that run's| plus that run's
+  // estimate. NaN: not certified (no such run, or the refinements show no
+  // asymptotic regime).
   double estimate = kNaN;
   // An upper-bound quantity (critical load, varpi^2) of a nested series that
   // exceeds its predecessor's by more than kRoundingFloor relative: the Ritz
@@ -82,8 +88,9 @@ class ConvergenceStudy {
     // lambda_ref (lambda_ref: the reference run's first critical load), the
     // same load for every run. 0 skips it; otherwise > 1.
     double post_load_factor = 1.5;
-    // If finite (1e-14 <= tolerance < 1): the --tol rule (ApplyToleranceRule)
-    // on the study's ToleranceSequence runs picks one; see Summary.
+    // If finite (1e-14 <= tolerance < 1): the run of least work among the
+    // study's ToleranceSequence runs whose estimate (StudiedValue::estimate)
+    // is <= tolerance; see Summary.
     double tolerance = kNaN;
     PostBuckledSolver::Options post_buckling;
     // Polled before every run and within it (after its assembly, inside its

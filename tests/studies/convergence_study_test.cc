@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/problems/plate_reference_values.h"
+
 namespace platebif {
 namespace {
 
@@ -81,14 +83,60 @@ TEST(ConvergenceStudy, PlateShowsSymmetricAndFullBasesAgreeing) {
   EXPECT_EQ(summary.series[0].critical_load.model, RefinementEstimate::Model::kAlgebraic)
       << "the corner singularities make the polynomial plate converge algebraically";
   // Independent families agree: the polynomial 32 x 32 is within its estimated
-  // error (2.4e-7) of the graded reference.
+  // error of the enriched reference. Its estimate is the one modes gives at
+  // 32 x 32 (from 20 .. 32, the rate capped by the corner singularity the
+  // polynomials lack): 3.9e-7 for a difference of 2.5e-7, a bound (point 4's
+  // factor 2) and not more than three times the difference.
   for (const ConvergenceRun& run : summary.runs) {
     if (run.series == "legendre symmetric" && run.ritz.nx == 32) {
       EXPECT_LT(run.critical_load.difference, 3e-7);
-      EXPECT_NEAR(run.critical_load.difference, run.critical_load.estimate, 0.2 * run.critical_load.estimate);
+      EXPECT_LE(run.critical_load.difference, 2.0 * run.critical_load.estimate);
+      EXPECT_LE(run.critical_load.estimate, 3.0 * run.critical_load.difference);
     }
   }
   EXPECT_TRUE(std::isnan(summary.post_load));
+}
+
+// Every estimate of the study bounds the true error within point 4's factor
+// 2, against the committed reference of the c = 1, nu = 0.3 plate (graded
+// splines of degree 14 .. 16, five families agreeing to 2.6e-12 relative,
+// tests/problems/plate_reference_values.h), for p_c, and for varpi_1^2 at
+// rest against its graded upper bound (good to 3e-9 in varpi, so 6e-9 in
+// varpi^2). The graded 20 x 32 run was the counter-example: its three-run
+// estimate (rate nx^-14.9 fitted through 14 x 24, 16 x 26, 20 x 32) was
+// 1.1e-9 against a true error of 4.3e-9.
+TEST(ConvergenceStudy, EveryPlateEstimateBoundsTheTrueError) {
+  ConvergenceStudy::Options options;
+  options.post_load_factor = 0.0;
+  SceneSetup setup = TranslationSetup(1.0, 8);
+  setup.scene.model.poisson_ratio = 0.3;
+  setup.scene.load = 0.0;
+  const ConvergenceStudy::Summary summary = ConvergenceStudy(options).Run(setup);
+  ASSERT_TRUE(summary.IsUsable()) << summary.message;
+  const double critical = plate_reference::kSymmetricCriticalLoad;
+  const double critical_slack = plate_reference::kSymmetricCriticalLoadUncertainty / critical;
+  const double varpi2 = std::pow(plate_reference::kVarpiUpperBound[0], 2);
+  const double varpi2_slack = 2.0 * plate_reference::kVarpiGradedError[0];
+  int checked = 0;
+  bool graded_checked = false;
+  for (const ConvergenceRun& run : summary.runs) {
+    if (run.ritz.symmetry != ParitySubspace::kSymmetric || !run.success) continue;
+    const std::string what = run.ritz.Describe();
+    if (std::isfinite(run.critical_load.estimate)) {
+      const double error = std::abs(run.critical_load.value - critical) / critical;
+      EXPECT_LE(error, 2.0 * run.critical_load.estimate + critical_slack)
+          << what << ": p_c " << run.critical_load.value << ", estimate " << run.critical_load.estimate;
+      ++checked;
+      graded_checked = graded_checked || (run.ritz.basis == RitzBasisKind::kGraded && run.ritz.nx == 20);
+    }
+    if (std::isfinite(run.varpi_squared.estimate)) {
+      const double error = std::abs(run.varpi_squared.value - varpi2) / varpi2;
+      EXPECT_LE(error, 2.0 * run.varpi_squared.estimate + varpi2_slack)
+          << what << ": varpi_1^2 " << run.varpi_squared.value << ", estimate " << run.varpi_squared.estimate;
+    }
+  }
+  EXPECT_TRUE(graded_checked) << "the graded 20 x 32 run carries no estimate";
+  EXPECT_GE(checked, 20);
 }
 
 }  // namespace
