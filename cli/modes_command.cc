@@ -1,6 +1,7 @@
 #include "cli/modes_command.h"
 #include "cli/command_io.h"
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 
@@ -149,7 +150,13 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
   if (!shapes_directory.empty()) {
     const ShapeWriter writer(report.setup.scene, report.setup.ritz, model.basis(), request.grid);
     std::string error;
-    if (!writer.WriteAll(shapes_staging->path(), StraightPlateShapes(report.modes, report.setup.scene.load), &error) ||
+    // A critical speed from other runs than this basis (a plate's root layer,
+    // studies/plate_root_layer.h) has no shape here: not written.
+    TrivialStateModes written = report.modes;
+    written.critical_loads.erase(std::remove_if(written.critical_loads.begin(), written.critical_loads.end(),
+                                                [&](const CriticalLoad& load) { return load.shape.size() == 0; }),
+                                 written.critical_loads.end());
+    if (!writer.WriteAll(shapes_staging->path(), StraightPlateShapes(written, report.setup.scene.load), &error) ||
         !shapes_staging->Commit(&error)) {
       io.err << "platebif modes: --shapes " << shapes_directory << ": " << error << "\n";
       return kExitFailure;

@@ -7,6 +7,7 @@
 #include "io/json_writer.h"
 #include "io/report_format.h"
 #include "output/scene_json.h"
+#include "studies/plate_root_layer.h"
 #include "studies/root_layer_series.h"
 
 namespace platebif {
@@ -221,10 +222,21 @@ std::string CriticalLoadNote(const ModesReport& report) {
              Printf("%.10g", r) + " >= 0: G is positive definite, docs/model.md 6)";
     }
     const int needed = RootLayerResolvingSize(r);
-    const std::string remedy = needed <= kRootLayerLargestSize
-                                   ? "use --tol, or ritz.nx >= " + std::to_string(needed) + " (4 / sqrt(|r|))"
-                                   : "resolving it needs ritz.nx of about 4 / sqrt(|r|) = " + std::to_string(needed) +
-                                         ", beyond the largest " + std::to_string(kRootLayerLargestSize);
+    const bool strip = report.setup.plate_model == PlateModelKind::kStrip;
+    const bool explicit_sizes = report.estimate.status == EstimatedModes::Status::kExplicit;
+    std::string remedy;
+    if (!strip && !explicit_sizes && HasPlateRootLayer(report.setup)) {
+      // The refinement already ran the plate's graded root-layer runs (studies/plate_root_layer.h).
+      remedy = "not resolved at this radius: " + report.estimate.message;
+    } else if (needed > kRootLayerLargestSize && strip) {
+      remedy = "resolving it needs ritz.nx of about 4 / sqrt(|r|) = " + std::to_string(needed) +
+               ", beyond the largest " + std::to_string(kRootLayerLargestSize);
+    } else if (explicit_sizes) {
+      remedy = strip ? "use --tol (or no ritz sizes), or ritz.nx >= " + std::to_string(needed) + " (4 / sqrt(|r|))"
+                     : "use --tol, or give no ritz sizes (the refinement then resolves the layer)";
+    } else {
+      remedy = "the refinement did not resolve it (" + report.estimate.Describe() + ")";
+    }
     return "none found in this basis (" + report.setup.ritz.Describe() +
            "), which does not resolve the root boundary layer of width ~|r|; the model has a critical speed for "
            "every r < 0 (r = " +

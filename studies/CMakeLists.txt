@@ -9,6 +9,7 @@ platebif_add_layer(platebif_studies PRECOMPILED options
     discretization_choice.cc
     estimated_modes.cc
     locus_study.cc
+    plate_root_layer.cc
     refinement_error.cc
     root_layer_series.cc
     softening_threshold.cc
@@ -21,6 +22,7 @@ platebif_add_layer(platebif_studies PRECOMPILED options
     discretization_choice.h
     estimated_modes.h
     locus_study.h
+    plate_root_layer.h
     refinement_error.h
     root_layer_series.h
     softening_threshold.h

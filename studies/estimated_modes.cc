@@ -15,6 +15,7 @@
 #include "problems/plate_model.h"
 #include "problems/williams_corner.h"
 #include "studies/discretization_choice.h"
+#include "studies/plate_root_layer.h"
 #include "studies/root_layer_series.h"
 
 namespace platebif {
@@ -504,11 +505,14 @@ EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& int
 
 EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance,
                              const InterruptPoll& interrupt_requested) {
-  if (tolerance) return EstimateModesToTolerance(setup, *tolerance, interrupt_requested);
-  if (!setup.ritz_sizes_given && setup.ritz.basis != RitzBasisKind::kPaper) {
-    return EstimateModesToTolerance(setup, kDefaultTolerance, interrupt_requested);
+  if (!tolerance && (setup.ritz_sizes_given || setup.ritz.basis == RitzBasisKind::kPaper)) {
+    return EstimateModesAt(setup, interrupt_requested);
   }
-  return EstimateModesAt(setup, interrupt_requested);
+  EstimatedModes result = EstimateModesToTolerance(setup, tolerance.value_or(kDefaultTolerance), interrupt_requested);
+  // A rotating plate's root boundary layer at a small internal hub
+  // (studies/plate_root_layer.h): its first critical speed from graded runs.
+  ResolvePlateRootLayer(setup, interrupt_requested, &result);
+  return result;
 }
 
 }  // namespace platebif

@@ -67,6 +67,7 @@ platebif_add_tests(platebif_studies_tests LAYER platebif_studies PRECOMPILED tes
   studies/option_table_test.cc
   studies/pitchfork_locus_test.cc
   studies/refinement_error_test.cc
+  studies/plate_root_layer_test.cc
   studies/rotating_strip_small_hub_test.cc
   studies/trace_discretization_test.cc
   studies/strip_ode_agreement_test.cc

@@ -1,0 +1,81 @@
+#ifndef PLATEBIF_STUDIES_PLATE_ROOT_LAYER_H_
+#define PLATEBIF_STUDIES_PLATE_ROOT_LAYER_H_
+
+#include <string>
+#include <vector>
+
+#include "core/run_status.h"
+#include "problems/plate_basis.h"
+#include "settings/scene_file.h"
+#include "studies/estimated_modes.h"
+#include "studies/refinement_error.h"
+
+namespace platebif {
+
+// The rotating plate on a small internal hub, -kPlateRootLayerLargestRadius
+// < r < 0 (docs/model.md 6). Its first critical mode is the strip's
+// (studies/root_layer_series.h): the rigid rotation W = xi, nearly uniform
+// across eta, with a clamp layer of width ~|r|; gamma_c^2 ~ 2 / r^2. Near the
+// free edges that layer has a corner zone about |r| wide along eta as well,
+// which makes the plate's critical speed lower than the strip's by about
+// 0.13 / |r| at c = 1, nu = 0.3 (measured: 13.31 of 20405 at r = -0.01,
+// 130.5 of 2004005 at r = -0.001). The plate families of the refinement
+// (enriched and Legendre, nx <= 40) do not resolve it: they miss the speed or
+// place it up to 5e-5 too high with estimates far below that error.
+//
+// The corner-graded splines (ritz.basis = graded, grading 0.6) resolve both
+// layers at modest cost, geometric meshes reaching below |r| / 20 at the
+// root and along both free edges. Measured at c = 1, nu = 0.3, the symmetric
+// subspace, nx as below:
+//   - along eta, ny = 30, 34, 38, 42 converge geometrically (degree 8:
+//     changes 6.0, 0.61, 0.038 at r = -0.001; 1.8e-3, 7.4e-5, 1.3e-5 at
+//     r = -0.01); ny = 46 loses definiteness in double precision;
+//   - along xi, more root layers change nothing beyond 5e-10, but the
+//     coarse spans towards the tip hold the value above the converged one
+//     by an amount that depends on the degree (8, 10, 12: 7.6e-8, 2.5e-8,
+//     2.0e-9 at r = -0.02; 4.8e-8, 5.7e-8, 2.0e-8 at r = -0.01; 1.1e-7 at
+//     -0.001 for degree 8) and is the same for the plate as for the strip,
+//     whose critical mode is the plate's eta-uniform part.
+// So the reported value is the graded plate's less the graded strip's error
+// at the same xi mesh (the strip converged by its Legendre root-layer
+// series to 1e-10), and its estimate is the eta refinement's plus the change
+// of the corrected value from degree 10 to degree 8 (plus the strip's own
+// estimate). Against the enriched basis at 40 x 64 (r = -0.02, converged to
+// 1e-12 in ny), the corrected degree 8, 10, 12 values are within 2.5e-9,
+// 1.6e-10 and 9e-10; uncorrected, 7.9e-8 (tests/studies/plate_root_layer_test.cc).
+inline constexpr double kPlateRootLayerLargestRadius = 0.03;
+bool HasPlateRootLayer(const SceneSetup& setup);
+
+// The graded runs of one spline degree: symmetric subspace,
+// nx = max(20, degree - 1 + L) with 0.6^L <= |r| / 20 (L root layers),
+// ny = 30, 34, 38, 42.
+std::vector<RitzSettings> PlateRootLayerRuns(double hub_radius_ratio, int degree);
+
+// The plate's first critical speed at a small internal hub, with its estimate
+// (relative). found = false when a run has no critical speed or fails
+// (message says which); interrupted when interrupt_requested said stop.
+struct PlateRootLayerSpeed {
+  bool found = false;
+  bool interrupted = false;
+  std::string message;
+  RitzSettings ritz;         // the finest run (degree 10)
+  double uncorrected = 0.0;  // gamma_c^2 of the finest run
+  double value = 0.0;        // less the xi mesh's error on the strip
+  RefinementError error;     // its estimate (value, relative error, method)
+  double eta_error = 0.0;    // the eta refinement's part
+  double xi_error = 0.0;     // the part from the degree 8 cross-check (and the strip's estimate)
+  int solves = 0;
+};
+PlateRootLayerSpeed ComputePlateRootLayerSpeed(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {});
+
+// For a scene with HasPlateRootLayer and a result of the refinement families
+// (EstimateModesToTolerance): replaces its first symmetric critical load by
+// ComputePlateRootLayerSpeed's, marks its other critical loads not certified
+// (their runs do not resolve the layer) and sets the status against the
+// result's tolerance. Other scenes and failed or interrupted results are left
+// as they are.
+void ResolvePlateRootLayer(const SceneSetup& setup, const InterruptPoll& interrupt_requested, EstimatedModes* result);
+
+}  // namespace platebif
+
+#endif  // PLATEBIF_STUDIES_PLATE_ROOT_LAYER_H_
