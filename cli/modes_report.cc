@@ -232,7 +232,7 @@ std::string CriticalLoadNote(const ModesReport& report) {
       remedy = "resolving it needs ritz.nx of about 4 / sqrt(|r|) = " + std::to_string(needed) +
                ", beyond the largest " + std::to_string(kRootLayerLargestSize);
     } else if (explicit_sizes) {
-      remedy = strip ? "use --tol (or no ritz sizes), or ritz.nx >= " + std::to_string(needed) + " (4 / sqrt(|r|))"
+      remedy = strip ? "use --tol, or ritz.nx >= " + std::to_string(needed) + " (4 / sqrt(|r|))"
                      : "use --tol, or give no ritz sizes (the refinement then resolves the layer)";
     } else {
       remedy = "the refinement did not resolve it (" + report.estimate.Describe() + ")";

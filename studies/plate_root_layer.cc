@@ -17,6 +17,11 @@ namespace platebif {
 namespace {
 
 constexpr int kSmallestSize = 20;
+// Beyond about 26 root layers (with ny = 42) the graded basis loses
+// definiteness in double precision (measured: degree 10 holds at 35 x 42, 26
+// layers, not at 40 x 42; degree 8 not at 35 x 1, 28 layers); below
+// r = -1e-4 the layers then reach less deep.
+constexpr int kLargestLayers = 26;
 // The layers reach below |r| / kLayerDepth (measured, degree 10: at |r| / 25
 // the corrected value is 1.9e-9 from that at |r| / 100 for r = -0.02; at
 // r = -0.001, nx = 29, 32, 35 agree to 2e-13 once corrected).
@@ -100,7 +105,7 @@ std::vector<RitzSettings> PlateRootLayerRuns(double hub_radius_ratio, int degree
   ritz.degree = degree;
   const int layers =
       static_cast<int>(std::ceil(std::log(std::abs(hub_radius_ratio) / kLayerDepth) / std::log(ritz.GradedGrading())));
-  ritz.nx = std::max(kSmallestSize, degree - 1 + layers);
+  ritz.nx = std::max(kSmallestSize, degree - 1 + std::min(layers, kLargestLayers));
   std::vector<RitzSettings> runs;
   for (const int ny : kEtaSizes) {
     ritz.ny = ny;
@@ -166,11 +171,20 @@ PlateRootLayerSpeed ComputePlateRootLayerSpeed(const SceneSetup& setup, const In
   const RefinementError eta =
       EstimateRefinementError(sizes, values, false, std::numeric_limits<double>::infinity(), kPlateNoise);
   if (!eta.Certified()) {
-    speed.error = NotCertified(speed.value, "the graded runs along eta: " + eta.reason);
+    // The plate's Ritz space holds the eta-uniform functions, on which its
+    // energies are the strip's (docs/model.md 3): the strip's speed bounds it.
+    speed.error =
+        NotCertified(speed.value,
+                     "the graded runs along eta (ritz.ny <= 42, the most that stay definite) "
+                     "do not resolve the free edges' part of the root layer: " +
+                         eta.reason + "; the plate's gamma2 is below the strip's " + FormatForReport(strip.value, 10));
     return speed;
   }
   speed.eta_error = eta.relative_error;
-  speed.xi_error = std::abs(speed.value - cross_check) / speed.value + strip.error.relative_error;
+  // Twice the change between the two degrees: the change of a pair is no
+  // bound on either (measured: the degree 10 value is 2.6e-9 from the
+  // enriched reference at r = -0.01, where the change is 1.2e-9).
+  speed.xi_error = 2.0 * std::abs(speed.value - cross_check) / speed.value + strip.error.relative_error;
   speed.error = Certified(speed.value, speed.eta_error + speed.xi_error,
                           "graded root-layer runs (" + speed.ritz.Describe() + "), less the xi mesh's error " +
                               FormatScientific((graded_strip - strip.value) / strip.value, 1) +

@@ -38,16 +38,22 @@ namespace platebif {
 //     whose critical mode is the plate's eta-uniform part.
 // So the reported value is the graded plate's less the graded strip's error
 // at the same xi mesh (the strip converged by its Legendre root-layer
-// series to 1e-10), and its estimate is the eta refinement's plus the change
-// of the corrected value from degree 10 to degree 8 (plus the strip's own
-// estimate). Against the enriched basis at 40 x 64 (r = -0.02, converged to
-// 1e-12 in ny), the corrected degree 8, 10, 12 values are within 2.5e-9,
-// 1.6e-10 and 9e-10; uncorrected, 7.9e-8 (tests/studies/plate_root_layer_test.cc).
+// series to 1e-10, or by its expansion where that series is clipped), and
+// its estimate is the eta refinement's plus twice the change of the corrected
+// value from degree 10 to degree 8, plus the strip's own estimate. Against
+// the enriched basis refined to 48 x 56 (r = -0.02) and 64 x 64 (r = -0.01)
+// (tests/studies/plate_root_layer_test.cc) the corrected values are within
+// 2.5e-9 and 2.6e-9 (estimates 4.7e-9 and 2.7e-9); uncorrected, 8e-8 and
+// 5e-8. Towards r = 0 the free edges' layer needs more eta layers than the
+// graded basis holds definite (ny = 46 fails at degree 10): the estimate
+// grows to 5e-8 at r = -5e-4, and at r = -1e-4 the eta runs show no regime,
+// so the value is not certified (the strip's speed, an upper bound, is said).
 inline constexpr double kPlateRootLayerLargestRadius = 0.03;
 bool HasPlateRootLayer(const SceneSetup& setup);
 
 // The graded runs of one spline degree: symmetric subspace,
-// nx = max(20, degree - 1 + L) with 0.6^L <= |r| / 20 (L root layers),
+// nx = degree - 1 + L with 0.6^L <= |r| / 50 (L root layers, at most 26),
+// at least 20,
 // ny = 30, 34, 38, 42.
 std::vector<RitzSettings> PlateRootLayerRuns(double hub_radius_ratio, int degree);
 

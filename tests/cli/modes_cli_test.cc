@@ -214,6 +214,36 @@ TEST_F(ModesCli, SmallInternalHubFindsTheCriticalSpeed) {
   }
 }
 
+TEST_F(ModesCli, SmallInternalHubPlateFindsTheCriticalSpeed) {
+  // r = -0.01, c = 1, nu = 0.3: the enriched basis refined to 64 x 64 in the
+  // symmetric subspace gives gamma_c^2 = 20391.7325869 (its last change's
+  // geometric tail taken off, within 5e-10; tests/studies/plate_root_layer_test.cc).
+  // The default answer (studies/plate_root_layer.h) within 1e-8 of it, its
+  // estimate at least half its error; the unresolved further critical loads
+  // not certified, so the default tolerance is said not to be reached.
+  const RunResult result = Run("modes --scene.kind rotation --motion.r -0.01 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::vector<std::string> lambda = ValuesOf(result.out, "lambda");
+  const std::vector<std::string> estimate = ValuesOf(result.out, "error_estimate");
+  ASSERT_FALSE(lambda.empty()) << result.out;
+  const double reference = 20391.7325869;
+  const double error = std::abs(NumberOf(lambda[0]) / reference - 1.0);
+  EXPECT_LE(error, 1e-8) << result.out;
+  // error_estimate lists the frequencies' first (modes.count = 5), then the critical loads'.
+  ASSERT_GE(estimate.size(), 6u) << result.out;
+  EXPECT_LE(error - 5e-10, 2.0 * NumberOf(estimate[5])) << result.out;
+  EXPECT_NE(result.err.find("NOT reached"), std::string::npos) << result.err;
+  // r = -0.001: found, below the strip's 2004005.004 (docs/model.md 3), and
+  // no advice that does not apply.
+  const RunResult small = Run("modes --scene.kind rotation --motion.r -0.001");
+  ASSERT_EQ(small.exit_code, 0) << small.err;
+  EXPECT_EQ(small.out.find("none found"), std::string::npos) << small.out;
+  EXPECT_EQ(small.out.find("use --tol"), std::string::npos) << small.out;
+  EXPECT_NE(small.out.find("     1            2003874.28                     -    1.1e-08  symmetric\n"),
+            std::string::npos)
+      << small.out;
+}
+
 TEST_F(ModesCli, InternalRotationListsCriticalSpinRates) {
   const RunResult result = Run("modes --scene '" + Scene("internal_rotation.ini") + "' --modes.count 2 --json");
   ASSERT_EQ(result.exit_code, 0) << result.err;
