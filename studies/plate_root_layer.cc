@@ -52,20 +52,6 @@ double FirstCriticalLoad(const PlateModelParameters& plate, const RitzSettings& 
   return modes.critical_loads.front().load;
 }
 
-// Where the strip's root-layer series is clipped (-1/2500 < r < 0): its
-// expansion gamma_c^2 = 2 / r^2 + 4 / |r| + 5 + 4 |r| + O(r^2), whose
-// remainder against the 50-digit ODE reference is -3.5e-5 at r = -0.01 and
-// -2.6e-10 at r = -0.001 (about -0.3 r^2; tests/problems/strip_ode_reference.h),
-// so within r^2 absolute, r^4 / 2 relative.
-EstimatedValue StripAsymptoticSpeed(double r) {
-  const double a = std::abs(r);
-  EstimatedValue speed;
-  speed.value = 2.0 / (r * r) + 4.0 / a + 5.0 + 4.0 * a;
-  speed.error = Certified(speed.value, std::max(0.5 * a * a * a * a, 1e-15),
-                          "the strip's expansion 2 / r^2 + 4 / |r| + 5 + 4 |r|, remainder <= r^2");
-  return speed;
-}
-
 // The strip's first critical speed, converged by its root-layer series
 // (studies/root_layer_series.h), and its estimate.
 EstimatedValue StripCriticalSpeed(const SceneSetup& setup, const InterruptPoll& interrupt_requested, int* solves) {
@@ -75,7 +61,12 @@ EstimatedValue StripCriticalSpeed(const SceneSetup& setup, const InterruptPoll& 
   strip.ritz_sizes_given = false;
   strip.mode_count = 1;
   if (RootLayerSeries(setup.scene.model.hub_radius_ratio).steps.back().nx >= kRootLayerLargestSize) {
-    return StripAsymptoticSpeed(setup.scene.model.hub_radius_ratio);
+    const double r = setup.scene.model.hub_radius_ratio;
+    EstimatedValue speed;
+    speed.value = StripSmallHubExpansion(r);
+    speed.error = Certified(speed.value, std::max(StripSmallHubExpansionError(r), 1e-15),
+                            "the strip's expansion 2 / r^2 + 4 / |r| + 5 + 4 |r|");
+    return speed;
   }
   const EstimatedModes modes = EstimateModesToTolerance(strip, kRootLayerDefaultTolerance, interrupt_requested);
   *solves += modes.solves;
@@ -92,6 +83,13 @@ bool IsFirstSymmetric(const EstimatedValue& value) {
 }
 
 }  // namespace
+
+double StripSmallHubExpansion(double r) {
+  const double a = std::abs(r);
+  return 2.0 / (r * r) + 4.0 / a + 5.0 + 4.0 * a;
+}
+
+double StripSmallHubExpansionError(double r) { return 0.5 * r * r * r * r; }
 
 bool HasPlateRootLayer(const SceneSetup& setup) {
   const double r = setup.scene.model.hub_radius_ratio;

@@ -74,6 +74,15 @@ struct PlateRootLayerSpeed {
 };
 PlateRootLayerSpeed ComputePlateRootLayerSpeed(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {});
 
+// The strip's first critical speed where its root-layer series is clipped
+// (-1/2500 < r < 0): the expansion gamma_c^2 = 2 / r^2 + 4 / |r| + 5 + 4 |r|
+// + O(r^2), whose remainder against the 50-digit ODE reference is -3.5e-5 at
+// r = -0.01 and -2.6e-10 at r = -0.001 (about -0.3 r^2;
+// tests/problems/strip_ode_reference.h), so within r^2 absolute; the error
+// bound r^4 / 2 is that, relative.
+double StripSmallHubExpansion(double hub_radius_ratio);
+double StripSmallHubExpansionError(double hub_radius_ratio);
+
 // For a scene with HasPlateRootLayer and a result of the refinement families
 // (EstimateModesToTolerance): replaces its first symmetric critical load by
 // ComputePlateRootLayerSpeed's, marks its other critical loads not certified

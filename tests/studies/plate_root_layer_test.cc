@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 #include "settings/accuracy_target.h"
 #include "studies/estimated_modes.h"
 #include "studies/plate_root_layer.h"
+#include "tests/problems/strip_ode_reference.h"
 
 namespace platebif {
 namespace {
@@ -128,6 +130,16 @@ TEST(PlateRootLayer, ModesMarksTheUnresolvedCriticalLoadsNotCertified) {
   EXPECT_NEAR(first.value, kEnrichedReferences[1].value, 1e-8 * first.value);
   for (size_t k = 1; k < modes.critical_loads.size(); ++k) {
     EXPECT_FALSE(modes.critical_loads[k].error.Certified()) << "critical load " << k + 1;
+  }
+}
+
+TEST(PlateRootLayer, StripExpansionWithinItsBoundOfTheOdeReference) {
+  // The 50-digit ODE values (tests/problems/strip_ode_reference.h); the bound
+  // is meant for |r| < 1/2500 and holds with room from r = -0.02 on.
+  for (const strip_ode::SmallHubCriticalSpeed& tabulated : strip_ode::kSmallHubCriticalSpeeds) {
+    const double r = std::stod(tabulated.hub_radius_ratio);
+    const double reference = std::stod(tabulated.gamma2);
+    EXPECT_LE(std::abs(StripSmallHubExpansion(r) / reference - 1.0), StripSmallHubExpansionError(r)) << "r = " << r;
   }
 }
 
