@@ -133,6 +133,26 @@ TEST(PlateRootLayer, ModesMarksTheUnresolvedCriticalLoadsNotCertified) {
   }
 }
 
+TEST(PlateRootLayer, WithoutPoissonCouplingTheStripsSpeed) {
+  // nu = 0: the bending energy separates and the eta-uniform functions
+  // decouple, so the plate's first critical speed is exactly the strip's
+  // (docs/model.md 6), the 50-digit ODE value. The graded runs hold the
+  // strip's xi mesh error, which the correction takes off.
+  for (const strip_ode::SmallHubCriticalSpeed& tabulated : strip_ode::kSmallHubCriticalSpeeds) {
+    const double r = std::stod(tabulated.hub_radius_ratio);
+    if (r != -0.005 && r != -0.001) continue;
+    const double reference = std::stod(tabulated.gamma2);
+    SceneSetup setup = SmallHubPlate(r);
+    setup.scene.model.poisson_ratio = 0.0;
+    const PlateRootLayerSpeed speed = ComputePlateRootLayerSpeed(setup);
+    ASSERT_TRUE(speed.found) << "r = " << r << ": " << speed.message;
+    ASSERT_TRUE(speed.error.Certified()) << speed.error.reason;
+    const double error = std::abs(speed.value / reference - 1.0);
+    EXPECT_LE(error, 1e-10) << "r = " << r << ": " << speed.value;
+    EXPECT_LE(error, 2.0 * speed.error.relative_error) << "r = " << r << ": " << speed.error.method;
+  }
+}
+
 TEST(PlateRootLayer, StripExpansionWithinItsBoundOfTheOdeReference) {
   // The 50-digit ODE values (tests/problems/strip_ode_reference.h); the bound
   // is meant for |r| < 1/2500 and holds with room from r = -0.02 on.
