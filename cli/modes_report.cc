@@ -233,7 +233,7 @@ std::string CriticalLoadNote(const ModesReport& report) {
                ", beyond the largest " + std::to_string(kRootLayerLargestSize);
     } else if (explicit_sizes) {
       remedy = strip ? "use --tol, or ritz.nx >= " + std::to_string(needed) + " (4 / sqrt(|r|))"
-                     : "use --tol, or give no ritz sizes (the refinement then resolves the layer)";
+                     : "use --tol, or give no ritz sizes (the refinement then adds runs graded towards the root)";
     } else {
       remedy = "the refinement did not resolve it (" + report.estimate.Describe() + ")";
     }
