@@ -7,6 +7,7 @@
 #include "io/json_writer.h"
 #include "io/report_format.h"
 #include "output/scene_json.h"
+#include "studies/plate_root_layer.h"
 #include "studies/root_layer_series.h"
 
 namespace platebif {
@@ -235,16 +236,25 @@ std::string CriticalLoadNote(const ModesReport& report) {
              Printf("%.10g", r) + " >= 0: G is positive definite, docs/model.md 6)";
     }
     const int needed = RootLayerResolvingSize(r);
-    // --tol helps only where its route resolves the layer (the strip's root
-    // layer series) and has not run yet (the scene's own ritz sizes): at a
-    // tolerance that series has already been used, and a plate has none.
-    const bool tolerance_helps =
-        report.estimate.status == EstimatedModes::Status::kExplicit && RootLayerSeriesFor(report.setup).has_value();
-    const std::string remedy = needed <= kRootLayerLargestSize
-                                   ? std::string(tolerance_helps ? "use --tol, or " : "") +
-                                         "ritz.nx >= " + std::to_string(needed) + " (4 / sqrt(|r|))"
-                                   : "resolving it needs ritz.nx of about 4 / sqrt(|r|) = " + std::to_string(needed) +
-                                         ", beyond the largest " + std::to_string(kRootLayerLargestSize);
+    const bool strip = report.setup.plate_model == PlateModelKind::kStrip;
+    const bool explicit_sizes = report.estimate.status == EstimatedModes::Status::kExplicit;
+    std::string remedy;
+    if (!strip && !explicit_sizes && HasPlateRootLayer(report.setup)) {
+      // The refinement already ran the plate's graded root-layer runs (studies/plate_root_layer.h).
+      remedy = "not resolved at this radius: " + report.estimate.message;
+    } else if (needed > kRootLayerLargestSize && strip) {
+      remedy = "resolving it needs ritz.nx of about 4 / sqrt(|r|) = " + std::to_string(needed) +
+               ", beyond the largest " + std::to_string(kRootLayerLargestSize);
+    } else if (explicit_sizes && strip) {
+      // --tol helps only where the strip's root layer series resolves the layer.
+      const bool tolerance_helps = RootLayerSeriesFor(report.setup).has_value();
+      remedy = std::string(tolerance_helps ? "use --tol, or " : "") + "ritz.nx >= " + std::to_string(needed) +
+               " (4 / sqrt(|r|))";
+    } else if (explicit_sizes) {
+      remedy = "use --tol, or give no ritz sizes (the refinement then adds runs graded towards the root)";
+    } else {
+      remedy = "the refinement did not resolve it (" + report.estimate.Describe() + ")";
+    }
     return "none found in this basis (" + report.setup.ritz.Describe() +
            "), which does not resolve the root boundary layer of width ~|r|; the model has a critical speed for "
            "every r < 0 (r = " +

@@ -247,17 +247,20 @@ TEST_F(ModesCli, AnUncertifiedValueCarriesNoDigitsInItsOwnFields) {
 }
 
 TEST_F(ModesCli, TheRootLayerAdviceOffersTolOnlyWhereItHelps) {
-  // r = -0.001 on the plate: its refinement families (nx <= 32) do not resolve
-  // the root layer (4 / sqrt(|r|) = 127 functions along xi), so the default
-  // tolerance finds no critical speed and a tighter --tol would not either:
-  // the advice is the size alone. With the strip's explicit 12 functions the
-  // tolerance route (the root layer series) does resolve it: --tol is offered.
-  const RunResult plate = Run("modes --scene.kind rotation --motion.r -0.001 --tol 1e-4");
-  ASSERT_EQ(plate.exit_code, 0) << plate.err;
-  EXPECT_NE(plate.out.find("(r = -0.001, gamma2 ~ 2 / r^2, docs/model.md 6): ritz.nx >= 127 (4 / sqrt(|r|))\n"),
+  // r = -1e-5 on the strip at a tolerance: its root layer series ends at
+  // the largest size, 200, below the 4 / sqrt(|r|) = 1265 functions the layer
+  // needs (studies/root_layer_series.h), and the 196-function run has no
+  // critical speed of its own (r*(nx) ~ -0.92 / nx^2 = -2.4e-5 < r): the
+  // advice says why, and a tighter --tol would not help. With the strip's
+  // explicit 12 functions at r = -0.001 the tolerance route (the series, 127
+  // functions) does resolve it: --tol is offered.
+  const RunResult clipped = Run("modes --scene.kind rotation --plate.model strip --motion.r -1e-5 --tol 1e-4");
+  ASSERT_EQ(clipped.exit_code, 0) << clipped.err;
+  EXPECT_NE(clipped.out.find("(r = -1e-05, gamma2 ~ 2 / r^2, docs/model.md 6): resolving it needs ritz.nx of about "
+                             "4 / sqrt(|r|) = 1265, beyond the largest 200\n"),
             std::string::npos)
-      << plate.out;
-  EXPECT_EQ(plate.out.find("use --tol"), std::string::npos) << plate.out;
+      << clipped.out;
+  EXPECT_EQ(clipped.out.find("use --tol"), std::string::npos) << clipped.out;
   const RunResult strip = Run("modes --scene.kind rotation --plate.model strip --motion.r -0.001 --ritz.nx 12");
   ASSERT_EQ(strip.exit_code, 0) << strip.err;
   EXPECT_NE(strip.out.find("docs/model.md 6): use --tol, or ritz.nx >= 127 (4 / sqrt(|r|))\n"), std::string::npos)
@@ -278,6 +281,36 @@ TEST_F(ModesCli, SmallInternalHubFindsTheCriticalSpeed) {
     ASSERT_FALSE(lambda.empty()) << "expected a critical speed" << extra << ":\n" << result.out;
     EXPECT_NEAR(NumberOf(lambda[0]) / reference, 1.0, extra.empty() ? 1e-8 : 1e-10) << extra << "\n" << result.err;
   }
+}
+
+TEST_F(ModesCli, SmallInternalHubPlateFindsTheCriticalSpeed) {
+  // r = -0.01, c = 1, nu = 0.3: the enriched basis refined to 64 x 64 in the
+  // symmetric subspace gives gamma_c^2 = 20391.7325869 (its last change's
+  // geometric tail taken off, within 5e-10; tests/studies/plate_root_layer_test.cc).
+  // The default answer (studies/plate_root_layer.h) within 1e-8 of it, its
+  // estimate at least half its error; the unresolved further critical loads
+  // not certified, so the default tolerance is said not to be reached.
+  const RunResult result = Run("modes --scene.kind rotation --motion.r -0.01 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::vector<std::string> lambda = ValuesOf(result.out, "lambda");
+  const std::vector<std::string> estimate = ValuesOf(result.out, "error_estimate");
+  ASSERT_FALSE(lambda.empty()) << result.out;
+  const double reference = 20391.7325869;
+  const double error = std::abs(NumberOf(lambda[0]) / reference - 1.0);
+  EXPECT_LE(error, 1e-8) << result.out;
+  // error_estimate lists the frequencies' first (modes.count = 5), then the critical loads'.
+  ASSERT_GE(estimate.size(), 6u) << result.out;
+  EXPECT_LE(error - 5e-10, 2.0 * NumberOf(estimate[5])) << result.out;
+  EXPECT_NE(result.err.find("NOT reached"), std::string::npos) << result.err;
+  // r = -0.001: found, below the strip's 2004005.004 (docs/model.md 3), and
+  // no advice that does not apply.
+  const RunResult small = Run("modes --scene.kind rotation --motion.r -0.001");
+  ASSERT_EQ(small.exit_code, 0) << small.err;
+  EXPECT_EQ(small.out.find("none found"), std::string::npos) << small.out;
+  EXPECT_EQ(small.out.find("use --tol"), std::string::npos) << small.out;
+  EXPECT_NE(small.out.find("     1            2003874.28                     -    1.1e-08  symmetric\n"),
+            std::string::npos)
+      << small.out;
 }
 
 TEST_F(ModesCli, InternalRotationListsCriticalSpinRates) {
