@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace platebif {
 
@@ -76,10 +77,11 @@ bool RitzSettings::IsValid(std::string* error) const {
                   ": the enriched basis is for plates (its corner functions vary along eta); it needs " +
                   kPlateEtaSizeRule.Statement("ritz.ny"));
     }
-    for (const auto& [name, value] : {std::pair<const char*, int>{"nx", nx}, {"ny", ny}}) {
-      if (value > kEnrichedMaxSize) {
+    for (const auto& [name, value, limit] :
+         {std::tuple<const char*, int, int>{"nx", nx, kEnrichedMaxSize}, {"ny", ny, kEnrichedMaxEtaSize}}) {
+      if (value > limit) {
         return fail(std::string("ritz.") + name + " = " + std::to_string(value) + ": the enriched basis needs ritz." +
-                    name + " <= " + std::to_string(kEnrichedMaxSize) + " (beyond, its dense eigensolves cost seconds)");
+                    name + " <= " + std::to_string(limit) + " (beyond, its dense eigensolves cost seconds)");
       }
     }
   }

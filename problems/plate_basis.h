@@ -58,6 +58,10 @@ inline constexpr ValueRule kGradedGradingRule = ZeroOrStrictlyBetween(0.0, 1.0);
 // over -0.9 <= nu <= 0.499, 0.02 <= c <= 50); the limit is the cost
 // (n ~ 800 per parity at 40 x 40; docs/graded_basis.md).
 inline constexpr int kEnrichedMaxSize = 40;
+// ny may go further: a wide plate's free-edge zones are 1/c wide in eta and
+// need ny ~ nx sqrt(c) (c = 50: 10 x 72, n = 720 + corners, definite and
+// converged to 1e-10; studies/discretization_choice.h EnrichedWidePlateSizes).
+inline constexpr int kEnrichedMaxEtaSize = 80;
 
 // The Ritz discretization of the plate: W = sum_{i < nx, j in subspace(ny)} q_ij f_i(xi) g_j(eta),
 // g_j the free-free Legendre family in eta (g_0 = 1: ny = 1 is the strip).

@@ -123,8 +123,9 @@ OptionTable MakeSceneOptionTable() {
        "xi family: legendre (clamped-free integrated Legendre polynomials) | paper (the single "
        "assumed mode xi^4 - 4 xi^3 + 6 xi^2 of docs/model.md 4) | graded (splines graded towards the "
        "clamped-free corners, docs/graded_basis.md) | enriched (legendre plus the Williams corner "
-       "functions of the clamped-free corners, ritz.nx, ritz.ny <= " +
-           Text(kEnrichedMaxSize) + "; the fast route to p_c, docs/graded_basis.md)",
+       "functions of the clamped-free corners, ritz.nx <= " +
+           Text(kEnrichedMaxSize) + ", ritz.ny <= " + Text(kEnrichedMaxEtaSize) +
+           "; the fast route to p_c, docs/graded_basis.md)",
        "", OptionCheck::kNone, 0.0, 0.0, "", kRitzCaption},
       // ritz.nx, ritz.ny, ritz.degree, ritz.grading: RitzSettings::IsValid
       // states their rules in option names (problems/plate_basis.h); the

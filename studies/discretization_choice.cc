@@ -123,6 +123,17 @@ double DiscretizationWork(const RitzSettings& ritz) {
   return quartic + kDenseWorkPerCube * n * n * n;
 }
 
+std::vector<std::pair<int, int>> EnrichedWidePlateSizes(double aspect_ratio) {
+  const double stretch = std::sqrt(std::max(aspect_ratio, 1.0));
+  std::vector<std::pair<int, int>> sizes;
+  for (const int nx : {6, 7, 8, 9, 10, 12, 14, 16, 20, 24}) {
+    const int ny = 2 * static_cast<int>(std::lround(0.5 * nx * stretch));
+    if (ny > kEnrichedMaxEtaSize) break;
+    sizes.emplace_back(nx, ny);
+  }
+  return sizes;
+}
+
 namespace {
 
 // The quantities --tol may control at one run: the first positive critical

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/json_writer.h"
@@ -98,6 +99,20 @@ RefinementEstimate EstimateFromRefinements(const double sizes[3], const double v
 // A strip keeps the rank update over the points, n^2 nq / 2. +inf for
 // settings that are not valid.
 double DiscretizationWork(const RitzSettings& ritz);
+
+// The corner-enriched family of a wide plate (c > 2): nx = 6, 7, 8, 9, 10,
+// 12, 14, 16, 20, 24 along xi and ny = nx sqrt(c) across the width (rounded
+// to even), up to ny <= kEnrichedMaxEtaSize. Why sqrt(c): the free edges'
+// layers and the clamped-free corners' singular zones are about a wide, 1/c
+// in eta, and the Legendre functions resolve a zone of width w at an end of
+// their interval with a number of functions ~ 1/sqrt(w); at equal resolution
+// in the isotropic frame (x = a xi, y = a c eta) ny / nx = sqrt(c). Measured
+// (translation, nu = 0.3, every critical load and varpi^2 of `modes`): the
+// runs needed for 1e-10 are about 16 x 32 at c = 4, 12 x 54 at c = 20,
+// 10 x 72 at c = 50, while at c = 50 nx = 10 is converged to 1e-11 and the
+// square or ny = 1.6 nx runs stall at 1e-7 (20 x 32). The estimates of this
+// family measure the rate in ny (RefinementFamily::rate_in_ny).
+std::vector<std::pair<int, int>> EnrichedWidePlateSizes(double aspect_ratio);
 
 // What --tol picked.
 struct DiscretizationChoice {

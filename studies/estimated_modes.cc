@@ -36,12 +36,11 @@ constexpr int kStripMaxSize = 48;
 // nx = ny of the plate families.
 // The enriched basis (corner functions with the polynomials projected out,
 // docs/graded_basis.md) stays definite to 40 x 40; square runs for
-// 0.5 <= c <= 2, ny above nx for wide plates (the free corners' layers
-// across the width), nx above ny for narrow ones (measured: c = 4 reaches
-// 1e-10 at 16 x 32, c = 0.02 1e-9 at 40 x 16).
+// 0.5 <= c <= 2, ny = nx sqrt(c) for wide plates (the free edges' layers
+// across the width, EnrichedWidePlateSizes), nx above ny for narrow ones
+// (measured: c = 0.02 reaches 1e-9 at 40 x 16).
 const std::vector<std::pair<int, int>> kEnrichedSquareSizes = {{6, 6},   {8, 8},   {10, 10}, {12, 12}, {14, 14},
                                                                {16, 16}, {20, 20}, {24, 24}, {28, 28}, {32, 32}};
-const std::vector<std::pair<int, int>> kEnrichedWideSizes = {{8, 12}, {10, 16}, {12, 20}, {16, 28}, {20, 32}, {24, 40}};
 const std::vector<std::pair<int, int>> kEnrichedNarrowSizes = {{12, 8},  {16, 10}, {20, 12},
                                                                {28, 12}, {32, 14}, {40, 16}};
 const std::vector<int> kLegendreSizes = {4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32};
@@ -170,7 +169,7 @@ std::vector<EstimatedValue> EstimateParity(FamilyRuns* runs, const RefinementFam
     } else {
       std::vector<double> sizes, values;
       for (size_t step = last + 1 - kRunsPerEstimate; step <= last; ++step) {
-        sizes.push_back(family.steps[step].nx);
+        sizes.push_back(family.rate_in_ny ? family.steps[step].ny : family.steps[step].nx);
         values.push_back(ValueOf(runs->Run(step, parity), quantity, index));
       }
       value.error = EstimateRefinementError(sizes, values, family.nested, family.max_rate, family.noise);
@@ -336,9 +335,10 @@ std::vector<RefinementFamily> RefinementFamilies(const SceneSetup& setup) {
   std::vector<RefinementFamily> families;
   const double c = setup.scene.model.aspect_ratio;
   families.push_back(PlateFamily("enriched", RitzBasisKind::kEnriched,
-                                 c > 2.0   ? kEnrichedWideSizes
+                                 c > 2.0   ? EnrichedWidePlateSizes(c)
                                  : c < 0.5 ? kEnrichedNarrowSizes
                                            : kEnrichedSquareSizes));
+  families.back().rate_in_ny = c > 2.0;
   families.back().max_rate = SingularRate(setup, true);
   families.push_back(PlateFamily("legendre", RitzBasisKind::kLegendre, Square(kLegendreSizes)));
   families.back().max_rate = SingularRate(setup, false);

@@ -33,12 +33,15 @@ struct RefinementFamily {
   // pre-asymptotic (measured: the estimate from nx = 4, 6, 8, 10 of a
   // c = 0.25 plate is 3.2 times too small; from 6 .. 12 within 1.5).
   int min_estimating_size = 1;
+  // The size N of the refinement rule is ny, not nx: a wide plate's family,
+  // refined mainly across the width (EnrichedWidePlateSizes).
+  bool rate_in_ny = false;
 };
 
 // The families a scene is refined in, fastest first: the strip's Legendre
 // series (nx = 4, 6, ..., 48); the plate's corner-enriched Legendre
-// (nx = ny = 6 .. 32 for 0.5 <= c <= 2, ny above nx for wider plates, nx
-// above ny for narrower ones), Legendre (nx = ny = 4 .. 32) and, not nested,
+// (nx = ny = 6 .. 32 for 0.5 <= c <= 2, ny = nx sqrt(c) for wider plates,
+// nx above ny for narrower ones), Legendre (nx = ny = 4 .. 32) and, not nested,
 // the corner-graded splines. Empty for the paper basis.
 std::vector<RefinementFamily> RefinementFamilies(const SceneSetup& setup);
 
