@@ -51,13 +51,15 @@ inline constexpr double kGradedDefaultGrading = 0.6;
 // option layer states (io/value_rule.h); 0 means the default.
 inline constexpr ValueRule kGradedDegreeRule = ZeroOrBetween(kGradedMinDegree, kGradedMaxDegree);
 inline constexpr ValueRule kGradedGradingRule = ZeroOrStrictlyBetween(0.0, 1.0);
-// The enriched basis allows nx, ny up to this. Its corner functions come
+// The enriched basis allows nx up to this. Its corner functions come
 // within ~1e-6 (relative, L2) of the polynomials at 16 x 16; with the
 // polynomials projected out of them pointwise (core/ritz/projected_enrichment.h)
 // the Gram matrices stay definite in double precision (measured to 40 x 40
 // over -0.9 <= nu <= 0.499, 0.02 <= c <= 50); the limit is the cost
-// (n ~ 800 per parity at 40 x 40; docs/graded_basis.md).
-inline constexpr int kEnrichedMaxSize = 40;
+// (n ~ 800 per parity at 40 x 40; docs/graded_basis.md). nx beyond 40 is for
+// narrow plates, whose clamped root's layer is c long in xi (c = 0.02,
+// nu = 0.499: 48 .. 64 x 16 definite, converging to 1e-11).
+inline constexpr int kEnrichedMaxSize = 64;
 // ny may go further: a wide plate's free-edge zones are 1/c wide in eta and
 // need ny ~ nx sqrt(c) (c = 50: 10 x 72, n = 720 + corners, definite and
 // converged to 1e-10; studies/discretization_choice.h EnrichedWidePlateSizes).

@@ -38,11 +38,14 @@ constexpr int kStripMaxSize = 48;
 // docs/graded_basis.md) stays definite to 40 x 40; square runs for
 // 0.5 <= c <= 2, ny = nx sqrt(c) for wide plates (the free edges' layers
 // across the width, EnrichedWidePlateSizes), nx above ny for narrow ones
-// (measured: c = 0.02 reaches 1e-9 at 40 x 16).
+// (measured: c = 0.02 reaches 1e-9 at 40 x 16 for nu = 0.3; at nu = 0.499
+// the clamp's layer needs nx = 48, ny = 12 being converged there to 1e-14;
+// ny keeps growing with nx, as c = 0.25 needs 56 x 20 for 3e-10: runs of
+// one ny would not see its error).
 const std::vector<std::pair<int, int>> kEnrichedSquareSizes = {{6, 6},   {8, 8},   {10, 10}, {12, 12}, {14, 14},
                                                                {16, 16}, {20, 20}, {24, 24}, {28, 28}, {32, 32}};
-const std::vector<std::pair<int, int>> kEnrichedNarrowSizes = {{12, 8},  {16, 10}, {20, 12},
-                                                               {28, 12}, {32, 14}, {40, 16}};
+const std::vector<std::pair<int, int>> kEnrichedNarrowSizes = {{12, 8},  {16, 10}, {20, 12}, {28, 12},
+                                                               {32, 14}, {40, 16}, {48, 18}, {56, 20}};
 const std::vector<int> kLegendreSizes = {4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32};
 // The graded splines need more functions across the free edges than along
 // xi (docs/graded_basis.md).

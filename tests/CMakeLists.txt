@@ -71,7 +71,7 @@ platebif_add_tests(platebif_studies_tests LAYER platebif_studies PRECOMPILED tes
   studies/trace_discretization_test.cc
   studies/strip_ode_agreement_test.cc
   studies/trivial_branch_estimate_test.cc
-  studies/wide_plate_accuracy_test.cc
+  studies/aspect_extremes_accuracy_test.cc
   studies/campbell_crossing_test.cc
 )
 platebif_add_tests(platebif_output_tests LAYER platebif_output PRECOMPILED tests_options

@@ -182,9 +182,12 @@ TEST(CornerEnrichment, SettingsValidateAndDescribe) {
   EXPECT_EQ(
       error,
       "ritz.ny = 1: the enriched basis is for plates (its corner functions vary along eta); it needs ritz.ny >= 2");
-  ritz = Enriched(41, 10, ParitySubspace::kAll);
+  ritz = Enriched(65, 10, ParitySubspace::kAll);
   EXPECT_FALSE(ritz.IsValid(&error));
-  EXPECT_EQ(error, "ritz.nx = 41: the enriched basis needs ritz.nx <= 40 (beyond, its dense eigensolves cost seconds)");
+  EXPECT_EQ(error, "ritz.nx = 65: the enriched basis needs ritz.nx <= 64 (beyond, its dense eigensolves cost seconds)");
+  ritz = Enriched(10, 81, ParitySubspace::kAll);
+  EXPECT_FALSE(ritz.IsValid(&error));
+  EXPECT_EQ(error, "ritz.ny = 81: the enriched basis needs ritz.ny <= 80 (beyond, its dense eigensolves cost seconds)");
   ritz = Enriched(10, 10, ParitySubspace::kSymmetric);
   ASSERT_TRUE(ritz.IsValid(&error)) << error;
   EXPECT_EQ(ritz.Describe(), "enriched 10x10 symmetric (n = 50 + corners)");

@@ -1,6 +1,8 @@
-// Wide plates (c = 20 and 50, translation at rest) at the default tolerance:
-// the enriched family ny = nx sqrt(c) (EnrichedWidePlateSizes) reaches 1e-8
-// on every reported critical load and frequency, and the estimates hold.
+// Plates of extreme aspect at the default tolerance, translation at rest:
+// wide ones (c = 20 and 50) on the enriched family ny = nx sqrt(c)
+// (EnrichedWidePlateSizes), a narrow one (c = 0.02, nu = 0.499) on the narrow
+// family's runs up to 56 x 20: every reported critical load and frequency
+// reaches 1e-8, and the estimates hold.
 //
 // References:
 // - nu = 0 (docs/model.md 7): the bending decouples and the plate's first
@@ -23,6 +25,15 @@
 //   used), which the first four values must meet within the tolerance.
 // Before the family (square or ny = 1.6 nx runs up to 20 x 32) the default
 // stopped at worst estimates of 1.1e-8 (c = 20) and 2.5e-7 (c = 50).
+//
+// The narrow plate c = 0.02 near the incompressible limit (nu = 0.499): the
+// clamped root's layer (c long in xi) needs nx = 48 (the narrow family's
+// runs 28 x 12 .. 48 x 18; before, it ended at 40 x 16 with 1.6e-8). ny = 12
+// is converged there to 1e-14, nx limits. Reference: enriched 64 x 24 (64 x 16
+// and 64 x 24 agree to 1e-15, 56 x 20 and 64 x 24 to 4e-12), an upper bound
+// containing the picked space as above. No other family reaches 1e-8 on this plate (graded 40 x 12 loses
+// definiteness, graded 24 x 24 is 1e-8 .. 4e-3 off, Legendre 80 x 12 3e-6),
+// so this case checks the estimate against the finer enriched run only.
 
 #include <cmath>
 #include <optional>
@@ -40,7 +51,7 @@ namespace {
 constexpr double kGreenhill = 7.8373474389434839;
 constexpr double kBeamRoot = 1.8751040687119611;
 
-SceneSetup WidePlate(double c, double nu) {
+SceneSetup Plate(double c, double nu) {
   SceneSetup setup;
   setup.scene.kind = SceneKind::kTranslation;
   setup.scene.model.kind = SceneKind::kTranslation;
@@ -90,9 +101,9 @@ void ExpectCovered(const std::vector<EstimatedValue>& values, const std::vector<
   }
 }
 
-TEST(WidePlateAccuracy, DefaultReachesTheToleranceAndTheEstimatesCoverTheFinerRuns) {
+TEST(AspectExtremesAccuracy, DefaultReachesTheToleranceAndTheEstimatesCoverTheFinerRuns) {
   for (const WideReference& reference : References()) {
-    const EstimatedModes estimate = EstimateModes(WidePlate(reference.c, 0.3), std::nullopt);
+    const EstimatedModes estimate = EstimateModes(Plate(reference.c, 0.3), std::nullopt);
     const std::string what = "c = " + std::to_string(reference.c);
     ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << what << ": " << estimate.Describe();
     EXPECT_GT(estimate.ritz.ny, 3 * estimate.ritz.nx) << what << ": the free edges' layers need ny ~ nx sqrt(c)";
@@ -101,8 +112,20 @@ TEST(WidePlateAccuracy, DefaultReachesTheToleranceAndTheEstimatesCoverTheFinerRu
   }
 }
 
-TEST(WidePlateAccuracy, PoissonFreeWidePlateHasTheStripsFirstCriticalLoadAndFrequency) {
-  const EstimatedModes estimate = EstimateModes(WidePlate(50.0, 0.0), std::nullopt);
+TEST(AspectExtremesAccuracy, NarrowPlateNearTheIncompressibleLimitReachesTheToleranceAlongXi) {
+  const EstimatedModes estimate = EstimateModes(Plate(0.02, 0.499), std::nullopt);
+  ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << estimate.Describe();
+  EXPECT_GT(estimate.ritz.nx, 40) << estimate.Describe();
+  ExpectCovered(estimate.frequencies,
+                {9.358268441855621, 367.5189663612521, 2881.9188275089336, 11071.045512291084, 30271.589578049614}, {},
+                "varpi^2");
+  ExpectCovered(estimate.critical_loads,
+                {5.921687711584983, 42.30699255859732, 112.30428060690961, 216.03987559603544, 353.67786734449396}, {},
+                "critical load");
+}
+
+TEST(AspectExtremesAccuracy, PoissonFreeWidePlateHasTheStripsFirstCriticalLoadAndFrequency) {
+  const EstimatedModes estimate = EstimateModes(Plate(50.0, 0.0), std::nullopt);
   ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << estimate.Describe();
   const double beam = std::pow(kBeamRoot, 4);
   for (const auto& [value, exact, what] :
