@@ -35,7 +35,7 @@ bool BuckledEigenvalue(const PlateModel& model, double lambda, int k, double nea
   eigen_options.interrupt_requested = interrupt_requested;
   const LowestEigenpairs lowest =
       ComputeLowestEigenpairs(tangent, model.MassMatrix(), k, Eigen::MatrixXd(), eigen_options);
-  if (interrupt_requested && interrupt_requested()) return false;
+  if (lowest.status == RunStatus::kInterrupted) return false;
   if (lowest.success && lowest.eigenvalues.size() >= k) {
     *mu = lowest.eigenvalues(k - 1);
     return true;
