@@ -159,36 +159,79 @@ PlateLinearTerms ComputeLinearTerms(const TensorProductBasis& basis) {
   return terms;
 }
 
-// The terms the scene kind's G needs beside M (PlateLinearTerms::Load).
-std::vector<LinearTerm> LoadTerms(SceneKind kind) {
+// One term of K_b or G with its weight: the matrix is sum weight * term.
+struct WeightedTerm {
+  LinearTerm term;
+  double weight;
+};
+
+// docs/model.md 3, B[W] expanded: W_xx^2 + 2 nu/c^2 W_xx W_yy + W_yy^2/c^4 + 2 (1 - nu)/c^2 W_xy^2.
+// The one statement of K_b's weights: PlateLinearTerms::Bending and the
+// model's own K_b both sum them, in this order.
+std::vector<WeightedTerm> BendingWeights(double c, double nu) {
+  const double c2 = c * c;
+  return {{LinearTerm::kXX, 1.0},
+          {LinearTerm::kMixed, nu / c2},
+          {LinearTerm::kYY, 1.0 / (c2 * c2)},
+          {LinearTerm::kTwist, 2.0 * (1.0 - nu) / c2}};
+}
+
+// G(r) of the scene kind, docs/model.md 3 (none at rest): translation
+// G[W] = int (xi - 1) W_xi^2 (axial prestress of the accelerated plate);
+// rotation G[W] = int [(1 - xi^2)/2 + r (1 - xi)] W_xi^2 - W^2 (centrifugal
+// prestress minus the centrifugal softening of the in-plane deflection).
+std::vector<WeightedTerm> LoadWeights(SceneKind kind, double r) {
   switch (kind) {
     case SceneKind::kRest: return {};
-    case SceneKind::kTranslation: return {LinearTerm::kTranslation};
-    case SceneKind::kRotation: return {LinearTerm::kRotation, LinearTerm::kHub};
+    case SceneKind::kTranslation: return {{LinearTerm::kTranslation, 1.0}};
+    case SceneKind::kRotation: return {{LinearTerm::kRotation, 1.0}, {LinearTerm::kHub, r}, {LinearTerm::kMass, -1.0}};
   }
   return {};
+}
+
+// sum weight * term(term) into *sum (n x n; zero for no terms). The first
+// term's weight is 1 in every table, so the sum is that of the expression
+// written out (a + w b + ...) bit for bit.
+template <typename TermOf>
+void SumWeighted(const std::vector<WeightedTerm>& weights, int n, const TermOf& term_of, Eigen::MatrixXd* sum) {
+  if (weights.empty()) {
+    sum->setZero(n, n);
+    return;
+  }
+  *sum = weights.front().weight * term_of(weights.front().term);
+  for (size_t i = 1; i < weights.size(); ++i) *sum += weights[i].weight * term_of(weights[i].term);
+}
+
+const Eigen::MatrixXd& TermOf(const PlateLinearTerms& terms, LinearTerm term) {
+  switch (term) {
+    case LinearTerm::kXX: return terms.xx;
+    case LinearTerm::kMixed: return terms.mixed;
+    case LinearTerm::kYY: return terms.yy;
+    case LinearTerm::kTwist: return terms.twist;
+    case LinearTerm::kMass: return terms.mass;
+    case LinearTerm::kTranslation: return terms.translation_prestress;
+    case LinearTerm::kRotation: return terms.rotation_prestress;
+    case LinearTerm::kHub: return terms.hub_prestress;
+  }
+  return terms.mass;
 }
 
 }  // namespace
 
 Eigen::MatrixXd PlateLinearTerms::Bending(double c, double nu) const {
-  // docs/model.md 3, B[W] expanded: W_xx^2 + 2 nu/c^2 W_xx W_yy + W_yy^2/c^4 + 2 (1 - nu)/c^2 W_xy^2.
-  const double c2 = c * c;
-  return xx + (nu / c2) * mixed + (1.0 / (c2 * c2)) * yy + (2.0 * (1.0 - nu) / c2) * twist;
+  Eigen::MatrixXd sum;
+  SumWeighted(
+      BendingWeights(c, nu), mass.rows(),
+      [this](LinearTerm term) -> const Eigen::MatrixXd& { return TermOf(*this, term); }, &sum);
+  return sum;
 }
 
 Eigen::MatrixXd PlateLinearTerms::Load(SceneKind kind, double r) const {
-  switch (kind) {
-    case SceneKind::kRest: return Eigen::MatrixXd::Zero(mass.rows(), mass.cols());
-    case SceneKind::kTranslation:
-      // docs/model.md 3: G[W] = int (xi - 1) W_xi^2 (axial prestress of the accelerated plate).
-      return translation_prestress;
-    case SceneKind::kRotation:
-      // docs/model.md 3: G[W] = int [(1 - xi^2)/2 + r (1 - xi)] W_xi^2 - W^2 (centrifugal
-      // prestress minus the centrifugal softening of the in-plane deflection).
-      return rotation_prestress + r * hub_prestress - mass;
-  }
-  return translation_prestress;
+  Eigen::MatrixXd sum;
+  SumWeighted(
+      LoadWeights(kind, r), mass.rows(),
+      [this](LinearTerm term) -> const Eigen::MatrixXd& { return TermOf(*this, term); }, &sum);
+  return sum;
 }
 
 PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasis basis, MatrixArena* arena)
@@ -204,42 +247,29 @@ PlateModel::PlateModel(const PlateModelParameters& parameters, TensorProductBasi
 }
 
 void PlateModel::AssembleLinearMatrices(MatrixArena* arena) {
-  // Only K_b, G and M are kept (PlateLinearTerms::Bending and Load at this
-  // model's c, nu, r, summed in the same order): each term is built into the
-  // arena's scratch and added in.
-  using T = LinearTerm;
-  std::vector<LinearTerm> terms = {T::kMass, T::kXX, T::kMixed, T::kYY, T::kTwist};
-  const std::vector<LinearTerm> load_terms = LoadTerms(parameters_.kind);
-  terms.insert(terms.end(), load_terms.begin(), load_terms.end());
+  // Only K_b, G and M are kept (the weights of PlateLinearTerms::Bending and
+  // Load at this model's c, nu, r): each term is built into the arena's
+  // scratch and added in; G's M is the kept one.
+  const std::vector<WeightedTerm> bending = BendingWeights(parameters_.aspect_ratio, parameters_.poisson_ratio);
+  const std::vector<WeightedTerm> load = LoadWeights(parameters_.kind, parameters_.hub_radius_ratio);
+  std::vector<LinearTerm> terms = {LinearTerm::kMass};
+  for (const std::vector<WeightedTerm>* table : {&bending, &load}) {
+    for (const WeightedTerm& weighted : *table) {
+      if (weighted.term != LinearTerm::kMass) terms.push_back(weighted.term);
+    }
+  }
   const LinearTermAssembler assembler(basis_, terms, arena);
   const int n = Size();
-  Eigen::Map<Eigen::MatrixXd> term = arena->Matrix(kTermSlot, n, n);
-  assembler.Assemble(T::kMass, term);
-  mass_matrix_ = term;
-  // docs/model.md 3, B[W] expanded: W_xx^2 + 2 nu/c^2 W_xx W_yy + W_yy^2/c^4 + 2 (1 - nu)/c^2 W_xy^2.
-  const double c2 = parameters_.aspect_ratio * parameters_.aspect_ratio, nu = parameters_.poisson_ratio;
-  assembler.Assemble(T::kXX, term);
-  bending_matrix_ = term;
-  assembler.Assemble(T::kMixed, term);
-  bending_matrix_ += (nu / c2) * term;
-  assembler.Assemble(T::kYY, term);
-  bending_matrix_ += (1.0 / (c2 * c2)) * term;
-  assembler.Assemble(T::kTwist, term);
-  bending_matrix_ += (2.0 * (1.0 - nu) / c2) * term;
-  switch (parameters_.kind) {
-    case SceneKind::kRest: load_matrix_ = Eigen::MatrixXd::Zero(n, n); break;
-    case SceneKind::kTranslation:
-      assembler.Assemble(T::kTranslation, term);
-      load_matrix_ = term;
-      break;
-    case SceneKind::kRotation:
-      assembler.Assemble(T::kRotation, term);
-      load_matrix_ = term;
-      assembler.Assemble(T::kHub, term);
-      load_matrix_ += parameters_.hub_radius_ratio * term;
-      load_matrix_ -= mass_matrix_;
-      break;
-  }
+  Eigen::Map<Eigen::MatrixXd> scratch = arena->Matrix(kTermSlot, n, n);
+  assembler.Assemble(LinearTerm::kMass, scratch);
+  mass_matrix_ = scratch;
+  const auto term_of = [&](LinearTerm term) -> Eigen::Ref<const Eigen::MatrixXd> {
+    if (term == LinearTerm::kMass) return mass_matrix_;
+    assembler.Assemble(term, scratch);
+    return scratch;
+  };
+  SumWeighted(bending, n, term_of, &bending_matrix_);
+  SumWeighted(load, n, term_of, &load_matrix_);
 }
 
 const PlateLinearTerms& PlateModel::linear_terms() const {
