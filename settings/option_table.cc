@@ -159,6 +159,12 @@ OptionSpec Continuation(const char* name, OptionType type, const std::string& de
   return {name, type, default_text, help, rule, OptionCheck::kNone, 0.0, 0.0, field, ""};
 }
 
+// An option whose rules read the range's end (OptionSpec::needs_range_end).
+OptionSpec NeedsRangeEnd(OptionSpec spec) {
+  spec.needs_range_end = true;
+  return spec;
+}
+
 OptionTable MakeTraceOptionTable() {
   const TraceSettings defaults;
   const BifurcationDiagramBuilder::Options& builder = defaults.builder;
@@ -176,26 +182,29 @@ OptionTable MakeTraceOptionTable() {
            "", "default p or gamma2"),
       Continuation("continuation.from", kReal, Text(defaults.from),
                    "start of the load range, in continuation.parameter's units", "", ""),
-      With(Continuation("continuation.to", kReal, "", "end of the load range, in continuation.parameter's units", "",
-                        ""),
-           "",
-           "default: " + Text(kRangeOverFirstCriticalLoad) +
-               " x the first critical load of the trivial branch (direct eigen solve), or lambda = " +
-               Text(kLambdaToWithoutCriticalLoad) + " if it has none"),
+      NeedsRangeEnd(With(Continuation("continuation.to", kReal, "",
+                                      "end of the load range, in continuation.parameter's units", "", ""),
+                         "",
+                         "default: " + Text(kRangeOverFirstCriticalLoad) +
+                             " x the first critical load of the trivial branch (direct eigen solve), or lambda = " +
+                             Text(kLambdaToWithoutCriticalLoad) + " if it has none")),
       With(Continuation("continuation.tol", kReal, Text(builder.location.tolerance),
                         "relative location tolerance of special points in lambda", "must satisfy " + tolerance,
                         "location.tolerance"),
            tolerance, ""),
-      With(Ruled(Continuation("continuation.ds", kReal, "", "first arclength step in (W/h, lambda)", "",
-                              "continuation.ds_initial"),
-                 Steps::kDsInitialRule, "continuation.ds_min", "continuation.ds_max"),
-           "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeInitial) + ", at most continuation.ds_max"),
-      Ruled(Continuation("continuation.ds_min", kReal, Text(steps.ds_min),
-                         "smallest step; a corrector failing at it ends the branch", "", "continuation.ds_min"),
-            Steps::kDsMinRule),
-      With(Ruled(Continuation("continuation.ds_max", kReal, "", "largest step", "", "continuation.ds_max"),
-                 Steps::kDsMaxRule, "continuation.ds_min"),
-           "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeMax)),
+      NeedsRangeEnd(With(
+          Ruled(Continuation("continuation.ds", kReal, "", "first arclength step in (W/h, lambda)", "",
+                             "continuation.ds_initial"),
+                Steps::kDsInitialRule, "continuation.ds_min", "continuation.ds_max"),
+          "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeInitial) + ", at most continuation.ds_max")),
+      NeedsRangeEnd(
+          Ruled(Continuation("continuation.ds_min", kReal, Text(steps.ds_min),
+                             "smallest step; a corrector failing at it ends the branch", "", "continuation.ds_min"),
+                Steps::kDsMinRule)),
+      NeedsRangeEnd(
+          With(Ruled(Continuation("continuation.ds_max", kReal, "", "largest step", "", "continuation.ds_max"),
+                     Steps::kDsMaxRule, "continuation.ds_min"),
+               "", "default (lambda_to - lambda_from) / " + Text(kStepsPerRangeMax))),
       Ruled(Continuation("continuation.max_points", kInteger, Text(steps.max_points),
                          "accepted points per branch and direction", "", "continuation.max_points"),
             Steps::kMaxPointsRule),
@@ -227,11 +236,12 @@ OptionTable MakeTraceOptionTable() {
       Ruled(Continuation("continuation.switch_amplitude", kReal, Text(builder.switch_amplitude),
                          "size of the first step onto a bifurcating branch (unit null vector)", "", "switch_amplitude"),
             Builder::kSwitchAmplitudeRule, "", "", " (|eps| = 1 deflects the plate by about its thickness)"),
-      With(Continuation("continuation.at", kWord, "",
-                        "loads at which the state of every branch that crosses them is solved exactly (AUTO's UZ "
-                        "points), in continuation.parameter's units, comma separated: 'v1, v2, ...'",
-                        "", ""),
-           "", "default none"),
+      NeedsRangeEnd(
+          With(Continuation("continuation.at", kWord, "",
+                            "loads at which the state of every branch that crosses them is solved exactly (AUTO's UZ "
+                            "points), in continuation.parameter's units, comma separated: 'v1, v2, ...'",
+                            "", ""),
+               "", "default none")),
       Continuation("output.dir", kWord, "", "directory for the diagram files (also --out)", "", ""),
       With(Continuation("output.grid", kWord, "", "shape files' grid 'NX, NY' (points along xi and eta)", "", ""),
            grid_points + " each",

@@ -59,6 +59,11 @@ struct OptionSpec {
   // A default derived from other options or the struct ("default 0",
   // "default: chosen from --tol"), made from the constants that compute it.
   std::string default_note;
+  // Its rules read the load range's end, which without continuation.to is
+  // derived from the first critical load: a check made before that load is
+  // known (settings/trace_options.h, CheckTraceOptionsBeforeTheWork) leaves
+  // them to the full reading.
+  bool needs_range_end = false;
 };
 
 // A table-owned check as a rule (io/value_rule.h): what the reader tests and

@@ -153,12 +153,6 @@ void CheckBuilderOptions(const po::variables_map& values, const BifurcationDiagr
   throw UsageError(spec->name, RuleMessage(*spec, ValueText(values, spec->name, effective)) + rule_value);
 }
 
-}  // namespace
-
-void AddTraceOptions(po::options_description* description) { AddOptionTable(TraceOptionTable(), description); }
-
-namespace {
-
 // continuation.parameter: the scene's own load unless given; A and Omega need a physical plate.
 void ReadLoadParameter(const po::variables_map& values, const Scene& scene, TraceSettings* settings) {
   if (scene.kind == SceneKind::kRest) {
@@ -246,7 +240,18 @@ void ReadOutputOptions(const po::variables_map& values, const Scene& scene, Trac
   }
 }
 
+// True for an option of the trace table marked as reading the range's end
+// (OptionSpec::needs_range_end); false for every other name.
+bool NeedsRangeEnd(const std::string& option) {
+  for (const OptionSpec& spec : TraceOptionTable()) {
+    if (spec.name == option) return spec.needs_range_end;
+  }
+  return false;
+}
+
 }  // namespace
+
+void AddTraceOptions(po::options_description* description) { AddOptionTable(TraceOptionTable(), description); }
 
 TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Scene& scene, int mode_count,
                                        double first_critical_load) {
@@ -268,17 +273,15 @@ TraceSettings TraceSettingsFromOptions(const po::variables_map& values, const Sc
 
 void CheckTraceOptionsBeforeTheWork(const po::variables_map& values, const Scene& scene, int mode_count) {
   // Without continuation.to the range's end comes from the first critical
-  // load (not known yet): checked with a provisional end, the rules that
-  // depend on it (the end itself, continuation.at inside the range, the step
-  // sizes derived from it) wait for TraceSettingsFromOptions.
+  // load (not known yet): checked with a provisional end, the rules of the
+  // options the table marks as reading it (OptionSpec::needs_range_end: the
+  // end itself, continuation.at inside the range, the step sizes derived from
+  // it) wait for TraceSettingsFromOptions.
   const bool end_given = GivenOption<double>(values, "continuation.to").has_value();
   try {
     (void)TraceSettingsFromOptions(values, scene, mode_count, std::nan(""));
   } catch (const UsageError& error) {
-    const std::string& option = error.option();
-    const bool on_the_end = option == "continuation.to" || option == "continuation.at" || option == "continuation.ds" ||
-                            option == "continuation.ds_max" || option == "continuation.ds_min";
-    if (end_given || !on_the_end) throw;
+    if (end_given || !NeedsRangeEnd(error.option())) throw;
   }
 }
 
