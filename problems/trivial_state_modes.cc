@@ -64,12 +64,16 @@ std::string Remedy(const PlateModel& model) {
          "); use fewer functions (ritz.nx, ritz.ny, ritz.degree) or ritz.basis legendre" + narrow;
 }
 
-std::string InconsistencyOf(const Eigen::MatrixXd& tangent, const PlateModel& model, double load,
-                            const Eigen::VectorXd& varpi_squared) {
-  const double condition = MassConditionLowerBound(model.MassMatrix());
+// The factorizations are made in `workspace`'s storage.
+std::string InconsistencyOf(const Eigen::Ref<const Eigen::MatrixXd>& tangent, const PlateModel& model, double load,
+                            const Eigen::VectorXd& varpi_squared, GeneralizedEigenWorkspace* workspace) {
+  const double condition = MassConditionLowerBound(model.MassMatrix(), workspace);
+  // Infinite exactly when K_T's Cholesky factorization fails (or a pivot
+  // underflows, which the inertia below then counts exactly).
+  const double tangent_condition = MassConditionLowerBound(tangent, workspace);
   const std::string advice =
       ": the discretization has lost definiteness in floating point (scaled condition numbers: M >= " +
-      Number(condition) + ", K_T >= " + Number(MassConditionLowerBound(tangent)) + "): " + Remedy(model);
+      Number(condition) + ", K_T >= " + Number(tangent_condition) + "): " + Remedy(model);
   const int negative = static_cast<int>((varpi_squared.array() < 0.0).count());
   if (load == 0.0 && negative > 0) {
     return "internal consistency failure: varpi_1^2 = " + Number(varpi_squared(0)) +
@@ -79,8 +83,7 @@ std::string InconsistencyOf(const Eigen::MatrixXd& tangent, const PlateModel& mo
     return "refused: scaled cond(M) >= " + Number(condition) + " > " + Number(kMassConditionLimit) +
            ", beyond double precision for the lowest frequencies" + advice;
   }
-  const Eigen::LLT<Eigen::MatrixXd> definite(tangent);
-  const int expected = definite.info() == Eigen::Success ? 0 : ComputeInertia(tangent).negative;
+  const int expected = std::isfinite(tangent_condition) ? 0 : ComputeInertia(tangent).negative;
   if (negative != expected) {
     return "internal consistency failure: " + std::to_string(negative) + " varpi^2 < 0 but K_T has " +
            std::to_string(expected) + " negative eigenvalue(s)" + advice;
@@ -297,11 +300,13 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
   }
   if (!std::isfinite(load)) throw std::invalid_argument("ComputeTrivialStateModes: load not finite");
   TrivialStateModes modes;
-  const Eigen::MatrixXd tangent = model.BendingMatrix() + load * model.LoadMatrix();
-  // One scratch for both pencils of this size (bench/RESULTS.md, "Heap settings"),
-  // the caller's when given.
+  // One scratch for both pencils and K_T (bench/RESULTS.md, "Heap settings"),
+  // the caller's when given: its blocks keep the largest size of the caller's runs.
   GeneralizedEigenWorkspace own;
   GeneralizedEigenWorkspace& workspace = solve_workspace != nullptr ? *solve_workspace : own;
+  const int n = model.Size();
+  Eigen::Map<Eigen::MatrixXd> tangent = workspace.caller.Matrix(0, n, n);
+  tangent = model.BendingMatrix() + load * model.LoadMatrix();
   const SymmetricEigenResult vibration = SolveGeneralizedSymmetric(
       tangent, model.MassMatrix(), true, std::numeric_limits<double>::quiet_NaN(), 0, interrupt_requested, &workspace);
   if (vibration.status == RunStatus::kInterrupted || StopRequested(interrupt_requested)) {
@@ -313,7 +318,7 @@ TrivialStateModes ComputeTrivialStateModes(const PlateModel& model, double load,
     modes.message = "natural frequencies: " + vibration.message;
     return modes;
   }
-  const std::string inconsistency = InconsistencyOf(tangent, model, load, vibration.eigenvalues);
+  const std::string inconsistency = InconsistencyOf(tangent, model, load, vibration.eigenvalues, &workspace);
   if (!inconsistency.empty()) {
     modes.message = inconsistency;
     return modes;

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/linalg/lanczos_largest_eigenvalues.h"
@@ -33,27 +35,95 @@ GeneralizedEigenWorkspace& GeneralizedEigenWorkspace::operator=(GeneralizedEigen
 
 namespace {
 
+// The workspace's n x n blocks (its MatrixArena's slots).
+enum Slot { kStiffnessFactor = 0, kFactor = 1, kShifted = 2, kReduced = 3 };
+
+// A Cholesky factorization made in place in the workspace's storage
+// (Eigen::LLT over a Ref): the same algorithm as Eigen::LLT<MatrixXd>, on a
+// copy of the matrix in a block kept across calls and sizes.
+using InPlaceLlt = Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>;
+
+InPlaceLlt FactorInto(const Eigen::Ref<const Eigen::MatrixXd>& matrix, Slot slot,
+                      GeneralizedEigenWorkspace* workspace) {
+  Eigen::Map<Eigen::MatrixXd> storage = workspace->matrices.Matrix(slot, matrix.rows(), matrix.cols());
+  storage = matrix;
+  return InPlaceLlt(storage);
+}
+
+// The workspace's kept blocking of an n x n triangular solve.
+GeneralizedEigenWorkspace::SolveBuffers::Blocking& SolveBlocking(Eigen::Index n, GeneralizedEigenWorkspace* workspace) {
+  auto& buffers = workspace->solve_buffers;
+  if (!buffers || buffers->size != n) buffers = std::make_unique<GeneralizedEigenWorkspace::SolveBuffers>(n);
+  return buffers->blocking;
+}
+
 // C = L^{-1} C L^{-T} in place, L = cholesky.matrixL() (n x n, C n x n): what
 // matrixL().solveInPlace(C) and matrixU().solveInPlace<OnTheRight>(C) do, by
 // the kernel they call (Eigen 3.4's triangular_solve_matrix, Eigen/src/Core/
 // products/TriangularSolverMatrix.h) with the workspace's buffers.
-void ReduceInPlace(const Eigen::LLT<Eigen::MatrixXd>& cholesky, Eigen::MatrixXd* reduced,
+void ReduceInPlace(const InPlaceLlt& cholesky, Eigen::Ref<Eigen::MatrixXd> reduced,
                    GeneralizedEigenWorkspace* workspace) {
-  const Eigen::Index n = reduced->rows();
+  const Eigen::Index n = reduced.rows();
   if (n == 0) return;
-  auto& buffers = workspace->solve_buffers;
-  if (!buffers || buffers->size != n) buffers = std::make_unique<GeneralizedEigenWorkspace::SolveBuffers>(n);
-  const Eigen::MatrixXd& l = cholesky.matrixLLT();
+  auto& blocking = SolveBlocking(n, workspace);
+  const Eigen::Ref<Eigen::MatrixXd>& l = cholesky.matrixLLT();
   // matrixL(): the lower triangle, column-major, solved from the left.
   Eigen::internal::triangular_solve_matrix<double, Eigen::Index, Eigen::OnTheLeft, Eigen::Lower, false, Eigen::ColMajor,
-                                           Eigen::ColMajor, 1>::run(n, n, l.data(), l.outerStride(), reduced->data(), 1,
-                                                                    reduced->outerStride(), buffers->blocking);
+                                           Eigen::ColMajor, 1>::run(n, n, l.data(), l.outerStride(), reduced.data(), 1,
+                                                                    reduced.outerStride(), blocking);
   // matrixU() = L^T: the same storage read row-major as an upper triangle, from the right.
   Eigen::internal::triangular_solve_matrix<double, Eigen::Index, Eigen::OnTheRight, Eigen::Upper, false,
                                            Eigen::RowMajor, Eigen::ColMajor, 1>::run(n, n, l.data(), l.outerStride(),
-                                                                                     reduced->data(), 1,
-                                                                                     reduced->outerStride(),
-                                                                                     buffers->blocking);
+                                                                                     reduced.data(), 1,
+                                                                                     reduced.outerStride(), blocking);
+}
+
+// W = L^{-T} W in place: what matrixU().solve(W) computes, by the same kernel,
+// with the workspace's buffers.
+void BackSolveInPlace(const InPlaceLlt& cholesky, Eigen::Ref<Eigen::MatrixXd> vectors,
+                      GeneralizedEigenWorkspace* workspace) {
+  const Eigen::Index n = vectors.rows();
+  if (n == 0) return;
+  const Eigen::Ref<Eigen::MatrixXd>& l = cholesky.matrixLLT();
+  Eigen::internal::triangular_solve_matrix<double, Eigen::Index, Eigen::OnTheLeft, Eigen::Upper, false, Eigen::RowMajor,
+                                           Eigen::ColMajor, 1>::run(n, vectors.cols(), l.data(), l.outerStride(),
+                                                                    vectors.data(), 1, vectors.outerStride(),
+                                                                    SolveBlocking(n, workspace));
+}
+
+// The eigenvalues (ascending) and, in place of `matrix`, the eigenvectors of
+// the symmetric `matrix` (its lower triangle): the steps of
+// Eigen::SelfAdjointEigenSolver::compute (Eigen 3.4, SelfAdjointEigenSolver.h:
+// scaling to unit largest entry, Householder tridiagonalization, implicit
+// symmetric QR with the vectors), on the workspace's storage instead of the
+// solver object's own. False if the iteration fails.
+bool EigenvectorsInPlace(Eigen::Ref<Eigen::MatrixXd> matrix, Eigen::VectorXd* eigenvalues,
+                         GeneralizedEigenWorkspace* workspace) {
+  const Eigen::Index n = matrix.rows();
+  eigenvalues->resize(n);
+  if (n == 1) {
+    (*eigenvalues)(0) = matrix(0, 0);
+    matrix.setOnes();
+    return true;
+  }
+  matrix.triangularView<Eigen::StrictlyUpper>().setZero();
+  double scale = matrix.cwiseAbs().maxCoeff();
+  if (scale == 0.0) scale = 1.0;
+  matrix.triangularView<Eigen::Lower>() /= scale;
+  workspace->sub_diagonal.resize(n - 1);
+  workspace->householder.resize(n - 1);
+  // Eigen's tridiagonalization_inplace_selector, step by step (its own needs a plain matrix type).
+  Eigen::internal::tridiagonalization_inplace(matrix, workspace->householder);
+  *eigenvalues = matrix.diagonal();
+  workspace->sub_diagonal = matrix.diagonal<-1>();
+  matrix = Eigen::HouseholderSequence<Eigen::Ref<Eigen::MatrixXd>, Eigen::VectorXd>(matrix, workspace->householder)
+               .setLength(n - 1)
+               .setShift(1);
+  const Eigen::ComputationInfo info = Eigen::internal::computeFromTridiagonal_impl(
+      *eigenvalues, workspace->sub_diagonal, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>::m_maxIterations, true,
+      matrix);
+  *eigenvalues *= scale;
+  return info == Eigen::Success;
 }
 
 // Relative size below which mu counts as zero, i.e. lambda = -1/mu as infinite:
@@ -102,26 +172,25 @@ void FixSigns(Eigen::MatrixXd* vectors) {
 // the block is small beside n (below, the whole spectrum is as cheap).
 // An interrupt_requested that says stop before the QR iteration gives false
 // with result->status = RunStatus::kInterrupted.
-bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eigen::LLT<Eigen::MatrixXd>& cholesky,
-                   bool compute_vectors, SymmetricEigenResult* result, std::string* failure, int largest_count,
+bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const InPlaceLlt& cholesky, bool compute_vectors,
+                   SymmetricEigenResult* result, std::string* failure, int largest_count,
                    const InterruptPoll& interrupt_requested, GeneralizedEigenWorkspace* workspace) {
-  Eigen::MatrixXd& reduced = workspace->reduced;
+  const Eigen::Index n = symmetric.rows();
+  Eigen::Map<Eigen::MatrixXd> reduced = workspace->matrices.Matrix(kReduced, n, n);
   reduced = symmetric.selfadjointView<Eigen::Lower>();
-  ReduceInPlace(cholesky, &reduced, workspace);
+  ReduceInPlace(cholesky, reduced, workspace);
   if (StopRequested(interrupt_requested)) {
     result->status = RunStatus::kInterrupted;
     *failure = kInterruptedMessage;
     return false;
   }
   if (compute_vectors) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& solver =
-        workspace->solver.compute(reduced, Eigen::ComputeEigenvectors);
-    if (solver.info() != Eigen::Success) {
+    if (!EigenvectorsInPlace(reduced, &result->eigenvalues, workspace)) {
       *failure = "the symmetric QR iteration did not converge";
       return false;
     }
-    result->eigenvalues = solver.eigenvalues();
-    result->eigenvectors = cholesky.matrixU().solve(solver.eigenvectors());
+    BackSolveInPlace(cholesky, reduced, workspace);
+    result->eigenvectors = reduced;
     return true;
   }
   const double scale = reduced.cwiseAbs().maxCoeff();
@@ -147,8 +216,10 @@ bool ReducedPencil(const Eigen::Ref<const Eigen::MatrixXd>& symmetric, const Eig
       return true;
     }
   }
-  const Eigen::Tridiagonalization<Eigen::MatrixXd>& tridiagonal = workspace->tridiagonal.compute(reduced);
-  if (!ComputeTridiagonalEigenvalues(tridiagonal.diagonal(), tridiagonal.subDiagonal(), &result->eigenvalues)) {
+  // Tridiagonalized in place (what Eigen::Tridiagonalization does to its own copy).
+  workspace->householder.resize(n - 1);
+  Eigen::internal::tridiagonalization_inplace(reduced, workspace->householder);
+  if (!ComputeTridiagonalEigenvalues(reduced.diagonal(), reduced.diagonal<-1>(), &result->eigenvalues)) {
     *failure = "the rational QL iteration did not converge";
     return false;
   }
@@ -164,7 +235,7 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
                                          const Eigen::Ref<const Eigen::MatrixXd>& definite, bool compute_vectors,
                                          const std::string& function, const std::string& symmetric_name,
                                          const std::string& definite_name, GeneralizedEigenWorkspace* workspace,
-                                         const Eigen::LLT<Eigen::MatrixXd>* factored = nullptr, int largest_count = 0,
+                                         const InPlaceLlt* factored = nullptr, int largest_count = 0,
                                          const InterruptPoll& interrupt_requested = {}) {
   SymmetricEigenResult result;
   if (StopRequested(interrupt_requested)) {
@@ -190,8 +261,9 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
   // The one Cholesky factorization of the definite side: it decides
   // definiteness (a failure is reported, not turned into garbage as
   // GeneralizedSelfAdjointEigenSolver would) and is the reduction's factor.
-  if (factored == nullptr) workspace->cholesky.compute(definite);
-  const Eigen::LLT<Eigen::MatrixXd>& cholesky = factored != nullptr ? *factored : workspace->cholesky;
+  std::optional<InPlaceLlt> own;
+  if (factored == nullptr) own.emplace(FactorInto(definite, kFactor, workspace));
+  const InPlaceLlt& cholesky = factored != nullptr ? *factored : *own;
   if (cholesky.info() != Eigen::Success) {
     result.message =
         function + ": Cholesky factorization of " + definite_name + " failed: it is not symmetric positive definite";
@@ -217,18 +289,21 @@ SymmetricEigenResult SolveDefinitePencil(const Eigen::Ref<const Eigen::MatrixXd>
   return result;
 }
 
-// mu = 1 / sigma - s from the reversed pencil M v = sigma (K + s M) v.
-SymmetricEigenResult FromReversedPencil(const SymmetricEigenResult& reversed, double shift, bool compute_vectors) {
+// mu = 1 / sigma - s from the reversed pencil M v = sigma (K + s M) v; the
+// vectors are reordered and scaled in the reversed result's own storage.
+SymmetricEigenResult FromReversedPencil(SymmetricEigenResult reversed, double shift, bool compute_vectors) {
   const Eigen::Index n = reversed.eigenvalues.size();
   SymmetricEigenResult result;
   result.eigenvalues.resize(n);
-  if (compute_vectors) result.eigenvectors.resize(n, n);
+  if (compute_vectors) {
+    result.eigenvectors = std::move(reversed.eigenvectors);
+    for (Eigen::Index j = 0; j < n / 2; ++j) result.eigenvectors.col(j).swap(result.eigenvectors.col(n - 1 - j));
+  }
   for (Eigen::Index j = 0; j < n; ++j) {
     // Largest sigma = lowest mu; v^T M v = sigma for a (K + sM)-orthonormal v.
-    const Eigen::Index k = n - 1 - j;
-    const double sigma = reversed.eigenvalues(k);
+    const double sigma = reversed.eigenvalues(n - 1 - j);
     result.eigenvalues(j) = 1.0 / sigma - shift;
-    if (compute_vectors) result.eigenvectors.col(j) = reversed.eigenvectors.col(k) / std::sqrt(sigma);
+    if (compute_vectors) result.eigenvectors.col(j) /= std::sqrt(sigma);
   }
   if (compute_vectors) FixSigns(&result.eigenvectors);
   result.success = true;
@@ -250,6 +325,7 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   // The lowest mu are the reversed pencil's largest sigma (eigenvalues only).
   const int largest_count = compute_vectors || lowest_count < 0 || lowest_count >= stiffness.rows() ? 0 : lowest_count;
   const char* kName = "SolveGeneralizedSymmetric";
+  const Eigen::Index n = stiffness.rows();
   if (!LowerTriangleFinite(stiffness) || !LowerTriangleFinite(mass)) {
     return SolveDefinitePencil(stiffness, mass, compute_vectors, kName, "stiffness", "mass", workspace);
   }
@@ -262,21 +338,22 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   // last resort below) cost the n = 128 strip 1e-6 relative in mu_1 just past
   // p_c, where mu_1 ~ -0.02 and max |mu| ~ 1e14.
   double shift = 0.0;
-  const Eigen::LLT<Eigen::MatrixXd>& stiffness_cholesky = workspace->stiffness_cholesky.compute(stiffness);
+  const InPlaceLlt stiffness_cholesky = FactorInto(stiffness, kStiffnessFactor, workspace);
   if (stiffness_cholesky.info() != Eigen::Success) {
     const auto try_shifts = [&](double first, int attempts, SymmetricEigenResult* result) {
       double trial = first;
       for (int attempt = 0; attempt < attempts; ++attempt, trial *= 4.0) {
-        workspace->shifted = stiffness + trial * mass;
+        Eigen::Map<Eigen::MatrixXd> shifted = workspace->matrices.Matrix(kShifted, n, n);
+        shifted = stiffness + trial * mass;
         SymmetricEigenResult reversed =
-            SolveDefinitePencil(mass, workspace->shifted, compute_vectors, kName, "mass", "stiffness + shift * mass",
-                                workspace, nullptr, largest_count, interrupt_requested);
+            SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass", workspace,
+                                nullptr, largest_count, interrupt_requested);
         if (reversed.status == RunStatus::kInterrupted) {
           *result = reversed;
           return true;
         }
         if (!reversed.success || (reversed.eigenvalues.array() <= 0.0).any()) continue;
-        *result = FromReversedPencil(reversed, trial, compute_vectors);
+        *result = FromReversedPencil(std::move(reversed), trial, compute_vectors);
         return true;
       }
       return false;
@@ -299,9 +376,10 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
   }
   // Reversed pencil M v = sigma (K + s M) v, sigma = 1 / (mu + s). With s = 0
   // the factorization of K made above serves (and K itself is the definite side).
-  if (shift != 0.0) workspace->shifted = stiffness + shift * mass;
+  Eigen::Map<Eigen::MatrixXd> shifted_storage = workspace->matrices.Matrix(kShifted, shift != 0.0 ? n : 0, n);
+  if (shift != 0.0) shifted_storage = stiffness + shift * mass;
   const Eigen::Ref<const Eigen::MatrixXd> shifted =
-      shift != 0.0 ? Eigen::Ref<const Eigen::MatrixXd>(workspace->shifted) : stiffness;
+      shift != 0.0 ? Eigen::Ref<const Eigen::MatrixXd>(shifted_storage) : stiffness;
   SymmetricEigenResult reversed =
       SolveDefinitePencil(mass, shifted, compute_vectors, kName, "mass", "stiffness + shift * mass", workspace,
                           shift == 0.0 ? &stiffness_cholesky : nullptr, largest_count, interrupt_requested);
@@ -313,7 +391,7 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
     if (result.success && compute_vectors) FixSigns(&result.eigenvectors);
     return result;
   }
-  return FromReversedPencil(reversed, shift, compute_vectors);
+  return FromReversedPencil(std::move(reversed), shift, compute_vectors);
 }
 
 SymmetricEigenResult SolveBucklingEigenproblem(const Eigen::Ref<const Eigen::MatrixXd>& positive_definite,
@@ -361,8 +439,13 @@ SymmetricEigenResult SolveBucklingEigenproblem(const Eigen::Ref<const Eigen::Mat
 }
 
 double MassConditionLowerBound(const Eigen::Ref<const Eigen::MatrixXd>& mass) {
+  GeneralizedEigenWorkspace workspace;
+  return MassConditionLowerBound(mass, &workspace);
+}
+
+double MassConditionLowerBound(const Eigen::Ref<const Eigen::MatrixXd>& mass, GeneralizedEigenWorkspace* workspace) {
   if (mass.rows() == 0) return 1.0;
-  const Eigen::LLT<Eigen::MatrixXd> cholesky(mass);
+  const InPlaceLlt cholesky = FactorInto(mass, kFactor, workspace);
   if (cholesky.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
   // Pivots of D^-1/2 M D^-1/2, D = diag(M): L_ii^2 / M_ii, each <= 1.
   const Eigen::ArrayXd pivots = cholesky.matrixLLT().diagonal().array().square() / mass.diagonal().array();

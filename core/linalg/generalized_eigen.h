@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/linalg/matrix_arena.h"
 #include "core/run_status.h"
 
 namespace platebif {
@@ -30,26 +31,28 @@ struct SymmetricEigenResult {
 };
 
 // The n x n scratch of one SolveGeneralizedSymmetric or
-// SolveBucklingEigenproblem call: the Cholesky factors, the shifted matrix,
-// the reduced matrix and the dense eigensolvers' own storage. A caller that
-// solves pencils of one size again and again (a branch's points, the loads of
-// a state estimate) keeps one and hands it in: the memory is reused instead of
-// being allocated and, with the C library's default heap settings,
-// page-faulted in anew on every call (bench/RESULTS.md, "Heap settings"). The
-// numbers are the same either way. One call at a time per workspace; not
-// copyable (it owns Eigen's packing buffers of the reduction's triangular solves).
+// SolveBucklingEigenproblem call: the Cholesky factors (made in place), the
+// shifted matrix, the reduced matrix (tridiagonalized in place, and with
+// vectors turned into them in place) and the tridiagonal's vectors. A caller
+// that solves pencils again and again (a branch's points, the loads of a state
+// estimate, the growing runs of a mode estimate) keeps one and hands it in:
+// each block is kept at the largest size asked (core/linalg/matrix_arena.h),
+// so its memory is reused instead of being allocated and, with the C
+// library's default heap settings, page-faulted in anew on every call
+// (bench/RESULTS.md, "Heap settings"). The numbers are the same either way.
+// One call at a time per workspace; not copyable (it owns Eigen's packing
+// buffers of the reduction's triangular solves).
 struct GeneralizedEigenWorkspace {
   GeneralizedEigenWorkspace();
   ~GeneralizedEigenWorkspace();
   GeneralizedEigenWorkspace(GeneralizedEigenWorkspace&&) noexcept;
   GeneralizedEigenWorkspace& operator=(GeneralizedEigenWorkspace&&) noexcept;
 
-  Eigen::LLT<Eigen::MatrixXd> stiffness_cholesky;  // of K, tried first (shift 0)
-  Eigen::LLT<Eigen::MatrixXd> cholesky;            // of the definite side of a reduction
-  Eigen::MatrixXd shifted;                         // K + s M
-  Eigen::MatrixXd reduced;                         // L^{-1} S L^{-T}
-  Eigen::Tridiagonalization<Eigen::MatrixXd> tridiagonal;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
+  MatrixArena matrices;  // the n x n blocks, one slot each (generalized_eigen.cc)
+  // The caller's own n x n blocks, kept with the solver's (e.g. the pencil's
+  // K it forms before the solve); never touched by the solves.
+  MatrixArena caller;
+  Eigen::VectorXd sub_diagonal, householder;  // the tridiagonalization's, n - 1
   // Eigen allocates the packing buffers of a triangular solve afresh on every
   // call, above 128 KiB (n >= about 128) from malloc: kept here while n stays.
   struct SolveBuffers;
@@ -106,6 +109,9 @@ SymmetricEigenResult SolveGeneralizedSymmetric(const Eigen::Ref<const Eigen::Mat
 // (not positive definite in floating point). Cost: one Cholesky factorization
 // (n^3 / 3 flops). Only the lower triangle is read.
 double MassConditionLowerBound(const Eigen::Ref<const Eigen::MatrixXd>& mass);
+// The same, with the factorization made in `workspace`'s storage (the
+// workspace's factor is overwritten; not null).
+double MassConditionLowerBound(const Eigen::Ref<const Eigen::MatrixXd>& mass, GeneralizedEigenWorkspace* workspace);
 
 // Linear buckling (A + lambda B) v = 0 with A symmetric positive definite (the
 // stiffness at the reference state) and B symmetric, possibly indefinite (the

@@ -17,7 +17,8 @@ Eigen::Map<Eigen::MatrixXd> MatrixArena::Matrix(int slot, Eigen::Index rows, Eig
   if (needed > block.capacity) {
     block.data.reset();  // released before the larger block is taken
     block.capacity = std::max(needed, kGrowthFactor * block.capacity);
-    block.data.reset(new double[block.capacity]);  // default-initialized: no page is touched here
+    // Uninitialized: no page is touched here.
+    block.data.reset(static_cast<double*>(Eigen::internal::aligned_malloc(block.capacity * sizeof(double))));
   }
   return Eigen::Map<Eigen::MatrixXd>(block.data.get(), rows, cols);
 }

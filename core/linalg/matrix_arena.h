@@ -29,8 +29,14 @@ class MatrixArena {
   std::size_t Capacity() const;
 
  private:
+  // Aligned as Eigen aligns its own matrices (EIGEN_DEFAULT_ALIGN_BYTES), so
+  // a vectorized kernel splits a Map's columns where it splits a MatrixXd's:
+  // the same numbers bit for bit.
+  struct AlignedFree {
+    void operator()(double* data) const { Eigen::internal::aligned_free(data); }
+  };
   struct Block {
-    std::unique_ptr<double[]> data;
+    std::unique_ptr<double[], AlignedFree> data;
     std::size_t capacity = 0;
   };
   std::vector<Block> slots_;
