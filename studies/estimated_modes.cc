@@ -97,11 +97,21 @@ ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz, co
   return run;
 }
 
+// The construction scratch and the eigensolves' workspace of a series of
+// runs (core/linalg/matrix_arena.h): the runs are built one after another,
+// growing, and every family of an estimate shares one, so a run writes into
+// blocks an earlier run (of this family or another) left at its size.
+struct RunScratch {
+  MatrixArena arena;
+  GeneralizedEigenWorkspace workspace;
+};
+
 // Runs of one family, computed once each.
 class FamilyRuns {
  public:
-  FamilyRuns(const SceneSetup& setup, const RefinementFamily& family, const InterruptPoll& interrupt_requested)
-      : setup_(setup), family_(family), interrupt_requested_(interrupt_requested) {}
+  FamilyRuns(const SceneSetup& setup, const RefinementFamily& family, const InterruptPoll& interrupt_requested,
+             RunScratch* scratch)
+      : setup_(setup), family_(family), interrupt_requested_(interrupt_requested), scratch_(scratch) {}
 
   const ParityRun& Run(size_t step, ParitySubspace parity) {
     const auto key = std::make_pair(step, static_cast<int>(parity));
@@ -109,7 +119,7 @@ class FamilyRuns {
     if (found == runs_.end()) {
       found = runs_
                   .emplace(key, ComputeParityRun(setup_, WithSymmetry(family_.steps[step], parity),
-                                                 interrupt_requested_, &arena_, &workspace_))
+                                                 interrupt_requested_, &scratch_->arena, &scratch_->workspace))
                   .first;
       ++solves_;
     }
@@ -124,12 +134,7 @@ class FamilyRuns {
   const InterruptPoll& interrupt_requested_;
   std::map<std::pair<size_t, int>, ParityRun> runs_;
   int solves_ = 0;
-  // The runs' models are built one after another, growing: one scratch for all
-  // (core/linalg/matrix_arena.h).
-  MatrixArena arena_;
-  // Reused while the size stays (a step's two parity subspaces, run one after
-  // the other, have the same size on a square family).
-  GeneralizedEigenWorkspace workspace_;
+  RunScratch* scratch_;  // not owned
 };
 
 enum class Quantity { kFrequency, kCriticalLoad };
@@ -430,8 +435,9 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   int solves = 0;
   bool interrupted = false;
   std::string first_failure;  // the first failed run and why, for a result with no run
+  RunScratch scratch;
   for (const RefinementFamily& family : families) {
-    FamilyRuns runs(setup, family, interrupt_requested);
+    FamilyRuns runs(setup, family, interrupt_requested, &scratch);
     for (size_t step = 0; step < family.steps.size(); ++step) {
       if (RunWork(family, step, setup) >= reached_work) break;
       bool failed = false;
@@ -489,7 +495,8 @@ EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& int
   } else if (static_cast<int>(family.steps.size()) < kRunsPerEstimate) {
     too_small = "the basis is too small to estimate its error (the three runs below it do not exist)";
   }
-  FamilyRuns runs(setup, family, interrupt_requested);
+  RunScratch scratch;
+  FamilyRuns runs(setup, family, interrupt_requested, &scratch);
   EstimatedModes result = Assemble(setup, &runs, family, family.steps.size() - 1, too_small);
   result.status = result.modes.success ? EstimatedModes::Status::kExplicit : EstimatedModes::Status::kFailed;
   if (runs.Interrupted()) {

@@ -51,7 +51,12 @@ void ProjectedEnrichment::AddParityClass(ParitySubspace subspace, const Options&
   }
   // C = A_tt^-1 A_te and S = A_ee - A_te^T C in long double: S is a
   // difference of nearly equal numbers, and its size decides what is kept.
-  const Eigen::LLT<MatrixXl> cholesky(a_tt.cast<long double>());
+  // Factored in place in the arena (slot 2, nt x nt long doubles in the space
+  // of 2 nt x nt doubles: its blocks are aligned as Eigen aligns its own).
+  static_assert(sizeof(long double) <= 2 * sizeof(double), "a long double takes at most two doubles' space");
+  Eigen::Map<MatrixXl> a_tt_long(reinterpret_cast<long double*>(arena->Matrix(2, 2 * nt, nt).data()), nt, nt);
+  a_tt_long = a_tt.cast<long double>();
+  const Eigen::LLT<Eigen::Ref<MatrixXl>> cholesky(a_tt_long);
   if (cholesky.info() != Eigen::Success) {
     throw std::invalid_argument("ProjectedEnrichment: the tensor Gram matrix of the inner product is not definite");
   }

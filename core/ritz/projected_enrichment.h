@@ -53,9 +53,10 @@ class ProjectedEnrichment final : public EnrichmentFunctions {
 
   // Throws std::invalid_argument for null arguments, an invalid tolerance, a
   // base function without parity, or a tensor Gram matrix that is not
-  // positive definite. arena, if given, holds the projection's two nt x nt
-  // scratch matrices (core/linalg/matrix_arena.h), for a caller that builds
-  // bases of growing size one after another.
+  // positive definite. arena, if given, holds the projection's nt x nt
+  // scratch (the tensor Gram matrix, a term's Kronecker product and the
+  // long-double Cholesky factor, core/linalg/matrix_arena.h), for a caller
+  // that builds bases of growing size one after another.
   ProjectedEnrichment(std::shared_ptr<const RitzFamily1D> x_family, std::shared_ptr<const RitzFamily1D> y_family,
                       std::shared_ptr<const EnrichmentFunctions> base, const Options& options,
                       MatrixArena* arena = nullptr);
