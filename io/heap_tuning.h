@@ -13,7 +13,10 @@ namespace platebif {
 // trim threshold to 512 MiB: memory the process already freed stays reusable,
 // its peak use does not change. Call once at the start of main(), before any
 // allocation worth keeping; a no-op outside glibc. Process-wide by nature:
-// only entry points (the CLI, the benchmarks) call it.
+// only entry points (the CLI, the Python module, the benchmarks) call it.
+// The per-step work no longer depends on it, whole runs still do (1.06-1.22
+// times the CPU time without it: the blocks each refinement run allocates
+// anew, bench/RESULTS.md, "Heap settings"), so the entry points keep it.
 void KeepLargeBlocksOnHeap();
 
 }  // namespace platebif
