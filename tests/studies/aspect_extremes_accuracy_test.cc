@@ -97,7 +97,9 @@ void ExpectCovered(const std::vector<EstimatedValue>& values, const std::vector<
     EXPECT_GE(known_part, -1e-12) << label;
     EXPECT_LE(known_part, 2.0 * value.error.relative_error)
         << label << ": " << known_part << " against the estimate " << value.error.relative_error;
-    if (k < graded.size()) EXPECT_LE(std::abs(Relative(value.value, graded[k])), kDefaultTolerance) << label;
+    if (k < graded.size()) {
+      EXPECT_LE(std::abs(Relative(value.value, graded[k])), kDefaultTolerance) << label;
+    }
   }
 }
 

@@ -179,8 +179,8 @@ TEST(PlateRootLayer, OnlyRotatingPlatesOnASmallInternalHub) {
 }
 
 // Prints the enriched references (minutes):
-//   build/platebif_studies_tests --gtest_also_run_disabled_tests \
-//     --gtest_filter='PlateRootLayer.DISABLED_EnrichedReference'
+//   build/platebif_studies_tests --gtest_also_run_disabled_tests
+//     --gtest_filter='PlateRootLayer.DISABLED_EnrichedReference'   (one line)
 TEST(PlateRootLayer, DISABLED_EnrichedReference) {
   struct Run {
     double r;
