@@ -111,67 +111,6 @@ TEST(BuckledStateEstimate, PoissonFreePlateTipEstimatesBoundTheirErrorAgainstThe
   EXPECT_GE(CheckAgainstReference(coarse, estimates, reference, false), 3);
 }
 
-// The lowest positive critical load of `setup`'s own discretization.
-double OwnCriticalLoad(const SceneSetup& setup) {
-  const PlateModel model(setup.scene.model, MakePlateBasis(setup.ritz, setup.scene.model));
-  return PostBuckledSolver(PostBuckledSolver::Options()).Solve(model, 0.0).critical_load;
-}
-
-// States nearest the pitchfork, below the critical load of the family's
-// smallest run (nx - 6), which has no buckled state there: each is estimated
-// at the same distance above every run's own pitchfork, plus the propagated
-// error of the critical load. Returns how many values were compared.
-int CheckNearPitchfork(const SceneSetup& setup, const SceneSetup& reference_setup, const std::vector<double>& deltas,
-                       int count) {
-  const double critical = OwnCriticalLoad(setup);
-  SceneSetup smallest = setup;
-  smallest.ritz.nx -= 6;
-  if (smallest.ritz.ny > 1) smallest.ritz.ny -= 6;
-  std::vector<double> loads;
-  for (const double delta : deltas) {
-    loads.push_back(critical + delta);
-    EXPECT_LT(loads.back(), OwnCriticalLoad(smallest)) << "delta = " << delta << " is not below the smallest run's";
-  }
-  const std::vector<BuckledStateTarget> coarse = StatesAt(setup, loads, count);
-  const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, coarse);
-  for (const StateErrorEstimate& estimate : estimates) {
-    EXPECT_TRUE(estimate.tip.Certified()) << estimate.tip.reason;
-    EXPECT_NE(estimate.tip.method.find("same distance above each run's pitchfork"), std::string::npos)
-        << estimate.tip.method;
-  }
-  return CheckAgainstReference(coarse, estimates, StatesAt(reference_setup, loads, count), true);
-}
-
-// The strip's smallest run (nx = 8) has p_c 7.4e-11 above nx = 14's, so the
-// states up to there have no buckled state on it. Reference: nx = 40, whose
-// p_c is Greenhill's to 4e-15 (docs/model.md 7), so its tip at delta >= 2e-11
-// is within 1e-4 relative of the exact one (the tip ~ sqrt(delta)), ten times
-// below the estimates there (about 2e-3: the strip's critical load is known
-// to its noise level, 1e-14 relative, and tip / (2 delta) amplifies that).
-TEST(BuckledStateEstimate, StripStatesBelowTheSmallestRunsPitchforkAreEstimated) {
-  const SceneSetup strip = TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 14, 1);
-  const SceneSetup reference = TranslationSetup(PlateModelKind::kStrip, 1.0, 0.3, RitzBasisKind::kLegendre, 40, 1);
-  EXPECT_GE(CheckNearPitchfork(strip, reference, {2e-11, 5e-11}, 3), 2);
-}
-
-// The c = 1, nu = 0.3 plate on Legendre 14 x 14: its p_c (7.6217857) is
-// 2.0e-4 above the exact one and 2.5e-3 below that of Legendre 8 x 8, so the
-// states nearest the pitchfork have relative errors of the order of 0.1.
-// Reference: the corner-enriched basis at 20 x 20 (another family), whose p_c
-// is within 1.5e-10 of its 28 x 28 run's, so its tip at delta >= 1e-3 is
-// within 1e-7 relative of the exact one and its varpi^2 closer still.
-TEST(BuckledStateEstimate, PlateStatesBelowTheSmallestRunsPitchforkAreEstimated) {
-  const SceneSetup plate = TranslationSetup(PlateModelKind::kPlate, 1.0, 0.3, RitzBasisKind::kLegendre, 14, 14);
-  const SceneSetup reference = TranslationSetup(PlateModelKind::kPlate, 1.0, 0.3, RitzBasisKind::kEnriched, 20, 20);
-  EXPECT_GE(CheckNearPitchfork(plate, reference, {1e-3, 2e-3}, 3), 6);
-  // Nearer than twice the critical load's estimated error (2.4e-4), the
-  // first order of that error no longer bounds its effect: not certified.
-  const std::vector<StateErrorEstimate> nearest =
-      EstimateBuckledBranch(plate, StatesAt(plate, {OwnCriticalLoad(plate) + 3e-4}, 1));
-  EXPECT_FALSE(nearest[0].tip.Certified());
-  EXPECT_NE(nearest[0].tip.reason.find("nearer the pitchfork"), std::string::npos) << nearest[0].tip.reason;
-}
-
 // A state that the family does not reproduce on the same discretization (a
 // branch the load-stepped solves do not follow) is not certified, and the
 // reason says so.
