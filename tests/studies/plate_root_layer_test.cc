@@ -20,19 +20,16 @@
 #include "studies/estimated_modes.h"
 #include "studies/plate_root_layer.h"
 #include "tests/problems/strip_ode_reference.h"
+#include "tests/studies/rotation_setup.h"
 
 namespace platebif {
 namespace {
 
 SceneSetup SmallHubPlate(double r) {
-  SceneSetup setup;
-  setup.scene.kind = SceneKind::kRotation;
-  setup.scene.model.kind = SceneKind::kRotation;
-  setup.scene.model.hub_radius_ratio = r;
+  SceneSetup setup = RotationSetup(r, 12, 12);
   setup.scene.model.aspect_ratio = 1.0;
   setup.scene.model.poisson_ratio = 0.3;
   setup.plate_model = PlateModelKind::kPlate;
-  setup.ritz = MakeRitzSettings(RitzBasisKind::kLegendre, 12, 12, ParitySubspace::kAll);
   return setup;
 }
 

@@ -14,18 +14,12 @@
 #include "studies/discretization_choice.h"
 #include "studies/root_layer_series.h"
 #include "tests/problems/strip_ode_reference.h"
+#include "tests/studies/rotation_setup.h"
 
 namespace platebif {
 namespace {
 
-SceneSetup SmallHubStrip(double r) {
-  SceneSetup setup;
-  setup.scene.kind = SceneKind::kRotation;
-  setup.scene.model.kind = SceneKind::kRotation;
-  setup.scene.model.hub_radius_ratio = r;
-  setup.ritz = MakeRitzSettings(RitzBasisKind::kLegendre, 12, 1, ParitySubspace::kAll);
-  return setup;
-}
+SceneSetup SmallHubStrip(double r) { return RotationSetup(r, 12, 1); }
 
 double FirstCriticalLoad(const SceneSetup& setup, const RitzSettings& ritz) {
   const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
