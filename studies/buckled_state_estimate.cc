@@ -211,7 +211,7 @@ std::vector<StateErrorEstimate> EstimateBuckledBranch(const SceneSetup& setup,
     RitzSettings ritz = family.steps[step];
     ritz.symmetry = setup.ritz.symmetry;
     runs.push_back(WalkRun(setup, ritz, targets, interrupt_requested));
-    sizes.push_back(ritz.nx);
+    sizes.push_back(family.RefinementSize(ritz));
   }
   for (size_t i = 0; i < targets.size(); ++i) {
     std::vector<const BuckledRun*> at_target;

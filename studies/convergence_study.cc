@@ -69,7 +69,7 @@ void EstimateAlongSeries(const std::vector<int>& members, const RefinementFamily
     if (k < 3 || (*runs)[usable[k - 3]].ritz.nx < family.min_estimating_size) continue;
     std::vector<double> sizes, values;
     for (size_t j = k - 3; j <= k; ++j) {
-      sizes.push_back((*runs)[usable[j]].ritz.nx);
+      sizes.push_back(family.RefinementSize((*runs)[usable[j]].ritz));
       values.push_back(((*runs)[usable[j]].*field).value);
     }
     const RefinementError error =
@@ -79,9 +79,9 @@ void EstimateAlongSeries(const std::vector<int>& members, const RefinementFamily
   // The observed rate of the last three runs (a description, not an estimate).
   if (usable.size() >= 3) {
     const size_t k = usable.size() - 3;
-    const double sizes[3] = {static_cast<double>((*runs)[usable[k]].ritz.nx),
-                             static_cast<double>((*runs)[usable[k + 1]].ritz.nx),
-                             static_cast<double>((*runs)[usable[k + 2]].ritz.nx)};
+    const double sizes[3] = {family.RefinementSize((*runs)[usable[k]].ritz),
+                             family.RefinementSize((*runs)[usable[k + 1]].ritz),
+                             family.RefinementSize((*runs)[usable[k + 2]].ritz)};
     const double values[3] = {((*runs)[usable[k]].*field).value, ((*runs)[usable[k + 1]].*field).value,
                               ((*runs)[usable[k + 2]].*field).value};
     *last_triple = EstimateFromRefinements(sizes, values);
@@ -386,8 +386,10 @@ void CollectWarnings(Summary* summary) {
 }
 
 // The observed rate at run `index` (from it and the two runs before it in
-// its series): a description of the pick, not its estimate.
-RefinementEstimate ObservedRate(const Summary& summary, int index, StudiedValue ConvergenceRun::*field) {
+// its series, sizes as `family` measures them): a description of the pick,
+// not its estimate.
+RefinementEstimate ObservedRate(const Summary& summary, int index, StudiedValue ConvergenceRun::*field,
+                                const RefinementFamily& family) {
   std::vector<int> before;
   for (int i = 0; i <= index; ++i) {
     const ConvergenceRun& run = summary.runs[i];
@@ -399,7 +401,7 @@ RefinementEstimate ObservedRate(const Summary& summary, int index, StudiedValue 
   double sizes[3], values[3];
   for (int k = 0; k < 3; ++k) {
     const ConvergenceRun& run = summary.runs[before[before.size() - 3 + k]];
-    sizes[k] = run.ritz.nx;
+    sizes[k] = family.RefinementSize(run.ritz);
     values[k] = (run.*field).value;
   }
   return EstimateFromRefinements(sizes, values);
@@ -438,7 +440,9 @@ void ApplyTolerance(const SceneSetup& setup, double tolerance, Summary* summary)
   choice.estimated_in = run.ritz;
   choice.value = (run.*field).value;
   choice.estimate = (run.*field).estimate;
-  choice.refinement = ObservedRate(*summary, chosen, field);
+  DiscretizationSeries of_pick;
+  of_pick.steps = {run.ritz};
+  choice.refinement = ObservedRate(*summary, chosen, field, FamilyParameters(setup, of_pick));
   choice.quantity = summary->has_critical_load ? setup.scene.LoadName() : "varpi2";
   summary->tolerance_pick = chosen;
   // As ChooseDiscretization applies it: nx and ny in the scene's own family and subspace.

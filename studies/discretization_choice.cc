@@ -34,6 +34,17 @@ const std::vector<std::pair<int, int>> kGradedSizes = {{10, 18}, {12, 20}, {14, 
 // 7.4e9 at 24, 7.4e10 at 32, 4.4e11 at 40, every critical load and varpi^2
 // decreasing with the size).
 const std::vector<int> kEnrichedPlateSizes = {6, 8, 10, 12, 14, 16, 20, 24, 28, 32};
+// The enriched runs of a narrow plate (c < 0.5): nx above ny (measured:
+// c = 0.02 reaches 1e-9 at 40 x 16 for nu = 0.3; at nu = 0.499 the clamp's
+// layer needs nx = 48, ny = 12 being converged there to 1e-14; ny keeps
+// growing with nx, as c = 0.25 needs 56 x 20 for 3e-10: runs of one ny would
+// not see its error).
+const std::vector<std::pair<int, int>> kEnrichedNarrowSizes = {{12, 8},  {16, 10}, {20, 12}, {28, 12},
+                                                               {32, 14}, {40, 16}, {48, 18}, {56, 20}};
+// Plates wider than this refine the enriched runs in ny, narrower than
+// kNarrowAspect along xi (EnrichedPlateSizes).
+constexpr double kWideAspect = 2.0;
+constexpr double kNarrowAspect = 0.5;
 // No run of a series beyond this many functions (dense solves of n^3).
 constexpr int kMaxSeriesSize = 1200;
 // DiscretizationWork's weights, in units of the quartic Hessian's tensor
@@ -132,6 +143,20 @@ std::vector<std::pair<int, int>> EnrichedWidePlateSizes(double aspect_ratio) {
     sizes.emplace_back(nx, ny);
   }
   return sizes;
+}
+
+std::vector<std::pair<int, int>> EnrichedPlateSizes(double aspect_ratio) {
+  if (EnrichedRefinedInNy(aspect_ratio)) return EnrichedWidePlateSizes(aspect_ratio);
+  if (EnrichedSizesFollowAspect(aspect_ratio)) return kEnrichedNarrowSizes;
+  std::vector<std::pair<int, int>> sizes;
+  for (const int n : kEnrichedPlateSizes) sizes.emplace_back(n, n);
+  return sizes;
+}
+
+bool EnrichedRefinedInNy(double aspect_ratio) { return aspect_ratio > kWideAspect; }
+
+bool EnrichedSizesFollowAspect(double aspect_ratio) {
+  return aspect_ratio > kWideAspect || aspect_ratio < kNarrowAspect;
 }
 
 namespace {
@@ -240,12 +265,15 @@ std::optional<DiscretizationSeries> GradedSeries(ParitySubspace subspace) {
 }
 
 // The corner-enriched basis (the fast route for plates): Legendre plus the
-// same Williams corner functions at every size, so its spaces are nested.
-DiscretizationSeries EnrichedSeries(ParitySubspace subspace) {
+// same Williams corner functions at every size, so its spaces are nested; on
+// the runs of the plate's aspect (EnrichedPlateSizes).
+DiscretizationSeries EnrichedSeries(const SceneSetup& setup, ParitySubspace subspace) {
   DiscretizationSeries series;
   series.name = "enriched " + ToString(subspace);
-  for (const int n : kEnrichedPlateSizes)
-    series.steps.push_back(MakeRitzSettings(RitzBasisKind::kEnriched, n, n, subspace));
+  const double c = setup.scene.model.aspect_ratio;
+  series.refined_in_ny = EnrichedRefinedInNy(c);
+  for (const auto& [nx, ny] : EnrichedPlateSizes(c))
+    series.steps.push_back(MakeRitzSettings(RitzBasisKind::kEnriched, nx, ny, subspace));
   return series;
 }
 
@@ -254,7 +282,7 @@ std::vector<DiscretizationSeries> PlateSequence(const SceneSetup& setup, bool wi
   const ParitySubspace subspace = EstimationSubspace(setup);
   sequence.push_back(PlateSeries("legendre " + ToString(subspace), kLegendrePlateSizes, subspace));
   if (const std::optional<DiscretizationSeries> graded = GradedSeries(subspace)) sequence.push_back(*graded);
-  sequence.push_back(EnrichedSeries(subspace));
+  sequence.push_back(EnrichedSeries(setup, subspace));
   if (with_full_basis && setup.ritz.symmetry == ParitySubspace::kAll) {
     sequence.push_back(PlateSeries("legendre all", {4, 6, 8, 10, 12, 16}, ParitySubspace::kAll));
   }
@@ -315,8 +343,8 @@ DiscretizationChoice ApplyToleranceRule(const std::vector<DiscretizationSeries>&
       values.push_back(quantity(series.steps[k]));
       ++choice.solves;
       if (k < 2) continue;
-      const double sizes[3] = {static_cast<double>(series.steps[k - 2].nx), static_cast<double>(series.steps[k - 1].nx),
-                               static_cast<double>(series.steps[k].nx)};
+      const double sizes[3] = {series.RefinementSize(series.steps[k - 2]), series.RefinementSize(series.steps[k - 1]),
+                               series.RefinementSize(series.steps[k])};
       const double triple[3] = {values[k - 2], values[k - 1], values[k]};
       const RefinementEstimate refinement = EstimateFromRefinements(sizes, triple);
       const auto take = [&](int offset, bool reached) {

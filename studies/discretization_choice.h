@@ -22,6 +22,11 @@ struct DiscretizationSeries {
   std::string name;                 // "legendre symmetric", ...
   std::vector<RitzSettings> steps;  // increasing size
   bool nested = true;
+  // The size N of the refinement rule is ny, not nx: a wide plate's enriched
+  // runs, refined mainly across the width (EnrichedWidePlateSizes).
+  bool refined_in_ny = false;
+  // N of one run: ny when refined_in_ny, else nx.
+  double RefinementSize(const RitzSettings& ritz) const { return refined_in_ny ? ritz.ny : ritz.nx; }
 };
 
 // Which runs a scene needs, decided by its own ritz section:
@@ -48,8 +53,9 @@ std::vector<DiscretizationSeries> ConvergenceSequence(const SceneSetup& setup);
 //
 // Plates also get the series `enriched symmetric` (or antisymmetric): the
 // Legendre basis plus the Williams corner functions (ritz.basis = enriched,
-// problems/corner_enrichment.h), nx = ny = 6, 8, ..., 14, 16, 20, ..., 32,
-// nested, in both sequences: after the legendre and graded series in
+// problems/corner_enrichment.h), on the runs of the plate's aspect
+// (EnrichedPlateSizes: nx = ny = 6, 8, ..., 14, 16, 20, ..., 32 for
+// 0.5 <= c <= 2; wide and narrow plates their own), nested, in both sequences: after the legendre and graded series in
 // ConvergenceSequence, first in ToleranceSequence. Its runs are the least
 // work (DiscretizationWork) at every accuracy it reaches (3e-10 at 14 x 14,
 // 1.4e-12 at 32 x 32 for c = 1, nu = 0.3), so --tol picks it whenever it
@@ -113,6 +119,17 @@ double DiscretizationWork(const RitzSettings& ritz);
 // square or ny = 1.6 nx runs stall at 1e-7 (20 x 32). The estimates of this
 // family measure the rate in ny (RefinementFamily::rate_in_ny).
 std::vector<std::pair<int, int>> EnrichedWidePlateSizes(double aspect_ratio);
+
+// The corner-enriched family's (nx, ny) for a plate of this aspect, the one
+// `modes`, `trace` and `converge` refine in: EnrichedWidePlateSizes for
+// c > 2 (refined in ny, EnrichedRefinedInNy), nx above ny for c < 0.5 (12 x 8
+// .. 56 x 20: the clamped root's layer, c long in xi), nx = ny = 6 .. 32
+// otherwise.
+std::vector<std::pair<int, int>> EnrichedPlateSizes(double aspect_ratio);
+// Whether the enriched family of this aspect measures its rate in ny (c > 2).
+bool EnrichedRefinedInNy(double aspect_ratio);
+// Whether this aspect has enriched runs of its own, not nx = ny (c > 2 or c < 0.5).
+bool EnrichedSizesFollowAspect(double aspect_ratio);
 
 // What --tol picked.
 struct DiscretizationChoice {

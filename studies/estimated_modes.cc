@@ -22,7 +22,6 @@ namespace platebif {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kRunsPerEstimate = 4;
 // RefinementFamily::noise of the plate families: five times the 2.1e-13
 // offset from Greenhill's value that the enriched basis converges to at
 // nu = 0 (tests/problems/estimated_modes_test.cc).
@@ -34,19 +33,8 @@ constexpr double kRootLayerNoise = 2e-12;  // RefinementFamily::min_estimating_s
 // need about twice the functions of the first (measured: nx = 40 brings the
 // fifth critical load of the translation strip to rounding).
 constexpr int kStripMaxSize = 48;
-// nx = ny of the plate families.
-// The enriched basis (corner functions with the polynomials projected out,
-// docs/graded_basis.md) stays definite to 40 x 40; square runs for
-// 0.5 <= c <= 2, ny = nx sqrt(c) for wide plates (the free edges' layers
-// across the width, EnrichedWidePlateSizes), nx above ny for narrow ones
-// (measured: c = 0.02 reaches 1e-9 at 40 x 16 for nu = 0.3; at nu = 0.499
-// the clamp's layer needs nx = 48, ny = 12 being converged there to 1e-14;
-// ny keeps growing with nx, as c = 0.25 needs 56 x 20 for 3e-10: runs of
-// one ny would not see its error).
-const std::vector<std::pair<int, int>> kEnrichedSquareSizes = {{6, 6},   {8, 8},   {10, 10}, {12, 12}, {14, 14},
-                                                               {16, 16}, {20, 20}, {24, 24}, {28, 28}, {32, 32}};
-const std::vector<std::pair<int, int>> kEnrichedNarrowSizes = {{12, 8},  {16, 10}, {20, 12}, {28, 12},
-                                                               {32, 14}, {40, 16}, {48, 18}, {56, 20}};
+// The plate's Legendre family, nx = ny (the enriched family's runs follow
+// the plate's aspect: EnrichedPlateSizes, studies/discretization_choice.h).
 const std::vector<int> kLegendreSizes = {4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32};
 // The graded splines need more functions across the free edges than along
 // xi (docs/graded_basis.md).
@@ -178,7 +166,7 @@ std::vector<EstimatedValue> EstimateParity(FamilyRuns* runs, const RefinementFam
     } else {
       std::vector<double> sizes, values;
       for (size_t step = last + 1 - kRunsPerEstimate; step <= last; ++step) {
-        sizes.push_back(family.rate_in_ny ? family.steps[step].ny : family.steps[step].nx);
+        sizes.push_back(family.RefinementSize(family.steps[step]));
         values.push_back(ValueOf(runs->Run(step, parity), quantity, index));
       }
       value.error = EstimateRefinementError(sizes, values, family.nested, family.max_rate, family.noise);
@@ -343,11 +331,8 @@ std::vector<RefinementFamily> RefinementFamilies(const SceneSetup& setup) {
   }
   std::vector<RefinementFamily> families;
   const double c = setup.scene.model.aspect_ratio;
-  families.push_back(PlateFamily("enriched", RitzBasisKind::kEnriched,
-                                 c > 2.0   ? EnrichedWidePlateSizes(c)
-                                 : c < 0.5 ? kEnrichedNarrowSizes
-                                           : kEnrichedSquareSizes));
-  families.back().rate_in_ny = c > 2.0;
+  families.push_back(PlateFamily("enriched", RitzBasisKind::kEnriched, EnrichedPlateSizes(c)));
+  families.back().rate_in_ny = EnrichedRefinedInNy(c);
   families.back().max_rate = SingularRate(setup, true);
   families.push_back(PlateFamily("legendre", RitzBasisKind::kLegendre, Square(kLegendreSizes)));
   families.back().max_rate = SingularRate(setup, false);
@@ -367,7 +352,27 @@ std::vector<RefinementFamily> RefinementFamilies(const SceneSetup& setup) {
   return families;
 }
 
+int AspectFamilyIndex(const SceneSetup& setup) {
+  const double c = setup.scene.model.aspect_ratio;
+  if (setup.plate_model != PlateModelKind::kPlate || setup.ritz.basis != RitzBasisKind::kEnriched ||
+      !EnrichedSizesFollowAspect(c)) {
+    return -1;
+  }
+  const std::vector<std::pair<int, int>> sizes = EnrichedPlateSizes(c);
+  const auto found = std::find(sizes.begin(), sizes.end(), std::make_pair(setup.ritz.nx, setup.ritz.ny));
+  return found == sizes.end() ? -1 : static_cast<int>(found - sizes.begin());
+}
+
 RefinementFamily FamilyEndingAt(const SceneSetup& setup) {
+  const int aspect_index = AspectFamilyIndex(setup);
+  if (aspect_index + 1 >= kRunsPerEstimate) {
+    // The runs `modes` refines this plate in (RefinementFamilies), as many
+    // as an estimate takes.
+    RefinementFamily family = RefinementFamilies(setup).front();
+    family.steps.erase(family.steps.begin() + aspect_index + 1, family.steps.end());
+    family.steps.erase(family.steps.begin(), family.steps.end() - kRunsPerEstimate);
+    return family;
+  }
   RefinementFamily family;
   family.name = ToString(setup.ritz.basis) + (setup.plate_model == PlateModelKind::kStrip ? " strip" : "");
   family.nested = setup.ritz.basis != RitzBasisKind::kGraded;

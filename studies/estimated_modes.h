@@ -13,6 +13,10 @@
 
 namespace platebif {
 
+// The runs an estimate takes: the reported one and the three before it in
+// its family (EstimateRefinementError).
+inline constexpr int kRunsPerEstimate = 4;
+
 // One run of a refinement family: its discretization in the scene's own
 // eta-parity subspace.
 struct RefinementFamily {
@@ -36,6 +40,8 @@ struct RefinementFamily {
   // The size N of the refinement rule is ny, not nx: a wide plate's family,
   // refined mainly across the width (EnrichedWidePlateSizes).
   bool rate_in_ny = false;
+  // N of one run in the refinement rule: ny when rate_in_ny, else nx.
+  double RefinementSize(const RitzSettings& ritz) const { return rate_in_ny ? ritz.ny : ritz.nx; }
 };
 
 // The families a scene is refined in, fastest first: the strip's Legendre
@@ -104,10 +110,18 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
 // interrupt_requested as for EstimateModesToTolerance.
 EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {});
 
-// The scene's own family shifted down to end at its discretization: nx and ny
-// each 6, 4, 2, 0 smaller (ny stays 1 for the strip); fewer steps where the
-// smaller runs are not valid.
+// The scene's own family ending at its discretization. An enriched run of a
+// wide (c > 2) or narrow (c < 0.5) plate that is one of its aspect's runs
+// (EnrichedPlateSizes, from the fourth on) has the three runs before it in
+// that family, refined in ny for a wide plate, as `modes` chose it; any
+// other: nx and ny each 6, 4, 2, 0 smaller (ny stays 1 for the strip), fewer
+// steps where the smaller runs are not valid.
 RefinementFamily FamilyEndingAt(const SceneSetup& setup);
+
+// The index of the scene's discretization among its aspect's enriched runs
+// (EnrichedPlateSizes) when it is an enriched run of a wide or narrow plate
+// there; -1 otherwise.
+int AspectFamilyIndex(const SceneSetup& setup);
 
 // EstimateModesToTolerance with `tolerance`, or kDefaultTolerance when the
 // scene gives no ritz sizes, or EstimateModesAt otherwise.

@@ -1,24 +1,57 @@
 #include "studies/trace_discretization.h"
 
+#include <vector>
+
 #include "studies/buckled_state_estimate.h"
 
 namespace platebif {
 namespace {
 
-// The choice raised to the smallest size whose family has runs of at least
-// kBuckledStateMinimumRun (ChooseTraceDiscretization): nx, and for a plate ny
-// by as many functions; a scene with its own sizes, a choice already that
-// large, or one that failed or was interrupted is returned as it is.
+// The size the choice is raised to (ChooseTraceDiscretization), nullopt to
+// keep it. A wide or narrow plate's enriched choice stays among its aspect's
+// runs (EnrichedPlateSizes, the family its values were estimated in): the
+// first from the choice on whose family's four runs (FamilyEndingAt) have
+// nx >= kBuckledStateMinimumRun, or the choice itself if there is none: a run
+// off that family (nx raised to 14 at c = 50, ny by as many) refines in nx,
+// where the plate is converged, and cannot certify its critical loads. Any
+// other choice: nx = kBuckledStateMinimumRun + 6, and for a plate ny by as
+// many functions.
+std::optional<RitzSettings> RaisedSize(const SceneSetup& setup, const RitzSettings& chosen) {
+  SceneSetup at_choice = setup;
+  at_choice.ritz = chosen;
+  const int aspect_index = AspectFamilyIndex(at_choice);
+  if (aspect_index >= 0) {
+    const std::vector<RitzSettings> steps = RefinementFamilies(at_choice).front().steps;
+    for (size_t step = aspect_index; step < steps.size(); ++step) {
+      if (step + 1 < kRunsPerEstimate || steps[step + 1 - kRunsPerEstimate].nx < kBuckledStateMinimumRun) continue;
+      if (static_cast<int>(step) == aspect_index) return std::nullopt;
+      RitzSettings raised = chosen;
+      raised.nx = steps[step].nx;
+      raised.ny = steps[step].ny;
+      return raised;
+    }
+    return std::nullopt;
+  }
+  constexpr int kRaisedSize = kBuckledStateMinimumRun + 2 * (kRunsPerEstimate - 1);
+  if (chosen.nx >= kRaisedSize) return std::nullopt;
+  RitzSettings raised = chosen;
+  if (setup.plate_model == PlateModelKind::kPlate) raised.ny += kRaisedSize - chosen.nx;
+  raised.nx = kRaisedSize;
+  return raised;
+}
+
+// The choice raised (RaisedSize) so that its buckled states can be
+// estimated, and estimated there; a scene with its own sizes, a choice that
+// needs no raise, or one that failed or was interrupted is returned as it is.
 EstimatedModes RaisedForBuckledStates(const SceneSetup& setup, const EstimatedModes& chosen) {
-  constexpr int kRaisedSize = kBuckledStateMinimumRun + 6;
-  if (setup.ritz_sizes_given || chosen.ritz.nx >= kRaisedSize ||
+  if (setup.ritz_sizes_given ||
       (chosen.status != EstimatedModes::Status::kReached && chosen.status != EstimatedModes::Status::kNotReached)) {
     return chosen;
   }
+  const std::optional<RitzSettings> size = RaisedSize(setup, chosen.ritz);
+  if (!size) return chosen;
   SceneSetup raised = setup;
-  raised.ritz = chosen.ritz;
-  if (setup.plate_model == PlateModelKind::kPlate) raised.ritz.ny += kRaisedSize - chosen.ritz.nx;
-  raised.ritz.nx = kRaisedSize;
+  raised.ritz = *size;
   raised.ritz_sizes_given = true;
   EstimatedModes estimate = EstimateModesAt(raised);
   if (estimate.status != EstimatedModes::Status::kExplicit) return chosen;

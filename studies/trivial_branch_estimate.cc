@@ -53,7 +53,7 @@ std::vector<StateErrorEstimate> EstimateTrivialStates(const SceneSetup& setup, c
     RitzSettings ritz = family.steps[step];
     ritz.symmetry = setup.ritz.symmetry;
     const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
-    sizes.push_back(ritz.nx);
+    sizes.push_back(family.RefinementSize(ritz));
     for (size_t i = 0; i < loads.size(); ++i) {
       if (varpi2[i].size() > model.Size()) {
         return all(ritz.Describe() + " has " + std::to_string(model.Size()) + " frequencies, fewer than the " +

@@ -43,7 +43,9 @@
 
 #include <gtest/gtest.h>
 
+#include "studies/buckled_state_estimate.h"
 #include "studies/estimated_modes.h"
+#include "studies/trace_discretization.h"
 
 namespace platebif {
 namespace {
@@ -114,6 +116,25 @@ TEST(AspectExtremesAccuracy, DefaultReachesTheToleranceAndTheEstimatesCoverTheFi
   }
 }
 
+// A trace's discretization stays among the aspect's runs: raised along them
+// so that the buckled states' four runs have nx >= kBuckledStateMinimumRun
+// where the family has such runs (c = 20: up to 12 x 54), kept at the
+// choice where it has none (c = 50: the family ends at 10 x 70), never moved
+// off them (before: 14 x 69 at c = 50, its critical loads estimated in nx,
+// where the plate is converged, "not certified (rate falls)"). Its reported
+// values are held to the same finer enriched runs as the choice of `modes`.
+TEST(AspectExtremesAccuracy, TraceOnAWidePlateStaysOnItsAspectsRunsAndCoversTheFinerRuns) {
+  for (const WideReference& reference : References()) {
+    const EstimatedModes estimate = ChooseTraceDiscretization(Plate(reference.c, 0.3), std::nullopt);
+    const std::string what = "trace, c = " + std::to_string(reference.c);
+    ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << what << ": " << estimate.Describe();
+    EXPECT_EQ(estimate.family, "enriched") << what;
+    EXPECT_GT(estimate.ritz.ny, 3 * estimate.ritz.nx) << what << ": " << estimate.Describe();
+    ExpectCovered(estimate.frequencies, reference.varpi2, reference.graded_varpi2, what + " varpi^2");
+    ExpectCovered(estimate.critical_loads, reference.lambda, reference.graded_lambda, what + " critical load");
+  }
+}
+
 TEST(AspectExtremesAccuracy, NarrowPlateNearTheIncompressibleLimitReachesTheToleranceAlongXi) {
   const EstimatedModes estimate = EstimateModes(Plate(0.02, 0.499), std::nullopt);
   ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << estimate.Describe();
@@ -139,6 +160,47 @@ TEST(AspectExtremesAccuracy, PoissonFreeWidePlateHasTheStripsFirstCriticalLoadAn
     EXPECT_LE(truth, 2.0 * value->error.relative_error)
         << what << ": " << truth << " against " << value->error.relative_error;
   }
+}
+
+// A trace of the Poisson-free c = 50 plate: its first critical load is
+// Greenhill's and its lowest frequency the clamped-free beam's, exactly
+// (docs/model.md 7), and the trace's own estimates of them, made in ny on the
+// wide family's runs, must hold them within the tolerance and twice the estimate.
+TEST(AspectExtremesAccuracy, TraceOfAPoissonFreeWidePlateCertifiesGreenhillsLoad) {
+  const EstimatedModes estimate = ChooseTraceDiscretization(Plate(50.0, 0.0), std::nullopt);
+  ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << estimate.Describe();
+  const double beam = std::pow(kBeamRoot, 4);
+  for (const auto& [value, exact, what] :
+       {std::tuple<const EstimatedValue*, double, const char*>{&estimate.critical_loads.front(), kGreenhill, "p_c"},
+        {&estimate.frequencies.front(), beam, "varpi_1^2"}}) {
+    ASSERT_TRUE(value->error.Certified()) << what << ": " << value->error.Describe();
+    const double truth = std::abs(Relative(value->value, exact));
+    EXPECT_LE(truth, kDefaultTolerance) << what;
+    EXPECT_LE(truth, 2.0 * value->error.relative_error)
+        << what << ": " << truth << " against " << value->error.relative_error;
+  }
+}
+
+// The narrow plate's trace: its choice (on the narrow runs, nx >= 28 for the
+// estimate's coarsest) needs no raise for its buckled states, and its family
+// ending at it (FamilyEndingAt, which the trace's states are estimated in) is
+// the narrow runs themselves, not nx and ny stepped by 2.
+TEST(AspectExtremesAccuracy, TraceOfTheNarrowPlateEstimatesOnItsAspectsRuns) {
+  SceneSetup setup = Plate(0.02, 0.499);
+  const EstimatedModes estimate = ChooseTraceDiscretization(setup, std::nullopt);
+  ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << estimate.Describe();
+  EXPECT_GT(estimate.ritz.nx, 40) << estimate.Describe();
+  ExpectCovered(estimate.critical_loads,
+                {5.921687711584983, 42.30699255859732, 112.30428060690961, 216.03987559603544, 353.67786734449396}, {},
+                "trace critical load");
+  setup.ritz = estimate.ritz;
+  setup.ritz_sizes_given = true;
+  const RefinementFamily family = FamilyEndingAt(setup);
+  ASSERT_EQ(family.steps.size(), 4u);
+  EXPECT_GE(family.steps.front().nx, kBuckledStateMinimumRun);
+  EXPECT_LE(family.steps.front().nx, estimate.ritz.nx - 8) << "the narrow runs step nx by 4 to 8, not by 2";
+  EXPECT_EQ(family.steps.back().nx, estimate.ritz.nx);
+  EXPECT_EQ(family.steps.back().ny, estimate.ritz.ny);
 }
 
 }  // namespace

@@ -139,5 +139,34 @@ TEST(ConvergenceStudy, EveryPlateEstimateBoundsTheTrueError) {
   EXPECT_GE(checked, 20);
 }
 
+// converge --tol on a wide plate (c = 50, nu = 0.3): its enriched series
+// runs on the aspect's runs, estimated in ny, and the pick reaches the
+// tolerance within twice its own estimate against the enriched 12 x 80 run
+// 7.831951309547497 (tests/studies/aspect_extremes_accuracy_test.cc: the same
+// family, a nested upper bound containing every run of the series, converged
+// to about 1e-10). The square runs stall near 1e-7 at this aspect
+// (studies/discretization_choice.h EnrichedWidePlateSizes); at nu = 0 the
+// critical mode is eta-independent and the square Legendre runs hold it.
+TEST(ConvergenceStudy, WidePlateToleranceIsReachedOnItsAspectsRuns) {
+  ConvergenceStudy::Options options;
+  options.post_load_factor = 0.0;
+  options.tolerance = 1e-8;
+  SceneSetup setup = TranslationSetup(50.0, 8);
+  setup.scene.model.poisson_ratio = 0.3;
+  setup.scene.load = 0.0;
+  setup.ritz.symmetry = ParitySubspace::kSymmetric;
+  constexpr double kFinerEnriched = 7.831951309547497;
+  const ConvergenceStudy::Summary summary = ConvergenceStudy(options).Run(setup);
+  ASSERT_TRUE(summary.IsUsable()) << summary.message;
+  ASSERT_TRUE(summary.choice.reached) << summary.choice.Describe();
+  const ConvergenceRun& pick = summary.runs[summary.tolerance_pick];
+  EXPECT_EQ(pick.series, "enriched symmetric") << summary.choice.Describe();
+  EXPECT_GT(pick.ritz.ny, 3 * pick.ritz.nx) << summary.choice.Describe();
+  const double truth = (pick.critical_load.value - kFinerEnriched) / kFinerEnriched;
+  EXPECT_GE(truth, -1e-12) << "an upper bound above the finer run's";
+  EXPECT_LE(truth, options.tolerance) << summary.choice.Describe();
+  EXPECT_LE(truth, 2.0 * pick.critical_load.estimate) << "estimate " << pick.critical_load.estimate;
+}
+
 }  // namespace
 }  // namespace platebif

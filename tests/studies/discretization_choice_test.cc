@@ -1,6 +1,8 @@
 #include "studies/discretization_choice.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -171,6 +173,38 @@ TEST(ChooseDiscretization, PlateToleranceTakesTheCornerEnrichedRoute) {
   // Measured: 10 x 10 + 2 corner functions (n = 52), estimated 7.8e-9, true 7.9e-9.
   EXPECT_LE(choice.size, 52) << choice.Describe();
   EXPECT_EQ(choice.ritz.symmetry, ParitySubspace::kSymmetric) << "the scene's subspace is kept";
+}
+
+// A wide plate (c = 50, nu = 0.3) takes the enriched runs of its aspect,
+// ny ~ nx sqrt(c) refined in ny (EnrichedWidePlateSizes), and what --tol 1e-8
+// certifies holds: at nu = 0 the first critical load is Greenhill's exactly
+// (docs/model.md 7); at nu = 0.3 the enriched 12 x 80 run
+// (tests/studies/aspect_extremes_accuracy_test.cc: the same family, a nested
+// upper bound containing every run of the series, converged to about 1e-10).
+// The square runs stall near 1e-7 at this aspect (EnrichedWidePlateSizes).
+TEST(ChooseDiscretization, WidePlateToleranceTakesItsAspectsRunsRefinedAcrossTheWidth) {
+  for (const auto& [nu, reference] : {std::pair<double, double>{0.0, kGreenhill}, {0.3, 7.831951309547497}}) {
+    SceneSetup setup;
+    setup.scene.kind = SceneKind::kTranslation;
+    setup.scene.model.kind = SceneKind::kTranslation;
+    setup.scene.model.aspect_ratio = 50.0;
+    setup.scene.model.poisson_ratio = nu;
+    setup.ritz.nx = 12;
+    setup.ritz.ny = 12;
+    setup.ritz.symmetry = ParitySubspace::kSymmetric;
+    const DiscretizationChoice choice = ChooseDiscretization(setup, 1e-8);
+    const std::string what = "nu = " + std::to_string(nu) + ": " + choice.Describe();
+    ASSERT_TRUE(choice.reached) << what;
+    // At nu = 0 the critical mode is eta-independent, so the square Legendre
+    // runs hold it exactly and may be less work.
+    if (nu > 0.0) {
+      EXPECT_EQ(choice.series, "enriched symmetric") << what;
+      EXPECT_GT(choice.ritz.ny, 3 * choice.ritz.nx) << what;
+    }
+    const double truth = std::abs(choice.value - reference) / reference;
+    EXPECT_LE(truth, 1e-8) << what;
+    EXPECT_LE(truth, 2.0 * choice.estimate + 1e-12) << what << ": true error " << truth;
+  }
 }
 
 }  // namespace
