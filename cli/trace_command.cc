@@ -301,7 +301,8 @@ void WriteAccuracyJson(const EstimatedModes& estimate, const DiagramStateErrors&
 
 // docs/accuracy.md: "= value" with the digits its estimate (and the
 // location's precision) supports, or "not certified" in the value's place
-// (summary.json's special points and the branch files keep the located digits).
+// (the branch files keep the located digits; summary.json puts a special
+// point's under uncertified_value, DiagramPresentation::special_point_estimate).
 std::string EstimatedText(double value, const RefinementError* error, double precision) {
   if (error == nullptr || !error->Certified()) return "not certified";
   RefinementError bound = *error;
@@ -546,6 +547,24 @@ DiagramPresentation TracePresentation(const SceneSetup& setup, const TraceStart&
   const std::vector<ExtraColumn> error_columns = StateErrorColumns(model, state_errors);
   presentation.extra_columns.insert(presentation.extra_columns.end(), error_columns.begin(), error_columns.end());
   presentation.diagram_observable = settings.observable;
+  // summary.json: a pitchfork of the trivial branch carries its critical
+  // load's estimate, and no digits in its own fields when that is not certified.
+  const EstimatedModes* estimate = &start.estimate;
+  presentation.special_point_estimate = [estimate](const SpecialPoint& point) {
+    SpecialPointEstimate result;
+    const RefinementError* error = CriticalLoadError(*estimate, point);
+    if (error == nullptr) {
+      result.note = "discretization error not estimated (not one of the trivial branch's estimated critical loads)";
+    } else if (error->Certified()) {
+      result.kind = SpecialPointEstimate::Kind::kCertified;
+      result.relative_error = error->relative_error;
+      result.note = error->method;
+    } else {
+      result.kind = SpecialPointEstimate::Kind::kNotCertified;
+      result.note = error->reason;
+    }
+    return result;
+  };
   return presentation;
 }
 

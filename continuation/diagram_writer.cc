@@ -192,8 +192,14 @@ void DiagramWriter::WriteSpecialPointJson(const SpecialPoint& point, JsonWriter*
   json.BeginObject();
   json.Field("type", platebif::ToString(point.type));
   json.Field("branch", point.branch);
-  json.Field("lambda", point.parameter);
-  json.Field("physical", Physical(point.parameter));
+  const SpecialPointEstimate estimate =
+      presentation_.special_point_estimate ? presentation_.special_point_estimate(point) : SpecialPointEstimate();
+  const bool certified = estimate.kind == SpecialPointEstimate::Kind::kCertified;
+  const bool withheld = estimate.kind == SpecialPointEstimate::Kind::kNotCertified;
+  const std::optional<double> located = point.parameter;
+  json.Field("lambda", withheld ? std::nullopt : located);
+  json.Field("physical", withheld ? std::numeric_limits<double>::quiet_NaN() : Physical(point.parameter));
+  json.Field("uncertified_value", withheld ? located : std::nullopt);
   json.Key("bracket");
   json.BeginArray();
   json.Number(point.bracket_low);
@@ -205,6 +211,8 @@ void DiagramWriter::WriteSpecialPointJson(const SpecialPoint& point, JsonWriter*
   json.Number(Physical(point.bracket_high));
   json.EndArray();
   json.Field("precision", point.precision);
+  json.Field("error_estimate", certified ? std::optional<double>(estimate.relative_error) : std::nullopt);
+  json.Field(certified ? "error_method" : "error_reason", estimate.note);
   json.Field("converged", point.converged);
   json.Field("status", ToString(point.status));
   json.Field("message", point.message);

@@ -2,6 +2,7 @@
 #define PLATEBIF_CONTINUATION_DIAGRAM_WRITER_H_
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,18 @@ namespace platebif {
 struct ExtraColumn {
   std::string name;  // [a-z0-9_]+
   std::function<double(const Eigen::VectorXd& state, double parameter)> value;
+};
+
+// The discretization's error estimate of a special point's load
+// (docs/accuracy.md), beside its location precision: a located load whose
+// estimate is not certified carries no digits in its own fields (summary.json
+// `lambda` and `physical` null, the number under `uncertified_value`), as
+// `modes --json` does.
+struct SpecialPointEstimate {
+  enum class Kind { kNotEstimated, kCertified, kNotCertified };
+  Kind kind = Kind::kNotEstimated;
+  double relative_error = std::numeric_limits<double>::quiet_NaN();  // kCertified only
+  std::string note = "discretization error not estimated";           // how it was made (kCertified), why not
 };
 
 // How the problem layer wants its diagram presented: names and conversions
@@ -41,6 +54,8 @@ struct DiagramPresentation {
   // The column a diagram plots against the load (summary.json "observable");
   // empty: observable_column.
   std::string diagram_observable;
+  // Each special point's estimate; empty: none is estimated.
+  std::function<SpecialPointEstimate(const SpecialPoint&)> special_point_estimate;
 };
 
 // The files of one diagram, relative to the output directory.

@@ -301,6 +301,19 @@ void ReadSpecialPoints(const SummaryReader& read, const JsonValue& summary, Diag
     point.branch = read.Integer(entry, "branch", "special_points[]");
     point.lambda = SummaryReader::NumberOrNaN(entry, "lambda");
     point.physical = SummaryReader::NumberOrNaN(entry, "physical");
+    // A point whose load is not certified has its located number only under
+    // uncertified_value (docs/outputs.md): the marker still sits on the curve
+    // the branch files draw from the same digits.
+    if (std::isnan(point.lambda)) {
+      point.lambda = SummaryReader::NumberOrNaN(entry, "uncertified_value");
+      // Its physical load from the location's bracket (relative width
+      // `precision`, far below a marker's size).
+      const JsonValue* bracket = entry.Find("bracket_physical");
+      if (bracket != nullptr && bracket->Elements().size() == 2) {
+        point.physical = 0.5 * (bracket->Elements()[0].AsNumber(DiagramFiles::kNaN) +
+                                bracket->Elements()[1].AsNumber(DiagramFiles::kNaN));
+      }
+    }
     point.observable = SummaryReader::NumberOrNaN(entry, files.observable_column);
     if (const JsonValue* criticality = entry.Find("criticality")) point.criticality = criticality->AsString();
     if (const JsonValue* converged = entry.Find("converged")) point.converged = converged->AsBool();

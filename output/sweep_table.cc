@@ -37,7 +37,9 @@ CommandColumns ColumnsOf(const std::string& command) {
   if (command == "trace") {
     return {{"status.status", "accuracy.status", "accuracy.worst_error_estimate", "accuracy.states_status",
              "discretization.nx", "discretization.ny"},
-            {{"special_points", {"type", "branch", "lambda", "physical", "precision", "criticality", "tip"}},
+            {{"special_points",
+              {"type", "branch", "lambda", "physical", "uncertified_value", "precision", "error_estimate",
+               "criticality", "tip"}},
              {"accuracy.critical_loads", {"value", "error_estimate", "uncertified_value"}},
              {"accuracy.buckled_branches",
               {"branch_label", "certified_points", "worst_tip_error_estimate", "worst_varpi2_error_estimate"}},

@@ -254,24 +254,30 @@ class SpecialPoint(Record):
     """A located special point of a trace (summary.json's special_points[]) with its branch label.
 
     ``type`` (pitchfork, transcritical, fold, multiple), ``branch`` (the label), ``lambda_`` and
-    ``physical`` (its load), ``precision`` (the located bracket's relative width), ``error_estimate``
-    (the discretization's estimated relative error of this critical load, from the accuracy block, or
-    None when the point is not one of the estimated critical loads), ``criticality``, ``kappa`` and
-    every other field of summary.json.
+    ``physical`` (its load; both None when the discretization's estimate of that critical load is not
+    certified, the located number then only in ``uncertified_value``), ``precision`` (the located
+    bracket's relative width), ``error_estimate`` (the discretization's estimated relative error of this
+    critical load, or None when it is not certified or the point is not one of the estimated critical
+    loads; ``error_reason`` says which), ``criticality``, ``kappa`` and every other field of summary.json.
     """
 
     def __repr__(self):
         estimate = self.get("error_estimate")
         physical = "" if self.get("physical") is None else f", physical = {self['physical']:.10g}"
-        return (f"SpecialPoint({self['type']} on {self['branch']}: lambda = {self['lambda']:.15g}{physical}, "
+        load = (f"lambda = {self['lambda']:.15g}" if self.get("lambda") is not None
+                else f"lambda not certified (located at {self['uncertified_value']:.15g})")
+        return (f"SpecialPoint({self['type']} on {self['branch']}: {load}{physical}, "
                 f"precision {self['precision']:.1e}, " + _estimate_text(estimate)
                 + (f", {self['criticality']}" if self.get("criticality") else "") + ")")
 
 
 def _point_estimate(point, accuracy):
-    """The accuracy block's estimate of the critical load this point is: the same direct solve gives
-    both, so a match agrees to the location precision (1e-6 relative is far above it, far below the
-    gap between two critical loads)."""
+    """The point's own estimate (summary.json's ``error_estimate``); in a file written before the
+    points carried it, the accuracy block's estimate of the critical load this point is: the same
+    direct solve gives both, so a match agrees to the location precision (1e-6 relative is far above
+    it, far below the gap between two critical loads)."""
+    if "error_estimate" in point:
+        return point["error_estimate"]
     if point.get("branch") != 0 or point.get("type") == "fold":
         return None
     for load in accuracy.get("critical_loads", []):

@@ -5,8 +5,10 @@
 // lines of kModesCases and kTraceCases below (with --out DIR for trace and
 // stdout for modes --json), and rewritten only where the layout changed on
 // purpose, each time checked value by value against the files they replace
-// (the last time for the error estimates of the states along the branches:
-// summary.json accuracy and the branch files' tip_error and varpi2_error).
+// (the last time for the special points' discretization estimates: a
+// pitchfork whose critical load is not certified has lambda and physical null,
+// its located load under uncertified_value, and error_estimate with
+// error_method or error_reason; every other value the same).
 // Everything must match:
 //   - strings exactly;
 //   - numbers to 1e-9 relative: every value is deterministic for a given

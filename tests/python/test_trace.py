@@ -25,6 +25,20 @@ def test_the_located_pitchfork_is_the_direct_critical_load():
     assert relative_error(point.lambda_, GREENHILL) <= 2 * point.error_estimate + point.precision
 
 
+def test_an_uncertified_critical_load_carries_its_digits_only_under_uncertified_value():
+    # ritz.nx = 6 has no three smaller strip runs to estimate from: the pitchfork's load is located
+    # (its precision) but carries no discretization error bar, so, as in modes --json, lambda and
+    # physical are None and the located number is under uncertified_value, still near Greenhill's
+    # load (a 6-function Legendre strip: within 1e-3).
+    diagram = platebif.trace({**STRIP, "ritz.nx": 6}, table="numpy")
+    point = diagram.special_points[0]
+    assert point.type == "pitchfork"
+    assert point.lambda_ is None and point.physical is None and point.error_estimate is None
+    assert "too small" in point.error_reason
+    assert relative_error(point.uncertified_value, GREENHILL) <= 1e-3
+    assert "not certified" in repr(point)
+
+
 def test_branches_are_tables_with_the_documented_columns():
     diagram = platebif.trace(STRIP, table="numpy")
     primary = diagram.branches["primary"]

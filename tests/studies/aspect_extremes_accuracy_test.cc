@@ -105,6 +105,23 @@ void ExpectCovered(const std::vector<EstimatedValue>& values, const std::vector<
   }
 }
 
+// The Poisson-free plate's first critical load is Greenhill's and its lowest
+// frequency the clamped-free beam's, exactly (docs/model.md 7): both within
+// the default tolerance and twice their own estimates.
+void ExpectGreenhillAndTheBeam(const EstimatedModes& estimate) {
+  ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << estimate.Describe();
+  const double beam = std::pow(kBeamRoot, 4);
+  for (const auto& [value, exact, what] :
+       {std::tuple<const EstimatedValue*, double, const char*>{&estimate.critical_loads.front(), kGreenhill, "p_c"},
+        {&estimate.frequencies.front(), beam, "varpi_1^2"}}) {
+    ASSERT_TRUE(value->error.Certified()) << what << ": " << value->error.Describe();
+    const double truth = std::abs(Relative(value->value, exact));
+    EXPECT_LE(truth, kDefaultTolerance) << what;
+    EXPECT_LE(truth, 2.0 * value->error.relative_error)
+        << what << ": " << truth << " against " << value->error.relative_error;
+  }
+}
+
 TEST(AspectExtremesAccuracy, DefaultReachesTheToleranceAndTheEstimatesCoverTheFinerRuns) {
   for (const WideReference& reference : References()) {
     const EstimatedModes estimate = EstimateModes(Plate(reference.c, 0.3), std::nullopt);
@@ -149,17 +166,7 @@ TEST(AspectExtremesAccuracy, NarrowPlateNearTheIncompressibleLimitReachesTheTole
 
 TEST(AspectExtremesAccuracy, PoissonFreeWidePlateHasTheStripsFirstCriticalLoadAndFrequency) {
   const EstimatedModes estimate = EstimateModes(Plate(50.0, 0.0), std::nullopt);
-  ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << estimate.Describe();
-  const double beam = std::pow(kBeamRoot, 4);
-  for (const auto& [value, exact, what] :
-       {std::tuple<const EstimatedValue*, double, const char*>{&estimate.critical_loads.front(), kGreenhill, "p_c"},
-        {&estimate.frequencies.front(), beam, "varpi_1^2"}}) {
-    ASSERT_TRUE(value->error.Certified()) << what;
-    const double truth = std::abs(Relative(value->value, exact));
-    EXPECT_LE(truth, kDefaultTolerance) << what;
-    EXPECT_LE(truth, 2.0 * value->error.relative_error)
-        << what << ": " << truth << " against " << value->error.relative_error;
-  }
+  ExpectGreenhillAndTheBeam(estimate);
 }
 
 // A trace of the Poisson-free c = 50 plate: its first critical load is
@@ -168,17 +175,7 @@ TEST(AspectExtremesAccuracy, PoissonFreeWidePlateHasTheStripsFirstCriticalLoadAn
 // wide family's runs, must hold them within the tolerance and twice the estimate.
 TEST(AspectExtremesAccuracy, TraceOfAPoissonFreeWidePlateCertifiesGreenhillsLoad) {
   const EstimatedModes estimate = ChooseTraceDiscretization(Plate(50.0, 0.0), std::nullopt);
-  ASSERT_EQ(estimate.status, EstimatedModes::Status::kReached) << estimate.Describe();
-  const double beam = std::pow(kBeamRoot, 4);
-  for (const auto& [value, exact, what] :
-       {std::tuple<const EstimatedValue*, double, const char*>{&estimate.critical_loads.front(), kGreenhill, "p_c"},
-        {&estimate.frequencies.front(), beam, "varpi_1^2"}}) {
-    ASSERT_TRUE(value->error.Certified()) << what << ": " << value->error.Describe();
-    const double truth = std::abs(Relative(value->value, exact));
-    EXPECT_LE(truth, kDefaultTolerance) << what;
-    EXPECT_LE(truth, 2.0 * value->error.relative_error)
-        << what << ": " << truth << " against " << value->error.relative_error;
-  }
+  ExpectGreenhillAndTheBeam(estimate);
 }
 
 // The narrow plate's trace: its choice (on the narrow runs, nx >= 28 for the
