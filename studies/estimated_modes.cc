@@ -223,6 +223,23 @@ std::string UnresolvedRootLayer(const SceneSetup& setup, const RefinementFamily&
          " for the coarsest (the clamped root's layer, about b long); ritz.basis graded or a larger ritz.nx";
 }
 
+// The family's runs do not resolve the critical loads (unresolved_critical_loads).
+void MarkUnresolvedCriticalLoads(const RefinementFamily& family, std::vector<EstimatedValue>* critical_loads) {
+  if (family.unresolved_critical_loads.empty()) return;
+  for (EstimatedValue& value : *critical_loads) {
+    value.error = NotCertified(value.value, family.unresolved_critical_loads);
+  }
+}
+
+// The largest estimate of the values the family resolves (EstimatedModes::WorstError
+// without the critical loads of a family that does not resolve them).
+double WorstResolvedError(const EstimatedModes& candidate, const RefinementFamily& family) {
+  if (family.unresolved_critical_loads.empty()) return candidate.WorstError();
+  EstimatedModes frequencies_only = candidate;
+  frequencies_only.critical_loads.clear();
+  return frequencies_only.WorstError();
+}
+
 // The reported values of the family's step `last`.
 EstimatedModes Assemble(const SceneSetup& setup, FamilyRuns* runs, const RefinementFamily& family, size_t last,
                         std::string too_small) {
@@ -249,6 +266,7 @@ EstimatedModes Assemble(const SceneSetup& setup, FamilyRuns* runs, const Refinem
     }
   }
   if (!success) return result;
+  MarkUnresolvedCriticalLoads(family, &critical_loads);
   result.frequencies = Merge(frequencies, setup.mode_count);
   result.critical_loads = Merge(critical_loads, setup.mode_count);
   for (const EstimatedValue& value : result.frequencies) {
@@ -298,6 +316,26 @@ RefinementFamily PlateFamily(const std::string& name, RitzBasisKind basis,
   for (const auto& [nx, ny] : sizes) family.steps.push_back(MakeRitzSettings(basis, nx, ny, ParitySubspace::kAll));
   return family;
 }
+
+// The small hub's graded runs along eta (PlateRootLayerRuns), in the
+// symmetric subspace, where the first critical speed lies.
+RefinementFamily PlateRootLayerFamily(const SceneSetup& setup) {
+  RefinementFamily family;
+  family.name = "graded root-layer";
+  family.steps = PlateRootLayerRuns(setup.scene.model.hub_radius_ratio);
+  family.nested = false;  // graded meshes of growing size need not contain one another
+  family.max_rate = std::numeric_limits<double>::infinity();
+  family.noise = kPlateNoise;
+  family.min_estimating_size = kPlateMinEstimatingSize;
+  family.rate_in_ny = true;  // the runs refine along eta only
+  family.parities = {ParitySubspace::kSymmetric};
+  family.first_critical_load_only = true;
+  family.correction = PlateRootLayerCorrection(setup);
+  return family;
+}
+
+constexpr char kUnresolvedRootLayer[] =
+    "the refinement families' runs (ritz.nx <= 40) do not resolve the root boundary layer of width ~|r|";
 
 std::vector<std::pair<int, int>> Square(const std::vector<int>& sizes) {
   std::vector<std::pair<int, int>> pairs;
@@ -364,6 +402,13 @@ std::vector<RefinementFamily> RefinementFamilies(const SceneSetup& setup) {
     if (ritz.IsValid(nullptr)) graded.steps.push_back(ritz);
   }
   if (graded.steps.size() >= kRunsPerEstimate) families.push_back(graded);
+  if (HasPlateRootLayer(setup)) {
+    // A small internal hub's root boundary layer (studies/plate_root_layer.h):
+    // the families above do not resolve it, the graded root-layer runs its
+    // first critical speed, corrected by the strip.
+    for (RefinementFamily& family : families) family.unresolved_critical_loads = kUnresolvedRootLayer;
+    families.push_back(PlateRootLayerFamily(setup));
+  }
   return families;
 }
 
@@ -424,15 +469,61 @@ std::string EstimatedModes::Describe() const {
   return out.str();
 }
 
-EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance,
-                                        const InterruptPoll& interrupt_requested) {
-  if (!(tolerance >= kMinTolerance && tolerance <= kMaxTolerance)) {
-    throw std::invalid_argument("EstimateModesToTolerance: tolerance = " + Scientific(tolerance) +
-                                ". Violated: 1e-13 <= tolerance <= 0.1");
+FamilyCriticalLoad EstimateFamilyCriticalLoad(const SceneSetup& setup, const RefinementFamily& family,
+                                              ParitySubspace parity, double tolerance,
+                                              const InterruptPoll& interrupt_requested) {
+  FamilyCriticalLoad load;  // the latest candidate; a later run that fails leaves it as it is
+  RunScratch scratch;
+  FamilyRuns runs(setup, family, interrupt_requested, &scratch);
+  int correction_solves = 0;
+  for (size_t step = 0; step < family.steps.size(); ++step) {
+    const RitzSettings ritz = WithSymmetry(family.steps[step], parity);
+    const ParityRun& run = runs.Run(step, parity);
+    load.solves = runs.solves() + correction_solves;
+    load.interrupted = runs.Interrupted();
+    if (load.interrupted) return load;
+    if (!run.success || run.critical_loads.empty()) {
+      if (!load.found) load.message = ritz.Describe() + ": " + (run.success ? "no critical speed" : run.message);
+      return load;
+    }
+    if (step + 1 < kRunsPerEstimate) continue;
+    EstimatedValue value = EstimateParity(&runs, family, step, parity, Quantity::kCriticalLoad, "").front();
+    const double uncorrected = value.value;
+    if (family.correction) {
+      const CriticalLoadCorrection correction = family.correction(ritz, uncorrected, interrupt_requested);
+      correction_solves += correction.solves;
+      load.solves = runs.solves() + correction_solves;
+      load.interrupted = correction.interrupted;
+      if (!correction.success) {
+        if (!load.found) load.message = correction.message;
+        return load;
+      }
+      const RefinementError refinement = value.error;
+      value.value = uncorrected - correction.correction;
+      value.error =
+          refinement.Certified()
+              ? Certified(value.value, refinement.relative_error + correction.relative_error,
+                          family.name + " runs (" + ritz.Describe() + "), " + correction.method + "; refinement " +
+                              refinement.method + ", " + Scientific(refinement.relative_error))
+              : NotCertified(value.value, family.name + " runs (" + ritz.Describe() + "): " + refinement.reason +
+                                              correction.uncertified_note);
+    }
+    load.found = true;
+    load.ritz = ritz;
+    load.uncorrected = uncorrected;
+    load.value = value;
+    if (value.error.Certified() && value.error.relative_error <= tolerance) break;
   }
-  const std::vector<RefinementFamily> families = RefinementFamilies(setup);
-  if (families.empty()) throw std::invalid_argument("EstimateModesToTolerance: the paper basis has no refinement");
-  const auto start = std::chrono::steady_clock::now();
+  return load;
+}
+
+namespace {
+
+// The cheapest run of the families that resolve every value they report
+// (not first_critical_load_only), as EstimateModesToTolerance says; its
+// tolerance and time are the caller's to set.
+EstimatedModes ChooseAmongFamilies(const SceneSetup& setup, const std::vector<RefinementFamily>& families,
+                                   double tolerance, const InterruptPoll& interrupt_requested) {
   std::optional<EstimatedModes> reached, best;
   double reached_work = std::numeric_limits<double>::infinity();
   double best_worst = std::numeric_limits<double>::infinity();
@@ -441,6 +532,7 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   std::string first_failure;  // the first failed run and why, for a result with no run
   RunScratch scratch;
   for (const RefinementFamily& family : families) {
+    if (family.first_critical_load_only) continue;
     FamilyRuns runs(setup, family, interrupt_requested, &scratch);
     for (size_t step = 0; step < family.steps.size(); ++step) {
       if (RunWork(family, step, setup) >= reached_work) break;
@@ -456,7 +548,7 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
       if (failed || interrupted) break;  // larger runs of a family that fails fail too (conditioning)
       if (step + 1 < kRunsPerEstimate) continue;
       EstimatedModes candidate = Assemble(setup, &runs, family, step, "");
-      const double worst = candidate.WorstError();
+      const double worst = WorstResolvedError(candidate, family);
       if (worst <= tolerance) {
         reached = candidate;
         reached_work = RunWork(family, step, setup);
@@ -484,8 +576,75 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
     result.status = EstimatedModes::Status::kFailed;
     result.message = "no run of the refinement families succeeded; the first, " + first_failure;
   }
-  result.tolerance = tolerance;
   result.solves = solves;
+  return result;
+}
+
+// `load` (of a first_critical_load_only family) in the place of the first
+// critical load of its parity in `result`, the list kept ascending and
+// setup.mode_count long; not found, the result says why.
+void TakeFirstCriticalLoad(const SceneSetup& setup, const RefinementFamily& family, const FamilyCriticalLoad& load,
+                           EstimatedModes* result) {
+  result->solves += load.solves;
+  if (!load.found) {
+    if (!result->critical_loads.empty()) {
+      result->message = result->critical_loads.front().error.reason + "; the " + family.name +
+                        " runs found none either (" + load.message + ")";
+    } else {
+      result->message = "the " + family.name + " runs found no critical load (" + load.message + ")";
+    }
+    return;
+  }
+  std::vector<EstimatedValue> loads;
+  const ModeSymmetry symmetry = load.value.symmetry;
+  bool replaced = false;
+  for (const EstimatedValue& value : result->critical_loads) {
+    if (!replaced && value.symmetry == symmetry && value.index_in_parity == 1) {
+      replaced = true;
+      continue;
+    }
+    loads.push_back(value);
+  }
+  loads.push_back(load.value);
+  result->critical_loads = Merge(loads, setup.mode_count);
+  result->modes.critical_loads.clear();
+  for (const EstimatedValue& value : result->critical_loads) {
+    result->modes.critical_loads.push_back({value.value, value.symmetry, Eigen::VectorXd()});
+  }
+  result->family += "; the first critical load from " + family.name + " runs";
+}
+
+}  // namespace
+
+EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance,
+                                        const InterruptPoll& interrupt_requested) {
+  if (!(tolerance >= kMinTolerance && tolerance <= kMaxTolerance)) {
+    throw std::invalid_argument("EstimateModesToTolerance: tolerance = " + Scientific(tolerance) +
+                                ". Violated: 1e-13 <= tolerance <= 0.1");
+  }
+  const std::vector<RefinementFamily> families = RefinementFamilies(setup);
+  if (families.empty()) throw std::invalid_argument("EstimateModesToTolerance: the paper basis has no refinement");
+  const auto start = std::chrono::steady_clock::now();
+  EstimatedModes result = ChooseAmongFamilies(setup, families, tolerance, interrupt_requested);
+  for (const RefinementFamily& family : families) {
+    if (!family.first_critical_load_only) continue;
+    if (result.status != EstimatedModes::Status::kReached && result.status != EstimatedModes::Status::kNotReached) {
+      break;
+    }
+    for (const ParitySubspace parity : family.parities) {
+      const FamilyCriticalLoad load = EstimateFamilyCriticalLoad(setup, family, parity, tolerance, interrupt_requested);
+      if (load.interrupted) {
+        result = EstimatedModes();
+        result.status = EstimatedModes::Status::kInterrupted;
+        result.message = kInterruptedMessage;
+        break;
+      }
+      TakeFirstCriticalLoad(setup, family, load, &result);
+      result.status = load.found && result.WorstError() <= tolerance ? EstimatedModes::Status::kReached
+                                                                     : EstimatedModes::Status::kNotReached;
+    }
+  }
+  result.tolerance = tolerance;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -518,11 +677,7 @@ EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double
   if (!tolerance && (setup.ritz_sizes_given || setup.ritz.basis == RitzBasisKind::kPaper)) {
     return EstimateModesAt(setup, interrupt_requested);
   }
-  EstimatedModes result = EstimateModesToTolerance(setup, tolerance.value_or(kDefaultTolerance), interrupt_requested);
-  // A rotating plate's root boundary layer at a small internal hub
-  // (studies/plate_root_layer.h): its first critical speed from graded runs.
-  ResolvePlateRootLayer(setup, interrupt_requested, &result);
-  return result;
+  return EstimateModesToTolerance(setup, tolerance.value_or(kDefaultTolerance), interrupt_requested);
 }
 
 }  // namespace platebif

@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_STUDIES_ESTIMATED_MODES_H_
 #define PLATEBIF_STUDIES_ESTIMATED_MODES_H_
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -12,6 +13,27 @@
 #include "studies/refinement_error.h"
 
 namespace platebif {
+
+// What a family adds to the first critical load of its finest run
+// (RefinementFamily::correction): the amount taken off the run's value and
+// the relative error the correction itself leaves, added to the
+// refinement's estimate; success = false (message says why) when it cannot
+// be made. Example: the small hub's graded runs less their xi mesh's error
+// measured on the strip (studies/plate_root_layer.h).
+struct CriticalLoadCorrection {
+  bool success = false;
+  bool interrupted = false;
+  std::string message;
+  double correction = 0.0;      // subtracted from the finest run's value
+  double relative_error = 0.0;  // of the corrected value, from the correction
+  std::string method;           // how it was made, for the estimate's method
+  // Said in the reason when the refinement cannot certify the corrected value.
+  std::string uncertified_note;
+  int solves = 0;
+};
+// The correction of `finest`'s first critical load `value`.
+using CriticalLoadCorrector =
+    std::function<CriticalLoadCorrection(const RitzSettings& finest, double value, const InterruptPoll&)>;
 
 // One run of a refinement family: its discretization in the scene's own
 // eta-parity subspace.
@@ -36,13 +58,29 @@ struct RefinementFamily {
   // The size N of the refinement rule is ny, not nx: a wide plate's family,
   // refined mainly across the width (EnrichedWidePlateSizes).
   bool rate_in_ny = false;
+  // The eta-parity subspaces the family runs in; empty: the scene's.
+  std::vector<ParitySubspace> parities;
+  // The family resolves only the first critical load of its parities (the
+  // small hub's graded root-layer runs, studies/plate_root_layer.h): after the
+  // other families' choice, its value, estimated at the first of its steps
+  // within the tolerance (else its last), takes that load's place.
+  bool first_critical_load_only = false;
+  // Applied to that value (first_critical_load_only); empty: none.
+  CriticalLoadCorrector correction;
+  // Why the family's runs do not resolve the scene's critical loads ("" when
+  // they do): its critical loads are then not certified, and its runs are
+  // chosen on the frequencies alone.
+  std::string unresolved_critical_loads;
 };
 
 // The families a scene is refined in, fastest first: the strip's Legendre
 // series (nx = 4, 6, ..., 48); the plate's corner-enriched Legendre
 // (nx = ny = 6 .. 32 for 0.5 <= c <= 2, ny = nx sqrt(c) for wider plates,
 // nx above ny for narrower ones), Legendre (nx = ny = 4 .. 32) and, not nested,
-// the corner-graded splines. Empty for the paper basis.
+// the corner-graded splines; for a rotating plate on a small internal hub
+// (HasPlateRootLayer) last the graded root-layer runs of its first critical
+// speed (first_critical_load_only), the others' critical loads unresolved.
+// Empty for the paper basis.
 std::vector<RefinementFamily> RefinementFamilies(const SceneSetup& setup);
 
 // A reported value with its estimated discretization error.
@@ -52,6 +90,25 @@ struct EstimatedValue {
   int index_in_parity = 0;  // 1-based, within its eta-parity subspace
   RefinementError error;
 };
+
+// The first critical load of a first_critical_load_only family in one of its
+// parities: found = false when a run failed, has none or the correction
+// could not be made (message says why); interrupted when interrupt_requested
+// said stop.
+struct FamilyCriticalLoad {
+  bool found = false;
+  bool interrupted = false;
+  std::string message;
+  RitzSettings ritz;                                              // the run it comes from
+  double uncorrected = std::numeric_limits<double>::quiet_NaN();  // that run's own value
+  EstimatedValue value;                                           // corrected, with its estimate
+  int solves = 0;
+};
+// Its runs in ascending order, estimated from the first four runs on, up
+// to the first whose estimate is <= tolerance (or the last).
+FamilyCriticalLoad EstimateFamilyCriticalLoad(const SceneSetup& setup, const RefinementFamily& family,
+                                              ParitySubspace parity, double tolerance,
+                                              const InterruptPoll& interrupt_requested = {});
 
 // Frequencies and critical loads of the trivial state, each with its own
 // error estimate from a refinement family run in each eta-parity subspace
@@ -90,7 +147,9 @@ std::string ToString(EstimatedModes::Status status);
 // The cheapest run of the families whose every reported value (the lowest
 // setup.mode_count frequencies at the scene's load and critical loads) has a
 // certified estimate <= tolerance; if none, the run with the smallest worst
-// estimate (status kNotReached). Throws std::invalid_argument for a
+// estimate (status kNotReached). A first_critical_load_only family then puts
+// its value in the place of that critical load (EstimateFamilyCriticalLoad),
+// and the status is that of the merged values. Throws std::invalid_argument for a
 // tolerance outside [kMinTolerance, kMaxTolerance] or the paper basis.
 // interrupt_requested is polled before every run, between its assembly and
 // its solves and inside them (problems/trivial_state_modes.h): when it says

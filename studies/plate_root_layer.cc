@@ -1,9 +1,7 @@
 #include "studies/plate_root_layer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <utility>
 
@@ -27,12 +25,9 @@ constexpr int kLargestLayers = 26;
 // r = -0.001, nx = 29, 32, 35 agree to 2e-13 once corrected).
 constexpr double kLayerDepth = 50.0;
 const int kEtaSizes[] = {30, 34, 38, 42};
-// The reported runs' spline degree, and the other degree whose corrected
-// value estimates what the correction leaves along xi.
-constexpr int kRootLayerDegree = 10;
+// The other degree (than kPlateRootLayerDegree) whose corrected value
+// estimates what the correction leaves along xi.
 constexpr int kCrossCheckDegree = 8;
-// RefinementFamily::noise of the plate families (studies/estimated_modes.cc).
-constexpr double kPlateNoise = 1e-12;
 
 // The first critical load of one run; NaN with *message when it has none.
 double FirstCriticalLoad(const PlateModelParameters& plate, const RitzSettings& ritz, double load,
@@ -78,10 +73,6 @@ EstimatedValue StripCriticalSpeed(const SceneSetup& setup, const InterruptPoll& 
   return modes.critical_loads.front();
 }
 
-bool IsFirstSymmetric(const EstimatedValue& value) {
-  return value.symmetry == ModeSymmetry::kSymmetric && value.index_in_parity == 1;
-}
-
 }  // namespace
 
 double StripSmallHubExpansion(double r) {
@@ -112,135 +103,99 @@ std::vector<RitzSettings> PlateRootLayerRuns(double hub_radius_ratio, int degree
   return runs;
 }
 
-PlateRootLayerSpeed ComputePlateRootLayerSpeed(const SceneSetup& setup, const InterruptPoll& interrupt_requested) {
-  PlateRootLayerSpeed speed;
-  const double r = setup.scene.model.hub_radius_ratio;
-  const std::vector<RitzSettings> runs = PlateRootLayerRuns(r, kRootLayerDegree);
+namespace {
+
+// PlateRootLayerCorrection of the run `finest` (value: its first critical speed).
+CriticalLoadCorrection CorrectByTheStrip(const SceneSetup& setup, const RitzSettings& finest, double value,
+                                         const InterruptPoll& interrupt_requested) {
+  CriticalLoadCorrection correction;
   MatrixArena arena;  // the runs grow one after another: one scratch (core/linalg/matrix_arena.h)
   GeneralizedEigenWorkspace workspace;
-  // One run's first critical speed; false (speed.message says why) when it
-  // has none, failed or was interrupted.
-  auto solve = [&](const RitzSettings& ritz, double* value) {
+  // One run's first critical speed; false (correction.message says why) when
+  // it has none, failed or was interrupted.
+  auto solve = [&](const RitzSettings& ritz, double* speed) {
     if (StopRequested(interrupt_requested)) {
-      speed.interrupted = true;
+      correction.interrupted = true;
       return false;
     }
-    ++speed.solves;
-    *value = FirstCriticalLoad(setup.scene.model, ritz, setup.scene.load, interrupt_requested, &arena, &workspace,
-                               &speed.message);
-    speed.interrupted = StopRequested(interrupt_requested);
-    return std::isfinite(*value) && !speed.interrupted;
+    ++correction.solves;
+    *speed = FirstCriticalLoad(setup.scene.model, ritz, setup.scene.load, interrupt_requested, &arena, &workspace,
+                               &correction.message);
+    correction.interrupted = StopRequested(interrupt_requested);
+    return std::isfinite(*speed) && !correction.interrupted;
   };
   auto strip_of = [](RitzSettings ritz) {
     ritz.ny = 1;
     ritz.symmetry = ParitySubspace::kAll;
     return ritz;
   };
-  std::vector<double> sizes, values;
-  for (const RitzSettings& ritz : runs) {
-    double value = 0.0;
-    if (!solve(ritz, &value)) return speed;
-    values.push_back(value);
-    sizes.push_back(ritz.ny);
-  }
-  speed.ritz = runs.back();
-  RitzSettings other = PlateRootLayerRuns(r, kCrossCheckDegree).back();
+  RitzSettings other = PlateRootLayerRuns(setup.scene.model.hub_radius_ratio, kCrossCheckDegree).back();
+  other.symmetry = finest.symmetry;
   double graded_strip = 0.0, other_plate = 0.0, other_strip = 0.0;
-  if (!solve(strip_of(speed.ritz), &graded_strip) || !solve(other, &other_plate) ||
-      !solve(strip_of(other), &other_strip)) {
-    return speed;
+  if (!solve(strip_of(finest), &graded_strip) || !solve(other, &other_plate) || !solve(strip_of(other), &other_strip)) {
+    return correction;
   }
-  const EstimatedValue strip = StripCriticalSpeed(setup, interrupt_requested, &speed.solves);
+  const EstimatedValue strip = StripCriticalSpeed(setup, interrupt_requested, &correction.solves);
   if (StopRequested(interrupt_requested)) {
-    speed.interrupted = true;
-    return speed;
+    correction.interrupted = true;
+    return correction;
   }
   if (!strip.error.Certified()) {
-    speed.message = "the strip's critical speed: " + strip.error.reason;
-    return speed;
+    correction.message = "the strip's critical speed: " + strip.error.reason;
+    return correction;
   }
   // The xi mesh's error, the same on the plate's critical mode as on the
   // strip's (its eta-uniform part), taken off.
-  speed.found = true;
-  speed.uncorrected = values.back();
-  speed.value = values.back() - (graded_strip - strip.value);
+  correction.success = true;
+  correction.correction = graded_strip - strip.value;
+  const double corrected = value - correction.correction;
   const double cross_check = other_plate - (other_strip - strip.value);
-  // Graded meshes of growing size need not contain one another: not nested.
-  const RefinementError eta =
-      EstimateRefinementError(sizes, values, false, std::numeric_limits<double>::infinity(), kPlateNoise);
-  if (!eta.Certified()) {
-    // The plate's Ritz space holds the eta-uniform functions, on which its
-    // energies are the strip's (docs/model.md 3): the strip's speed bounds it.
-    speed.error =
-        NotCertified(speed.value,
-                     "the graded runs along eta (ritz.ny <= 42, the most that stay definite) "
-                     "do not resolve the free edges' part of the root layer: " +
-                         eta.reason + "; the plate's gamma2 is below the strip's " + FormatForReport(strip.value, 10));
-    return speed;
-  }
-  speed.eta_error = eta.relative_error;
   // Twice the change between the two degrees: the change of a pair is no
   // bound on either (measured: the degree 10 value is 2.6e-9 from the
   // enriched reference at r = -0.01, where the change is 1.2e-9).
-  speed.xi_error = 2.0 * std::abs(speed.value - cross_check) / speed.value + strip.error.relative_error;
-  speed.error = Certified(speed.value, speed.eta_error + speed.xi_error,
-                          "graded root-layer runs (" + speed.ritz.Describe() + "), less the xi mesh's error " +
-                              FormatScientific((graded_strip - strip.value) / strip.value, 1) +
-                              " on the strip: along eta " + eta.method + ", " + FormatScientific(speed.eta_error, 1) +
-                              "; along xi " + FormatScientific(speed.xi_error, 1) + " (against degree " +
-                              std::to_string(kCrossCheckDegree) + ", " + other.Describe() + ", corrected alike)");
-  return speed;
+  correction.relative_error = 2.0 * std::abs(corrected - cross_check) / corrected + strip.error.relative_error;
+  correction.method = "less the xi mesh's error " + FormatScientific(correction.correction / strip.value, 1) +
+                      " on the strip; along xi " + FormatScientific(correction.relative_error, 1) +
+                      " (against degree " + std::to_string(kCrossCheckDegree) + ", " + other.Describe() +
+                      ", corrected alike)";
+  // The plate's Ritz space holds the eta-uniform functions, on which its
+  // energies are the strip's (docs/model.md 3): the strip's speed bounds it.
+  correction.uncertified_note =
+      "; the graded runs along eta (ritz.ny <= 42, the most that stay definite) do not resolve the free edges' part "
+      "of the root layer; the plate's gamma2 is below the strip's " +
+      FormatForReport(strip.value, 10);
+  return correction;
 }
 
-void ResolvePlateRootLayer(const SceneSetup& setup, const InterruptPoll& interrupt_requested, EstimatedModes* result) {
-  if (!HasPlateRootLayer(setup)) return;
-  if (result->status != EstimatedModes::Status::kReached && result->status != EstimatedModes::Status::kNotReached) {
-    return;
+}  // namespace
+
+CriticalLoadCorrector PlateRootLayerCorrection(const SceneSetup& setup) {
+  return [setup](const RitzSettings& finest, double value, const InterruptPoll& interrupt_requested) {
+    return CorrectByTheStrip(setup, finest, value, interrupt_requested);
+  };
+}
+
+PlateRootLayerSpeed ComputePlateRootLayerSpeed(const SceneSetup& setup, const InterruptPoll& interrupt_requested) {
+  PlateRootLayerSpeed speed;
+  const std::vector<RefinementFamily> families = RefinementFamilies(setup);
+  const auto family = std::find_if(families.begin(), families.end(),
+                                   [](const RefinementFamily& each) { return each.first_critical_load_only; });
+  if (family == families.end()) {
+    speed.message = "not a rotating plate on a small internal hub";
+    return speed;
   }
-  const auto start = std::chrono::steady_clock::now();
-  const PlateRootLayerSpeed speed = ComputePlateRootLayerSpeed(setup, interrupt_requested);
-  if (speed.interrupted) {
-    *result = EstimatedModes();
-    result->status = EstimatedModes::Status::kInterrupted;
-    result->message = kInterruptedMessage;
-    return;
-  }
-  const std::string reason =
-      "the refinement families' runs (ritz.nx <= 40) do not resolve the root boundary layer of width ~|r|" +
-      (speed.found ? std::string("") : "; the graded root-layer runs found none either (" + speed.message + ")");
-  std::vector<EstimatedValue> loads;
-  bool replaced = false;
-  for (const EstimatedValue& value : result->critical_loads) {
-    if (speed.found && !replaced && IsFirstSymmetric(value)) {
-      replaced = true;
-      continue;
-    }
-    EstimatedValue unresolved = value;
-    unresolved.error = NotCertified(value.value, reason);
-    loads.push_back(unresolved);
-  }
-  if (speed.found) {
-    EstimatedValue first;
-    first.value = speed.value;
-    first.symmetry = ModeSymmetry::kSymmetric;
-    first.index_in_parity = 1;
-    first.error = speed.error;
-    loads.push_back(first);
-  }
-  std::stable_sort(loads.begin(), loads.end(),
-                   [](const EstimatedValue& a, const EstimatedValue& b) { return a.value < b.value; });
-  if (static_cast<int>(loads.size()) > setup.mode_count) loads.resize(setup.mode_count);
-  result->critical_loads = loads;
-  result->modes.critical_loads.clear();
-  for (const EstimatedValue& value : loads) {
-    result->modes.critical_loads.push_back({value.value, value.symmetry, Eigen::VectorXd()});
-  }
-  if (speed.found) result->family += "; the first critical speed from graded root-layer runs";
-  result->status = speed.found && result->WorstError() <= result->tolerance ? EstimatedModes::Status::kReached
-                                                                            : EstimatedModes::Status::kNotReached;
-  if (!speed.found) result->message = reason;
-  result->solves += speed.solves;
-  result->seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // All its runs: no tolerance stops them early.
+  const FamilyCriticalLoad load =
+      EstimateFamilyCriticalLoad(setup, *family, ParitySubspace::kSymmetric, 0.0, interrupt_requested);
+  speed.found = load.found;
+  speed.interrupted = load.interrupted;
+  speed.message = load.message;
+  speed.ritz = load.ritz;
+  speed.uncorrected = load.uncorrected;
+  speed.value = load.value.value;
+  speed.error = load.value.error;
+  speed.solves = load.solves;
+  return speed;
 }
 
 }  // namespace platebif

@@ -54,12 +54,23 @@ bool HasPlateRootLayer(const SceneSetup& setup);
 // The graded runs of one spline degree: symmetric subspace,
 // nx = degree - 1 + L with 0.6^L <= |r| / 50 (L root layers, at most 26),
 // at least 20,
-// ny = 30, 34, 38, 42.
-std::vector<RitzSettings> PlateRootLayerRuns(double hub_radius_ratio, int degree);
+// ny = 30, 34, 38, 42. The reported runs are of kPlateRootLayerDegree; the
+// refinement family of these (RefinementFamilies, "graded root-layer")
+// estimates along eta and corrects by PlateRootLayerCorrection.
+inline constexpr int kPlateRootLayerDegree = 10;
+std::vector<RitzSettings> PlateRootLayerRuns(double hub_radius_ratio, int degree = kPlateRootLayerDegree);
+
+// The correction of a graded run's first critical speed: less its xi mesh's
+// error on the strip (the graded strip of the same xi mesh against the strip
+// converged by its root-layer series), with the error it leaves: twice the
+// change of the corrected value to degree 8, plus the strip's own estimate.
+CriticalLoadCorrector PlateRootLayerCorrection(const SceneSetup& setup);
 
 // The plate's first critical speed at a small internal hub, with its estimate
-// (relative). found = false when a run has no critical speed or fails
-// (message says which); interrupted when interrupt_requested said stop.
+// (relative): the "graded root-layer" family of RefinementFamilies, all its
+// runs (EstimateFamilyCriticalLoad). found = false when a run has no critical
+// speed or fails (message says which); interrupted when interrupt_requested
+// said stop.
 struct PlateRootLayerSpeed {
   bool found = false;
   bool interrupted = false;
@@ -68,8 +79,6 @@ struct PlateRootLayerSpeed {
   double uncorrected = 0.0;  // gamma_c^2 of the finest run
   double value = 0.0;        // less the xi mesh's error on the strip
   RefinementError error;     // its estimate (value, relative error, method)
-  double eta_error = 0.0;    // the eta refinement's part
-  double xi_error = 0.0;     // the part from the degree 8 cross-check (and the strip's estimate)
   int solves = 0;
 };
 PlateRootLayerSpeed ComputePlateRootLayerSpeed(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {});
@@ -82,14 +91,6 @@ PlateRootLayerSpeed ComputePlateRootLayerSpeed(const SceneSetup& setup, const In
 // bound r^4 / 2 is that, relative.
 double StripSmallHubExpansion(double hub_radius_ratio);
 double StripSmallHubExpansionError(double hub_radius_ratio);
-
-// For a scene with HasPlateRootLayer and a result of the refinement families
-// (EstimateModesToTolerance): replaces its first symmetric critical load by
-// ComputePlateRootLayerSpeed's, marks its other critical loads not certified
-// (their runs do not resolve the layer) and sets the status against the
-// result's tolerance. Other scenes and failed or interrupted results are left
-// as they are.
-void ResolvePlateRootLayer(const SceneSetup& setup, const InterruptPoll& interrupt_requested, EstimatedModes* result);
 
 }  // namespace platebif
 
