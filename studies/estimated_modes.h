@@ -17,6 +17,7 @@ namespace platebif {
 // The runs an estimate takes: the reported one and the three before it in
 // its family (EstimateRefinementError).
 inline constexpr int kRunsPerEstimate = 4;
+
 // What a family adds to the first critical load of its finest run
 // (RefinementFamily::correction): the amount taken off the run's value and
 // the relative error the correction itself leaves, added to the
