@@ -34,7 +34,17 @@ void FamilyDerivatives(Complex m, double theta, Complex terms[4][4]) {
   SincTerms(n, theta, terms[3]);
 }
 
-Complex Determinant(Complex m, double nu) { return WilliamsConditionMatrix(m, nu).determinant(); }
+Complex Determinant(Complex m, double nu, WedgeEdges edges) {
+  return WilliamsConditionMatrix(m, nu, edges).determinant();
+}
+
+// Kirchhoff's free edge (M_theta = 0, V_theta = 0) at theta for the family's
+// function `terms` (derivatives 0..3): the rows of the condition matrix.
+void FreeEdgeRows(Complex m, double nu, const Complex terms[4], Complex* moment, Complex* shear) {
+  const Complex shear_factor = m * m + (1.0 - nu) * (m - 1.0) * (m - 2.0);
+  *moment = terms[2] + m * terms[0] + nu * m * (m - 1.0) * terms[0];
+  *shear = terms[3] + shear_factor * terms[1];
+}
 
 // A root of the characteristic determinant is a polynomial solution when m is
 // an integer with real eigenfunction: every F of the family is then a
@@ -45,22 +55,24 @@ bool IsPolynomialExponent(Complex m) {
 
 }  // namespace
 
-Eigen::Matrix4cd WilliamsConditionMatrix(std::complex<double> m, double nu) {
+Eigen::Matrix4cd WilliamsConditionMatrix(std::complex<double> m, double nu, WedgeEdges edges) {
   Complex at_zero[4][4], at_edge[4][4];
   FamilyDerivatives(m, 0.0, at_zero);
   FamilyDerivatives(m, 0.5 * kPi, at_edge);
-  const Complex shear_factor = m * m + (1.0 - nu) * (m - 1.0) * (m - 2.0);
   Eigen::Matrix4cd matrix;
   for (int k = 0; k < 4; ++k) {
-    matrix(0, k) = at_zero[k][0];
-    matrix(1, k) = at_zero[k][1];
-    matrix(2, k) = at_edge[k][2] + m * at_edge[k][0] + nu * m * (m - 1.0) * at_edge[k][0];
-    matrix(3, k) = at_edge[k][3] + shear_factor * at_edge[k][1];
+    if (edges == WedgeEdges::kClampedFree) {
+      matrix(0, k) = at_zero[k][0];
+      matrix(1, k) = at_zero[k][1];
+    } else {
+      FreeEdgeRows(m, nu, at_zero[k], &matrix(0, k), &matrix(1, k));
+    }
+    FreeEdgeRows(m, nu, at_edge[k], &matrix(2, k), &matrix(3, k));
   }
   return matrix;
 }
 
-std::vector<WilliamsExponent> WilliamsExponents(double nu, double max_real_part) {
+std::vector<WilliamsExponent> WilliamsExponents(double nu, double max_real_part, WedgeEdges edges) {
   if (!(nu > -1.0 && nu < 0.5)) {
     throw std::invalid_argument("WilliamsExponents: nu = " + std::to_string(nu) + ". Violated: -1 < nu < 0.5");
   }
@@ -74,10 +86,10 @@ std::vector<WilliamsExponent> WilliamsExponents(double nu, double max_real_part)
   for (double re = 1.25; re <= max_real_part + 0.5; re += 0.5) {
     for (const double im : {0.0, 0.5, 1.0, 1.5, 2.0, 2.5}) {
       Complex previous(re, im), m(re + 0.1, im);
-      Complex f_previous = Determinant(previous, nu);
+      Complex f_previous = Determinant(previous, nu, edges);
       bool converged = false;
       for (int iteration = 0; iteration < 50; ++iteration) {
-        const Complex f = Determinant(m, nu);
+        const Complex f = Determinant(m, nu, edges);
         if (f == f_previous) break;
         const Complex step = f * (m - previous) / (f - f_previous);
         previous = m;
@@ -103,7 +115,7 @@ std::vector<WilliamsExponent> WilliamsExponents(double nu, double max_real_part)
   for (const Complex m : roots) {
     WilliamsExponent exponent;
     exponent.m = m;
-    const Eigen::JacobiSVD<Eigen::Matrix4cd> svd(WilliamsConditionMatrix(m, nu), Eigen::ComputeFullV);
+    const Eigen::JacobiSVD<Eigen::Matrix4cd> svd(WilliamsConditionMatrix(m, nu, edges), Eigen::ComputeFullV);
     exponent.coefficients = svd.matrixV().col(3).normalized();
     exponents.push_back(exponent);
   }

@@ -26,13 +26,28 @@ namespace platebif {
 // bending solution near the corner is a sum of such terms, so the one of
 // least Re m limits how fast a polynomial basis converges. For nu = 0.3 it is
 // m = 2.07 + 0.44 i (s = m - 1 = 1.07 + 0.44 i, docs/graded_basis.md).
+// Which conditions hold on the wedge's two edges theta = 0 and theta = pi/2.
+//  kClampedFree: the root corners xi = 0, eta = 0/1 (above).
+//  kFreeFree: the tip corners xi = 1, eta = 0/1, free on both edges
+//    (M_theta = V_theta = 0 at theta = 0 and at pi/2, the same operators as
+//    above). The roots are those of Williams' free-free equation at the
+//    right angle, (3 + nu) sin((m - 1) pi/2) = +-(1 - nu)(m - 1), and m = 2,
+//    the twist X Y, whose corner force 2 (1 - nu) w_XY does not vanish (it is a
+//    polynomial and left out with the others). For nu = 0.3 the leading one is
+//    real, m = 2.7569 (then 3.3289, 4.4728, 5.9152 + 0.2043 i): C^2 but
+//    not C^3 at the tip, so a polynomial basis converges to it algebraically
+//    (eigenvalues ~ N^(-4 (m - 1)) ~ N^-7).
+enum class WedgeEdges { kClampedFree, kFreeFree };
+
 struct WilliamsExponent {
   std::complex<double> m;         // exponent of rho, Re m > 1, Im m >= 0
   Eigen::Vector4cd coefficients;  // a_0..a_3 of F, normalized to unit length
 };
 
-// The condition matrix of the wedge at exponent m (rows: F(0), F'(0), M, V).
-Eigen::Matrix4cd WilliamsConditionMatrix(std::complex<double> m, double nu);
+// The condition matrix of the wedge at exponent m (rows: F(0), F'(0), M, V at
+// pi/2 for kClampedFree; M, V at 0, then M, V at pi/2 for kFreeFree).
+Eigen::Matrix4cd WilliamsConditionMatrix(std::complex<double> m, double nu,
+                                         WedgeEdges edges = WedgeEdges::kClampedFree);
 
 // The exponents with 1 < Re m <= max_real_part, one of each complex
 // conjugate pair (Im m >= 0), ascending in Re m, found by secant iterations
@@ -41,12 +56,13 @@ Eigen::Matrix4cd WilliamsConditionMatrix(std::complex<double> m, double nu);
 // of 1e-12. Integer real roots are left out: their solutions are homogeneous
 // polynomials, already in any polynomial basis. Throws std::invalid_argument
 // unless -1 < nu < 1/2 and 1 < max_real_part <= 12.
-std::vector<WilliamsExponent> WilliamsExponents(double nu, double max_real_part);
+std::vector<WilliamsExponent> WilliamsExponents(double nu, double max_real_part,
+                                                WedgeEdges edges = WedgeEdges::kClampedFree);
 
 // One singular solution u(X, Y) = rho^m F(theta) in the wedge's own
-// Cartesian frame: X along the clamped edge, Y along the free edge (into the
-// plate), rho = |(X, Y)|, theta = atan2(Y, X) in [0, pi/2]. Complex valued;
-// its real and imaginary parts are both real solutions.
+// Cartesian frame: X along the edge theta = 0 (the clamped one of
+// kClampedFree), Y along the edge theta = pi/2 (into the plate), rho = |(X, Y)|, theta = atan2(Y, X) in [0, pi/2].
+// Complex valued; its real and imaginary parts are both real solutions.
 class WilliamsSolution {
  public:
   explicit WilliamsSolution(const WilliamsExponent& exponent);
