@@ -273,20 +273,30 @@ double RunWork(const RefinementFamily& family, size_t step, const SceneSetup& se
   return work;
 }
 
-// docs/accuracy.md: the Williams exponents m of the clamped-free corner
+// docs/accuracy.md: the Williams exponents m of the plate's corners
 // (problems/williams_corner.h); a basis that lacks rho^m converges in
 // eigenvalues like nx^-4 (Re m - 1). The enriched basis holds every
-// exponent with Re m below its cut-off, so the next one sets its rate.
+// clamped-free exponent with Re m below its cut-off, so the next one of the
+// root corners, or the free-free tip corners' leading one (no basis
+// enriches those; nu = 0.3: m = 2.757, rate 7.0, below the root corners'
+// next 9.9), sets its rate, whichever is slower.
 double SingularRate(const SceneSetup& setup, bool enriched) {
+  const double nu = setup.scene.model.poisson_ratio;
   const double cutoff =
       enriched ? EnrichedCornerOptions(MakeRitzSettings(RitzBasisKind::kEnriched, 6, 6, ParitySubspace::kAll),
                                        setup.scene.model)
                      .max_real_part
                : 1.0;
-  for (const WilliamsExponent& exponent : WilliamsExponents(setup.scene.model.poisson_ratio, 12.0)) {
-    if (exponent.m.real() > cutoff + 1e-12) return 4.0 * (exponent.m.real() - 1.0);
+  double rate = std::numeric_limits<double>::infinity();
+  for (const WilliamsExponent& exponent : WilliamsExponents(nu, 12.0)) {
+    if (exponent.m.real() > cutoff + 1e-12) {
+      rate = 4.0 * (exponent.m.real() - 1.0);
+      break;
+    }
   }
-  return std::numeric_limits<double>::infinity();
+  const std::vector<WilliamsExponent> tip = WilliamsExponents(nu, 12.0, WedgeEdges::kFreeFree);
+  if (!tip.empty()) rate = std::min(rate, 4.0 * (tip.front().m.real() - 1.0));
+  return rate;
 }
 
 RefinementFamily PlateFamily(const std::string& name, RitzBasisKind basis,
