@@ -193,16 +193,24 @@ TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModel
   return TensorProductBasis(x_family, y_family, settings.symmetry, enrichment);
 }
 
-BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading) {
+BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading, int tip_layers,
+                                                int uniform_spans) {
   BSplineFamily::Options options;
   options.degree = degree;
-  const int layers = size - degree + 1;
-  if (layers < 0) {
-    throw std::invalid_argument("GradedClampedFreeOptions: size = " + std::to_string(size) +
-                                ". Violated: size >= degree - 1 = " + std::to_string(degree - 1));
+  const int layers = size - degree + 1 - tip_layers - (uniform_spans - 1);
+  if (tip_layers < 0 || uniform_spans < 1 || layers < 0) {
+    throw std::invalid_argument(
+        "GradedClampedFreeOptions: size = " + std::to_string(size) + ", tip_layers = " + std::to_string(tip_layers) +
+        ", uniform_spans = " + std::to_string(uniform_spans) +
+        ". Violated: tip_layers >= 0, uniform_spans >= 1, size >= degree - 2 + " +
+        "tip_layers + uniform_spans = " + std::to_string(degree - 2 + tip_layers + uniform_spans));
   }
-  options.breakpoints = GeometricBreakpoints(1, layers, grading, GradedEnds::kLeft);
+  options.breakpoints = GeometricBreakpoints(uniform_spans, layers, grading, GradedEnds::kLeft);
   options.left_clamp_order = 2;  // W = W_xi = 0 on the clamped edge
+  // The free tip xi = 1 is refined by truncated powers (core/ritz/bspline_family.h),
+  // inside the last span [x_(S-1), 1].
+  const double last_span = 1.0 - options.breakpoints[options.breakpoints.size() - 2];
+  options.right_refinement = GeometricLayers(last_span, tip_layers, grading, GradedEnds::kRight);
   options.representation = BSplineFamily::Options::Representation::kModal;
   options.name = "graded-clamped-free";
   return options;

@@ -115,8 +115,15 @@ TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModel
 TensorProductBasis MakePlateBasis(const RitzSettings& settings);
 
 // The graded basis's 1D families (see RitzSettings), for tests and benchmarks.
-// Throw std::invalid_argument below the minimum sizes.
-BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading);
+// Throw std::invalid_argument below the minimum sizes. tip_layers > 0 also
+// grades xi towards the free tip (the free-free tip corners' singularity,
+// problems/williams_corner.h kFreeFree): that many of the `size` functions are
+// truncated powers at the knots 1 - h grading^k, k = tip_layers..1, h the
+// last span's length; uniform_spans > 1 splits [0, 1] into that many equal
+// spans before the root layers go into the first (each span adds a function);
+// the ritz settings use neither.
+BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading, int tip_layers = 0,
+                                                int uniform_spans = 1);
 BSplineFamily::Options GradedFreeFreeOptions(int size, int degree, double grading);
 // The enriched basis's corner functions for a plate (nu, c from `plate`).
 CornerEnrichment::Options EnrichedCornerOptions(const RitzSettings& settings, const PlateModelParameters& plate);

@@ -46,6 +46,7 @@ platebif_add_tests(platebif_problems_tests LAYER platebif_problems PRECOMPILED t
   problems/scene_test.cc
   problems/shape_field_test.cc
   problems/sum_factorized_quartic_test.cc
+  problems/tip_graded_reference_test.cc
   problems/trivial_state_modes_test.cc
   problems/user_points_test.cc
   problems/williams_corner_test.cc
@@ -63,6 +64,7 @@ platebif_add_tests(platebif_studies_tests LAYER platebif_studies PRECOMPILED tes
   studies/diagram_state_errors_test.cc
   studies/discretization_choice_test.cc
   studies/estimated_modes_test.cc
+  studies/tip_graded_agreement_test.cc
   studies/interrupt_polling_test.cc
   studies/option_table_test.cc
   studies/pitchfork_locus_test.cc

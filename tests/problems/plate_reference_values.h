@@ -46,6 +46,35 @@ inline constexpr double kVarpiUpperBound[5] = {3.471002336969454, 8.506190420112
                                                27.198683222387920, 30.954201277330469};
 inline constexpr double kVarpiGradedError[5] = {3e-9, 1.6e-7, 3e-9, 1.7e-7, 4e-7};
 
+// The tip-graded spline family (tests/problems/tip_graded_reference_test.cc,
+// DISABLED_Generator prints these): graded splines p = 10, sigma = 0.6, xi with
+// 3 uniform spans, 11 root layers and 10 tip layers (truncated powers at the
+// free tip, GradedClampedFreeOptions), eta with layers at both free edges,
+// 32 x 44 per parity subspace (n = 704), so graded towards all four corners.
+// Every value is an upper bound. 30 x 40 (8 tip layers, the same 11 root layers) gives
+// the same to 2e-13 relative: the tip is converged; the root layers are not
+// (p = 12 at the same mesh is worse, 3e-9 to 1e-9): the symmetric
+// p_c is 1.25e-9 above the 5-family reference kSymmetricCriticalLoad, and the
+// antisymmetric one 7.4e-10 above the enriched 36 x 36 value. Larger meshes
+// lose the frequency solve's definiteness in double precision (36 x 48).
+// Four tip layers (p 8, sigma 0.6: 20 x 32 without, 24 x 32 with) lower
+// varpi_2, varpi_4, varpi_5 by 7.9e-8, 8.3e-8, 1.9e-7 and the antisymmetric
+// p_c by 9.0e-8 (the symmetric p_c, varpi_1, varpi_3 by 1.6e-9, 7.4e-10,
+// 1.1e-9): what the tip corners' singularity (m = 2.757,
+// problems/williams_corner.h kFreeFree) cost the graded family above.
+inline constexpr double kTipGradedSymmetricCriticalLoad = 7.62158562863339;
+inline constexpr double kTipGradedAntisymmetricCriticalLoad = 45.4802342388431;
+inline constexpr double kTipGradedVarpi[5] = {3.47100233481627, 8.50618974368168, 21.2838952773677, 27.1986809732699,
+                                              30.9541952573563};
+// Relative, one-sided (the values lie above the exact ones): the measured
+// 1.25e-9 of the symmetric p_c, rounded up.
+inline constexpr double kTipGradedUncertainty = 2e-9;
+// The enriched N x N checked against them (tests/studies/tip_graded_agreement_test.cc):
+// coarse enough that the tip-loaded values' errors (antisymmetric p_c, varpi_2,
+// varpi_4, varpi_5: 7e-8 .. 2e-7 at 12 x 12, 7e-9 .. 3e-8 at 16 x 16) stand
+// well above the reference's.
+inline constexpr int kTipGradedCheckedSizes[2] = {12, 16};
+
 // Greenhill's load (9/4) j^2, j the first zero of J_{-1/3} (docs/model.md 7):
 // the strip's first critical load, and the plate's for nu = 0 at every c
 // (docs/model.md 7: an eta-independent W then satisfies the free-edge
