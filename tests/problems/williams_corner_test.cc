@@ -13,6 +13,33 @@ namespace {
 
 using Complex = std::complex<double>;
 
+// Kirchhoff's free-edge conditions on the edge X = 0 at (0, y): M ~ w_XX + nu w_YY = 0
+// and V ~ w_XXX + (2 - nu) w_XYY = 0, the third derivatives from one-sided
+// second-order differences into the wedge (X >= 0).
+void ExpectFreeOnTheEdgeXZero(const WilliamsSolution& solution, Complex m, double nu, double y, double scale) {
+  const double h = 1e-4;
+  Complex at[6], at_h[6], at_2h[6];
+  solution.Evaluate(0.0, y, at);
+  solution.Evaluate(h, y, at_h);
+  solution.Evaluate(2 * h, y, at_2h);
+  EXPECT_LT(std::abs(at[3] + nu * at[5]), 1e-12 * scale) << "M on X = 0, m = " << m;
+  const Complex w_xxx = (-3.0 * at[3] + 4.0 * at_h[3] - at_2h[3]) / (2 * h);
+  const Complex w_xyy = (-3.0 * at[5] + 4.0 * at_h[5] - at_2h[5]) / (2 * h);
+  EXPECT_LT(std::abs(w_xxx + (2.0 - nu) * w_xyy), 1e-6 * scale) << "V on X = 0, m = " << m;
+}
+
+// The Laplacian of the Laplacian at (x, y): five-point stencil on w_XX + w_YY.
+Complex Bilaplacian(const WilliamsSolution& solution, double x, double y, double h) {
+  const auto laplacian = [&](double px, double py) {
+    Complex d[6];
+    solution.Evaluate(px, py, d);
+    return d[3] + d[5];
+  };
+  return (laplacian(x + h, y) + laplacian(x - h, y) + laplacian(x, y + h) + laplacian(x, y - h) -
+          4.0 * laplacian(x, y)) /
+         (h * h);
+}
+
 TEST(WilliamsCorner, LeadingExponentOfTheClampedFreeCornerAtNuPointThree) {
   // Williams (1952): w ~ rho^(s + 1) F(theta) with
   // s ~ 1.07 + 0.44 i for nu = 0.3 (two digits given, hence 0.005).
@@ -50,28 +77,10 @@ TEST(WilliamsCorner, SolutionsSatisfyTheWedgeProblem) {
         EXPECT_LT(std::abs(at[2]), 1e-13 * scale) << "w_Y on the clamped edge, m = " << exponent.m;
       }
       const double h = 1e-4;
-      for (const double y : {0.3, 0.8}) {
-        solution.Evaluate(0.0, y, at);
-        EXPECT_LT(std::abs(at[3] + nu * at[5]), 1e-12 * scale) << "M on the free edge, m = " << exponent.m;
-        // Third derivatives from one-sided differences into the plate (X >= 0), second order.
-        Complex at_h[6], at_2h[6];
-        solution.Evaluate(h, y, at_h);
-        solution.Evaluate(2 * h, y, at_2h);
-        const Complex w_xxx = (-3.0 * at[3] + 4.0 * at_h[3] - at_2h[3]) / (2 * h);
-        const Complex w_xyy = (-3.0 * at[5] + 4.0 * at_h[5] - at_2h[5]) / (2 * h);
-        EXPECT_LT(std::abs(w_xxx + (2.0 - nu) * w_xyy), 1e-6 * scale) << "V on the free edge, m = " << exponent.m;
-      }
-      // Inside: the Laplacian of the Laplacian (five-point stencil on w_XX + w_YY).
+      for (const double y : {0.3, 0.8}) ExpectFreeOnTheEdgeXZero(solution, exponent.m, nu, y, scale);
+      // Inside: biharmonic.
       const double x = 0.5, y = 0.4;
-      const auto laplacian = [&](double px, double py) {
-        Complex d[6];
-        solution.Evaluate(px, py, d);
-        return d[3] + d[5];
-      };
-      const Complex bilaplacian = (laplacian(x + h, y) + laplacian(x - h, y) + laplacian(x, y + h) +
-                                   laplacian(x, y - h) - 4.0 * laplacian(x, y)) /
-                                  (h * h);
-      EXPECT_LT(std::abs(bilaplacian), 1e-5 * scale) << "biharmonic, m = " << exponent.m;
+      EXPECT_LT(std::abs(Bilaplacian(solution, x, y, h)), 1e-5 * scale) << "biharmonic, m = " << exponent.m;
       // First and second derivatives agree with differences of the value and slopes.
       solution.Evaluate(x + h, y, plus);
       solution.Evaluate(x - h, y, minus);
@@ -182,25 +191,9 @@ TEST(WilliamsCorner, FreeFreeSolutionsSatisfyTheWedgeProblem) {
         const Complex w_yyy = (-3.0 * at[5] + 4.0 * at_h[5] - at_2h[5]) / (2 * h);
         const Complex w_xxy = (-3.0 * at[3] + 4.0 * at_h[3] - at_2h[3]) / (2 * h);
         EXPECT_LT(std::abs(w_yyy + (2.0 - nu) * w_xxy), 1e-6 * scale) << "V on Y = 0, m = " << exponent.m;
-        // Edge X = 0: M ~ w_XX + nu w_YY, V ~ w_XXX + (2 - nu) w_XYY.
-        solution.Evaluate(0.0, t, at);
-        solution.Evaluate(h, t, at_h);
-        solution.Evaluate(2 * h, t, at_2h);
-        EXPECT_LT(std::abs(at[3] + nu * at[5]), 1e-12 * scale) << "M on X = 0, m = " << exponent.m;
-        const Complex w_xxx = (-3.0 * at[3] + 4.0 * at_h[3] - at_2h[3]) / (2 * h);
-        const Complex w_xyy = (-3.0 * at[5] + 4.0 * at_h[5] - at_2h[5]) / (2 * h);
-        EXPECT_LT(std::abs(w_xxx + (2.0 - nu) * w_xyy), 1e-6 * scale) << "V on X = 0, m = " << exponent.m;
+        ExpectFreeOnTheEdgeXZero(solution, exponent.m, nu, t, scale);
       }
-      const double x = 0.5, y = 0.4;
-      const auto laplacian = [&](double px, double py) {
-        Complex d[6];
-        solution.Evaluate(px, py, d);
-        return d[3] + d[5];
-      };
-      const Complex bilaplacian = (laplacian(x + h, y) + laplacian(x - h, y) + laplacian(x, y + h) +
-                                   laplacian(x, y - h) - 4.0 * laplacian(x, y)) /
-                                  (h * h);
-      EXPECT_LT(std::abs(bilaplacian), 1e-5 * scale) << "biharmonic, m = " << exponent.m;
+      EXPECT_LT(std::abs(Bilaplacian(solution, 0.5, 0.4, h)), 1e-5 * scale) << "biharmonic, m = " << exponent.m;
     }
   }
 }

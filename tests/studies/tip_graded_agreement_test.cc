@@ -73,8 +73,8 @@ TEST(TipGradedAgreement, EnrichedFrequenciesAtRestWithinTwiceTheirEstimates) {
     const EstimatedModes estimate = EnrichedEstimate(SceneKind::kRest, size, 5);
     ASSERT_EQ(estimate.status, EstimatedModes::Status::kExplicit) << estimate.message;
     for (int k = 0; k < 5; ++k) {
-      const std::string what = "varpi_" + std::to_string(k + 1) + "^2 at " + std::to_string(size) + " x " +
-                               std::to_string(size);
+      const std::string what =
+          "varpi_" + std::to_string(k + 1) + "^2 at " + std::to_string(size) + " x " + std::to_string(size);
       const EstimatedValue* value = Find(estimate.frequencies, symmetry[k], index[k]);
       ASSERT_NE(value, nullptr) << what;
       // The estimate is of varpi^2: compare squares (twice varpi's relative uncertainty).
