@@ -3,7 +3,7 @@
 mmap threshold, the blocks whose pages a process without the CLI's heap setting faults in anew), summed by
 the call stack that asked for it.
 
-    python3 bench/large_allocations.py build/platebif modes --scene scenes/square_plate_rest.ini [--frames 3]
+    python3 bench/large_allocations.py [--frames 3] build/platebif [--frames 3] modes --scene scenes/square_plate_rest.ini
 
 A malloc wrapper (compiled here with cc, loaded by LD_PRELOAD) records each large block's size and the
 return addresses of its callers; addr2line names them. Prints the total and the 15 largest call sites
@@ -15,6 +15,7 @@ import collections
 import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 
 WRAPPER = r"""
@@ -70,12 +71,25 @@ __attribute__((destructor)) static void Dump(void) {
 """
 
 
+def frames_options_first(words):
+    """words with every --frames option that stands before the command (before or after the executable) moved
+    to the front, so argparse's remainder holds the command alone: `build/platebif --frames 5 modes ...` ran
+    `platebif --frames 5 modes ...`, which fails, and summed nothing."""
+    options, others = [], []
+    k = 0
+    while k < len(words) and (words[k].startswith("--frames") or len(others) < 1):
+        width = 2 if words[k] == "--frames" else 1
+        (options if words[k].startswith("--frames") else others).extend(words[k:k + width])
+        k += width
+    return options + others + words[k:]
+
+
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("platebif")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
     parser.add_argument("--frames", type=int, default=3, help="callers named per site")
+    parser.add_argument("platebif")
     parser.add_argument("arguments", nargs=argparse.REMAINDER)
-    arguments = parser.parse_args()
+    arguments = parser.parse_args(frames_options_first(sys.argv[1:]))
     with tempfile.TemporaryDirectory() as scratch_name:
         scratch = pathlib.Path(scratch_name)
         (scratch / "wrapper.c").write_text(WRAPPER)
@@ -84,7 +98,11 @@ def main():
                        check=True)
         table = scratch / "sites.txt"
         environment = {**os.environ, "LD_PRELOAD": str(wrapper), "LARGE_ALLOCATIONS_OUT": str(table)}
-        subprocess.run([arguments.platebif, *arguments.arguments], env=environment, capture_output=True, check=False)
+        completed = subprocess.run([arguments.platebif, *arguments.arguments], env=environment, capture_output=True,
+                                   text=True, check=False)
+        if completed.returncode != 0:
+            sys.exit(f"large_allocations.py: {arguments.platebif} {' '.join(arguments.arguments)} exited with "
+                     f"{completed.returncode}:\n{completed.stderr}")
         rows = [line.split() for line in table.read_text().splitlines()]
     addresses = sorted({a for row in rows for a in row[2:] if a != "-"})
     lines = subprocess.run(["addr2line", "-f", "-C", "-e", arguments.platebif, *addresses], capture_output=True,
