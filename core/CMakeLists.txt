@@ -9,6 +9,7 @@ platebif_add_layer(platebif_core PRECOMPILED numerics
     linalg/matrix_arena.cc
     linalg/symmetric_inertia.cc
     linalg/symmetric_rank_update.cc
+    linalg/triangular_solve_buffers.cc
     linalg/tridiagonal_eigenvalues.cc
     newton/kinsol_newton.cc
     ritz/bspline_family.cc
@@ -25,6 +26,7 @@ platebif_add_layer(platebif_core PRECOMPILED numerics
     linalg/matrix_arena.h
     linalg/symmetric_inertia.h
     linalg/symmetric_rank_update.h
+    linalg/triangular_solve_buffers.h
     linalg/tridiagonal_eigenvalues.h
     newton/kinsol_newton.h
     newton/nonlinear_system.h

@@ -321,16 +321,29 @@ double BunchKaufman::SmallestPivotMagnitude() const {
 }
 
 void BunchKaufman::SolveInPlace(Eigen::Ref<Eigen::MatrixXd> x) const {
+  TriangularSolveBuffers buffers;  // this call's: what Eigen's own solveInPlace would allocate
+  SolveInPlace(x, &buffers);
+}
+
+void BunchKaufman::SolveInPlace(Eigen::Ref<Eigen::MatrixXd> x, TriangularSolveBuffers* buffers) const {
   if (!solves_allowed_) {
     throw std::logic_error("BunchKaufman::SolveInPlace: factored with Use::kInertiaOnly");
   }
   const Eigen::MatrixXd& s = factor_;
+  const Eigen::Index n = s.rows();
+  if (n == 0 || x.cols() == 0) return;
   // x <- P x.
   for (const auto& [p, q] : swaps_) {
     if (p != q) x.row(p).swap(x.row(q));
   }
-  // The unit-lower view reads only below the diagonal, where factor_ holds L.
-  s.triangularView<Eigen::UnitLower>().solveInPlace(x);
+  // L^{-1} x: what s.triangularView<Eigen::UnitLower>().solveInPlace(x) runs
+  // (the unit-lower view reads only below the diagonal, where factor_ holds
+  // L), by its kernel with the kept buffers.
+  Eigen::internal::triangular_solve_matrix<double, Eigen::Index, Eigen::OnTheLeft, Eigen::UnitLower, false,
+                                           Eigen::ColMajor, Eigen::ColMajor, 1>::run(n, x.cols(), s.data(),
+                                                                                     s.outerStride(), x.data(), 1,
+                                                                                     x.outerStride(),
+                                                                                     buffers->For(n, x.cols(), n));
   for (size_t block = 0; block < block_start_.size(); ++block) {
     const int k = block_start_[block];
     if (block_size_[block] == 1) {
@@ -343,7 +356,12 @@ void BunchKaufman::SolveInPlace(Eigen::Ref<Eigen::MatrixXd> x) const {
       x.row(k + 1) = (a * second - b * first) / det;
     }
   }
-  s.triangularView<Eigen::UnitLower>().transpose().solveInPlace(x);
+  // L^{-T} x: the transposed view, the same storage read row-major as a unit upper triangle.
+  Eigen::internal::triangular_solve_matrix<double, Eigen::Index, Eigen::OnTheLeft, Eigen::UnitUpper, false,
+                                           Eigen::RowMajor, Eigen::ColMajor, 1>::run(n, x.cols(), s.data(),
+                                                                                     s.outerStride(), x.data(), 1,
+                                                                                     x.outerStride(),
+                                                                                     buffers->For(n, x.cols(), n));
   // x <- P^T x.
   for (size_t step = swaps_.size(); step-- > 0;) {
     const auto& [p, q] = swaps_[step];

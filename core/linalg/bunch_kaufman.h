@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/linalg/triangular_solve_buffers.h"
+
 namespace platebif {
 
 // Bunch-Kaufman factorization P A P^T = L D L^T of a symmetric, possibly
@@ -86,6 +88,11 @@ class BunchKaufman {
   // Overwrites the columns of rhs with A^{-1} rhs. Requires a non-zero
   // smallest pivot and Use::kInertiaAndSolves (throws std::logic_error otherwise).
   void SolveInPlace(Eigen::Ref<Eigen::MatrixXd> rhs) const;
+  // The same with the triangular solves' packing buffers kept in `buffers`
+  // (core/linalg/triangular_solve_buffers.h), for a caller that solves
+  // blocks of one shape again and again (a subspace iteration); not null.
+  // The same numbers.
+  void SolveInPlace(Eigen::Ref<Eigen::MatrixXd> rhs, TriangularSolveBuffers* buffers) const;
 
   int Size() const { return static_cast<int>(factor_.rows()); }
 

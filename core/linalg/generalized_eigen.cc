@@ -14,25 +14,6 @@
 
 namespace platebif {
 
-// The blocking object Eigen's triangular_solver_selector (Eigen/src/Core/
-// SolveTriangular.h) makes for an n x n triangle and an n x n right-hand
-// side, kept with its buffers while n stays: the same kernel with the same
-// blocking sizes, so the same numbers bit for bit.
-struct GeneralizedEigenWorkspace::SolveBuffers {
-  using Blocking = Eigen::internal::gemm_blocking_space<Eigen::ColMajor, double, double, Eigen::Dynamic, Eigen::Dynamic,
-                                                        Eigen::Dynamic, 4>;
-  explicit SolveBuffers(Eigen::Index new_size) : size(new_size), blocking(new_size, new_size, new_size, 1, false) {
-    blocking.allocateAll();
-  }
-  Eigen::Index size;
-  Blocking blocking;
-};
-
-GeneralizedEigenWorkspace::GeneralizedEigenWorkspace() = default;
-GeneralizedEigenWorkspace::~GeneralizedEigenWorkspace() = default;
-GeneralizedEigenWorkspace::GeneralizedEigenWorkspace(GeneralizedEigenWorkspace&&) noexcept = default;
-GeneralizedEigenWorkspace& GeneralizedEigenWorkspace::operator=(GeneralizedEigenWorkspace&&) noexcept = default;
-
 namespace {
 
 // The workspace's n x n blocks (its MatrixArena's slots).
@@ -50,11 +31,10 @@ InPlaceLlt FactorInto(const Eigen::Ref<const Eigen::MatrixXd>& matrix, Slot slot
   return InPlaceLlt(storage);
 }
 
-// The workspace's kept blocking of an n x n triangular solve.
-GeneralizedEigenWorkspace::SolveBuffers::Blocking& SolveBlocking(Eigen::Index n, GeneralizedEigenWorkspace* workspace) {
-  auto& buffers = workspace->solve_buffers;
-  if (!buffers || buffers->size != n) buffers = std::make_unique<GeneralizedEigenWorkspace::SolveBuffers>(n);
-  return buffers->blocking;
+// The workspace's kept blocking of an n x n triangular solve (the blocking
+// Eigen's solveInPlace makes for an n x n triangle and right-hand side).
+TriangularSolveBuffers::Blocking& SolveBlocking(Eigen::Index n, GeneralizedEigenWorkspace* workspace) {
+  return workspace->solve_buffers.For(n, n, n);
 }
 
 // C = L^{-1} C L^{-T} in place, L = cholesky.matrixL() (n x n, C n x n): what

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "core/linalg/matrix_arena.h"
+#include "core/linalg/triangular_solve_buffers.h"
 #include "core/run_status.h"
 
 namespace platebif {
@@ -43,20 +44,14 @@ struct SymmetricEigenResult {
 // One call at a time per workspace; not copyable (it owns Eigen's packing
 // buffers of the reduction's triangular solves).
 struct GeneralizedEigenWorkspace {
-  GeneralizedEigenWorkspace();
-  ~GeneralizedEigenWorkspace();
-  GeneralizedEigenWorkspace(GeneralizedEigenWorkspace&&) noexcept;
-  GeneralizedEigenWorkspace& operator=(GeneralizedEigenWorkspace&&) noexcept;
-
   MatrixArena matrices;  // the n x n blocks, one slot each (generalized_eigen.cc)
   // The caller's own n x n blocks, kept with the solver's (e.g. the pencil's
   // K it forms before the solve); never touched by the solves.
   MatrixArena caller;
   Eigen::VectorXd sub_diagonal, householder;  // the tridiagonalization's, n - 1
-  // Eigen allocates the packing buffers of a triangular solve afresh on every
-  // call, above 128 KiB (n >= about 128) from malloc: kept here while n stays.
-  struct SolveBuffers;
-  std::unique_ptr<SolveBuffers> solve_buffers;
+  // The packing buffers of the reduction's and the back substitution's
+  // triangular solves (n x n), kept while n stays.
+  TriangularSolveBuffers solve_buffers;
 };
 
 // K v = mu M v with K symmetric and M symmetric positive definite.

@@ -34,9 +34,9 @@ Eigen::MatrixXd StartBlock(const Eigen::MatrixXd& start, int n, int b) {
 // block X = W Y (with M X kept beside it). An empty string on success.
 std::string SubspaceIterationStep(const BunchKaufman& factorization, const Eigen::Ref<const Eigen::MatrixXd>& mass,
                                   Eigen::MatrixXd* x, Eigen::MatrixXd* mx, Eigen::MatrixXd* w, Eigen::MatrixXd* mw,
-                                  Eigen::VectorXd* theta) {
+                                  Eigen::VectorXd* theta, TriangularSolveBuffers* solve_buffers) {
   *w = *mx;
-  factorization.SolveInPlace(*w);  // W = K^{-1} M X
+  factorization.SolveInPlace(*w, solve_buffers);  // W = K^{-1} M X
   mw->noalias() = mass.selfadjointView<Eigen::Lower>() * *w;
   Eigen::MatrixXd a = w->transpose() * *mx;  // = W^T K W
   Eigen::MatrixXd bb = w->transpose() * *mw;
@@ -130,7 +130,7 @@ LowestEigenpairs ComputeLowestEigenpairs(const Eigen::Ref<const Eigen::MatrixXd>
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     if (StopRequested(options.interrupt_requested)) return Interrupted(std::move(result));
     result.iterations = iteration;
-    result.message = SubspaceIterationStep(factorization, mass, &x, &mx, &w, &mw, &theta);
+    result.message = SubspaceIterationStep(factorization, mass, &x, &mx, &w, &mw, &theta, &workspace->solve_buffers);
     if (!result.message.empty()) return result;
     if (iteration >= 2) {
       const double size = theta.head(wanted).cwiseAbs().maxCoeff();

@@ -70,10 +70,13 @@ struct LowestEigenpairs {
 // and hands it in: the memory is reused instead of being allocated and, with
 // the C library's default heap settings, page-faulted in anew on every call
 // (bench/RESULTS.md, "Heap settings"). The numbers are the same either way.
+// The subspace iteration's shift-invert solves keep their triangular solves'
+// packing buffers here (core/linalg/triangular_solve_buffers.h).
 struct LowestEigenpairsWorkspace {
   BunchKaufman factorization;
   Eigen::MatrixXd shifted;
   BunchKaufman at_shift;
+  TriangularSolveBuffers solve_buffers;
 };
 
 // `start` may be empty (0 columns) or an n x b basis from the previous call

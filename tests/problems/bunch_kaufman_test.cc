@@ -293,6 +293,33 @@ TEST(BunchKaufmanTest, PlateStiffnessInertiaMatchesEigenvalueSigns) {
   }
 }
 
+// A subspace iteration's solves with kept packing buffers
+// (core/linalg/triangular_solve_buffers.h): blocks of two widths in turn
+// through one TriangularSolveBuffers (each change of shape makes the buffers
+// anew) solve A X = B backward stably, with the bits of a call that makes its
+// own buffers (the same kernel and blocking at every n; n = 300 runs the
+// blocked path of both the factorization and the solves).
+TEST(BunchKaufmanTest, KeptSolveBuffersGiveTheBitsOfFreshOnes) {
+  const int n = 300;
+  const Eigen::MatrixXd a = WithSpectrum(RandomIndefiniteSpectrum(n, 77u), 78u);
+  const double a_norm = EigenvalueSigns(a, 0.0).norm;
+  const BunchKaufman factorization(a);
+  std::mt19937 generator(79u);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  TriangularSolveBuffers buffers;
+  for (const int width : {10, 3, 10, 10, 1}) {
+    Eigen::MatrixXd b(n, width);
+    for (int j = 0; j < width; ++j) {
+      for (int i = 0; i < n; ++i) b(i, j) = uniform(generator);
+    }
+    Eigen::MatrixXd kept = b, fresh = b;
+    factorization.SolveInPlace(kept, &buffers);
+    factorization.SolveInPlace(fresh);
+    EXPECT_LE(BackwardError(a, a_norm, kept, b), kBackwardErrorBound) << width << " columns";
+    EXPECT_EQ((kept - fresh).cwiseAbs().maxCoeff(), 0.0) << width << " columns: kept buffers changed the bits";
+  }
+}
+
 TEST(BunchKaufmanTest, RejectsInvalidOptionsAndNonSquareMatrices) {
   BunchKaufman::Options options;
   options.panel_columns = 1;
