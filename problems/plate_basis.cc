@@ -164,33 +164,56 @@ ProjectedEnrichment::Options EnrichedProjectionOptions(const PlateModelParameter
   return options;
 }
 
-TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate, MatrixArena* arena) {
-  std::string error;
-  if (!settings.IsValid(&error)) throw std::invalid_argument(error);
+namespace {
+
+// The 1D families of a discretization and, for the enriched basis, its corner
+// functions as they are (before the tensor space is projected out of them).
+struct PlateBasisParts {
   std::shared_ptr<const RitzFamily1D> x_family;
   std::shared_ptr<const RitzFamily1D> y_family;
+  std::shared_ptr<const CornerEnrichment> corners;
+};
+
+PlateBasisParts MakePlateBasisParts(const RitzSettings& settings, const PlateModelParameters& plate) {
+  std::string error;
+  if (!settings.IsValid(&error)) throw std::invalid_argument(error);
+  PlateBasisParts parts;
   if (settings.basis == RitzBasisKind::kPaper) {
-    x_family = std::make_shared<PolynomialFamily>(PaperAssumedModeFamily());
+    parts.x_family = std::make_shared<PolynomialFamily>(PaperAssumedModeFamily());
   } else if (settings.basis == RitzBasisKind::kGraded) {
-    x_family = std::make_shared<BSplineFamily>(
+    parts.x_family = std::make_shared<BSplineFamily>(
         GradedClampedFreeOptions(settings.nx, settings.GradedDegree(), settings.GradedGrading()));
   } else {
-    x_family = std::make_shared<PolynomialFamily>(ClampedFreeLegendreFamily(settings.nx));
+    parts.x_family = std::make_shared<PolynomialFamily>(ClampedFreeLegendreFamily(settings.nx));
   }
   if (settings.basis == RitzBasisKind::kGraded && settings.ny > 1) {
-    y_family = std::make_shared<BSplineFamily>(
+    parts.y_family = std::make_shared<BSplineFamily>(
         GradedFreeFreeOptions(settings.ny, settings.GradedDegree(), settings.GradedGrading()));
   } else {
-    y_family = std::make_shared<PolynomialFamily>(FreeFreeLegendreFamily(settings.ny));
+    parts.y_family = std::make_shared<PolynomialFamily>(FreeFreeLegendreFamily(settings.ny));
   }
-  std::shared_ptr<const EnrichmentFunctions> enrichment;
   if (settings.basis == RitzBasisKind::kEnriched) {
     if (!plate.IsValid(&error)) throw std::invalid_argument(error);
-    const auto corners = std::make_shared<CornerEnrichment>(EnrichedCornerOptions(settings, plate));
-    enrichment =
-        std::make_shared<ProjectedEnrichment>(x_family, y_family, corners, EnrichedProjectionOptions(plate), arena);
+    parts.corners = std::make_shared<CornerEnrichment>(EnrichedCornerOptions(settings, plate));
   }
-  return TensorProductBasis(x_family, y_family, settings.symmetry, enrichment);
+  return parts;
+}
+
+}  // namespace
+
+TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate, MatrixArena* arena) {
+  const PlateBasisParts parts = MakePlateBasisParts(settings, plate);
+  std::shared_ptr<const EnrichmentFunctions> enrichment;
+  if (parts.corners) {
+    enrichment = std::make_shared<ProjectedEnrichment>(parts.x_family, parts.y_family, parts.corners,
+                                                       EnrichedProjectionOptions(plate), arena);
+  }
+  return TensorProductBasis(parts.x_family, parts.y_family, settings.symmetry, enrichment);
+}
+
+TensorProductBasis MakePlateBasisLayout(const RitzSettings& settings, const PlateModelParameters& plate) {
+  const PlateBasisParts parts = MakePlateBasisParts(settings, plate);
+  return TensorProductBasis(parts.x_family, parts.y_family, settings.symmetry, parts.corners);
 }
 
 BSplineFamily::Options GradedClampedFreeOptions(int size, int degree, double grading) {

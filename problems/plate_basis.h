@@ -113,6 +113,16 @@ RitzSettings MakeRitzSettings(RitzBasisKind basis, int nx, int ny, ParitySubspac
 TensorProductBasis MakePlateBasis(const RitzSettings& settings, const PlateModelParameters& plate,
                                   MatrixArena* arena = nullptr);
 TensorProductBasis MakePlateBasis(const RitzSettings& settings);
+// The same basis's layout without the enriched basis's projection: its
+// corner functions as they are, before the tensor space is projected out of
+// them (ProjectedEnrichment's Gram matrices, long-double Cholesky factor and
+// eigensolve: the cost of building an enriched basis, some MB of scratch at
+// nx = 32). The families, the subspace and the enrichment's quadrature are
+// MakePlateBasis's; Size() counts every corner function the projection keeps
+// (it drops none of these, tests/problems/plate_basis_test.cc). For counting
+// and cost estimates (studies/discretization_choice.h DiscretizationWork),
+// not for evaluating. Throws as MakePlateBasis.
+TensorProductBasis MakePlateBasisLayout(const RitzSettings& settings, const PlateModelParameters& plate);
 
 // The graded basis's 1D families (see RitzSettings), for tests and benchmarks.
 // Throw std::invalid_argument below the minimum sizes.

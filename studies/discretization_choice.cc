@@ -110,7 +110,8 @@ QuarticGridSize QuarticGridOf(const TensorProductBasis& basis) {
 
 double DiscretizationWork(const RitzSettings& ritz) {
   if (!ritz.IsValid(nullptr)) return std::numeric_limits<double>::infinity();
-  const TensorProductBasis basis = MakePlateBasis(ritz, PlateModelParameters());
+  // Counted, not built (problems/plate_basis.h): an enriched basis's projection is the cost of the basis itself.
+  const TensorProductBasis basis = MakePlateBasisLayout(ritz, PlateModelParameters());
   const QuarticGridSize grid = QuarticGridOf(basis);
   const double n = basis.Size();
   const double ny = basis.y_selected_size();

@@ -7,6 +7,7 @@
 
 #include "core/ritz/sum_factorized_gram.h"
 #include "problems/plate_basis.h"
+#include "studies/estimated_modes.h"
 
 namespace platebif {
 namespace {
@@ -74,6 +75,35 @@ TEST(DiscretizationWork, CountsTheQuarticGridPlateModelBuilds) {
     EXPECT_NEAR(DiscretizationWork(ritz), expected, 1e-12 * expected) << ritz.Describe();
   }
   EXPECT_TRUE(std::isinf(DiscretizationWork(MakeRitzSettings(RitzBasisKind::kLegendre, 0, 0, ParitySubspace::kAll))));
+}
+
+// DiscretizationWork counts an enriched run's functions on its layout
+// (MakePlateBasisLayout: the corner functions before the projection) instead
+// of building it; the count is the built basis's (the projection drops none
+// of the corner functions) for every enriched run a mode estimate weighs: the
+// square, narrow and wide families' sizes in both parity subspaces and the
+// full one, which DiscretizationWork takes on the default plate.
+TEST(DiscretizationWork, CountsEveryEnrichedRunAsTheBuiltBasis) {
+  for (const double c : {1.0, 0.25, 50.0}) {
+    SceneSetup setup;
+    setup.scene.model.aspect_ratio = c;
+    for (const RefinementFamily& family : RefinementFamilies(setup)) {
+      if (family.name != "enriched") continue;
+      for (const RitzSettings& step : family.steps) {
+        for (const ParitySubspace parity :
+             {ParitySubspace::kSymmetric, ParitySubspace::kAntisymmetric, ParitySubspace::kAll}) {
+          RitzSettings ritz = step;
+          ritz.symmetry = parity;
+          const TensorProductBasis built = MakePlateBasis(ritz, PlateModelParameters());
+          const TensorProductBasis layout = MakePlateBasisLayout(ritz, PlateModelParameters());
+          EXPECT_EQ(layout.Size(), built.Size()) << ritz.Describe() << " (c = " << c << "'s family)";
+          EXPECT_EQ(layout.y_selected_size(), built.y_selected_size()) << ritz.Describe();
+          EXPECT_EQ(layout.enrichment()->QuarticRule().PointCount(), built.enrichment()->QuarticRule().PointCount())
+              << ritz.Describe();
+        }
+      }
+    }
+  }
 }
 
 // The work orders runs as the CPU time of whole traces of the shipped panel
