@@ -86,15 +86,23 @@ bool ParseModesRequest(int argc, char** argv, const CommandIo& io, ModesRequest*
 // their characters, beside the estimate's values.
 void AttachShapes(const PlateModel& model, const TrivialStateModes& shapes, ModesReport* report) {
   if (!shapes.success) return;
-  const ModeCharacterizer characterizer(model.basis());  // its edge samples made once for every mode
-  for (size_t k = 0; k < shapes.frequencies.size() && k < report->modes.frequencies.size(); ++k) {
+  const size_t frequencies = std::min(shapes.frequencies.size(), report->modes.frequencies.size());
+  const size_t loads = std::min(shapes.critical_loads.size(), report->modes.critical_loads.size());
+  // Characterized together: each edge sample's functional is evaluated once for every mode.
+  Eigen::MatrixXd modes(model.Size(), frequencies + loads);
+  for (size_t k = 0; k < frequencies; ++k) {
     report->modes.frequencies[k].shape = shapes.frequencies[k].shape;
-    report->frequency_characters.push_back(characterizer.Characterize(shapes.frequencies[k].shape));
+    modes.col(k) = shapes.frequencies[k].shape;
   }
-  for (size_t k = 0; k < shapes.critical_loads.size() && k < report->modes.critical_loads.size(); ++k) {
+  for (size_t k = 0; k < loads; ++k) {
     report->modes.critical_loads[k].shape = shapes.critical_loads[k].shape;
-    report->critical_characters.push_back(characterizer.Characterize(shapes.critical_loads[k].shape));
+    modes.col(frequencies + k) = shapes.critical_loads[k].shape;
   }
+  const std::vector<ModeCharacter> characters = CharacterizeModes(model.basis(), modes);
+  report->frequency_characters.insert(report->frequency_characters.end(), characters.begin(),
+                                      characters.begin() + frequencies);
+  report->critical_characters.insert(report->critical_characters.end(), characters.begin() + frequencies,
+                                     characters.end());
 }
 
 }  // namespace
@@ -125,7 +133,10 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
   // --tol, the default tolerance, or the scene's own ritz sizes.
   // The runs, their assembly and their eigensolves poll the signal (main holds the handler).
   const InterruptPoll interrupted = InterruptSignal::PendingPoll();
-  report.estimate = EstimateModes(report.setup, request.tolerance, interrupted);
+  // The estimate's runs and the full solve below share one scratch: its
+  // blocks are already at the runs' sizes (bench/RESULTS.md, "Heap settings").
+  ModeEstimateScratch scratch;
+  report.estimate = EstimateModes(report.setup, request.tolerance, interrupted, &scratch);
   InterruptSignal::SignalHereIfTesting("direct");
   if (InterruptSignal::Pending()) return ModesInterrupted(io.err);
   if (report.estimate.status == EstimatedModes::Status::kFailed) {
@@ -141,9 +152,10 @@ int RunModesCommand(int argc, char** argv, const CommandIo& io) {
   // The mode shapes in the scene's own subspace: the estimate's values come
   // from the two parity blocks, which decouple exactly, so the same
   // discretization's full solve lists the same modes in the same order.
-  const PlateModel model(report.setup.scene.model, MakePlateBasis(report.setup.ritz, report.setup.scene.model));
-  const TrivialStateModes shapes =
-      ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count, interrupted);
+  const PlateModel model(report.setup.scene.model,
+                         MakePlateBasis(report.setup.ritz, report.setup.scene.model, &scratch.arena), &scratch.arena);
+  const TrivialStateModes shapes = ComputeTrivialStateModes(model, report.setup.scene.load, report.setup.mode_count,
+                                                            interrupted, &scratch.workspace);
   InterruptSignal::SignalHereIfTesting("shapes");
   if (InterruptSignal::Pending()) return ModesInterrupted(io.err);
   AttachShapes(model, shapes, &report);

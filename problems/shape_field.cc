@@ -36,6 +36,16 @@ int SignChanges(const Eigen::VectorXd& values) {
   return changes;
 }
 
+// A mode's character from its values on the edge eta = 0 (0 < xi <= 1) and the tip (xi = 1).
+ModeCharacter CharacterFromEdges(const TensorProductBasis& basis, const Eigen::VectorXd& q, const Eigen::VectorXd& side,
+                                 const Eigen::VectorXd& tip) {
+  ModeCharacter character;
+  character.symmetry = ClassifyEtaSymmetry(basis, q);
+  character.nodal_across = side.cwiseAbs().maxCoeff() > 0.0 ? SignChanges(side) : 0;
+  character.nodal_along = tip.cwiseAbs().maxCoeff() > 0.0 ? SignChanges(tip) : 0;
+  return character;
+}
+
 std::string Ordinal(int k) {
   const int last_two = k % 100, last = k % 10;
   const char* suffix = (last_two >= 11 && last_two <= 13) ? "th"
@@ -141,12 +151,29 @@ ModeCharacterizer::ModeCharacterizer(const TensorProductBasis& basis)
 
 ModeCharacter ModeCharacterizer::Characterize(const Eigen::VectorXd& q) const {
   CheckSize(basis_, q);
-  ModeCharacter character;
-  character.symmetry = ClassifyEtaSymmetry(basis_, q);
-  const Eigen::VectorXd side = side_ * q, tip = tip_ * q;
-  character.nodal_across = side.cwiseAbs().maxCoeff() > 0.0 ? SignChanges(side) : 0;
-  character.nodal_along = tip.cwiseAbs().maxCoeff() > 0.0 ? SignChanges(tip) : 0;
-  return character;
+  return CharacterFromEdges(basis_, q, side_ * q, tip_ * q);
+}
+
+std::vector<ModeCharacter> CharacterizeModes(const TensorProductBasis& basis,
+                                             const Eigen::Ref<const Eigen::MatrixXd>& modes) {
+  if (modes.rows() != basis.Size()) {
+    throw std::invalid_argument("CharacterizeModes: " + std::to_string(modes.rows()) +
+                                " coefficients per mode for a basis of " + std::to_string(basis.Size()) +
+                                ". Violated: equal sizes");
+  }
+  // Rows: the samples of ModeCharacterizer's side and tip tables; columns: the modes.
+  Eigen::MatrixXd side(kEdgeSamples - 1, modes.cols()), tip(kEdgeSamples, modes.cols());
+  for (int i = 1; i < kEdgeSamples; ++i) {
+    side.row(i - 1) = basis.PointFunctional(static_cast<double>(i) / (kEdgeSamples - 1), 0.0, 0, 0).transpose() * modes;
+  }
+  for (int j = 0; j < kEdgeSamples; ++j) {
+    tip.row(j) = basis.PointFunctional(1.0, static_cast<double>(j) / (kEdgeSamples - 1), 0, 0).transpose() * modes;
+  }
+  std::vector<ModeCharacter> characters;
+  for (Eigen::Index k = 0; k < modes.cols(); ++k) {
+    characters.push_back(CharacterFromEdges(basis, modes.col(k), side.col(k), tip.col(k)));
+  }
+  return characters;
 }
 
 ModeCharacter CharacterizeMode(const TensorProductBasis& basis, const Eigen::VectorXd& q) {

@@ -2,6 +2,7 @@
 #define PLATEBIF_PROBLEMS_SHAPE_FIELD_H_
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -70,8 +71,17 @@ struct ModeCharacter {
 // Samples each edge at 801 points (independent of any output grid).
 ModeCharacter CharacterizeMode(const TensorProductBasis& basis, const Eigen::VectorXd& q);
 
-// The same for many modes of one basis: the edge samples' functionals are
-// tabulated once (two 801 x n matrices), each mode then costs two products.
+// The same for the columns of `modes` (n x k), for a caller that
+// characterizes a set of modes once (`platebif modes`): each edge sample's
+// functional is evaluated once and applied to every mode, so the call holds
+// 801 x k samples per edge instead of ModeCharacterizer's two 801 x n tables.
+// The characters are ModeCharacterizer's.
+std::vector<ModeCharacter> CharacterizeModes(const TensorProductBasis& basis,
+                                             const Eigen::Ref<const Eigen::MatrixXd>& modes);
+
+// The same for many modes of one basis one after another (the rows of a
+// branch): the edge samples' functionals are tabulated once (two 801 x n
+// matrices), each mode then costs two products.
 class ModeCharacterizer {
  public:
   explicit ModeCharacterizer(const TensorProductBasis& basis);

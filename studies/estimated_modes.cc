@@ -100,20 +100,11 @@ ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz, co
   return run;
 }
 
-// The construction scratch and the eigensolves' workspace of a series of
-// runs (core/linalg/matrix_arena.h): the runs are built one after another,
-// growing, and every family of an estimate shares one, so a run writes into
-// blocks an earlier run (of this family or another) left at its size.
-struct RunScratch {
-  MatrixArena arena;
-  GeneralizedEigenWorkspace workspace;
-};
-
 // Runs of one family, computed once each.
 class FamilyRuns {
  public:
   FamilyRuns(const SceneSetup& setup, const RefinementFamily& family, const InterruptPoll& interrupt_requested,
-             RunScratch* scratch)
+             ModeEstimateScratch* scratch)
       : setup_(setup), family_(family), interrupt_requested_(interrupt_requested), scratch_(scratch) {}
 
   const ParityRun& Run(size_t step, ParitySubspace parity) {
@@ -137,7 +128,7 @@ class FamilyRuns {
   const InterruptPoll& interrupt_requested_;
   std::map<std::pair<size_t, int>, ParityRun> runs_;
   int solves_ = 0;
-  RunScratch* scratch_;  // not owned
+  ModeEstimateScratch* scratch_;  // not owned
 };
 
 enum class Quantity { kFrequency, kCriticalLoad };
@@ -425,7 +416,7 @@ std::string EstimatedModes::Describe() const {
 }
 
 EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance,
-                                        const InterruptPoll& interrupt_requested) {
+                                        const InterruptPoll& interrupt_requested, ModeEstimateScratch* scratch) {
   if (!(tolerance >= kMinTolerance && tolerance <= kMaxTolerance)) {
     throw std::invalid_argument("EstimateModesToTolerance: tolerance = " + Scientific(tolerance) +
                                 ". Violated: 1e-13 <= tolerance <= 0.1");
@@ -439,9 +430,9 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   int solves = 0;
   bool interrupted = false;
   std::string first_failure;  // the first failed run and why, for a result with no run
-  RunScratch scratch;
+  ModeEstimateScratch own;
   for (const RefinementFamily& family : families) {
-    FamilyRuns runs(setup, family, interrupt_requested, &scratch);
+    FamilyRuns runs(setup, family, interrupt_requested, scratch != nullptr ? scratch : &own);
     for (size_t step = 0; step < family.steps.size(); ++step) {
       if (RunWork(family, step, setup) >= reached_work) break;
       bool failed = false;
@@ -490,7 +481,8 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   return result;
 }
 
-EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested) {
+EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested,
+                               ModeEstimateScratch* scratch) {
   const auto start = std::chrono::steady_clock::now();
   RefinementFamily family = FamilyEndingAt(setup);
   std::string too_small;
@@ -499,8 +491,8 @@ EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& int
   } else if (static_cast<int>(family.steps.size()) < kRunsPerEstimate) {
     too_small = "the basis is too small to estimate its error (the three runs below it do not exist)";
   }
-  RunScratch scratch;
-  FamilyRuns runs(setup, family, interrupt_requested, &scratch);
+  ModeEstimateScratch own;
+  FamilyRuns runs(setup, family, interrupt_requested, scratch != nullptr ? scratch : &own);
   EstimatedModes result = Assemble(setup, &runs, family, family.steps.size() - 1, too_small);
   result.status = result.modes.success ? EstimatedModes::Status::kExplicit : EstimatedModes::Status::kFailed;
   if (runs.Interrupted()) {
@@ -514,11 +506,12 @@ EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& int
 }
 
 EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance,
-                             const InterruptPoll& interrupt_requested) {
+                             const InterruptPoll& interrupt_requested, ModeEstimateScratch* scratch) {
   if (!tolerance && (setup.ritz_sizes_given || setup.ritz.basis == RitzBasisKind::kPaper)) {
-    return EstimateModesAt(setup, interrupt_requested);
+    return EstimateModesAt(setup, interrupt_requested, scratch);
   }
-  EstimatedModes result = EstimateModesToTolerance(setup, tolerance.value_or(kDefaultTolerance), interrupt_requested);
+  EstimatedModes result =
+      EstimateModesToTolerance(setup, tolerance.value_or(kDefaultTolerance), interrupt_requested, scratch);
   // A rotating plate's root boundary layer at a small internal hub
   // (studies/plate_root_layer.h): its first critical speed from graded runs.
   ResolvePlateRootLayer(setup, interrupt_requested, &result);

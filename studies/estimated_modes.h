@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/linalg/generalized_eigen.h"
+#include "core/linalg/matrix_arena.h"
 #include "core/run_status.h"
 #include "problems/trivial_state_modes.h"
 #include "settings/accuracy_target.h"
@@ -87,6 +89,19 @@ struct EstimatedModes {
 };
 std::string ToString(EstimatedModes::Status status);
 
+// The construction scratch and the eigensolves' workspace of an estimate's
+// runs (core/linalg/matrix_arena.h): the runs are built one after another,
+// growing, and every family shares one, so a run writes into blocks an
+// earlier run left at its size. A caller that solves again after the
+// estimate (`platebif modes`' full solve at the chosen discretization) hands
+// one in and solves in it too, instead of allocating (and, with the C
+// library's default heap settings, page-faulting in) its blocks anew
+// (bench/RESULTS.md, "Heap settings"). The numbers are the same either way.
+struct ModeEstimateScratch {
+  MatrixArena arena;                    // the bases' and models' construction scratch
+  GeneralizedEigenWorkspace workspace;  // the eigensolves' (problems/trivial_state_modes.h)
+};
+
 // The cheapest run of the families whose every reported value (the lowest
 // setup.mode_count frequencies at the scene's load and critical loads) has a
 // certified estimate <= tolerance; if none, the run with the smallest worst
@@ -94,15 +109,18 @@ std::string ToString(EstimatedModes::Status status);
 // tolerance outside [kMinTolerance, kMaxTolerance] or the paper basis.
 // interrupt_requested is polled before every run, between its assembly and
 // its solves and inside them (problems/trivial_state_modes.h): when it says
-// stop, the result has status kInterrupted and no values.
+// stop, the result has status kInterrupted and no values. scratch, if not
+// null, holds the runs' scratch (else the call makes its own).
 EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance,
-                                        const InterruptPoll& interrupt_requested = {});
+                                        const InterruptPoll& interrupt_requested = {},
+                                        ModeEstimateScratch* scratch = nullptr);
 
 // The scene's own discretization, its error estimated from the three
 // smaller runs of its family (nx, ny - 2, - 4, - 6); values that cannot be
 // estimated (too small a basis, the paper basis) are not certified.
-// interrupt_requested as for EstimateModesToTolerance.
-EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {});
+// interrupt_requested and scratch as for EstimateModesToTolerance.
+EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {},
+                               ModeEstimateScratch* scratch = nullptr);
 
 // The scene's own family shifted down to end at its discretization: nx and ny
 // each 6, 4, 2, 0 smaller (ny stays 1 for the strip); fewer steps where the
@@ -110,9 +128,9 @@ EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& int
 RefinementFamily FamilyEndingAt(const SceneSetup& setup);
 
 // EstimateModesToTolerance with `tolerance`, or kDefaultTolerance when the
-// scene gives no ritz sizes, or EstimateModesAt otherwise.
+// scene gives no ritz sizes, or EstimateModesAt otherwise (scratch as there).
 EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance,
-                             const InterruptPoll& interrupt_requested = {});
+                             const InterruptPoll& interrupt_requested = {}, ModeEstimateScratch* scratch = nullptr);
 
 }  // namespace platebif
 

@@ -189,6 +189,28 @@ TEST(PlateModeCharacterColumns, SquarePlateAtRestHasTheConvergedModesCharacters)
   }
 }
 
+// The square plate's five lowest modes at rest as Leissa's tables name them
+// (the converged characters of the test above): CharacterizeModes, all at
+// once, gives each mode the character ModeCharacterizer gives it alone.
+TEST(CharacterizeModes, AllAtOnceTheyAreTheSquarePlatesConvergedCharacters) {
+  const PlateModelParameters plate = Plate(SceneKind::kRest, 1.0);
+  const PlateModel model(
+      plate, MakePlateBasis(MakeRitzSettings(RitzBasisKind::kLegendre, 10, 10, ParitySubspace::kAll), plate));
+  const SymmetricEigenResult dense = SolveGeneralizedSymmetric(model.BendingMatrix(), model.MassMatrix(), true);
+  ASSERT_TRUE(dense.success) << dense.message;
+  const std::vector<ModeCharacter> characters = CharacterizeModes(model.basis(), dense.eigenvectors.leftCols(5));
+  ASSERT_EQ(characters.size(), 5u);
+  const ModeCharacterizer characterizer(model.basis());
+  const int parity[5] = {1, -1, 1, 1, -1}, across[5] = {0, 0, 1, 0, 1}, along[5] = {0, 1, 0, 2, 1};
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(SymmetryCode(characters[k].symmetry), parity[k]) << "mode " << k + 1;
+    EXPECT_EQ(characters[k].nodal_across, across[k]) << "mode " << k + 1;
+    EXPECT_EQ(characters[k].nodal_along, along[k]) << "mode " << k + 1;
+    EXPECT_EQ(characters[k].Name(), characterizer.Characterize(dense.eigenvectors.col(k)).Name()) << "mode " << k + 1;
+  }
+  EXPECT_THROW(CharacterizeModes(model.basis(), dense.eigenvectors.topRows(5)), std::invalid_argument);
+}
+
 TEST(PlateModeCharacterColumns, RowAfterRowTheyAreTheDenseSolvesCharacters) {
   const PlateModelParameters plate = Plate(SceneKind::kTranslation, 0.5);
   const PlateModel model(plate,
