@@ -14,7 +14,7 @@ namespace platebif {
 // its peak use does not change. Call once at the start of main(), before any
 // allocation worth keeping; a no-op outside glibc. Process-wide by nature:
 // only entry points (the CLI, the Python module, the benchmarks) call it.
-// The per-step work no longer depends on it, whole runs still do (1.06-1.22
+// The per-step work no longer depends on it, whole runs still do (1.07-1.16
 // times the CPU time without it: the blocks each refinement run allocates
 // anew, bench/RESULTS.md, "Heap settings"), so the entry points keep it.
 void KeepLargeBlocksOnHeap();
