@@ -88,20 +88,11 @@ ParityRun ComputeParityRun(const SceneSetup& setup, const RitzSettings& ritz, co
   return run;
 }
 
-// The construction scratch and the eigensolves' workspace of a series of
-// runs (core/linalg/matrix_arena.h): the runs are built one after another,
-// growing, and every family of an estimate shares one, so a run writes into
-// blocks an earlier run (of this family or another) left at its size.
-struct RunScratch {
-  MatrixArena arena;
-  GeneralizedEigenWorkspace workspace;
-};
-
 // Runs of one family, computed once each.
 class FamilyRuns {
  public:
   FamilyRuns(const SceneSetup& setup, const RefinementFamily& family, const InterruptPoll& interrupt_requested,
-             RunScratch* scratch)
+             ModeEstimateScratch* scratch)
       : setup_(setup), family_(family), interrupt_requested_(interrupt_requested), scratch_(scratch) {}
 
   const ParityRun& Run(size_t step, ParitySubspace parity) {
@@ -125,7 +116,7 @@ class FamilyRuns {
   const InterruptPoll& interrupt_requested_;
   std::map<std::pair<size_t, int>, ParityRun> runs_;
   int solves_ = 0;
-  RunScratch* scratch_;  // not owned
+  ModeEstimateScratch* scratch_;  // not owned
 };
 
 enum class Quantity { kFrequency, kCriticalLoad };
@@ -486,10 +477,10 @@ std::string EstimatedModes::Describe() const {
 
 FamilyCriticalLoad EstimateFamilyCriticalLoad(const SceneSetup& setup, const RefinementFamily& family,
                                               ParitySubspace parity, double tolerance,
-                                              const InterruptPoll& interrupt_requested) {
+                                              const InterruptPoll& interrupt_requested, ModeEstimateScratch* scratch) {
   FamilyCriticalLoad load;  // the latest candidate; a later run that fails leaves it as it is
-  RunScratch scratch;
-  FamilyRuns runs(setup, family, interrupt_requested, &scratch);
+  ModeEstimateScratch own;
+  FamilyRuns runs(setup, family, interrupt_requested, scratch != nullptr ? scratch : &own);
   int correction_solves = 0;
   for (size_t step = 0; step < family.steps.size(); ++step) {
     const RitzSettings ritz = WithSymmetry(family.steps[step], parity);
@@ -538,17 +529,18 @@ namespace {
 // (not first_critical_load_only), as EstimateModesToTolerance says; its
 // tolerance and time are the caller's to set.
 EstimatedModes ChooseAmongFamilies(const SceneSetup& setup, const std::vector<RefinementFamily>& families,
-                                   double tolerance, const InterruptPoll& interrupt_requested) {
+                                   double tolerance, const InterruptPoll& interrupt_requested,
+                                   ModeEstimateScratch* scratch) {
   std::optional<EstimatedModes> reached, best;
   double reached_work = std::numeric_limits<double>::infinity();
   double best_worst = std::numeric_limits<double>::infinity();
   int solves = 0;
   bool interrupted = false;
   std::string first_failure;  // the first failed run and why, for a result with no run
-  RunScratch scratch;
+  ModeEstimateScratch own;
   for (const RefinementFamily& family : families) {
     if (family.first_critical_load_only) continue;
-    FamilyRuns runs(setup, family, interrupt_requested, &scratch);
+    FamilyRuns runs(setup, family, interrupt_requested, scratch != nullptr ? scratch : &own);
     for (size_t step = 0; step < family.steps.size(); ++step) {
       if (RunWork(family, step, setup) >= reached_work) break;
       bool failed = false;
@@ -632,7 +624,7 @@ void TakeFirstCriticalLoad(const SceneSetup& setup, const RefinementFamily& fami
 }  // namespace
 
 EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance,
-                                        const InterruptPoll& interrupt_requested) {
+                                        const InterruptPoll& interrupt_requested, ModeEstimateScratch* scratch) {
   if (!(tolerance >= kMinTolerance && tolerance <= kMaxTolerance)) {
     throw std::invalid_argument("EstimateModesToTolerance: tolerance = " + Scientific(tolerance) +
                                 ". Violated: 1e-13 <= tolerance <= 0.1");
@@ -640,14 +632,15 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   const std::vector<RefinementFamily> families = RefinementFamilies(setup);
   if (families.empty()) throw std::invalid_argument("EstimateModesToTolerance: the paper basis has no refinement");
   const auto start = std::chrono::steady_clock::now();
-  EstimatedModes result = ChooseAmongFamilies(setup, families, tolerance, interrupt_requested);
+  EstimatedModes result = ChooseAmongFamilies(setup, families, tolerance, interrupt_requested, scratch);
   for (const RefinementFamily& family : families) {
     if (!family.first_critical_load_only) continue;
     if (result.status != EstimatedModes::Status::kReached && result.status != EstimatedModes::Status::kNotReached) {
       break;
     }
     for (const ParitySubspace parity : family.parities) {
-      const FamilyCriticalLoad load = EstimateFamilyCriticalLoad(setup, family, parity, tolerance, interrupt_requested);
+      const FamilyCriticalLoad load =
+          EstimateFamilyCriticalLoad(setup, family, parity, tolerance, interrupt_requested, scratch);
       if (load.interrupted) {
         result = EstimatedModes();
         result.status = EstimatedModes::Status::kInterrupted;
@@ -664,7 +657,8 @@ EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double toleranc
   return result;
 }
 
-EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested) {
+EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested,
+                               ModeEstimateScratch* scratch) {
   const auto start = std::chrono::steady_clock::now();
   RefinementFamily family = FamilyEndingAt(setup);
   std::string too_small;
@@ -673,8 +667,8 @@ EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& int
   } else if (static_cast<int>(family.steps.size()) < kRunsPerEstimate) {
     too_small = "the basis is too small to estimate its error (the three runs below it do not exist)";
   }
-  RunScratch scratch;
-  FamilyRuns runs(setup, family, interrupt_requested, &scratch);
+  ModeEstimateScratch own;
+  FamilyRuns runs(setup, family, interrupt_requested, scratch != nullptr ? scratch : &own);
   EstimatedModes result = Assemble(setup, &runs, family, family.steps.size() - 1, too_small);
   result.status = result.modes.success ? EstimatedModes::Status::kExplicit : EstimatedModes::Status::kFailed;
   if (runs.Interrupted()) {
@@ -688,11 +682,11 @@ EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& int
 }
 
 EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance,
-                             const InterruptPoll& interrupt_requested) {
+                             const InterruptPoll& interrupt_requested, ModeEstimateScratch* scratch) {
   if (!tolerance && (setup.ritz_sizes_given || setup.ritz.basis == RitzBasisKind::kPaper)) {
-    return EstimateModesAt(setup, interrupt_requested);
+    return EstimateModesAt(setup, interrupt_requested, scratch);
   }
-  return EstimateModesToTolerance(setup, tolerance.value_or(kDefaultTolerance), interrupt_requested);
+  return EstimateModesToTolerance(setup, tolerance.value_or(kDefaultTolerance), interrupt_requested, scratch);
 }
 
 }  // namespace platebif

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/linalg/generalized_eigen.h"
+#include "core/linalg/matrix_arena.h"
 #include "core/run_status.h"
 #include "problems/trivial_state_modes.h"
 #include "settings/accuracy_target.h"
@@ -110,11 +112,14 @@ struct FamilyCriticalLoad {
   EstimatedValue value;                                           // corrected, with its estimate
   int solves = 0;
 };
+struct ModeEstimateScratch;
 // Its runs in ascending order, estimated from the first four runs on, up
-// to the first whose estimate is <= tolerance (or the last).
+// to the first whose estimate is <= tolerance (or the last). scratch as for
+// EstimateModesToTolerance.
 FamilyCriticalLoad EstimateFamilyCriticalLoad(const SceneSetup& setup, const RefinementFamily& family,
                                               ParitySubspace parity, double tolerance,
-                                              const InterruptPoll& interrupt_requested = {});
+                                              const InterruptPoll& interrupt_requested = {},
+                                              ModeEstimateScratch* scratch = nullptr);
 
 // Frequencies and critical loads of the trivial state, each with its own
 // error estimate from a refinement family run in each eta-parity subspace
@@ -150,6 +155,19 @@ struct EstimatedModes {
 };
 std::string ToString(EstimatedModes::Status status);
 
+// The construction scratch and the eigensolves' workspace of an estimate's
+// runs (core/linalg/matrix_arena.h): the runs are built one after another,
+// growing, and every family shares one, so a run writes into blocks an
+// earlier run left at its size. A caller that solves again after the
+// estimate (`platebif modes`' full solve at the chosen discretization) hands
+// one in and solves in it too, instead of allocating (and, with the C
+// library's default heap settings, page-faulting in) its blocks anew
+// (bench/RESULTS.md, "Heap settings"). The numbers are the same either way.
+struct ModeEstimateScratch {
+  MatrixArena arena;                    // the bases' and models' construction scratch
+  GeneralizedEigenWorkspace workspace;  // the eigensolves' (problems/trivial_state_modes.h)
+};
+
 // The cheapest run of the families whose every reported value (the lowest
 // setup.mode_count frequencies at the scene's load and critical loads) has a
 // certified estimate <= tolerance; if none, the run with the smallest worst
@@ -159,15 +177,18 @@ std::string ToString(EstimatedModes::Status status);
 // tolerance outside [kMinTolerance, kMaxTolerance] or the paper basis.
 // interrupt_requested is polled before every run, between its assembly and
 // its solves and inside them (problems/trivial_state_modes.h): when it says
-// stop, the result has status kInterrupted and no values.
+// stop, the result has status kInterrupted and no values. scratch, if not
+// null, holds the runs' scratch (else the call makes its own).
 EstimatedModes EstimateModesToTolerance(const SceneSetup& setup, double tolerance,
-                                        const InterruptPoll& interrupt_requested = {});
+                                        const InterruptPoll& interrupt_requested = {},
+                                        ModeEstimateScratch* scratch = nullptr);
 
 // The scene's own discretization, its error estimated from the three
 // smaller runs of its family (nx, ny - 2, - 4, - 6); values that cannot be
 // estimated (too small a basis, the paper basis) are not certified.
-// interrupt_requested as for EstimateModesToTolerance.
-EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {});
+// interrupt_requested and scratch as for EstimateModesToTolerance.
+EstimatedModes EstimateModesAt(const SceneSetup& setup, const InterruptPoll& interrupt_requested = {},
+                               ModeEstimateScratch* scratch = nullptr);
 
 // The scene's own family ending at its discretization. An enriched run of a
 // wide (c > 2) or narrow (c < 0.5) plate that is one of its aspect's runs
@@ -183,9 +204,9 @@ RefinementFamily FamilyEndingAt(const SceneSetup& setup);
 int AspectFamilyIndex(const SceneSetup& setup);
 
 // EstimateModesToTolerance with `tolerance`, or kDefaultTolerance when the
-// scene gives no ritz sizes, or EstimateModesAt otherwise.
+// scene gives no ritz sizes, or EstimateModesAt otherwise (scratch as there).
 EstimatedModes EstimateModes(const SceneSetup& setup, const std::optional<double>& tolerance,
-                             const InterruptPoll& interrupt_requested = {});
+                             const InterruptPoll& interrupt_requested = {}, ModeEstimateScratch* scratch = nullptr);
 
 }  // namespace platebif
 
