@@ -25,6 +25,21 @@ UserPointLocator::UserPointLocator(const ParameterizedSystem& system, const Opti
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
 }
 
+namespace {
+
+// The chord's state at `fraction` of the way from a to b. From a pitchfork
+// (a is the trivial state, b on a branch leaving it) the state grows like
+// sqrt(lambda - lambda_c) (Koiter, docs/model.md 3): the linear chord would
+// start Newton a factor sqrt(fraction) too near the trivial state, which is
+// a solution too and where Newton goes, so the guess follows the parabola.
+Eigen::VectorXd ChordGuess(const BranchPoint& a, const BranchPoint& b, double fraction) {
+  const bool from_pitchfork = a.state.lpNorm<Eigen::Infinity>() == 0.0 && b.state.lpNorm<Eigen::Infinity>() > 0.0;
+  if (from_pitchfork) return std::sqrt(fraction) * b.state;
+  return a.state + fraction * (b.state - a.state);
+}
+
+}  // namespace
+
 UserPoint UserPointLocator::Solve(const Eigen::VectorXd& guess, double lambda) const {
   const int n = system_.Dimension();
   UserPoint point;
@@ -89,7 +104,7 @@ std::vector<UserPoint> UserPointLocator::Locate(const BifurcationDiagram& diagra
         const double fraction = exact ? 0.0 : low / (low - high);
         const BranchPoint& a = points[p];
         const BranchPoint& b = last ? a : points[p + 1];
-        const Eigen::VectorXd guess = a.state + fraction * (b.state - a.state);
+        const Eigen::VectorXd guess = ChordGuess(a, b, fraction);
         UserPoint point = Solve(guess, value);
         point.target_index = static_cast<int>(t) + 1;
         point.branch = branch.id;

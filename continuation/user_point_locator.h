@@ -14,7 +14,10 @@ namespace platebif {
 // `targets` (AUTO's UZ points). For each pair of neighbouring accepted points
 // whose parameters bracket a value (or a point exactly at it), the state is
 // solved from F(x, lambda) = 0 at that lambda by Newton's method with the
-// exact Jacobian, started from the chord between the two points: lambda is
+// exact Jacobian, started from the chord between the two points (from a
+// pitchfork's trivial state, along the parabola q ~ sqrt(lambda - lambda_c)
+// through the next point instead: the chord starts too near the trivial
+// state, where Newton would go): lambda is
 // then exact, and x is converged to rounding (iterated until the Newton step
 // stops shrinking, after the residual is below the tolerance). A result
 // farther from the chord's point than the two neighbours are from each other
