@@ -735,7 +735,8 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
     at_options.eigenvalue_count = start.settings.frequency_count;
     diagram.user_points = UserPointLocator(system, at_options).Locate(diagram, start.settings.at_lambda);
   }
-  const DiagramStateErrors state_errors = EstimateDiagramStates(request.setup, model, diagram, interrupt.Poll());
+  const DiagramStateErrors state_errors =
+      EstimateDiagramStates(request.setup, model, diagram, interrupt.Poll(), start.estimate.tolerance);
   if (!interrupt.Requested() && StatesStatus(start.estimate, state_errors) == "not_reached") {
     io.err << "platebif trace: warning: " << StatesShortfall(start.estimate, state_errors) << "\n";
   }

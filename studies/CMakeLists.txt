@@ -15,6 +15,7 @@ platebif_add_layer(platebif_studies PRECOMPILED options
     softening_threshold.cc
     campbell_crossing.cc
     trace_discretization.cc
+    state_rounding_floor.cc
     buckled_state_estimate.h
     diagram_state_errors.h
     trivial_branch_estimate.h
@@ -28,6 +29,7 @@ platebif_add_layer(platebif_studies PRECOMPILED options
     softening_threshold.h
     campbell_crossing.h
     trace_discretization.h
+    state_rounding_floor.h
   PUBLIC_DEPS
     platebif_settings
     platebif_problems

@@ -69,14 +69,33 @@ struct StateErrorEstimate {
 // target is not certified, with the reason. A tip that is zero by the
 // state's eta-antisymmetry is reported as such (certified, error 0). Not
 // certified either: a basis too small for three smaller runs, runs below the
-// family's asymptotic range, the paper basis, a load below a smaller run's
-// own critical load (the states nearest the pitchfork, whose relative error
-// is of the order of one there), or a failed solve (the reason says which).
+// family's asymptotic range, the paper basis, or a failed solve (the reason
+// says which).
+//
+// A target below a smaller run's own critical load (the states nearest the
+// pitchfork: that run has no buckled state at the load) is estimated at the
+// same distance delta = lambda - lambda_c above each run's own pitchfork
+// (lambda_run = lambda_c(run) + delta), by the same four-run rule, plus the
+// propagated error of the critical load: |dQ/dlambda| e, e the four-run
+// estimate of the runs' critical loads and dQ/dlambda the finest run's
+// central difference at delta -+ delta / 8 (the tip ~ sqrt(delta), so that
+// term is about tip e / (2 delta); the critical mode's varpi^2 ~ delta).
+// Nearer the pitchfork than 2 e (nested families, whose critical loads are
+// upper bounds) or 20 e (others), that first order does not bound the
+// change: not certified.
+//
+// Every estimate within reach of rounding carries the rounding floor of the
+// finest run's state (studies/state_rounding_floor.h): where its load shift
+// e reaches kStateEstimateNoise delta, the finest run is also solved at
+// delta -+ delta / 8 and |dQ/dlambda| e is added. Not certified: a state
+// within 20 e of its pitchfork (rounding-dominated), or whose floor exceeds
+// `tolerance` (no refinement reaches it there).
 // interrupt_requested is polled before every solve: when it says stop, the
 // targets not reached are not certified (reason kInterruptedMessage).
 std::vector<StateErrorEstimate> EstimateBuckledBranch(const SceneSetup& setup,
                                                       const std::vector<BuckledStateTarget>& targets,
-                                                      const InterruptPoll& interrupt_requested = {});
+                                                      const InterruptPoll& interrupt_requested = {},
+                                                      double tolerance = std::numeric_limits<double>::infinity());
 
 }  // namespace platebif
 

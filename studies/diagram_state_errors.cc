@@ -70,7 +70,7 @@ StateErrorEstimate NotEstimated(double load, int count, const std::string& reaso
 }
 
 BranchStateErrors EstimateBranch(const SceneSetup& setup, const PlateModel& model, const BifurcationDiagram& diagram,
-                                 const Branch& branch, const InterruptPoll& interrupt_requested,
+                                 const Branch& branch, const InterruptPoll& interrupt_requested, double tolerance,
                                  std::vector<UserPointSlot>* user_slots) {
   BranchStateErrors errors;
   errors.branch = branch.id;
@@ -105,7 +105,8 @@ BranchStateErrors EstimateBranch(const SceneSetup& setup, const PlateModel& mode
     errors.points[i] = NotEstimated(branch.points[i].parameter, static_cast<int>(branch.points[i].eigenvalues.size()),
                                     "at or below the pitchfork (the trivial state: see its critical load's estimate)");
   }
-  const std::vector<StateErrorEstimate> estimates = EstimateBuckledBranch(setup, targets, interrupt_requested);
+  const std::vector<StateErrorEstimate> estimates =
+      EstimateBuckledBranch(setup, targets, interrupt_requested, tolerance);
   for (size_t k = 0; k < estimates.size(); ++k) {
     if (target_point[k] >= 0) {
       errors.points[target_point[k]] = estimates[k];
@@ -246,7 +247,8 @@ bool DiagramStateErrors::AllCertified() const {
 }
 
 DiagramStateErrors EstimateDiagramStates(const SceneSetup& setup, const PlateModel& model,
-                                         const BifurcationDiagram& diagram, const InterruptPoll& interrupt_requested) {
+                                         const BifurcationDiagram& diagram, const InterruptPoll& interrupt_requested,
+                                         double tolerance) {
   DiagramStateErrors errors;
   std::vector<UserPointSlot> user_slots;
   for (const Branch& branch : diagram.branches) {
@@ -262,7 +264,8 @@ DiagramStateErrors EstimateDiagramStates(const SceneSetup& setup, const PlateMod
       errors.branches.push_back(mirror);
       MirrorUserPoints(diagram, branch, diagram.branches[branch.mirror_of], &user_slots);
     } else {
-      errors.branches.push_back(EstimateBranch(setup, model, diagram, branch, interrupt_requested, &user_slots));
+      errors.branches.push_back(
+          EstimateBranch(setup, model, diagram, branch, interrupt_requested, tolerance, &user_slots));
     }
     const int index = static_cast<int>(errors.branches.size()) - 1;
     for (size_t i = 0; i < branch.points.size(); ++i) {

@@ -1,6 +1,7 @@
 #ifndef PLATEBIF_STUDIES_DIAGRAM_STATE_ERRORS_H_
 #define PLATEBIF_STUDIES_DIAGRAM_STATE_ERRORS_H_
 
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -67,9 +68,12 @@ struct DiagramStateErrors {
 // source's estimates (the symmetry maps tip, ||q|| and the spectrum onto
 // themselves; its user points those of the source at the same load). Branches
 // of depth 2 and more are not estimated (their ForBranch is nullptr).
+// `tolerance`: a buckled state whose rounding floor exceeds it is not
+// certified (EstimateBuckledBranch).
 DiagramStateErrors EstimateDiagramStates(const SceneSetup& setup, const PlateModel& model,
                                          const BifurcationDiagram& diagram,
-                                         const InterruptPoll& interrupt_requested = {});
+                                         const InterruptPoll& interrupt_requested = {},
+                                         double tolerance = std::numeric_limits<double>::infinity());
 
 }  // namespace platebif
 
