@@ -193,7 +193,7 @@ Eigen::VectorXd PolishedState(const PlateModel& model, double load) {
 // which at delta = 1e-10 moves its tip by 6e-5) to the estimate. Along the
 // branch nx = 40 is within 1e-13 of the exact states
 // (StripEstimatesBoundTheTrueErrorAlongTheBranch). Its higher varpi^2 come
-// from K_T + s M, s = varpi_2^2 / 2: the dense solve of K_T itself loses
+// from K_T + s M, s = 100: the dense solve of K_T itself loses
 // eps varpi_k^2 / varpi_1^2 relative there (core/linalg/generalized_eigen.h),
 // the shifted one only eps varpi_k^2 / s. varpi_1^2, which vanishes like
 // delta, is resolved by no double-precision solve of the larger basis below
@@ -210,10 +210,20 @@ std::vector<BuckledStateTarget> ConvergedStripStates(const std::vector<double>& 
     const Eigen::VectorXd q = PolishedState(model, load);
     const Eigen::MatrixXd hessian = model.Hessian(q, load);
     const Eigen::VectorXd lowest = SolveGeneralizedSymmetric(hessian, model.MassMatrix(), false).eigenvalues;
-    const double shift = 0.5 * std::abs(lowest(1));
-    Eigen::VectorXd varpi2 =
-        SolveGeneralizedSymmetric(hessian + shift * model.MassMatrix(), model.MassMatrix(), false).eigenvalues;
-    varpi2 = varpi2.head(count).array() - shift;
+    // Far from varpi_1^2 ~ delta and below varpi_2^2 (418 near p_c): K_T + s M is
+    // positive definite and the solve loses only eps varpi_k^2 / s.
+    constexpr double shift = 100.0;
+    const SymmetricEigenResult shifted =
+        SolveGeneralizedSymmetric(hessian + shift * model.MassMatrix(), model.MassMatrix(), false);
+    EXPECT_TRUE(shifted.success) << shifted.message;
+    // Every eigenvalue of the shifted pencil is near or above s; the portable
+    // build's solve also returns zeros for the directions it drops.
+    std::vector<double> kept;
+    for (const double value : shifted.eigenvalues) {
+      if (value > 0.5 * shift) kept.push_back(value - shift);
+    }
+    EXPECT_GE(kept.size(), static_cast<size_t>(count));
+    Eigen::VectorXd varpi2 = Eigen::Map<const Eigen::VectorXd>(kept.data(), count);
     varpi2(0) = lowest(0);
     return varpi2;
   };
@@ -266,7 +276,8 @@ TEST(BuckledStateEstimate, StripStatesNearThePitchforkBoundTheirTrueErrorAboveTh
       std::printf("delta %.0e tip est %s true %.2e\n", deltas[i], estimates[i].tip.Describe().c_str(),
                   RelativeError(coarse[i].tip, reference[i].tip));
       for (int k = 0; k < 3; ++k)
-        std::printf("   varpi_%d^2 est %s true %.2e\n", k + 1, estimates[i].varpi2[k].Describe().c_str(),
+        std::printf("   varpi_%d^2 %.12g (reference %.12g) est %s true %.2e\n", k + 1, coarse[i].varpi2(k),
+                    reference[i].varpi2(k), estimates[i].varpi2[k].Describe().c_str(),
                     RelativeError(coarse[i].varpi2(k), reference[i].varpi2(k)));
     }
   }
