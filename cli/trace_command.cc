@@ -45,6 +45,7 @@
 #include "studies/diagram_state_errors.h"
 #include "studies/discretization_choice.h"
 #include "studies/estimated_modes.h"
+#include "studies/polished_branch_states.h"
 #include "studies/trace_discretization.h"
 
 namespace platebif {
@@ -728,6 +729,11 @@ int RunTraceCommand(int argc, char** argv, const CommandIo& io) {
   // branch walked by the family of its discretization
   // (studies/diagram_state_errors.h). They poll the signal: after one, the
   // states not reached are not certified ("interrupted") and the run ends soon.
+  // The branches' buckled states polished to rounding first: the corrector's
+  // residual leaves those near a pitchfork visibly off the discretization's own
+  // (studies/polished_branch_states.h). Interrupted, the states are still the
+  // corrector's converged ones, and the estimates below see the same signal.
+  PolishBranchStates(model, &diagram, interrupt.Poll());
   // The user points first: they are written states, estimated with their branches.
   if (!start.settings.at_lambda.empty()) {
     UserPointLocator::Options at_options;

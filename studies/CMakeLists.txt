@@ -16,6 +16,7 @@ platebif_add_layer(platebif_studies PRECOMPILED options
     campbell_crossing.cc
     trace_discretization.cc
     state_rounding_floor.cc
+    polished_branch_states.cc
     buckled_state_estimate.h
     diagram_state_errors.h
     trivial_branch_estimate.h
@@ -30,6 +31,7 @@ platebif_add_layer(platebif_studies PRECOMPILED options
     campbell_crossing.h
     trace_discretization.h
     state_rounding_floor.h
+    polished_branch_states.h
   PUBLIC_DEPS
     platebif_settings
     platebif_problems
