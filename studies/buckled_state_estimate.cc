@@ -64,6 +64,9 @@ std::vector<BuckledRun> WalkRun(const SceneSetup& setup, const RitzSettings& rit
   const PostBuckledSolver solver(options);
   const PlateModel model(setup.scene.model, MakePlateBasis(ritz, setup.scene.model));
   PostBuckledSolver::Summary previous;
+  // K_T and its assembly's scratch, reused by every target's polish.
+  Eigen::MatrixXd hessian(model.Size(), model.Size());
+  PlateModel::Workspace workspace;
   for (size_t i = 0; i < targets.size(); ++i) {
     BuckledRun& run = runs[i];
     if (StopRequested(interrupt_requested)) {
@@ -93,8 +96,6 @@ std::vector<BuckledRun> WalkRun(const SceneSetup& setup, const RitzSettings& rit
     // pitchfork leaves errors far above rounding), K_T left at the polished state and the
     // run's own load: a shifted or a difference walk's differs from the target's.
     Eigen::VectorXd polished = state.state;
-    Eigen::MatrixXd hessian(model.Size(), model.Size());
-    PlateModel::Workspace workspace;
     if (!PolishToRounding(model, loads[i], &polished, &hessian, &workspace, interrupt_requested)) {
       run.message = kInterruptedMessage;
       continue;
