@@ -1,8 +1,10 @@
 #include "studies/trace_discretization.h"
 
+#include <utility>
 #include <vector>
 
 #include "studies/buckled_state_estimate.h"
+#include "studies/discretization_choice.h"
 
 namespace platebif {
 namespace {
@@ -21,13 +23,14 @@ std::optional<RitzSettings> RaisedSize(const SceneSetup& setup, const RitzSettin
   at_choice.ritz = chosen;
   const int aspect_index = AspectFamilyIndex(at_choice);
   if (aspect_index >= 0) {
-    const std::vector<RitzSettings> steps = RefinementFamilies(at_choice).front().steps;
+    // The enriched family's runs (RefinementFamilies), as (nx, ny).
+    const std::vector<std::pair<int, int>> steps = EnrichedPlateSizes(setup.scene.model.aspect_ratio);
     for (size_t step = aspect_index; step < steps.size(); ++step) {
-      if (step + 1 < kRunsPerEstimate || steps[step + 1 - kRunsPerEstimate].nx < kBuckledStateMinimumRun) continue;
+      if (step + 1 < kRunsPerEstimate || steps[step + 1 - kRunsPerEstimate].first < kBuckledStateMinimumRun) continue;
       if (static_cast<int>(step) == aspect_index) return std::nullopt;
       RitzSettings raised = chosen;
-      raised.nx = steps[step].nx;
-      raised.ny = steps[step].ny;
+      raised.nx = steps[step].first;
+      raised.ny = steps[step].second;
       return raised;
     }
     return std::nullopt;
